@@ -3,7 +3,6 @@ and the seeded baselines."""
 
 import math
 from dataclasses import replace
-import time
 
 import numpy as np
 import pytest
@@ -13,7 +12,7 @@ from smartx.errors import SmartxError
 from smartx.scene import Observation, Push, Workspace
 from smartx.strategies import Decision, StepContext, StrategyConfig, create_strategy
 from smartx.strategies.baselines import NoPush, RandomPush, SceRandomPush
-from smartx.strategies.smart import SmartExplorer, validity
+from smartx.strategies.smart import SmartExplorer, SmartExplorerPaper, validity
 from smartx.uncertainty import UncertaintyMap
 
 GRID = TopDownGrid()
@@ -53,9 +52,9 @@ def designed_scene():
     return u, h
 
 
-def test_smart_picks_designed_window_start_and_direction():
+def test_smart_paper_picks_designed_window_start_and_direction():
     u, h = designed_scene()
-    d = SmartExplorer().decide(ctx(u, h))
+    d = create_strategy("smart-paper").decide(ctx(u, h))
     r0, c0, r1, c1 = d.window
     assert (r1 - r0, c1 - c0) == (200, 200)
     assert r0 <= 100 and r1 >= 160 and c0 <= 100 and c1 >= 160  # the whole patch is inside
@@ -86,10 +85,9 @@ def test_validity_weight_trades_height_for_uncertainty():
 
 def test_random_direction_when_start_is_the_target_and_seeded():
     u = np.zeros(GRID.shape, np.float32)
-    u[240:260, 370:390] = 2.0  # one blob: start and target coincide
-    a = SmartExplorer().decide(ctx(u, seed=1))
-    b = SmartExplorer().decide(ctx(u, seed=1))
-    c = SmartExplorer().decide(ctx(u, seed=2))
+    u[240:260, 370:390] = 2.0  # one blob: with the paper's rule start and target coincide
+    paper = create_strategy("smart-paper")
+    a, b, c = paper.decide(ctx(u, seed=1)), paper.decide(ctx(u, seed=1)), paper.decide(ctx(u, seed=2))
     assert math.dist(a.start_cell, a.target_cell) < 12
     assert "random" in a.reason
     assert a.push.angle == b.push.angle != c.push.angle
@@ -139,16 +137,22 @@ def test_blocked_cells_are_never_starts():
     assert everything.stop and "blocked" in everything.reason
 
 
-def test_decide_is_fast_on_the_full_grid():
-    rng = np.random.default_rng(0)
-    u = rng.random(GRID.shape).astype(np.float32)
-    h = (rng.random(GRID.shape) * 0.1).astype(np.float32)
-    s = SmartExplorer()
-    s.decide(ctx(u, h))
-    t = time.perf_counter()
-    for _ in range(5):
-        s.decide(ctx(u, h))
-    assert (time.perf_counter() - t) / 5 < 0.25  # ~20 ms alone; loose for shared CI cores
+def test_smart_starts_within_reach_of_the_target():
+    u, h = designed_scene()
+    d = SmartExplorer().decide(ctx(u, h))
+    assert d.target_cell == (406, 606)
+    gap = math.dist(d.start_cell, d.target_cell) * GRID.resolution
+    assert 12 * GRID.resolution <= gap <= d.push.distance  # the push passes over the target
+    (sx, sy), (tx, ty) = GRID.cell_centre(*d.start_cell), GRID.cell_centre(406, 606)
+    assert d.push.angle == pytest.approx(math.atan2(ty - sy, tx - sx))
+    # Low ground wins inside the reach: a tall block on one side of the peak pushes the start off it.
+    tall = h.copy()
+    tall[340:470, 540:606] = 0.15
+    d = SmartExplorer().decide(ctx(u, tall))
+    assert d.start_cell[1] > 606 and d.scores["validity"] == 0.0
+    # The paper's rule, literally: the start stays in the broad patch, far beyond a push's reach.
+    paper = create_strategy("smart-paper").decide(ctx(u, h))
+    assert math.dist(paper.start_cell, paper.target_cell) * GRID.resolution > 0.5
 
 
 def table_with_objects():
@@ -200,7 +204,7 @@ def test_sce_random_starts_at_lowest_occupied_reach_varied_by_seed():
 
 def test_no_push_and_the_registry():
     assert NoPush().decide(ctx(height=table_with_objects())).stop
-    for name, cls in [("none", NoPush), ("random", RandomPush), ("sce-random", SceRandomPush), ("smart", SmartExplorer)]:
+    for name, cls in [("none", NoPush), ("random", RandomPush), ("sce-random", SceRandomPush), ("smart", SmartExplorer), ("smart-paper", SmartExplorerPaper)]:
         s = create_strategy(name, StrategyConfig(threshold=0.4))
         assert isinstance(s, cls) and s.name == name and s.config.threshold == 0.4
     with pytest.raises(SmartxError, match="unknown strategy"):

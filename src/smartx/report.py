@@ -15,8 +15,8 @@ from .metrics import CountScore
 from .scenes import write_atomic
 
 LEVEL_ORDER = ["easy", "normal", "hard", "challenging"]
-STRATEGY_ORDER = ["none", "random", "sce-random", "smart"]
-NAMES = {"none": "Baseline", "random": "Random", "sce-random": "SCE+Random", "smart": "Smart Explorer"}
+STRATEGY_ORDER = ["none", "random", "sce-random", "smart-paper", "smart"]
+NAMES = {"none": "Baseline", "random": "Random", "sce-random": "SCE+Random", "smart-paper": "Smart Explorer (paper's starts)", "smart": "Smart Explorer"}
 
 
 @dataclass(frozen=True)
@@ -98,7 +98,7 @@ def comparisons(records: list[dict]) -> list[dict]:
     out = []
     for level in ("random clutters", "challenging", None):
         for s in settings:
-            for other, other_setting in (("random", s), ("sce-random", s), ("none", "-")):
+            for other, other_setting in (("random", s), ("sce-random", s), ("smart-paper", s), ("none", "-")):
                 res = paired_bootstrap(records, "smart", other, s, other_setting, level=level)
                 if res:
                     out.append(res)

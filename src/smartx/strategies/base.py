@@ -33,6 +33,10 @@ class StrategyConfig:
     # to low ground at the pile's edge and the push goes into the uncertain region.
     height_unit: float = 0.01
     push_distance: float = 0.1
+    # Smart starts only where the constant push reaches the target. The paper's argmax
+    # over the whole 0.4 m square often picks table 0.2-0.26 m from the target, so a
+    # 0.1 m push ends short of the region it was aimed at. False: the paper's rule.
+    reach_target: bool = True
     double_within: float = 0.05  # consecutive starts closer than this push twice as far
     occupied_height: float = 0.01  # baselines: cells higher than this hold objects
     tie_tolerance: float = 0.002  # sce-random: validity within this (metres) of the best counts as a tie

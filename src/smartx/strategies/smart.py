@@ -4,6 +4,7 @@ gripper can reach low, towards the most uncertain spot."""
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 from scipy.ndimage import maximum_filter
@@ -49,12 +50,20 @@ class SmartExplorer:
         if stop is not None:
             return Decision(None, stop, peak_uncertainty=peak)
 
+        # Direction target: the gripper-size square of highest mean uncertainty.
+        target = np.unravel_index(int(np.argmax(informativeness)), informativeness.shape)
+        target = (int(target[0]), int(target[1]))
         # Start points only inside the 0.4 m square of highest mean uncertainty (section IV).
         win = max(1, round(cfg.window_m / ctx.grid.resolution))
         r0, c0, r1, c1 = best_square(u, win)
         free = ctx.free()
-        found = self._best_start(informativeness, ctx.height_map, free, (r0, c0, r1, c1), g)
-        note = ""
+        found, note = None, ""
+        if cfg.reach_target:
+            reach, box = self._reach(ctx, target, g)
+            found = self._best_start(informativeness, ctx.height_map, free & reach, box, g)
+            note = "" if found is not None else " (no start within reach of the target; square searched)"
+        if found is None:
+            found = self._best_start(informativeness, ctx.height_map, free, (r0, c0, r1, c1), g)
         if found is None:  # every start in the square is blocked: widen to the whole grid
             rows, cols = u.shape
             found = self._best_start(informativeness, ctx.height_map, free, (0, 0, rows, cols), g)
@@ -63,9 +72,6 @@ class SmartExplorer:
             return Decision(None, "every start cell is blocked by failed pushes", window=(r0, c0, r1, c1), peak_uncertainty=peak)
         start, v = found
 
-        # Direction: towards the gripper-size square of highest mean uncertainty.
-        target = np.unravel_index(int(np.argmax(informativeness)), informativeness.shape)
-        target = (int(target[0]), int(target[1]))
         gap = math.hypot(start[0] - target[0], start[1] - target[1])
         if gap < g:  # too close for a direction to mean anything
             angle = float(ctx.rng.uniform(0.0, 2.0 * math.pi))
@@ -87,6 +93,18 @@ class SmartExplorer:
             scores={"informativeness": i, "validity": v, "max_height_m": -v * cfg.height_unit, "score": i + cfg.eta * v},
         )
 
+    def _reach(self, ctx: StepContext, target: tuple[int, int], g: int) -> tuple[np.ndarray, tuple[int, int, int, int]]:
+        """Cells from which a push of the constant distance passes over the target's
+        centre, yet a gripper width away from it so the direction means something; and
+        the box around them."""
+        rows, cols = ctx.grid.shape
+        r, c = np.ogrid[:rows, :cols]
+        d2 = (r - target[0]) ** 2 + (c - target[1]) ** 2
+        reach = self.config.push_distance / ctx.grid.resolution
+        k = math.ceil(reach)
+        box = (max(0, target[0] - k), max(0, target[1] - k), min(rows, target[0] + k + 1), min(cols, target[1] + k + 1))
+        return (d2 >= g * g) & (d2 <= reach * reach), box
+
     def _best_start(
         self, informativeness: np.ndarray, height_map: np.ndarray, free: np.ndarray, box: tuple[int, int, int, int], g: int
     ) -> tuple[tuple[int, int], float] | None:
@@ -103,3 +121,13 @@ class SmartExplorer:
             return None
         r, c = np.unravel_index(k, score.shape)
         return (int(r0 + r), int(c0 + c)), float(v[r, c])
+
+
+class SmartExplorerPaper(SmartExplorer):
+    """The paper's start rule taken literally: argmax of I + eta V over the whole search
+    square, even where a constant-distance push ends short of the target."""
+
+    name = "smart-paper"
+
+    def __init__(self, config: StrategyConfig = StrategyConfig()) -> None:
+        super().__init__(replace(config, reach_target=False))
