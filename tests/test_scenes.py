@@ -55,6 +55,23 @@ def test_challenging_piles_put_small_objects_under_large_ones(proxy_scene):
     assert heights.max() > 0.1  # a pile, not a single layer
 
 
+def test_upright_objects_stand_clear_of_the_pile():
+    from smartx.catalogue import class_by_name
+    from smartx.scene import ObjectState
+    from smartx.scenes import _clear_radius
+
+    class Pile:  # two objects at the centre, as the small ones lie before the tall ones come
+        def object_states(self):
+            return [ObjectState(1, "pear", (0.0, 0.0, 0.03), (0, 0, 0, 1)), ObjectState(2, "large_marker", (0.03, 0.0, 0.01), (0, 0, 0, 1))]
+
+    pitcher = class_by_name("pitcher_base")
+    r = _clear_radius(Pile(), pitcher, 0.0, 0.02)
+    footprint = max(pitcher.extents[:2]) / 2
+    marker = 0.6 * max(class_by_name("large_marker").extents) / 2
+    assert r - 0.005 < 0.03 + footprint + marker <= r  # the first 5 mm step clear of the marker
+    assert 0.05 <= _clear_radius(Pile(), pitcher, 0.0, 0.0, limit=0.05) < 0.055  # gives up at the limit
+
+
 def test_resume_keeps_scenes_already_written(proxy_scene, tmp_path):
     first = generate_scenes(proxy_scene, tmp_path, "easy", 1, seed=1)
     stamp = first[0].stat().st_mtime_ns

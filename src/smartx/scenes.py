@@ -130,7 +130,7 @@ def _build_challenging(scene: Scene, rng: np.random.Generator, drawn: list[Objec
     tall = sorted(large, key=lambda c: -c.extents[2])[: len(large) // 2]
     for k, cls in enumerate(tall):
         angle = 2 * math.pi * k / max(1, len(tall)) + rng.normal(0, 0.2)
-        r = min(rx, ry) / 2 - max(cls.extents[:2]) / 2 - 0.01
+        r = _clear_radius(scene, cls, angle, min(rx, ry) / 2 - max(cls.extents[:2]) / 2 - 0.01)
         xy = (r * math.cos(angle), r * math.sin(angle))
         scene.add_object(cls.name, (xy[0], xy[1], cls.extents[2] / 2 + 0.005), yaw_quaternion(angle))
         scene.step(settings.steps_per_drop // 2)
@@ -140,6 +140,22 @@ def _build_challenging(scene: Scene, rng: np.random.Generator, drawn: list[Objec
             tall.remove(cls)
             continue
         _drop(scene, cls, rng.uniform(-0.04, 0.04, 2), random_quaternion(rng), settings)
+
+
+def _clear_radius(scene: Scene, cls: ObjectClass, angle: float, r: float, step: float = 0.005, limit: float = 0.3) -> float:
+    """The smallest radius from ``r`` outwards at which ``cls``, standing upright, does not
+    spawn inside an object already there: large objects got radii near the centre, inside
+    the small ones, and pybullet ejected both from the table. Objects count as discs of
+    0.6 x half their longest side (lying objects are thinner than their bounding sphere)."""
+    footprint = max(cls.extents[:2]) / 2
+    others = [(s.position[0], s.position[1], 0.6 * _half(class_by_name(s.class_name))) for s in scene.object_states()]
+    r = max(0.0, r)
+    while r < limit:
+        x, y = r * math.cos(angle), r * math.sin(angle)
+        if all(math.hypot(x - ox, y - oy) >= footprint + rad for ox, oy, rad in others):
+            return r
+        r += step
+    return r  # nothing clear before the limit: stand at it
 
 
 def _settings_dict(settings: GeneratorSettings) -> dict:
