@@ -25,3 +25,15 @@ def _cache(tmp_path_factory, monkeypatch):
     # One mesh cache for the session, unless the caller set one (CI keeps it in the checkout).
     if "SMARTX_CACHE" not in os.environ:
         monkeypatch.setenv("SMARTX_CACHE", str(tmp_path_factory.getbasetemp() / "cache"))
+
+
+@pytest.hookimpl(trylast=True)  # after pytest has grouped the items by their module-scoped parameters
+def pytest_collection_modifyitems(items):
+    # PyBullet's EGL plugin renders black once MuJoCo's EGL context ran in the process (README,
+    # "Known limits"): the backend contract's mujoco cases run after every other test, so
+    # test_backend_contract.py[mujoco] never renders before test_pybullet.py or the pybullet cases.
+    def mujoco_case(item) -> bool:
+        callspec = getattr(item, "callspec", None)
+        return callspec is not None and callspec.params.get("backend") == "mujoco"
+
+    items.sort(key=mujoco_case)  # stable: everything else keeps its order
