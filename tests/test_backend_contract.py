@@ -100,11 +100,6 @@ class Backend:
     ur5_config: Callable[[], BackendConfig]  # the UR5 scene's; skips when the robot's files are missing
     table_views: tuple[str, ...] | None  # views whose table depth is checked (None: every view)
     table_points: tuple[tuple[float, float, float], ...]  # table points checked there
-    # Checks one backend's tests made and the other's did not:
-    removal_keeps_state: bool  # removing an object (MuJoCo recompiles) keeps the others' state, and its id leaves the picture
-    nothing_past_the_table: bool  # where depth is infinite the id image is -1
-    far_table_is_flat: bool  # the height map is ~0 on the bare table
-    push_keeps_its_line: bool  # the pushed object drifts < 2 cm sideways
     ur5_logs_nothing: bool  # attaching the UR5 models writes no MUJOCO_LOG.TXT
 
     @property
@@ -123,10 +118,6 @@ BACKENDS = {
         ur5_config=pybullet_ur5_config,
         table_views=("overhead",),
         table_points=((0.0, 0.0, 0.0), (0.2, -0.1, 0.0), (-0.35, 0.25, 0.0)),
-        removal_keeps_state=False,
-        nothing_past_the_table=False,
-        far_table_is_flat=True,
-        push_keeps_its_line=False,
         ur5_logs_nothing=False,
     ),
     "mujoco": Backend(
@@ -139,10 +130,6 @@ BACKENDS = {
         ur5_config=mujoco_ur5_config,
         table_views=None,
         table_points=((0.0, 0.0, 0.0), (0.2, -0.1, 0.0), (-0.25, 0.15, 0.0)),
-        removal_keeps_state=True,
-        nothing_past_the_table=True,
-        far_table_is_flat=False,
-        push_keeps_its_line=True,
         ur5_logs_nothing=True,
     ),
 }
@@ -198,18 +185,15 @@ def test_ids_are_addition_order_and_survive_removals(backend, scene):
     scene.load(spec_of())
     ids = [scene.add_object("sugar_box", (x, y, 0.1), (0, 0, 0, 1)) for x, y in GRID[:3]]
     assert ids == [0, 1, 2]
-    if backend.removal_keeps_state:
-        scene.step(10)
-        kept = positions(scene)
+    scene.step(10)
+    kept = positions(scene)
     scene.remove_objects([1])
     assert [st.id for st in scene.object_states()] == [0, 2]
-    if backend.removal_keeps_state:
-        assert np.allclose(positions(scene)[2], kept[2])  # recompiling keeps the state
+    assert np.allclose(positions(scene)[2], kept[2])  # removing (MuJoCo recompiles) keeps the others' state
     assert scene.add_object("foam_brick", (0.3, 0.3, 0.05), (0, 0, 0, 1)) == 3
     obs = scene.observe(CameraRig.build(RigConfig(cameras=1, width=160, height=120)))
     assert obs.object_classes == {0: "sugar_box", 2: "sugar_box", 3: "foam_brick"}
-    if backend.removal_keeps_state:
-        assert 1 not in np.unique(obs.views[0].seg)
+    assert 1 not in np.unique(obs.views[0].seg)
     scene.load(spec_of())  # load resets the ids
     assert scene.object_states() == () and scene.add_object("foam_brick", (0, 0, 0.05), (0, 0, 0, 1)) == 0
 
@@ -266,8 +250,7 @@ def test_views_have_the_contract_shapes_and_camera_data(backend, scene):
         assert np.isfinite(v.depth[v.seg == 0]).all()
     side = obs.view("side1")
     assert np.isinf(side.depth).any()  # past the table's far edge there is nothing
-    if backend.nothing_past_the_table:
-        assert (side.seg[np.isinf(side.depth)] == -1).all()
+    assert (side.seg[np.isinf(side.depth)] == -1).all()
 
 
 def test_overhead_depth_of_the_table_is_metric(backend, scene):
@@ -315,9 +298,8 @@ def test_height_map_of_a_proxy_box_gives_its_height(backend, scene):
     rows, cols, inside = grid.cells(np.stack([xs.ravel(), ys.ravel()], axis=1))
     assert inside.all()
     assert np.abs(hm[rows, cols] - 2 * hz).max() < 5e-3
-    if backend.far_table_is_flat:
-        far_rows, far_cols, _ = grid.cells(np.array([[-0.2, -0.2]]))
-        assert hm[far_rows, far_cols][0] < 2e-3
+    far_rows, far_cols, _ = grid.cells(np.array([[-0.2, -0.2]]))
+    assert hm[far_rows, far_cols][0] < 2e-3
 
 
 def _every_class_shows(s: Scene, cat: Catalogue) -> None:
@@ -359,8 +341,7 @@ def _push_moves_only_the_pushed(backend: Backend, s: Scene, cat: Catalogue, obje
     assert 0 < result.settle_steps <= s.config.settle_max_steps
     after = positions(s)
     assert after[0][0] - before[0][0] > 0.02  # pushed along +x
-    if backend.push_keeps_its_line:
-        assert abs(after[0][1] - before[0][1]) < 0.02
+    assert abs(after[0][1] - before[0][1]) < 0.02
     assert np.linalg.norm(after[1] - before[1]) < 2e-3
 
 
