@@ -143,6 +143,8 @@ def test_smart_starts_within_reach_of_the_target():
     assert d.target_cell == (406, 606)
     gap = math.dist(d.start_cell, d.target_cell) * GRID.resolution
     assert 12 * GRID.resolution <= gap <= d.push.distance  # the push passes over the target
+    r0, c0, r1, c1 = d.window  # the pictures show the reach's box, not the paper's square
+    assert (r1 - r0, c1 - c0) == (101, 101) and r0 <= 406 < r1 and c0 <= 606 < c1
     (sx, sy), (tx, ty) = GRID.cell_centre(*d.start_cell), GRID.cell_centre(406, 606)
     assert d.push.angle == pytest.approx(math.atan2(ty - sy, tx - sx))
     # Low ground wins inside the reach: a tall block on one side of the peak pushes the start off it.

@@ -82,7 +82,7 @@ class Decision:
 
     push: Push | None
     reason: str
-    window: tuple[int, int, int, int] | None = None  # search square (row0, col0, row1, col1), exclusive
+    window: tuple[int, int, int, int] | None = None  # where starts were searched (row0, col0, row1, col1), exclusive
     start_cell: tuple[int, int] | None = None
     target_cell: tuple[int, int] | None = None
     peak_uncertainty: float | None = None  # the value the stop rule compared

@@ -57,11 +57,14 @@ class SmartExplorer:
         win = max(1, round(cfg.window_m / ctx.grid.resolution))
         r0, c0, r1, c1 = best_square(u, win)
         free = ctx.free()
-        found, note = None, ""
+        found, note, searched = None, "", (r0, c0, r1, c1)
         if cfg.reach_target:
             reach, box = self._reach(ctx, target, g)
             found = self._best_start(informativeness, ctx.height_map, free & reach, box, g)
-            note = "" if found is not None else " (no start within reach of the target; square searched)"
+            if found is not None:
+                searched = box  # the pictures draw where the start was looked for
+            else:
+                note = " (no start within reach of the target; square searched)"
         if found is None:
             found = self._best_start(informativeness, ctx.height_map, free, (r0, c0, r1, c1), g)
         if found is None:  # every start in the square is blocked: widen to the whole grid
@@ -86,7 +89,7 @@ class SmartExplorer:
         return Decision(
             push,
             f"start I={i:.3f} V={v * cfg.height_unit:.3f} m, {how}, distance {distance:.2f} m{note}",
-            window=(r0, c0, r1, c1),
+            window=searched,
             start_cell=start,
             target_cell=target,
             peak_uncertainty=peak,
