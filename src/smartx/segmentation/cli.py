@@ -60,14 +60,10 @@ def train_seg_cmd(
 ) -> None:
     """Train the U-Net instance segmenter from scratch."""
     from ..errors import SmartxError
+    from .model import set_threads
     from .train import TrainConfig, train
 
-    if threads is not None:
-        import torch
-
-        if threads < 1:
-            raise SmartxError(f"--threads must be at least 1, got {threads}")
-        torch.set_num_threads(threads)
+    set_threads(threads, "--threads")
 
     try:
         w, h = (int(v) for v in input_size.lower().split("x"))

@@ -431,6 +431,15 @@ def default_checkpoint() -> Path:
     return ASSETS / "models" / "seg_unet.pt"
 
 
+def set_threads(threads: int | None, what: str = "threads") -> None:
+    """torch's intra-op threads for this process (None: leave torch's choice)."""
+    if threads is None:
+        return
+    if int(threads) < 1:
+        raise SmartxError(f"{what} must be at least 1, got {threads}")
+    torch.set_num_threads(int(threads))
+
+
 def create(
     checkpoint: str | Path | None = None, device: str = "cpu", score_threshold: float = SCORE_THRESHOLD, threads: int | None = None, **options: Any
 ) -> UNetSegmenter:
@@ -441,10 +450,7 @@ def create(
     """
     if options:
         raise SmartxError(f"unknown unet segmenter option(s): {', '.join(sorted(options))} (known: checkpoint, device, score_threshold, threads)")
-    if threads is not None:
-        if int(threads) < 1:
-            raise SmartxError(f"threads must be at least 1, got {threads}")
-        torch.set_num_threads(int(threads))
+    set_threads(threads)
     return UNetSegmenter(checkpoint or default_checkpoint(), device=device, score_threshold=score_threshold)
 
 

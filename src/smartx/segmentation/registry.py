@@ -36,14 +36,14 @@ def open_segmenter(name: str, catalogue: Catalogue, model: str | Path | None = N
     """The segmenter ``name``. ``auto`` picks the shipped model for the YCB set and the
     oracle for proxies: the model was trained on YCB meshes and knows nothing else."""
     if name == "auto":
-        if catalogue.object_set != "ycb":
-            return Explained(load("segmenter", "oracle")(seed=seed), "auto: proxy objects, which the trained model has never seen -> oracle")
-        if model is None and not SHIPPED_MODEL.exists():
-            return Explained(load("segmenter", "oracle")(seed=seed), f"auto: no model at {SHIPPED_MODEL} -> oracle")
-        return Explained(load("segmenter", "unet")(checkpoint=Path(model) if model else SHIPPED_MODEL), "auto: YCB objects -> trained model")
+        checkpoint = checkpoint_for(name, catalogue, model)
+        if checkpoint is not None:
+            return Explained(load("segmenter", "unet")(checkpoint=checkpoint), "auto: YCB objects -> trained model")
+        why = "proxy objects, which the trained model has never seen" if catalogue.object_set != "ycb" else f"no model at {SHIPPED_MODEL}"
+        return Explained(load("segmenter", "oracle")(seed=seed), f"auto: {why} -> oracle")
     if name not in available("segmenter"):
         raise SmartxError(f"unknown segmenter {name!r}; available: auto, {', '.join(available('segmenter'))}")
     factory = load("segmenter", name)
     if name == "oracle":
         return factory(seed=seed)
-    return factory(checkpoint=Path(model) if model else SHIPPED_MODEL)
+    return factory(checkpoint=checkpoint_for(name, catalogue, model))

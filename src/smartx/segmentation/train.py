@@ -69,7 +69,6 @@ def schedule(progress: float, lr: float, warmup: float) -> float:
 
 def losses(out: dict[str, Any], batch: dict[str, Any], config: TrainConfig) -> dict[str, Any]:
     """Weighted CE (semantic), focal loss (centre heatmap), L1 (offsets); in fp32 whatever autocast did."""
-    import torch
     import torch.nn.functional as F
 
     from .dataset import IGNORE
