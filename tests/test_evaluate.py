@@ -55,6 +55,9 @@ def test_interrupted_sweep_resumes_and_records_each_episode_once(tmp_path):
     assert len(keys) == 4 and len(set(keys)) == 4  # 2 scenes x (none, random@budget=1)
     assert all(r["status"] == "ok" for r in records)
     assert {r["motions"] for r in records if r["strategy"] == "random"} == {1}
+    # every step is on record, so the anytime curves can score any prefix
+    assert all(len(r["step_counts"]) == len(r["step_truth"]) == r["motions"] + 1 for r in records)
+    assert all(r["step_counts"][-1] == r["final_counts"] and r["step_truth"][-1] == r["ground_truth"] for r in records)
     assert all(r["scene_sha256"] and r["config"]["seed"] == r["seed"] for r in records)
 
 

@@ -61,3 +61,53 @@ def test_results_file_ignores_a_torn_last_line(tmp_path):
     with open(path, "a") as f:
         f.write('{"key": "half')
     assert [r["key"] for r in read_records(path)] == [RECORDS[0]["key"]]
+
+
+def stepped(scene, strategy, setting, step_counts, truth):
+    """A record with per-step counts; the final score is the last step's."""
+    from smartx.metrics import score_counts
+
+    s = score_counts(step_counts[-1], truth)
+    r = rec(scene, "easy", strategy, setting, s.tp, s.fp, s.fn, len(step_counts) - 1)
+    return {**r, "step_counts": step_counts, "step_truth": [truth] * len(step_counts)}
+
+
+TRUTH = {"mug": 2, "bowl": 1}
+STEPPED = [
+    # smart finds the second mug after one push, then stops
+    stepped("a", "smart", "t=0.5", [{"mug": 1}, {"mug": 2}], TRUTH),
+    stepped("b", "smart", "t=0.5", [{"bowl": 1}, {"bowl": 1, "mug": 1}], TRUTH),
+    # random needs both of its pushes, and over-counts bowls on the way
+    stepped("a", "random", "budget=2", [{"mug": 1}, {"mug": 1, "bowl": 2}, {"mug": 2, "bowl": 1}], TRUTH),
+    stepped("b", "random", "budget=2", [{"bowl": 1}, {"bowl": 1}, {"bowl": 1}], TRUTH),
+]
+
+
+def test_anytime_curves_score_each_prefix_and_carry_the_last_counts():
+    from smartx.anytime import anytime_curves
+
+    pts = {(p.strategy, p.budget): p for p in anytime_curves(STEPPED, levels=("all",))}
+    # smart after 0 pushes: a {mug 1} -> TP 1 FN 2; b {bowl 1} -> TP 1 FN 2
+    assert (pts[("smart", 0)].score.tp, pts[("smart", 0)].score.fn) == (2, 4)
+    # after 1 push: a TP 2 FN 1, b TP 2 FN 1; smart made no second push, so k=2 is not on its curve
+    assert (pts[("smart", 1)].score.tp, pts[("smart", 1)].score.fn) == (4, 2) and ("smart", 2) not in pts
+    # random after 1 push: a {mug 1, bowl 2}: TP 2 FP 1 FN 1; b TP 1 FN 2
+    r1 = pts[("random", 1)].score
+    assert (r1.tp, r1.fp, r1.fn) == (3, 1, 3)
+    assert pts[("random", 2)].pushes == 2.0 and pts[("random", 2)].episodes == 2
+
+
+def test_anytime_comparison_cuts_both_strategies_at_each_budget(tmp_path):
+    from smartx.report import anytime_comparisons
+
+    comps = {(c["level"], c["budget"]): c for c in anytime_comparisons(STEPPED)}
+    f1 = lambda tp, fp, fn: 2 * tp / (2 * tp + fp + fn)
+    # k=1: smart TP 4 FP 0 FN 2 against random TP 3 FP 1 FN 3
+    assert comps[("all", 1)]["f1_diff"] == pytest.approx(f1(4, 0, 2) - f1(3, 1, 3))
+    # k=2: smart keeps its counts after stopping; random TP 4 FP 0 FN 2 too -> no difference
+    assert comps[("all", 2)]["f1_diff"] == pytest.approx(0.0)
+    write_report(STEPPED, tmp_path, {"fingerprint": "x"})
+    assert "Anytime F1" in (tmp_path / "summary.md").read_text()
+    rows = list(csv.DictReader(open(tmp_path / "anytime.csv")))
+    assert {r["budget"] for r in rows if r["strategy"] == "random"} == {"0", "1", "2"}
+    assert (tmp_path / "anytime_random_clutters.png").stat().st_size > 1000

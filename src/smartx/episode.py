@@ -102,6 +102,8 @@ def run_episode(
             t = time.perf_counter()
             obs = scene.observe(rig)
             timings["render"] = time.perf_counter() - t
+            # GROUND TRUTH of what this step observed: only to score every step afterwards
+            truth_now = ground_truth_counts(scene, spec.workspace)
             t = time.perf_counter()
             instances = seg.segment(obs)
             timings["segment"] = time.perf_counter() - t
@@ -154,6 +156,7 @@ def run_episode(
                 "step": step,
                 "counts": dict(sorted(recognition.counts.items())),
                 "objects_recognised": int(sum(recognition.counts.values())),
+                "ground_truth": truth_now,
                 # the stop rule's quantity: the highest gripper-window mean of U
                 "max_uncertainty": float(decision.peak_uncertainty if decision.peak_uncertainty is not None else unc.total.max()),
                 "max_cell_uncertainty": float(unc.total.max()),

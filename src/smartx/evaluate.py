@@ -115,6 +115,9 @@ def run_job(job: Job) -> dict[str, Any]:
         "final_counts": episode["final_counts"],
         "ground_truth": episode["ground_truth"],
         "max_uncertainty": [st["max_uncertainty"] for st in episode["steps"]],
+        # what each step counted and what was there: any prefix of the episode can be scored
+        "step_counts": [st["counts"] for st in episode["steps"]],
+        "step_truth": [st["ground_truth"] for st in episode["steps"]],
         "seconds": episode["seconds"],
         "seed": job.config.seed,
         "config": episode["config"],

@@ -109,7 +109,8 @@ def _print_summary(rows, comps, console) -> None:
     console.print(table)
     for c in comps:
         if c["level"] == "all":
-            console.print(f"smart {c['setting']} - {c['b']} {c['b_setting']}: F1 {100 * c['f1_diff']:+.2f} points, 95% CI [{100 * c['ci95'][0]:+.2f}, {100 * c['ci95'][1]:+.2f}] over {c['scenes']} scenes")
+            cut = f", both cut after {c['budget']} pushes" if "budget" in c else ""
+            console.print(f"smart {c['setting']} - {c['b']} {c['b_setting']}{cut}: F1 {100 * c['f1_diff']:+.2f} points, 95% CI [{100 * c['ci95'][0]:+.2f}, {100 * c['ci95'][1]:+.2f}] over {c['scenes']} scenes")
 
 
 def register(app: typer.Typer) -> None:

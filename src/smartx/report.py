@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .anytime import AnytimePoint, anytime_csv_rows, anytime_curves, has_steps, in_level, prefix_score
 from .metrics import CountScore
 from .scenes import write_atomic
 
@@ -65,20 +66,29 @@ def summarise(records: list[dict]) -> list[SummaryRow]:
     return sorted(rows, key=lambda r: (_order(r.level, levels), r.setting != "-", r.setting, _order(r.strategy, STRATEGY_ORDER)))
 
 
-def paired_bootstrap(records: list[dict], a: str, b: str, setting: str, b_setting: str | None = None, level: str | None = None, n: int = 2000, seed: int = 0):
-    """95% interval of F1(a) - F1(b) over scenes resampled with replacement (paired by scene)."""
+def paired_bootstrap(
+    records: list[dict], a: str, b: str, setting: str, b_setting: str | None = None, level: str | None = None, n: int = 2000, seed: int = 0, at: int | None = None
+):
+    """95% interval of F1(a) - F1(b) over scenes resampled with replacement (paired by
+    scene); ``at``: both cut after at most that many pushes (anytime.prefix_score)."""
     def by_scene(strategy, s):
         return {
             r["scene_sha256"]: r
             for r in records
-            if r["strategy"] == strategy and r["setting"] == s and r["status"] == "ok" and (level is None or r["level"] == level or (level == "random clutters" and r["level"] in ("easy", "normal", "hard")))
+            if r["strategy"] == strategy and r["setting"] == s and r["status"] == "ok" and in_level(r, level) and (at is None or has_steps(r))
         }
+
+    def counts_of(r):
+        if at is None:
+            return [r["tp"], r["fp"], r["fn"]]
+        sc = prefix_score(r, at)
+        return [sc.tp, sc.fp, sc.fn]
 
     ra, rb = by_scene(a, setting), by_scene(b, b_setting or setting)
     common = sorted(set(ra) & set(rb))
     if len(common) < 2:
         return None
-    counts = np.array([[ra[k]["tp"], ra[k]["fp"], ra[k]["fn"], rb[k]["tp"], rb[k]["fp"], rb[k]["fn"]] for k in common], dtype=np.float64)
+    counts = np.array([counts_of(ra[k]) + counts_of(rb[k]) for k in common], dtype=np.float64)
     rng = np.random.default_rng(seed)
     idx = rng.integers(0, len(common), size=(n, len(common)))
     sums = counts[idx].sum(axis=1)  # (n, 6)
@@ -90,7 +100,8 @@ def paired_bootstrap(records: list[dict], a: str, b: str, setting: str, b_settin
     total = counts.sum(axis=0)
     point = float(f1(total[0], total[1], total[2]) - f1(total[3], total[4], total[5]))
     lo, hi = np.percentile(diff, [2.5, 97.5])
-    return {"a": a, "b": b, "setting": setting, "b_setting": b_setting or setting, "level": level or "all", "scenes": len(common), "f1_diff": point, "ci95": [float(lo), float(hi)]}
+    res = {"a": a, "b": b, "setting": setting, "b_setting": b_setting or setting, "level": level or "all", "scenes": len(common), "f1_diff": point, "ci95": [float(lo), float(hi)]}
+    return res if at is None else {**res, "budget": at}
 
 
 def comparisons(records: list[dict]) -> list[dict]:
@@ -102,6 +113,24 @@ def comparisons(records: list[dict]) -> list[dict]:
                 res = paired_bootstrap(records, "smart", other, s, other_setting, level=level)
                 if res:
                     out.append(res)
+    return out
+
+
+def anytime_comparisons(records: list[dict]) -> list[dict]:
+    """Smart against every fixed-budget baseline run (setting ``budget=N``), both cut after
+    k = 1..N pushes: equal effort at every k, from the same episodes."""
+    with_steps = [r for r in records if has_steps(r)]
+    smart_settings = sorted({r["setting"] for r in with_steps if r["strategy"] == "smart"})
+    fixed = sorted({(r["strategy"], r["setting"]) for r in with_steps if r["strategy"] != "smart" and r["setting"].startswith("budget=")})
+    out = []
+    for level in ("random clutters", "challenging", None):
+        for s in smart_settings:
+            for other, other_setting in fixed:
+                budget = int(other_setting.split(",")[0].split("=")[1])
+                for k in range(1, budget + 1):
+                    res = paired_bootstrap(records, "smart", other, s, other_setting, level=level, at=k)
+                    if res:
+                        out.append(res)
     return out
 
 
@@ -126,7 +155,7 @@ def _md_table(rows: list[SummaryRow], title: str) -> list[str]:
     return lines + [""]
 
 
-def summary_md(rows: list[SummaryRow], comps: list[dict], meta: dict) -> str:
+def summary_md(rows: list[SummaryRow], comps: list[dict], meta: dict, curves: list[AnytimePoint] = (), anytime_comps: list[dict] = ()) -> str:
     lines = ["# smartx evaluation", "", f"config fingerprint `{meta.get('fingerprint', '?')}`, object set {meta.get('object_set', '?')}, smartx {meta.get('smartx_version', '?')}", ""]
     cam_rows = [r for r in rows if "cameras=" in r.setting or (r.setting != "-" and r.strategy == "smart")]
     for level, title in (("random clutters", "Table I: random clutters (easy, normal, hard)"), ("challenging", "Table III: challenging clutters"), ("all", "All scenes")):
@@ -142,10 +171,32 @@ def summary_md(rows: list[SummaryRow], comps: list[dict], meta: dict) -> str:
         for c in comps:
             lines.append(f"| {c['level']} | {c['setting']} | {c['b']} ({c['b_setting']}) | {100 * c['f1_diff']:+.2f} | [{100 * c['ci95'][0]:+.2f}, {100 * c['ci95'][1]:+.2f}] | {c['scenes']} |")
         lines.append("")
+    if curves:
+        lines += _anytime_md(curves, anytime_comps)
     return "\n".join(lines) + "\n"
 
 
-def plots(records: list[dict], rows: list[SummaryRow], out: Path) -> list[Path]:
+def _anytime_md(curves: list[AnytimePoint], comps: list[dict]) -> list[str]:
+    """F1 (%) after at most k pushes, a column per k; then smart minus each fixed-budget baseline."""
+    lines = ["### Anytime F1 (%): every episode cut after at most k pushes (anytime.csv)", ""]
+    longest = max(p.budget for p in curves)
+    lines += ["| level | method | setting | " + " | ".join(f"k={k}" for k in range(longest + 1)) + " |", "|---|---|---|" + "---|" * (longest + 1)]
+    series: dict[tuple[str, str, str], dict[int, float]] = defaultdict(dict)
+    for p in curves:
+        series[(p.level, p.strategy, p.setting)][p.budget] = 100 * p.score.f1
+    for (level, strategy, setting), f1 in sorted(series.items(), key=lambda kv: (kv[0][0], _order(kv[0][1], STRATEGY_ORDER), kv[0][2])):
+        cells = [f"{f1[k]:.1f}" if k in f1 else "" for k in range(longest + 1)]
+        lines.append(f"| {level} | {NAMES.get(strategy, strategy)} | {setting} | " + " | ".join(cells) + " |")
+    lines.append("")
+    if comps:
+        lines += ["Smart minus a fixed-budget baseline, both cut after at most k pushes (paired bootstrap, 95% interval):", "", "| level | smart setting | vs | k | F1 diff (points) | 95% CI | scenes |", "|---|---|---|---|---|---|---|"]
+        for c in comps:
+            lines.append(f"| {c['level']} | {c['setting']} | {c['b']} ({c['b_setting']}) | {c['budget']} | {100 * c['f1_diff']:+.2f} | [{100 * c['ci95'][0]:+.2f}, {100 * c['ci95'][1]:+.2f}] | {c['scenes']} |")
+        lines.append("")
+    return lines
+
+
+def plots(records: list[dict], rows: list[SummaryRow], out: Path, curves: list[AnytimePoint] = ()) -> list[Path]:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -211,6 +262,29 @@ def plots(records: list[dict], rows: list[SummaryRow], out: Path) -> list[Path]:
         ax.legend(fontsize=8)
         fig.tight_layout()
         written.append(_save(fig, out / f"tradeoff_{level.replace(' ', '_')}.png"))
+    if curves:
+        written += _anytime_plots(curves, out, plt)
+    return written
+
+
+def _anytime_plots(curves: list[AnytimePoint], out: Path, plt) -> list[Path]:
+    written = []
+    for level in ("random clutters", "challenging"):
+        sel = [p for p in curves if p.level == level]
+        if not sel:
+            continue
+        fig, ax = plt.subplots(figsize=(6.5, 4))
+        for key in sorted({(p.strategy, p.setting) for p in sel}, key=lambda kv: (_order(kv[0], STRATEGY_ORDER), kv[1])):
+            pts = sorted((p.budget, 100 * p.score.f1) for p in sel if (p.strategy, p.setting) == key)
+            xs, ys = zip(*pts)
+            ax.plot(xs, ys, "o-", label=f"{NAMES.get(key[0], key[0])} ({key[1]})")
+        ax.set_xlabel("pushes allowed (k)")
+        ax.set_ylabel("F1 (%)")
+        ax.set_title(f"Anytime F1: episodes cut after k pushes ({level})")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        written.append(_save(fig, out / f"anytime_{level.replace(' ', '_')}.png"))
     return written
 
 
@@ -229,8 +303,14 @@ def write_report(records: list[dict], out: Path, meta: dict) -> tuple[list[Summa
 
     rows = summarise(records)
     comps = comparisons(records)
+    curves = anytime_curves(records)
+    anytime_comps = anytime_comparisons(records)
     write_atomic(out / "summary.csv", summary_csv(rows))
-    write_atomic(out / "summary.md", summary_md(rows, comps, meta))
-    write_atomic(out / "comparisons.json", json.dumps(comps, indent=1) + "\n")
-    plots(records, rows, out)
-    return rows, comps
+    write_atomic(out / "summary.md", summary_md(rows, comps, meta, curves, anytime_comps))
+    write_atomic(out / "comparisons.json", json.dumps(comps + anytime_comps, indent=1) + "\n")
+    if curves:
+        buf = io.StringIO()
+        csv.writer(buf, lineterminator="\n").writerows(anytime_csv_rows(curves))
+        write_atomic(out / "anytime.csv", buf.getvalue())
+    plots(records, rows, out, curves)
+    return rows, comps + anytime_comps

@@ -1,0 +1,76 @@
+"""Anytime scores: what an episode would have scored had it been cut after k pushes.
+
+Evaluation records carry every step's counts and that step's ground truth
+(``step_counts``, ``step_truth``), so one episode run with a budget of N pushes also
+scores budgets 0..N. An episode that stopped before k pushes keeps its last counts: cut
+at k, it would have stopped there too. Pairing two strategies' prefixes scene by scene
+compares them at exactly equal effort, for every k, from one sweep.
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from dataclasses import dataclass
+
+from .metrics import CountScore, score_counts, total
+
+RANDOM_LEVELS = ("easy", "normal", "hard")
+
+
+def has_steps(record: dict) -> bool:
+    return record.get("status") == "ok" and bool(record.get("step_counts")) and len(record["step_counts"]) == len(record.get("step_truth", ()))
+
+
+def prefix_score(record: dict, pushes: int) -> CountScore:
+    """The record's score after at most ``pushes`` pushes (step ``pushes``, or its last)."""
+    i = min(pushes, len(record["step_counts"]) - 1)
+    return score_counts(record["step_counts"][i], record["step_truth"][i])
+
+
+def in_level(record: dict, level: str | None) -> bool:
+    """``level`` None or "all": every record; "random clutters": easy, normal and hard."""
+    if level in (None, "all"):
+        return True
+    if level == "random clutters":
+        return record["level"] in RANDOM_LEVELS
+    return record["level"] == level
+
+
+@dataclass(frozen=True)
+class AnytimePoint:
+    level: str
+    strategy: str
+    setting: str
+    budget: int  # the cut: at most this many pushes
+    score: CountScore  # summed over the episodes
+    pushes: float  # mean pushes actually made by the cut
+    episodes: int
+
+
+def anytime_curves(records: list[dict], levels: tuple[str, ...] = ("random clutters", "challenging", "all")) -> list[AnytimePoint]:
+    """F1 after 0..N pushes for every (level, strategy, setting) whose records carry steps;
+    N is the most pushes any of its episodes made."""
+    groups: dict[tuple[str, str], list[dict]] = defaultdict(list)
+    for r in records:
+        if has_steps(r):
+            groups[(r["strategy"], r["setting"])].append(r)
+    points = []
+    for (strategy, setting), recs in sorted(groups.items()):
+        longest = max(len(r["step_counts"]) for r in recs) - 1
+        for level in levels:
+            sel = [r for r in recs if in_level(r, level)]
+            if not sel:
+                continue
+            for k in range(longest + 1):
+                score = total(prefix_score(r, k) for r in sel)
+                pushes = sum(min(k, len(r["step_counts"]) - 1) for r in sel) / len(sel)
+                points.append(AnytimePoint(level, strategy, setting, k, score, pushes, len(sel)))
+    return points
+
+
+def anytime_csv_rows(points: list[AnytimePoint]) -> list[list[str]]:
+    rows = [["level", "strategy", "setting", "budget", "P", "R", "F1", "pushes", "episodes"]]
+    for p in points:
+        s = p.score
+        rows.append([p.level, p.strategy, p.setting, str(p.budget), f"{100 * s.precision:.2f}", f"{100 * s.recall:.2f}", f"{100 * s.f1:.2f}", f"{p.pushes:.2f}", str(p.episodes)])
+    return rows
