@@ -21,6 +21,7 @@ from .camera import CameraRig, RigConfig, TopDownGrid, height_map, view_points
 from .errors import SmartxError
 from .scene import BackendConfig, Push, SceneSpec, ground_truth_counts, open_scene
 
+OCCUPIED_M = 0.01  # metres above the table: a cell of the height map that holds an object
 MAX_PUSH_RETRIES = 3  # a push the robot cannot execute: mask its start region and ask again
 
 
@@ -160,6 +161,10 @@ def run_episode(
                 # the stop rule's quantity: the highest gripper-window mean of U
                 "max_uncertainty": float(decision.peak_uncertainty if decision.peak_uncertainty is not None else unc.total.max()),
                 "max_cell_uncertainty": float(unc.total.max()),
+                # candidates for other stop rules, scored afterwards from the records:
+                # the map's integral (m^2 x scale) and its mean over occupied cells
+                "uncertainty_total": float(unc.total.sum() * grid.resolution**2),
+                "uncertainty_mean_occupied": float(unc.total[occupied].mean()) if (occupied := hmap > OCCUPIED_M).any() else 0.0,
                 "push": _push_dict(executed) if executed else None,
                 "reason": decision.reason,
                 "failed_pushes": failures,

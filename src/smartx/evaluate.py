@@ -118,6 +118,7 @@ def run_job(job: Job) -> dict[str, Any]:
         # what each step counted and what was there: any prefix of the episode can be scored
         "step_counts": [st["counts"] for st in episode["steps"]],
         "step_truth": [st["ground_truth"] for st in episode["steps"]],
+        "step_uncertainty": {k: [st[k] for st in episode["steps"]] for k in ("uncertainty_total", "uncertainty_mean_occupied")},
         "seconds": episode["seconds"],
         "seed": job.config.seed,
         "config": episode["config"],
