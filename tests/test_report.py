@@ -111,3 +111,21 @@ def test_anytime_comparison_cuts_both_strategies_at_each_budget(tmp_path):
     rows = list(csv.DictReader(open(tmp_path / "anytime.csv")))
     assert {r["budget"] for r in rows if r["strategy"] == "random"} == {"0", "1", "2"}
     assert (tmp_path / "anytime_random_clutters.png").stat().st_size > 1000
+
+
+def test_stop_rules_replayed_stop_at_the_first_step_under_the_threshold():
+    from smartx.anytime import replay_stop_rules, stop_step
+
+    assert stop_step([2.5, 1.9, 2.2], 2.0) == 1 and stop_step([2.5, 2.1], 2.0) == 1 and stop_step([1.0], 2.0) == 0
+    a = {**stepped("a", "smart", "t=0.01", [{"mug": 1}, {"mug": 2}, {"mug": 2, "bowl": 1}], TRUTH), "max_uncertainty": [3.0, 2.0, 1.0], "config": {"threshold": 0.01}}
+    b = {**stepped("b", "smart", "t=0.01", [{"bowl": 1}, {"bowl": 1}, {"bowl": 1, "mug": 2}], TRUTH), "max_uncertainty": [1.5, 1.2, 1.1], "config": {"threshold": 0.01}}
+    # an episode its own threshold stopped early is not a whole trajectory: left out
+    c = {**stepped("c", "smart", "t=1.5", [{"mug": 2}], TRUTH), "max_uncertainty": [1.4], "config": {"threshold": 1.5}}
+    pts = {p.threshold: p for p in replay_stop_rules([a, b, c], levels=("all",), quantiles=8) if p.statistic == "peak"}
+    assert all(p.episodes == 2 for p in pts.values())
+    # at t = 2.0 (strictly under), a stops at step 2 ({mug 2, bowl 1}: TP 3) and b at step 0 ({bowl 1}: TP 1 FN 2)
+    p = pts[2.0]
+    assert (p.score.tp, p.score.fp, p.score.fn, p.pushes) == (4, 0, 2, 1.0)
+    # at t = 1.5, b runs one push further and still has one bowl
+    p = pts[1.5]
+    assert (p.score.tp, p.score.fn, p.pushes) == (4, 2, 1.5)

@@ -74,3 +74,59 @@ def anytime_csv_rows(points: list[AnytimePoint]) -> list[list[str]]:
         s = p.score
         rows.append([p.level, p.strategy, p.setting, str(p.budget), f"{100 * s.precision:.2f}", f"{100 * s.recall:.2f}", f"{100 * s.f1:.2f}", f"{p.pushes:.2f}", str(p.episodes)])
     return rows
+
+
+# ---- stop rules replayed on recorded episodes ------------------------------------------
+
+# statistic name -> how to read its per-step values from a record
+STOP_STATISTICS = {
+    "peak": lambda r: r.get("max_uncertainty"),  # the stop rule smart uses: highest gripper-window mean
+    "total": lambda r: r.get("step_uncertainty", {}).get("uncertainty_total"),
+    "mean-occupied": lambda r: r.get("step_uncertainty", {}).get("uncertainty_mean_occupied"),
+}
+
+
+def stop_step(values: list[float], threshold: float) -> int:
+    """The first step whose statistic is under ``threshold``, or the last step: where an
+    episode with that stop rule would have ended (its earlier steps are the same)."""
+    for i, v in enumerate(values):
+        if v < threshold:
+            return i
+    return len(values) - 1
+
+
+@dataclass(frozen=True)
+class ReplayPoint:
+    level: str
+    statistic: str
+    threshold: float
+    score: CountScore
+    pushes: float  # mean pushes made before the rule stopped
+    episodes: int
+
+
+def replay_stop_rules(records: list[dict], strategy: str = "smart", levels: tuple[str, ...] = ("random clutters", "challenging", "all"), quantiles: int = 12) -> list[ReplayPoint]:
+    """F1 and mean pushes of ``strategy``'s recorded episodes had they stopped by each
+    statistic at each threshold (thresholds: quantiles of the statistic's recorded values).
+
+    Only episodes whose own threshold never fired are replayed (they ended at the push
+    cap, a spent budget or an unreachable push, which a replayed rule meets as well), so
+    every rule sees whole trajectories. The thresholds come from the values themselves:
+    the rules are scored across their range, not tuned to these scenes."""
+    recs = [r for r in records if r["strategy"] == strategy and has_steps(r) and r.get("max_uncertainty") and r.get("config", {}).get("threshold", 0.0) < min(r["max_uncertainty"])]
+    points = []
+    for name, read in STOP_STATISTICS.items():
+        usable = [r for r in recs if read(r) is not None and len(read(r)) == len(r["step_counts"])]
+        if not usable:
+            continue
+        pooled = sorted(v for r in usable for v in read(r))
+        cuts = sorted({pooled[min(len(pooled) - 1, int(q * len(pooled) / (quantiles + 1)))] for q in range(1, quantiles + 1)})
+        for level in levels:
+            sel = [r for r in usable if in_level(r, level)]
+            if not sel:
+                continue
+            for t in cuts:
+                stops = [stop_step(read(r), t) for r in sel]
+                score = total(score_counts(r["step_counts"][k], r["step_truth"][k]) for r, k in zip(sel, stops))
+                points.append(ReplayPoint(level, name, float(t), score, sum(stops) / len(stops), len(sel)))
+    return points

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .anytime import AnytimePoint, anytime_csv_rows, anytime_curves, has_steps, in_level, prefix_score
+from .anytime import AnytimePoint, ReplayPoint, anytime_csv_rows, anytime_curves, has_steps, in_level, prefix_score, replay_stop_rules
 from .metrics import CountScore
 from .scenes import write_atomic
 
@@ -196,7 +196,7 @@ def _anytime_md(curves: list[AnytimePoint], comps: list[dict]) -> list[str]:
     return lines
 
 
-def plots(records: list[dict], rows: list[SummaryRow], out: Path, curves: list[AnytimePoint] = ()) -> list[Path]:
+def plots(records: list[dict], rows: list[SummaryRow], out: Path, curves: list[AnytimePoint] = (), replays: list[ReplayPoint] = ()) -> list[Path]:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -264,6 +264,8 @@ def plots(records: list[dict], rows: list[SummaryRow], out: Path, curves: list[A
         written.append(_save(fig, out / f"tradeoff_{level.replace(' ', '_')}.png"))
     if curves:
         written += _anytime_plots(curves, out, plt)
+    if replays:
+        written += _stop_rule_plots(curves, replays, out, plt)
     return written
 
 
@@ -288,6 +290,31 @@ def _anytime_plots(curves: list[AnytimePoint], out: Path, plt) -> list[Path]:
     return written
 
 
+def _stop_rule_plots(curves: list[AnytimePoint], replays: list[ReplayPoint], out: Path, plt) -> list[Path]:
+    """Smart's stop rules replayed (F1 against mean pushes as the threshold moves) beside
+    the fixed-budget cuts: a rule is worth having where it lies above the cuts."""
+    written = []
+    for level in ("random clutters", "challenging"):
+        sel = [p for p in replays if p.level == level]
+        if not sel:
+            continue
+        fig, ax = plt.subplots(figsize=(6.5, 4))
+        for key in sorted({(p.strategy, p.setting) for p in curves if p.level == level}, key=lambda kv: (_order(kv[0], STRATEGY_ORDER), kv[1])):
+            pts = sorted((p.pushes, 100 * p.score.f1) for p in curves if p.level == level and (p.strategy, p.setting) == key)
+            ax.plot(*zip(*pts), "-", color="gray" if key[0] != "smart" else "black", alpha=0.6, label=f"{NAMES.get(key[0], key[0])}, cut after k pushes")
+        for stat in sorted({p.statistic for p in sel}):
+            pts = sorted((p.pushes, 100 * p.score.f1) for p in sel if p.statistic == stat)
+            ax.plot(*zip(*pts), "o--", ms=4, label=f"smart, stop when {stat} < t")
+        ax.set_xlabel("mean pushes")
+        ax.set_ylabel("F1 (%)")
+        ax.set_title(f"Stop rules replayed on smart's episodes ({level})")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        written.append(_save(fig, out / f"stop_rules_{level.replace(' ', '_')}.png"))
+    return written
+
+
 def _save(fig, path: Path) -> Path:
     import matplotlib.pyplot as plt
 
@@ -308,9 +335,17 @@ def write_report(records: list[dict], out: Path, meta: dict) -> tuple[list[Summa
     write_atomic(out / "summary.csv", summary_csv(rows))
     write_atomic(out / "summary.md", summary_md(rows, comps, meta, curves, anytime_comps))
     write_atomic(out / "comparisons.json", json.dumps(comps + anytime_comps, indent=1) + "\n")
+    replays = replay_stop_rules(records)
     if curves:
         buf = io.StringIO()
         csv.writer(buf, lineterminator="\n").writerows(anytime_csv_rows(curves))
         write_atomic(out / "anytime.csv", buf.getvalue())
-    plots(records, rows, out, curves)
+    if replays:
+        buf = io.StringIO()
+        w = csv.writer(buf, lineterminator="\n")
+        w.writerow(["level", "statistic", "threshold", "P", "R", "F1", "pushes", "episodes"])
+        for p in replays:
+            w.writerow([p.level, p.statistic, f"{p.threshold:.4g}", f"{100 * p.score.precision:.2f}", f"{100 * p.score.recall:.2f}", f"{100 * p.score.f1:.2f}", f"{p.pushes:.2f}", p.episodes])
+        write_atomic(out / "stop_rules.csv", buf.getvalue())
+    plots(records, rows, out, curves, replays)
     return rows, comps + anytime_comps
