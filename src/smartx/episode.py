@@ -43,8 +43,8 @@ class EpisodeConfig:
     pictures: bool = True
 
     def __post_init__(self) -> None:
-        if not 0 < self.threshold < 100:
-            raise SmartxError(f"--threshold must be positive (and below 100), got {self.threshold}")
+        if not 0 <= self.threshold < 100:
+            raise SmartxError(f"--threshold must be in [0, 100) (0: never stop on uncertainty), got {self.threshold}")
         if not 0 <= self.max_steps <= 200:
             raise SmartxError(f"--max-steps must be in 0..200, got {self.max_steps}")
         if self.budget is not None and self.budget < 0:

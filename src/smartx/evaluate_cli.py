@@ -30,7 +30,7 @@ def _ints(text: str, option: str) -> tuple[int, ...]:
 def evaluate(
     scenes: Annotated[Optional[Path], typer.Option(help="Folder of scene files (searched recursively).")] = None,
     strategies: Annotated[str, typer.Option(help="Comma-separated strategies.")] = "none,random,sce-random,smart",
-    thresholds: Annotated[str, typer.Option(help="Comma-separated stop thresholds (one setting each).")] = "0.6",
+    thresholds: Annotated[str, typer.Option(help="Comma-separated stop thresholds (one setting each); 0 never stops on uncertainty, so smart runs to --max-steps and the anytime curves cover every budget.")] = "0.6",
     budgets: Annotated[Optional[str], typer.Option(help="Fixed push budgets for random/sce-random; default: smart's mean pushes at each threshold.")] = None,
     cameras: Annotated[str, typer.Option(help="Comma-separated camera counts (Table II ablation).")] = "5",
     workers: Annotated[int, typer.Option(help="Episodes in parallel (processes).")] = 1,
@@ -70,8 +70,8 @@ def evaluate(
             raise SmartxError("--scenes is required (or --report-only)")
         threshold_list = _floats(thresholds, "--thresholds")
         cams = _ints(cameras, "--cameras")
-        if not threshold_list or any(not 0 < t < 100 for t in threshold_list):
-            raise SmartxError(f"--thresholds must be positive numbers, got {thresholds!r}")
+        if not threshold_list or any(not 0 <= t < 100 for t in threshold_list):
+            raise SmartxError(f"--thresholds must be numbers in [0, 100) (0: run to --max-steps), got {thresholds!r}")
         if any(not 1 <= c <= 5 for c in cams):
             raise SmartxError(f"--cameras must be in 1..5, got {cameras!r}")
         plan = SweepPlan(tuple(s for s in strategies.split(",") if s), threshold_list, cams, _ints(budgets, "--budgets") if budgets else None)
