@@ -107,8 +107,13 @@ def _print_summary(rows, comps, console) -> None:
     for r in rows:
         table.add_row(r.level, NAMES.get(r.strategy, r.strategy), r.setting, f"{100 * r.score.precision:.1f}", f"{100 * r.score.recall:.1f}", f"{100 * r.score.f1:.1f}", "-" if r.strategy == "none" else f"{r.motions:.2f}", str(r.episodes) + (f" ({r.failed} failed)" if r.failed else ""))
     console.print(table)
+    longest = {}  # anytime comparisons: the console shows each pair at its full budget; summary.md has every k
     for c in comps:
-        if c["level"] == "all":
+        if "budget" in c:
+            key = (c["level"], c["setting"], c["b"], c["b_setting"])
+            longest[key] = max(longest.get(key, 0), c["budget"])
+    for c in comps:
+        if c["level"] == "all" and c.get("budget", 0) == longest.get((c["level"], c["setting"], c["b"], c["b_setting"]), 0):
             cut = f", both cut after {c['budget']} pushes" if "budget" in c else ""
             console.print(f"smart {c['setting']} - {c['b']} {c['b_setting']}{cut}: F1 {100 * c['f1_diff']:+.2f} points, 95% CI [{100 * c['ci95'][0]:+.2f}, {100 * c['ci95'][1]:+.2f}] over {c['scenes']} scenes")
 
