@@ -280,6 +280,7 @@ def _anytime_plots(curves: list[AnytimePoint], out: Path, plt) -> list[Path]:
             pts = sorted((p.budget, 100 * p.score.f1) for p in sel if (p.strategy, p.setting) == key)
             xs, ys = zip(*pts)
             ax.plot(xs, ys, "o-", label=f"{NAMES.get(key[0], key[0])} ({key[1]})")
+        ax.xaxis.get_major_locator().set_params(integer=True)
         ax.set_xlabel("pushes allowed (k)")
         ax.set_ylabel("F1 (%)")
         ax.set_title(f"Anytime F1: episodes cut after k pushes ({level})")
