@@ -255,13 +255,7 @@ def plots(records: list[dict], rows: list[SummaryRow], out: Path, curves: list[A
             if pts:
                 xs, ys = zip(*pts)
                 ax.plot(xs, ys, "o--" if s == "none" else "o-", label=NAMES.get(s, s))
-        ax.set_xlabel("mean #motions")
-        ax.set_ylabel("F1 (%)")
-        ax.set_title(f"Accuracy-efficiency trade-off ({level})")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-        fig.tight_layout()
-        written.append(_save(fig, out / f"tradeoff_{level.replace(' ', '_')}.png"))
+        written.append(_finish_f1_plot(fig, ax, "mean #motions", f"Accuracy-efficiency trade-off ({level})", out / f"tradeoff_{level.replace(' ', '_')}.png"))
     if curves:
         written += _anytime_plots(curves, out, plt)
     if replays:
@@ -281,13 +275,7 @@ def _anytime_plots(curves: list[AnytimePoint], out: Path, plt) -> list[Path]:
             xs, ys = zip(*pts)
             ax.plot(xs, ys, "o-", label=f"{NAMES.get(key[0], key[0])} ({key[1]})")
         ax.xaxis.get_major_locator().set_params(integer=True)
-        ax.set_xlabel("pushes allowed (k)")
-        ax.set_ylabel("F1 (%)")
-        ax.set_title(f"Anytime F1: episodes cut after k pushes ({level})")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-        fig.tight_layout()
-        written.append(_save(fig, out / f"anytime_{level.replace(' ', '_')}.png"))
+        written.append(_finish_f1_plot(fig, ax, "pushes allowed (k)", f"Anytime F1: episodes cut after k pushes ({level})", out / f"anytime_{level.replace(' ', '_')}.png"))
     return written
 
 
@@ -302,18 +290,25 @@ def _stop_rule_plots(curves: list[AnytimePoint], replays: list[ReplayPoint], out
         fig, ax = plt.subplots(figsize=(6.5, 4))
         for key in sorted({(p.strategy, p.setting) for p in curves if p.level == level}, key=lambda kv: (_order(kv[0], STRATEGY_ORDER), kv[1])):
             pts = sorted((p.pushes, 100 * p.score.f1) for p in curves if p.level == level and (p.strategy, p.setting) == key)
-            ax.plot(*zip(*pts), "-", color="gray" if key[0] != "smart" else "black", alpha=0.6, label=f"{NAMES.get(key[0], key[0])}, cut after k pushes")
+            ax.plot(*zip(*pts), "-", color=CUT_COLOURS.get(key[0], "tab:brown"), alpha=0.6, label=f"{NAMES.get(key[0], key[0])}, cut after k pushes")
         for stat in sorted({p.statistic for p in sel}):
             pts = sorted((p.pushes, 100 * p.score.f1) for p in sel if p.statistic == stat)
             ax.plot(*zip(*pts), "o--", ms=4, label=f"smart, stop when {stat} < t")
-        ax.set_xlabel("mean pushes")
-        ax.set_ylabel("F1 (%)")
-        ax.set_title(f"Stop rules replayed on smart's episodes ({level})")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=7)
-        fig.tight_layout()
-        written.append(_save(fig, out / f"stop_rules_{level.replace(' ', '_')}.png"))
+        written.append(_finish_f1_plot(fig, ax, "mean pushes", f"Stop rules replayed on smart's episodes ({level})", out / f"stop_rules_{level.replace(' ', '_')}.png", legend_size=7))
     return written
+
+
+CUT_COLOURS = {"smart": "black", "random": "gray"}  # stop-rule plots: the cuts stay in the background
+
+
+def _finish_f1_plot(fig, ax, xlabel: str, title: str, path: Path, legend_size: int = 8) -> Path:
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("F1 (%)")
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=legend_size)
+    fig.tight_layout()
+    return _save(fig, path)
 
 
 def _save(fig, path: Path) -> Path:
