@@ -110,12 +110,12 @@ def _print_summary(rows, comps, console) -> None:
     longest = {}  # anytime comparisons: the console shows each pair at its full budget; summary.md has every k
     for c in comps:
         if "budget" in c:
-            key = (c["level"], c["setting"], c["b"], c["b_setting"])
+            key = (c["level"], c["a"], c["setting"], c["b"], c["b_setting"])
             longest[key] = max(longest.get(key, 0), c["budget"])
     for c in comps:
-        if c["level"] == "all" and c.get("budget", 0) == longest.get((c["level"], c["setting"], c["b"], c["b_setting"]), 0):
+        if c["level"] == "all" and c.get("budget", 0) == longest.get((c["level"], c["a"], c["setting"], c["b"], c["b_setting"]), 0):
             cut = f", both cut after {c['budget']} pushes" if "budget" in c else ""
-            console.print(f"smart {c['setting']} - {c['b']} {c['b_setting']}{cut}: F1 {100 * c['f1_diff']:+.2f} points, 95% CI [{100 * c['ci95'][0]:+.2f}, {100 * c['ci95'][1]:+.2f}] over {c['scenes']} scenes")
+            console.print(f"{c['a']} {c['setting']} - {c['b']} {c['b_setting']}{cut}: F1 {100 * c['f1_diff']:+.2f} points, 95% CI [{100 * c['ci95'][0]:+.2f}, {100 * c['ci95'][1]:+.2f}] over {c['scenes']} scenes")
 
 
 def register(app: typer.Typer) -> None:

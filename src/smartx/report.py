@@ -117,18 +117,19 @@ def comparisons(records: list[dict]) -> list[dict]:
 
 
 def anytime_comparisons(records: list[dict]) -> list[dict]:
-    """Smart against every fixed-budget baseline run (setting ``budget=N``), both cut after
-    k = 1..N pushes: equal effort at every k, from the same episodes."""
-    with_steps = [r for r in records if has_steps(r)]
-    smart_settings = sorted({r["setting"] for r in with_steps if r["strategy"] == "smart"})
-    fixed = sorted({(r["strategy"], r["setting"]) for r in with_steps if r["strategy"] != "smart" and r["setting"].startswith("budget=")})
+    """Every uncertainty-driven strategy (smart, smart-paper, ...) against every
+    fixed-budget run (setting ``budget=N``), both cut after k = 1..N pushes: equal effort
+    at every k, from the same episodes."""
+    with_steps = [r for r in records if has_steps(r) and r["strategy"] != "none"]
+    fixed = sorted({(r["strategy"], r["setting"]) for r in with_steps if r["setting"].startswith("budget=")})
+    driven = sorted({(r["strategy"], r["setting"]) for r in with_steps if not r["setting"].startswith("budget=")}, key=lambda kv: (_order(kv[0], STRATEGY_ORDER[::-1]), kv[1]))
     out = []
     for level in ("random clutters", "challenging", None):
-        for s in smart_settings:
+        for a, s in driven:
             for other, other_setting in fixed:
                 budget = int(other_setting.split(",")[0].split("=")[1])
                 for k in range(1, budget + 1):
-                    res = paired_bootstrap(records, "smart", other, s, other_setting, level=level, at=k)
+                    res = paired_bootstrap(records, a, other, s, other_setting, level=level, at=k)
                     if res:
                         out.append(res)
     return out
@@ -189,9 +190,9 @@ def _anytime_md(curves: list[AnytimePoint], comps: list[dict]) -> list[str]:
         lines.append(f"| {level} | {NAMES.get(strategy, strategy)} | {setting} | " + " | ".join(cells) + " |")
     lines.append("")
     if comps:
-        lines += ["Smart minus a fixed-budget baseline, both cut after at most k pushes (paired bootstrap, 95% interval):", "", "| level | smart setting | vs | k | F1 diff (points) | 95% CI | scenes |", "|---|---|---|---|---|---|---|"]
+        lines += ["A strategy minus a fixed-budget baseline, both cut after at most k pushes (paired bootstrap, 95% interval):", "", "| level | method | vs | k | F1 diff (points) | 95% CI | scenes |", "|---|---|---|---|---|---|---|"]
         for c in comps:
-            lines.append(f"| {c['level']} | {c['setting']} | {c['b']} ({c['b_setting']}) | {c['budget']} | {100 * c['f1_diff']:+.2f} | [{100 * c['ci95'][0]:+.2f}, {100 * c['ci95'][1]:+.2f}] | {c['scenes']} |")
+            lines.append(f"| {c['level']} | {c['a']} ({c['setting']}) | {c['b']} ({c['b_setting']}) | {c['budget']} | {100 * c['f1_diff']:+.2f} | [{100 * c['ci95'][0]:+.2f}, {100 * c['ci95'][1]:+.2f}] | {c['scenes']} |")
         lines.append("")
     return lines
 
