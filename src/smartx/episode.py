@@ -21,7 +21,6 @@ from .camera import CameraRig, RigConfig, TopDownGrid, height_map, view_points
 from .errors import SmartxError
 from .scene import BackendConfig, Push, SceneSpec, ground_truth_counts, open_scene
 
-OCCUPIED_M = 0.01  # metres above the table: a cell of the height map that holds an object
 MAX_PUSH_RETRIES = 3  # a push the robot cannot execute: mask its start region and ask again
 
 
@@ -78,10 +77,8 @@ def run_episode(
     from .uncertainty import UncertaintyConfig, uncertainty_map
 
     cat = catalogue or resolve_catalogue()
-    strategy = create_strategy(
-        config.strategy,
-        StrategyConfig(threshold=config.threshold, max_steps=config.max_steps, budget=config.budget, eta=config.eta, seed=config.seed),
-    )
+    strategy_config = StrategyConfig(threshold=config.threshold, max_steps=config.max_steps, budget=config.budget, eta=config.eta, seed=config.seed)
+    strategy = create_strategy(config.strategy, strategy_config)
     seg = segmenter or open_segmenter(config.segmenter, cat, model=config.model, seed=config.seed)
     rec_cfg = RecognitionConfig() if config.merge_h is None else RecognitionConfig(h=config.merge_h)
     unc_cfg = UncertaintyConfig(lam=config.lam)
@@ -116,6 +113,7 @@ def run_episode(
             unc = uncertainty_map(obs.views, instances, grid, unc_cfg, points)
             hmap = height_map(obs.views[:1], grid, points[:1])  # the overhead camera's height map (paper eq. 7)
             timings["uncertainty"] = time.perf_counter() - t
+            occupied = hmap > strategy_config.occupied_height
             blocked = np.zeros(grid.shape, bool)
             failures: list[dict[str, Any]] = []
             decide_time = 0.0
@@ -164,7 +162,7 @@ def run_episode(
                 # candidates for other stop rules, scored afterwards from the records:
                 # the map's integral (m^2 x scale) and its mean over occupied cells
                 "uncertainty_total": float(unc.total.sum() * grid.resolution**2),
-                "uncertainty_mean_occupied": float(unc.total[occupied].mean()) if (occupied := hmap > OCCUPIED_M).any() else 0.0,
+                "uncertainty_mean_occupied": float(unc.total[occupied].mean()) if occupied.any() else 0.0,
                 "push": _push_dict(executed) if executed else None,
                 "reason": decision.reason,
                 "failed_pushes": failures,
