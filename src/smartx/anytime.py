@@ -68,14 +68,6 @@ def anytime_curves(records: list[dict], levels: tuple[str, ...] = ("random clutt
     return points
 
 
-def anytime_csv_rows(points: list[AnytimePoint]) -> list[list[str]]:
-    rows = [["level", "strategy", "setting", "budget", "P", "R", "F1", "pushes", "episodes"]]
-    for p in points:
-        s = p.score
-        rows.append([p.level, p.strategy, p.setting, str(p.budget), f"{100 * s.precision:.2f}", f"{100 * s.recall:.2f}", f"{100 * s.f1:.2f}", f"{p.pushes:.2f}", str(p.episodes)])
-    return rows
-
-
 # ---- stop rules replayed on recorded episodes ------------------------------------------
 
 # statistic name -> how to read its per-step values from a record

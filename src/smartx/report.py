@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .anytime import AnytimePoint, ReplayPoint, anytime_csv_rows, anytime_curves, has_steps, in_level, prefix_score, replay_stop_rules
+from .anytime import RANDOM_LEVELS, AnytimePoint, ReplayPoint, anytime_curves, has_steps, in_level, prefix_score, replay_stop_rules
 from .metrics import CountScore
 from .scenes import write_atomic
 
@@ -41,7 +41,7 @@ def summarise(records: list[dict]) -> list[SummaryRow]:
     groups: dict[tuple[str, str, str], list[dict]] = defaultdict(list)
     for r in records:
         groups[(r["level"], r["strategy"], r["setting"])].append(r)
-        if r["level"] in ("easy", "normal", "hard"):
+        if r["level"] in RANDOM_LEVELS:
             groups[("random clutters", r["strategy"], r["setting"])].append(r)
         groups[("all", r["strategy"], r["setting"])].append(r)
     rows = []
@@ -135,15 +135,36 @@ def anytime_comparisons(records: list[dict]) -> list[dict]:
     return out
 
 
-def summary_csv(rows: list[SummaryRow]) -> str:
+def _csv_text(rows: list[list]) -> str:
     buf = io.StringIO()
-    w = csv.writer(buf, lineterminator="\n")
-    w.writerow(["level", "strategy", "setting", "P", "R", "F1", "motions", "episodes", "failed", "F1_scene_mean", "F1_scene_std"])
+    csv.writer(buf, lineterminator="\n").writerows(rows)
+    return buf.getvalue()
+
+
+def _prf(score: CountScore) -> list[str]:
+    """P, R and F1 in percent, as the CSV files write them."""
+    return [f"{100 * score.precision:.2f}", f"{100 * score.recall:.2f}", f"{100 * score.f1:.2f}"]
+
+
+def summary_csv(rows: list[SummaryRow]) -> str:
+    out = [["level", "strategy", "setting", "P", "R", "F1", "motions", "episodes", "failed", "F1_scene_mean", "F1_scene_std"]]
     for r in rows:
         if r.level == "random clutters":
             continue
-        w.writerow([r.level, r.strategy, r.setting, f"{100 * r.score.precision:.2f}", f"{100 * r.score.recall:.2f}", f"{100 * r.score.f1:.2f}", f"{r.motions:.2f}", r.episodes, r.failed, f"{100 * r.f1_mean:.2f}", f"{100 * r.f1_std:.2f}"])
-    return buf.getvalue()
+        out.append([r.level, r.strategy, r.setting, *_prf(r.score), f"{r.motions:.2f}", r.episodes, r.failed, f"{100 * r.f1_mean:.2f}", f"{100 * r.f1_std:.2f}"])
+    return _csv_text(out)
+
+
+def anytime_csv(points: list[AnytimePoint]) -> str:
+    out = [["level", "strategy", "setting", "budget", "P", "R", "F1", "pushes", "episodes"]]
+    out += [[p.level, p.strategy, p.setting, p.budget, *_prf(p.score), f"{p.pushes:.2f}", p.episodes] for p in points]
+    return _csv_text(out)
+
+
+def stop_rules_csv(points: list[ReplayPoint]) -> str:
+    out = [["level", "statistic", "threshold", "P", "R", "F1", "pushes", "episodes"]]
+    out += [[p.level, p.statistic, f"{p.threshold:.4g}", *_prf(p.score), f"{p.pushes:.2f}", p.episodes] for p in points]
+    return _csv_text(out)
 
 
 def _md_table(rows: list[SummaryRow], title: str) -> list[str]:
@@ -334,15 +355,8 @@ def write_report(records: list[dict], out: Path, meta: dict) -> tuple[list[Summa
     write_atomic(out / "comparisons.json", json.dumps(comps + anytime_comps, indent=1) + "\n")
     replays = replay_stop_rules(records)
     if curves:
-        buf = io.StringIO()
-        csv.writer(buf, lineterminator="\n").writerows(anytime_csv_rows(curves))
-        write_atomic(out / "anytime.csv", buf.getvalue())
+        write_atomic(out / "anytime.csv", anytime_csv(curves))
     if replays:
-        buf = io.StringIO()
-        w = csv.writer(buf, lineterminator="\n")
-        w.writerow(["level", "statistic", "threshold", "P", "R", "F1", "pushes", "episodes"])
-        for p in replays:
-            w.writerow([p.level, p.statistic, f"{p.threshold:.4g}", f"{100 * p.score.precision:.2f}", f"{100 * p.score.recall:.2f}", f"{100 * p.score.f1:.2f}", f"{p.pushes:.2f}", p.episodes])
-        write_atomic(out / "stop_rules.csv", buf.getvalue())
+        write_atomic(out / "stop_rules.csv", stop_rules_csv(replays))
     plots(records, rows, out, curves, replays)
     return rows, comps + anytime_comps
