@@ -149,11 +149,20 @@ def _terminate_as_interrupt(signum, frame) -> None:
 def main() -> None:
     import signal
 
+    from typer import Abort, TyperException
+
+    from .errors import Interrupted
+
     signal.signal(signal.SIGTERM, _terminate_as_interrupt)
     try:
         code = app(standalone_mode=False)
+        if code == 130:  # typer turns a KeyboardInterrupt inside a command into exit code 130
+            print("interrupted", file=sys.stderr)
         if isinstance(code, int) and code:
             sys.exit(code)
+    except Interrupted as e:
+        print(e, file=sys.stderr)
+        sys.exit(130)
     except SmartxError as e:
         print(f"error: {e}", file=sys.stderr)
         sys.exit(2)
@@ -162,15 +171,46 @@ def main() -> None:
         sys.exit(130)
     except SystemExit:
         raise
-    except Exception as e:  # click usage errors arrive here in non-standalone mode
-        import click
+    except Abort:
+        sys.exit(130)
+    except TyperException as e:  # usage errors (typer vendors click): its usage message, exit 2
+        _show_usage_error(e)
+        sys.exit(e.exit_code)
+    except OSError as e:
+        if e.filename is None:
+            _internal_error(e)
+        print(f"error: {e.filename}: {e.strerror or e}", file=sys.stderr)  # the environment: a path, a disk
+        sys.exit(2)
+    except Exception as e:
+        _internal_error(e)
 
-        if isinstance(e, click.exceptions.ClickException):
-            e.show()
-            sys.exit(e.exit_code)
-        if isinstance(e, click.exceptions.Abort):
-            sys.exit(130)
-        raise
+
+def _show_usage_error(e) -> None:
+    try:
+        from typer import rich_utils
+
+        rich_utils.rich_format_error(e)
+    except ImportError:  # typer without rich: plain text
+        e.show()
+
+
+def _internal_error(e: BaseException) -> None:
+    """A bug: one line on the terminal, the whole traceback in a file to attach to a report."""
+    import tempfile
+    import traceback
+
+    text = "".join(traceback.format_exception(e))
+    first = (str(e).splitlines() or [""])[0]
+    try:
+        fd, path = tempfile.mkstemp(prefix="smartx-traceback-", suffix=".txt")
+        with open(fd, "w") as f:
+            f.write(text)
+        where = f"traceback saved to {path}"
+    except OSError:
+        sys.stderr.write(text)
+        where = "traceback above"
+    print(f"internal error: {type(e).__name__}: {first} ({where}; please report it)", file=sys.stderr)
+    sys.exit(1)
 
 
 if __name__ == "__main__":
