@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# The test suite, as the README runs it: YCB meshes and robot files from ../shared when present.
+# The test suite, as the README runs it: objects from the embedded YCB subset; the tests that
+# compare it with the full meshes, and the UR5, read ../shared when present.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-export SMARTX_YCB_ROOT="${SMARTX_YCB_ROOT:-$(cd .. && pwd)/shared/ycb}"
 export SMARTX_ROBOT_ROOT="${SMARTX_ROBOT_ROOT:-$(cd .. && pwd)/shared/robots/ur5_robotiq85}"
 export SMARTX_CACHE="${SMARTX_CACHE:-$PWD/.smartx_cache}"
 export MUJOCO_GL="${MUJOCO_GL:-egl}"

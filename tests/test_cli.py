@@ -29,7 +29,7 @@ def test_render_writes_pictures_a_person_can_check(tmp_path):
     env = {k: v for k, v in os.environ.items() if k != "SMARTX_YCB_ROOT"}
     spec = SceneSpec(objects=(ObjectSpec("mug", (0.0, 0.0, 0.041), (0.0, 0.0, 0.0, 1.0)),))
     (tmp_path / "s.json").write_text(spec.to_json())
-    res = smartx("render", str(tmp_path / "s.json"), "--out", str(tmp_path / "views"), "--cameras", "3", env=env)
+    res = smartx("render", str(tmp_path / "s.json"), "--out", str(tmp_path / "views"), "--cameras", "3", "--objects", "proxy", env=env)
     assert res.returncode == 0, res.stderr
     names = sorted(p.name for p in (tmp_path / "views").iterdir())
     assert names == sorted([f"{v}_{k}.png" for v in ("overhead", "side1", "side2") for k in ("rgb", "depth", "ids")] + ["heightmap.png", "overview.png"])

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from smartx.camera import CameraRig, RigConfig, TopDownGrid, project, unproject
-from smartx.catalogue import NUM_CLASSES, classes, resolve_catalogue
+from smartx.catalogue import NUM_CLASSES, SUBSET, classes, resolve_catalogue
 from smartx.errors import SmartxError
 from smartx.metrics import score_counts
 from smartx.scene import ObjectSpec, SceneSpec
@@ -17,10 +17,21 @@ def test_catalogue_has_27_classes_indexed_1_to_27():
     assert all(c.mass > 0 and all(e > 0 for e in c.extents) for c in cs)
 
 
-def test_no_ycb_root_means_proxies(monkeypatch):
+def test_no_ycb_root_means_the_embedded_subset(monkeypatch):
     monkeypatch.delenv("SMARTX_YCB_ROOT", raising=False)
     cat = resolve_catalogue(None)
+    assert cat.object_set == "ycb" and cat.ycb_root is None and "embedded" in cat.describe()
+    g = cat.geometry("master_chef_can")
+    assert g.visual_mesh.is_file() and g.texture.is_file() and len(g.collision_pieces()) >= 1
+    assert g.visual_mesh.is_relative_to(SUBSET)
+
+
+def test_proxies_only_when_asked_for(monkeypatch):
+    monkeypatch.delenv("SMARTX_YCB_ROOT", raising=False)
+    cat = resolve_catalogue(None, "proxy")
     assert cat.object_set == "proxy"
+    with pytest.raises(SmartxError, match="--objects must be one of"):
+        resolve_catalogue(None, "lego")
     g = cat.geometry("master_chef_can")
     assert g.primitive == "cylinder" and g.visual_mesh is None
 

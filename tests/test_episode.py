@@ -20,9 +20,8 @@ SPEC = SceneSpec(
 
 
 @pytest.fixture
-def proxies(monkeypatch):
-    monkeypatch.delenv("SMARTX_YCB_ROOT", raising=False)
-    return resolve_catalogue(None)
+def proxies():
+    return resolve_catalogue(None, "proxy")
 
 
 def test_episode_writes_a_complete_record_and_pictures(tmp_path, proxies):

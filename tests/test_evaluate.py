@@ -48,9 +48,9 @@ def test_interrupted_sweep_resumes_and_records_each_episode_once(tmp_path):
             raise Stop  # like Ctrl-C between two episodes
 
     with pytest.raises(Stop):
-        run_sweep(scenes, tmp_path / "out", plan, BASE, None, on_done=stop_after_two)
+        run_sweep(scenes, tmp_path / "out", plan, BASE, None, on_done=stop_after_two, objects="proxy")
     assert len(read_records(tmp_path / "out" / "results.jsonl")) == 2
-    records = run_sweep(scenes, tmp_path / "out", plan, BASE, None)
+    records = run_sweep(scenes, tmp_path / "out", plan, BASE, None, objects="proxy")
     keys = [r["key"] for r in records]
     assert len(keys) == 4 and len(set(keys)) == 4  # 2 scenes x (none, random@budget=1)
     assert all(r["status"] == "ok" for r in records)
@@ -66,17 +66,17 @@ def test_another_config_is_refused_in_the_same_folder(tmp_path):
 
     scenes = _scenes(tmp_path / "scenes")
     plan = SweepPlan(strategies=("none",))
-    run_sweep(scenes, tmp_path / "out", plan, BASE, None)
+    run_sweep(scenes, tmp_path / "out", plan, BASE, None, objects="proxy")
     from dataclasses import replace
 
     with pytest.raises(SmartxError, match="another config"):
-        run_sweep(scenes, tmp_path / "out", plan, replace(BASE, lam=0.3), None)
+        run_sweep(scenes, tmp_path / "out", plan, replace(BASE, lam=0.3), None, objects="proxy")
 
 
 def test_a_broken_scene_is_recorded_as_failed_and_the_sweep_goes_on(tmp_path):
     scenes = _scenes(tmp_path / "scenes")
     (scenes / "scene_0002.json").write_text("{broken")
-    records = run_sweep(scenes, tmp_path / "out", SweepPlan(strategies=("none",)), BASE, None)
+    records = run_sweep(scenes, tmp_path / "out", SweepPlan(strategies=("none",)), BASE, None, objects="proxy")
     assert sorted(r["status"] for r in records) == ["failed", "ok", "ok"]
     assert "not valid JSON" in next(r["error"] for r in records if r["status"] == "failed")
 
@@ -87,10 +87,10 @@ def test_ray_executor_gives_the_same_records_as_local(tmp_path):
 
     scenes = _scenes(tmp_path / "scenes")
     plan = SweepPlan(strategies=("none", "random"), budgets=(1,))
-    local = run_sweep(scenes, tmp_path / "local", plan, BASE, None)
+    local = run_sweep(scenes, tmp_path / "local", plan, BASE, None, objects="proxy")
     ray.init(num_cpus=1, include_dashboard=False, log_to_driver=False, address="local")
     try:
-        remote = run_sweep(scenes, tmp_path / "ray", plan, BASE, None, executor="ray")
+        remote = run_sweep(scenes, tmp_path / "ray", plan, BASE, None, executor="ray", objects="proxy")
     finally:
         ray.shutdown()
     strip = lambda recs: sorted((r["key"], r["tp"], r["fp"], r["fn"], r["motions"], r["seed"]) for r in recs)

@@ -67,7 +67,7 @@ class ShapeLibrary:
             col, vis = _primitive(p, cid, g)
             rgba = g.rgba
         else:
-            col = p.createCollisionShape(p.GEOM_MESH, fileName=str(hull_file(g)), physicsClientId=cid)
+            col = p.createCollisionShape(p.GEOM_MESH, fileName=str(g.collision_file), physicsClientId=cid)
             # The texture comes with the OBJ: pybullet loads the MTL's map_Kd itself, in
             # both renderers. A loadTexture + changeVisualShape on top would decode every
             # 1024x1024 PNG a second time (measured 0.1-0.15 s a class).
@@ -99,30 +99,6 @@ def _primitive(p, cid: int, g: ObjectGeometry) -> tuple[int, int]:
             p.createVisualShape(p.GEOM_SPHERE, radius=g.radius, rgbaColor=g.rgba, physicsClientId=cid),
         )
     raise ValueError(f"unknown proxy shape {g.primitive!r}")
-
-
-def hull_file(g: ObjectGeometry) -> Path:
-    """The catalogue's convex pieces as one OBJ, one ``o`` group a piece.
-
-    ``createCollisionShapeArray`` takes no vertex lists, but pybullet turns an OBJ file
-    given to ``createCollisionShape`` into a compound of one convex hull per group.
-    Written once next to the catalogue's cache entry (same key), atomically.
-    """
-    assert g.collision_file is not None
-    path = cache_dir() / "pybullet" / g.collision_file.parent.name / "hulls.obj"
-    if path.exists():
-        return path
-    from scipy.spatial import ConvexHull
-
-    lines, offset = [], 1
-    for i, piece in enumerate(g.collision_pieces()):
-        faces = ConvexHull(piece, qhull_options="QJ").simplices  # QJ: flat pieces hull too
-        lines.append(f"o piece_{i}")
-        lines += [f"v {x:.6f} {y:.6f} {z:.6f}" for x, y, z in piece]
-        lines += [f"f {a + offset} {b + offset} {c + offset}" for a, b, c in faces]
-        offset += len(piece)
-    _write_atomic(path, "\n".join(lines) + "\n")
-    return path
 
 
 def table_mesh(size_x: float, size_y: float, thickness: float, cell: float = 0.025) -> Path:

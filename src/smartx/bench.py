@@ -38,8 +38,8 @@ def _median(fn: Callable[[int], None], repeats: int) -> float:
     return statistics.median(times)
 
 
-def scene_rows(backend: str, robots: list[str], repeats: int, ycb_root: Path | None, robot_root: Path | None) -> list[BenchRow]:
-    cat = resolve_catalogue(ycb_root)
+def scene_rows(backend: str, robots: list[str], repeats: int, ycb_root: Path | None, robot_root: Path | None, objects: str = "ycb") -> list[BenchRow]:
+    cat = resolve_catalogue(ycb_root, objects)
     rows = []
     rig = CameraRig.build(RigConfig())
     with open_scene(backend, BackendConfig(), cat) as scene:
@@ -65,12 +65,12 @@ def scene_rows(backend: str, robots: list[str], repeats: int, ycb_root: Path | N
     return rows
 
 
-def step_rows(backend: str, repeats: int, ycb_root: Path | None, segmenter: str = "auto", model: Path | None = None) -> list[BenchRow]:
+def step_rows(backend: str, repeats: int, ycb_root: Path | None, segmenter: str = "auto", model: Path | None = None, objects: str = "ycb") -> list[BenchRow]:
     """Per-stage medians of exploration steps on a hard scene (smart strategy, 5 views)."""
     from .episode import EpisodeConfig, run_episode
     from .segmentation.registry import open_segmenter
 
-    cat = resolve_catalogue(ycb_root)
+    cat = resolve_catalogue(ycb_root, objects)
     with open_scene(backend, BackendConfig(), cat) as scene:
         spec = generate_scene(scene, "hard", 2024, object_set=cat.object_set)
     seg = open_segmenter(segmenter, cat, model=model)
@@ -97,15 +97,15 @@ def step_rows(backend: str, repeats: int, ycb_root: Path | None, segmenter: str 
     return rows
 
 
-def run_bench(backends: list[str], robots: list[str], repeats: int, ycb_root=None, robot_root=None, console=None, steps: bool = True, segmenter: str = "auto", model: Path | None = None) -> list[BenchRow]:
+def run_bench(backends: list[str], robots: list[str], repeats: int, ycb_root=None, robot_root=None, console=None, steps: bool = True, segmenter: str = "auto", model: Path | None = None, objects: str = "ycb") -> list[BenchRow]:
     rows: list[BenchRow] = []
     # pybullet first: its EGL plugin renders black once MuJoCo's EGL context ran in the process
     for backend in sorted(backends, key=lambda b: b != "pybullet"):
         if console:
             console.print(f"[dim]timing {backend}...[/dim]")
-        rows += scene_rows(backend, robots, repeats, ycb_root, robot_root)
+        rows += scene_rows(backend, robots, repeats, ycb_root, robot_root, objects)
         if steps:
-            rows += step_rows(backend, repeats, ycb_root, segmenter, model)
+            rows += step_rows(backend, repeats, ycb_root, segmenter, model, objects)
     return rows
 
 

@@ -1,9 +1,14 @@
 """The 27 object classes, where their meshes are, and the geometry a backend builds.
 
 The project's own catalogue lives in ``assets/ycb_subset/classes.csv`` (class index 1..27,
-YCB id and name, mass, flat colour, proxy shape and size). Meshes come from a YCB root in
-the canonical ``<id>_<name>/google_16k/`` layout, given by ``--ycb-root`` or
-``SMARTX_YCB_ROOT``; without one, procedural proxies of the real sizes stand in.
+YCB id and name, mass, flat colour, proxy shape and size). Objects come from one of
+three sources:
+
+- the embedded YCB subset, ``assets/ycb_subset/`` (the default): meshes, textures and
+  collision pieces derived by ``smartx assets build`` and checked against its manifest;
+- full ``google_16k`` meshes under ``--ycb-root`` / ``SMARTX_YCB_ROOT``, derived the same
+  way into a cache on first use (so both sources give byte-identical files);
+- procedural proxies of the real sizes, only when asked for (``--objects proxy``).
 
 Every object's frame is the centre of its mesh's bounding box, in both object sets and
 both backends, so a pose in a SceneSpec means the same placement everywhere.
@@ -13,6 +18,7 @@ from __future__ import annotations
 
 import csv
 import hashlib
+import json
 import os
 from dataclasses import dataclass
 from functools import cache
@@ -21,9 +27,23 @@ from pathlib import Path
 import numpy as np
 
 from .errors import SmartxError
+from .ycb_subset import DERIVE_VERSION, MANIFEST, OBJECT_FILES, RAW_FILES, Damage, derive_object, read_manifest, read_obj_pieces, verify_files
 
-ASSETS = Path(os.environ.get("SMARTX_ASSETS", Path(__file__).resolve().parents[2] / "assets"))
-VISUAL_FACES = 2000  # decimation target: renders ~3x faster, looks nearly the same
+OBJECT_SETS = ("ycb", "proxy")
+
+
+def _assets_dir() -> Path:
+    """``SMARTX_ASSETS``, else the ``smartx_assets`` package data (the repository's
+    ``assets/`` folder in a checkout, site-packages in a wheel)."""
+    if os.environ.get("SMARTX_ASSETS"):
+        return Path(os.environ["SMARTX_ASSETS"])
+    from importlib.resources import files
+
+    return Path(str(files("smartx_assets")))
+
+
+ASSETS = _assets_dir()
+SUBSET = ASSETS / "ycb_subset"
 
 
 @dataclass(frozen=True)
@@ -46,10 +66,14 @@ def _hex_rgb(text: str) -> tuple[float, float, float]:
     return tuple(int(text[i : i + 2], 16) / 255.0 for i in (0, 2, 4))  # type: ignore[return-value]
 
 
+def load_classes_csv() -> Path:
+    """The catalogue's CSV (shipped with the subset, read whatever the object source)."""
+    return SUBSET / "classes.csv"
+
+
 @cache
 def classes() -> tuple[ObjectClass, ...]:
-    path = ASSETS / "ycb_subset" / "classes.csv"
-    with open(path, newline="") as f:
+    with open(load_classes_csv(), newline="") as f:
         rows = list(csv.DictReader(f))
     return tuple(
         ObjectClass(
@@ -94,15 +118,14 @@ class ObjectGeometry:
     half_extents: tuple[float, float, float]
     visual_mesh: Path | None = None  # decimated, centred OBJ with UVs (YCB set)
     texture: Path | None = None  # PNG, or None: the flat colour
-    collision_file: Path | None = None  # .npz of convex pieces (YCB set)
+    collision_file: Path | None = None  # OBJ of convex hulls, one group a piece (YCB set)
     primitive: str | None = None  # box | cylinder | sphere (proxy set)
 
     def collision_pieces(self) -> list[np.ndarray]:
         """Convex pieces as (N, 3) float arrays in the object frame."""
         if self.collision_file is None:
             raise ValueError("proxies collide as primitives")
-        with np.load(self.collision_file) as data:
-            return [data[k] for k in sorted(data.files, key=lambda k: int(k.split("_")[1]))]
+        return read_obj_pieces(self.collision_file)
 
     @property
     def radius(self) -> float:
@@ -113,42 +136,69 @@ class ObjectGeometry:
 
 def cache_dir() -> Path:
     path = Path(os.environ.get("SMARTX_CACHE", Path.home() / ".cache" / "smartx"))
-    path.mkdir(parents=True, exist_ok=True)
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise SmartxError(f"cache folder {path} cannot be created ({e.strerror}; set SMARTX_CACHE to a writable folder)") from None
     return path
 
 
 @dataclass(frozen=True)
 class Catalogue:
-    """The object set in use: ``ycb`` meshes under ``ycb_root``, or ``proxy`` primitives."""
+    """The object set in use: ``ycb`` (the embedded subset, or full meshes under
+    ``ycb_root``) or ``proxy`` primitives."""
 
     object_set: str
-    ycb_root: Path | None = None
+    ycb_root: Path | None = None  # None with "ycb": the embedded subset
 
     def describe(self) -> str:
-        return f"ycb ({self.ycb_root})" if self.object_set == "ycb" else "proxy (procedural boxes, cylinders, spheres)"
+        if self.object_set == "proxy":
+            return "proxy (procedural boxes, cylinders, spheres)"
+        return f"ycb ({self.ycb_root})" if self.ycb_root else f"ycb (embedded subset, {SUBSET})"
 
     def geometry(self, name: str) -> ObjectGeometry:
         return _geometry(self, name)
 
     def check(self) -> list[tuple[str, str, str]]:
-        """(class, status, detail) for every class: what was found where."""
+        """(class, status, detail) for every class: what was found where, and whether it
+        matches the subset manifest's checksums."""
+        if self.object_set == "proxy":
+            return [(c.name, "proxy", c.proxy_shape) for c in classes()]
+        manifest = read_manifest(SUBSET)
         rows = []
         for c in classes():
             if self.ycb_root is None:
-                rows.append((c.name, "proxy", c.proxy_shape))
-                continue
-            d = self.ycb_root / c.folder / "google_16k"
-            parts = [p for p in ("textured.obj", "texture_map.png", "textured_vhacd.obj") if (d / p).exists()]
-            status = "ok" if "textured.obj" in parts else "missing"
-            rows.append((c.name, status, ", ".join(parts) or f"nothing in {d}"))
+                names = [f"{c.folder}/{n}" for n in OBJECT_FILES if f"{c.folder}/{n}" in manifest["files"]]
+                damage = verify_files(SUBSET, manifest["files"], names)
+                found = ", ".join(n.split("/", 1)[1] for n in names)
+            else:
+                d = self.ycb_root / c.folder / "google_16k"
+                names = [f"{c.folder}/google_16k/{n}" for n in RAW_FILES if f"{c.folder}/google_16k/{n}" in manifest.get("sources", {})]
+                damage = _verify_raw(self.ycb_root, manifest, names)
+                found = ", ".join(p for p in RAW_FILES if (d / p).exists()) or f"nothing in {d}"
+            if damage:
+                rows.append((c.name, "damaged", "; ".join(f"{x.path}: {x.problem}" for x in damage)))
+            else:
+                rows.append((c.name, "ok", found))
         return rows
 
 
-def resolve_catalogue(ycb_root: str | Path | None = None) -> Catalogue:
-    """``--ycb-root`` over ``SMARTX_YCB_ROOT``; neither means the proxy set."""
+def _verify_raw(root: Path, manifest: dict, names: list[str]) -> list[Damage]:
+    expected = {n: {"sha256": manifest["sources"][n]} for n in names}
+    return verify_files(root, expected, names)
+
+
+def resolve_catalogue(ycb_root: str | Path | None = None, objects: str = "ycb") -> Catalogue:
+    """``--objects proxy`` for proxies; else ``--ycb-root`` over ``SMARTX_YCB_ROOT`` for
+    full meshes, and neither means the embedded subset."""
+    if objects not in OBJECT_SETS:
+        raise SmartxError(f"--objects must be one of {', '.join(OBJECT_SETS)}, got {objects!r}")
+    if objects == "proxy":
+        return Catalogue("proxy")
     root = ycb_root or os.environ.get("SMARTX_YCB_ROOT")
     if not root:
-        return Catalogue("proxy")
+        read_manifest(SUBSET)  # a clear error now rather than at the first object
+        return Catalogue("ycb")
     root = Path(root).expanduser().resolve()
     if not root.is_dir():
         raise SmartxError(f"YCB root {root} is not a directory (--ycb-root / SMARTX_YCB_ROOT)")
@@ -158,129 +208,65 @@ def resolve_catalogue(ycb_root: str | Path | None = None) -> Catalogue:
     return Catalogue("ycb", root)
 
 
+def check_scene_objects(cat: Catalogue, object_set: str, where: str) -> None:
+    """Refuse to run a scene on another object set than it was made with: a proxy
+    scene's poses put meshes inside each other, and the reverse gives wrong sizes."""
+    if object_set == cat.object_set:
+        return
+    hint = "add --objects proxy" if object_set == "proxy" else "drop --objects proxy"
+    raise SmartxError(f"{where} was made with {object_set} objects, but the object set in use is {cat.object_set}; {hint}")
+
+
 def _geometry(cat: Catalogue, name: str) -> ObjectGeometry:
     c = class_by_name(name)
-    half = tuple(e / 2 for e in c.extents)
     if cat.object_set == "proxy":
+        half = tuple(e / 2 for e in c.extents)
         return ObjectGeometry(c, (*c.rgb, 1.0), half, primitive=c.proxy_shape)  # type: ignore[arg-type]
-    return _ycb_geometry(cat.ycb_root, c)
+    return _subset_geometry(c) if cat.ycb_root is None else _ycb_geometry(cat.ycb_root, c)
+
+
+@cache
+def _subset_geometry(c: ObjectClass) -> ObjectGeometry:
+    """A class of the embedded subset, its files checked against the manifest once."""
+    files = read_manifest(SUBSET)["files"]
+    names = [f"{c.folder}/{n}" for n in OBJECT_FILES if f"{c.folder}/{n}" in files]
+    damage = verify_files(SUBSET, files, names)
+    if damage:
+        d = damage[0]
+        raise SmartxError(f"embedded YCB subset: {SUBSET / d.path} is damaged ({d.problem} differs from {MANIFEST}); restore it (git checkout) or rebuild with 'smartx assets build'")
+    return _derived_geometry(c, SUBSET / c.folder)
 
 
 @cache
 def _ycb_geometry(root: Path, c: ObjectClass) -> ObjectGeometry:
+    """A class of a full YCB tree, derived into the cache on first use."""
     src = root / c.folder / "google_16k"
     obj = src / "textured.obj"
-    tex = src / "texture_map.png"
     stat = obj.stat()
-    key = hashlib.sha1(f"{obj}:{stat.st_size}:{stat.st_mtime_ns}:{VISUAL_FACES}:v1".encode()).hexdigest()[:12]
+    key = hashlib.sha1(f"{obj}:{stat.st_size}:{stat.st_mtime_ns}:v{DERIVE_VERSION}".encode()).hexdigest()[:12]
     out = cache_dir() / "meshes" / f"{c.folder}_{key}"
-    visual, pieces_file, meta = out / "visual.obj", out / "collision.npz", out / "meta.npz"
-    if not (visual.exists() and pieces_file.exists() and meta.exists()):
-        _build_cache(src, out, tex if tex.exists() else None)
-    with np.load(meta) as m:
-        half = tuple(float(v) for v in m["half_extents"])
+    if not all((out / n).exists() for n in ("visual.obj", "collision.obj", "meta.json")):
+        manifest = read_manifest(SUBSET)
+        names = [f"{c.folder}/google_16k/{n}" for n in RAW_FILES if f"{c.folder}/google_16k/{n}" in manifest.get("sources", {})]
+        damage = _verify_raw(root, manifest, names)
+        if damage:
+            d = damage[0]
+            raise SmartxError(f"YCB root: {root / d.path} is damaged ({d.problem} differs from the published file; see 'smartx assets check')")
+        try:
+            derive_object(src, out)
+        except OSError as e:
+            raise SmartxError(f"cannot write the mesh cache {out} ({e.strerror}; set SMARTX_CACHE to a writable folder)") from None
+    return _derived_geometry(c, out)
+
+
+def _derived_geometry(c: ObjectClass, folder: Path) -> ObjectGeometry:
+    meta = json.loads((folder / "meta.json").read_text())
+    texture = folder / "texture_map.png"
     return ObjectGeometry(
         c,
         (*c.rgb, 1.0),  # type: ignore[arg-type]
-        half,  # type: ignore[arg-type]
-        visual_mesh=visual,
-        texture=(out / "texture_map.png") if tex.exists() else None,
-        collision_file=pieces_file,
+        tuple(float(v) for v in meta["half_extents"]),  # type: ignore[arg-type]
+        visual_mesh=folder / "visual.obj",
+        texture=texture if texture.exists() else None,
+        collision_file=folder / "collision.obj",
     )
-
-
-def _build_cache(src: Path, out: Path, texture: Path | None) -> None:
-    """Centre, decimate and export the visual mesh; split or compute collision pieces."""
-    import shutil
-    import tempfile
-
-    import trimesh
-
-    mesh = trimesh.load(src / "textured.obj", force="mesh", process=False)
-    verts = np.asarray(mesh.vertices, dtype=np.float64)
-    lo, hi = verts.min(0), verts.max(0)
-    centre = (lo + hi) / 2
-    uv = getattr(mesh.visual, "uv", None)
-    faces = np.asarray(mesh.faces)
-    new_v, new_f, new_uv = _decimate(verts - centre, faces, uv, VISUAL_FACES)
-
-    vhacd = src / "textured_vhacd.obj"
-    if vhacd.exists():
-        pieces = [p - centre for p in read_obj_pieces(vhacd)]
-    else:
-        pieces = [p - centre for p in _compute_vhacd(src / "textured.obj")]
-
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(dir=out.parent))
-    tmp.chmod(0o755)  # mkdtemp makes it private; a shared cache must be readable by all
-    _write_obj(tmp / "visual.obj", new_v, new_f, new_uv, "texture_map.png" if texture else None)
-    if texture:
-        shutil.copy(texture, tmp / "texture_map.png")
-    np.savez(tmp / "collision.npz", **{f"piece_{i}": p.astype(np.float32) for i, p in enumerate(pieces)})
-    np.savez(tmp / "meta.npz", half_extents=((hi - lo) / 2), centre=centre)
-    try:
-        tmp.rename(out)  # atomic: a half-built cache entry is never visible
-    except OSError:
-        shutil.rmtree(tmp, ignore_errors=True)  # another process won the race
-
-
-def _decimate(verts, faces, uv, target):
-    if len(faces) <= target:
-        return verts, faces, uv
-    import fast_simplification
-
-    new_v, new_f = fast_simplification.simplify(verts, faces, target_reduction=1 - target / len(faces))
-    new_uv = None
-    if uv is not None and len(uv) == len(verts):
-        from scipy.spatial import cKDTree
-
-        # Decimation moves vertices; each keeps the UV of the nearest original vertex.
-        _, idx = cKDTree(verts).query(new_v)
-        new_uv = np.asarray(uv)[idx]
-    return new_v, new_f, new_uv
-
-
-def _write_obj(path: Path, verts, faces, uv, texture_name: str | None) -> None:
-    lines = []
-    if texture_name:
-        (path.parent / "visual.mtl").write_text(f"newmtl material_0\nKd 1 1 1\nmap_Kd {texture_name}\n")
-        lines += ["mtllib visual.mtl", "usemtl material_0"]
-    lines += [f"v {x:.6f} {y:.6f} {z:.6f}" for x, y, z in verts]
-    if uv is not None:
-        lines += [f"vt {u:.6f} {v:.6f}" for u, v in uv]
-        lines += [f"f {a+1}/{a+1} {b+1}/{b+1} {c+1}/{c+1}" for a, b, c in faces]
-    else:
-        lines += [f"f {a+1} {b+1} {c+1}" for a, b, c in faces]
-    path.write_text("\n".join(lines) + "\n")
-
-
-def read_obj_pieces(path: Path) -> list[np.ndarray]:
-    """Vertex sets of each ``o``/``g`` group of an OBJ (convex decomposition output)."""
-    verts: list[list[float]] = []
-    groups: list[set[int]] = [set()]
-    for line in Path(path).read_text().splitlines():
-        if line.startswith("v "):
-            verts.append([float(t) for t in line.split()[1:4]])
-        elif line.startswith(("o ", "g ")):
-            if groups[-1]:
-                groups.append(set())
-        elif line.startswith("f "):
-            groups[-1].update(int(t.split("/")[0]) - 1 for t in line.split()[1:])
-    v = np.asarray(verts, dtype=np.float64)
-    return [v[sorted(g)] for g in groups if len(g) >= 4]
-
-
-def _compute_vhacd(obj: Path) -> list[np.ndarray]:
-    """Convex decomposition with pybullet's V-HACD, for meshes shipped without one."""
-    import tempfile
-
-    import pybullet as p
-
-    with tempfile.TemporaryDirectory() as tmp:
-        out = Path(tmp) / "vhacd.obj"
-        cid = p.connect(p.DIRECT)
-        try:
-            p.vhacd(str(obj), str(out), str(Path(tmp) / "log.txt"), physicsClientId=cid)
-        finally:
-            p.disconnect(cid)
-        return read_obj_pieces(out)

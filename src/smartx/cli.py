@@ -13,7 +13,7 @@ from typing import Annotated, Optional
 import typer
 
 from .errors import SmartxError
-from .options import Backend, Cameras, ImageSize, Renderer, RobotRoot, Tilt, YcbRoot, backend_config, rig_config
+from .options import Backend, Cameras, ImageSize, Objects, Renderer, RobotRoot, Tilt, YcbRoot, backend_config, rig_config
 
 app = typer.Typer(
     help="Smart Explorer: recognise every object in dense clutter by looking with several RGB-D cameras and pushing where recognition is least certain.",
@@ -32,19 +32,49 @@ def _console():
 
 
 @assets_app.command("check")
-def assets_check(ycb_root: YcbRoot = None) -> None:
+def assets_check(ycb_root: YcbRoot = None, objects: Objects = "ycb") -> None:
     """Report which object set is in use and what was found for each of the 27 classes."""
     from rich.table import Table
 
     from .catalogue import classes, resolve_catalogue
 
-    cat = resolve_catalogue(ycb_root)
+    cat = resolve_catalogue(ycb_root, objects)
     table = Table(title=f"object set: {cat.describe()}")
     for col in ("index", "class", "status", "found"):
         table.add_column(col)
-    for c, (name, status, detail) in zip(classes(), cat.check()):
+    rows = cat.check()
+    for c, (name, status, detail) in zip(classes(), rows):
         table.add_row(str(c.index), name, status, detail)
     _console().print(table)
+    damaged = [name for name, status, _ in rows if status == "damaged"]
+    if damaged:
+        raise SmartxError(f"{len(damaged)} damaged object(s): {', '.join(damaged)}")
+
+
+@assets_app.command("build")
+def assets_build(
+    source: Annotated[Path, typer.Option("--from", help="A YCB tree in the google_16k layout (<id>_<name>/google_16k/).")],
+    out: Annotated[Optional[Path], typer.Option("--out", help="Output folder [default: the embedded subset, assets/ycb_subset].")] = None,
+) -> None:
+    """Derive the compact YCB subset smartx runs on (meshes, textures, collision pieces, manifest)."""
+    from .catalogue import SUBSET, classes
+    from .ycb_subset import build_subset
+
+    if not source.is_dir():
+        raise SmartxError(f"--from {source} is not a directory")
+    if out is not None and out.exists() and not out.is_dir():
+        raise SmartxError(f"--out {out} exists and is not a folder")
+    target = out or SUBSET
+    with _console().status("deriving") as status:
+        done = []
+
+        def on_class(name: str) -> None:
+            done.append(name)
+            status.update(f"derived {len(done)}/{len(classes())}: {name}")
+
+        manifest = build_subset(source, target, on_class)
+    size = sum(p.stat().st_size for p in target.rglob("*") if p.is_file())
+    _console().print(f"wrote {len(done)} classes to {target} ({size / 1e6:.1f} MB), manifest {manifest}")
 
 
 @app.command("generate-scenes")
@@ -55,6 +85,7 @@ def generate_scenes_cmd(
     out: Annotated[Path, typer.Option(help="Output folder for scene_NNNN.json.")] = Path("scenes"),
     backend: Backend = "pybullet",
     ycb_root: YcbRoot = None,
+    objects: Objects = "ycb",
 ) -> None:
     """Generate dense clutters as SceneSpec JSON files (resumable: existing scenes are kept)."""
     from rich.progress import Progress
@@ -67,7 +98,7 @@ def generate_scenes_cmd(
         raise SmartxError(f"--level must be one of {', '.join(LEVELS)}, got {level!r}")
     if count < 1:
         raise SmartxError(f"--count must be at least 1, got {count}")
-    cat = resolve_catalogue(ycb_root)
+    cat = resolve_catalogue(ycb_root, objects)
     console = _console()
     removed = 0
     with open_scene(backend, backend_config(), cat) as scene, Progress(console=console) as progress:
@@ -88,6 +119,7 @@ def render_cmd(
     out: Annotated[Path, typer.Option(help="Folder for the PNGs.")] = Path("views"),
     backend: Backend = "pybullet",
     ycb_root: YcbRoot = None,
+    objects: Objects = "ycb",
     renderer: Renderer = "auto",
     cameras: Cameras = 5,
     tilt: Tilt = 30.0,
@@ -99,7 +131,7 @@ def render_cmd(
 
     spec = SceneSpec.load(scene_file)
     rig = rig_config(cameras, tilt, image_size)
-    written = render_scene_pngs(spec, out, backend, backend_config(renderer=renderer), rig, ycb_root)
+    written = render_scene_pngs(spec, out, backend, backend_config(renderer=renderer), rig, ycb_root, objects)
     _console().print(f"wrote {len(written)} images to {out}")
 
 
@@ -109,6 +141,7 @@ def bench_cmd(
     repeats: Annotated[int, typer.Option(help="Runs per measurement; the median is reported.")] = 3,
     robots: Annotated[str, typer.Option(help="Comma-separated robots to time pushes with.")] = "gripper,ur5",
     ycb_root: YcbRoot = None,
+    objects: Objects = "ycb",
     robot_root: RobotRoot = None,
     json_out: Annotated[Optional[Path], typer.Option("--json", help="Also write the rows as JSON.")] = None,
     steps: Annotated[bool, typer.Option(help="Also time the stages of exploration steps on a hard scene.")] = True,
@@ -120,7 +153,7 @@ def bench_cmd(
 
     if repeats < 1:
         raise SmartxError(f"--repeats must be at least 1, got {repeats}")
-    rows = run_bench([b for b in backend.split(",") if b], [r for r in robots.split(",") if r], repeats, ycb_root, robot_root, console=_console(), steps=steps, segmenter=segmenter, model=model)
+    rows = run_bench([b for b in backend.split(",") if b], [r for r in robots.split(",") if r], repeats, ycb_root, robot_root, console=_console(), objects=objects, steps=steps, segmenter=segmenter, model=model)
     print_table(rows, _console())
     if json_out:
         import json

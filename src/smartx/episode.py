@@ -70,13 +70,14 @@ def run_episode(
     on_step: Callable[[int, dict], None] | None = None,
 ) -> dict[str, Any]:
     """Run one episode on ``spec``; returns the episode record (and writes it under ``out``)."""
-    from .catalogue import resolve_catalogue
+    from .catalogue import check_scene_objects, resolve_catalogue
     from .recognition import RecognitionConfig, recognise
     from .segmentation.registry import open_segmenter
     from .strategies.base import StepContext, StrategyConfig, create_strategy
     from .uncertainty import UncertaintyConfig, uncertainty_map
 
     cat = catalogue or resolve_catalogue()
+    check_scene_objects(cat, spec.object_set, f"the scene (level {spec.level}, seed {spec.seed})")
     strategy_config = StrategyConfig(threshold=config.threshold, max_steps=config.max_steps, budget=config.budget, eta=config.eta, seed=config.seed)
     strategy = create_strategy(config.strategy, strategy_config)
     seg = segmenter or open_segmenter(config.segmenter, cat, model=config.model, seed=config.seed)

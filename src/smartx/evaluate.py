@@ -11,6 +11,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import traceback
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Any, Callable, Iterable
@@ -18,6 +19,7 @@ from typing import Any, Callable, Iterable
 from . import __version__
 from .episode import EpisodeConfig, episode_seed
 from .errors import SmartxError
+from .results import SweepLock, append_record, heal_tail, of_config, read_records
 
 BUDGETED = ("random", "sce-random")
 
@@ -31,10 +33,15 @@ class Job:
     setting: str
     config: EpisodeConfig
     ycb_root: str | None
+    objects: str = "ycb"  # ycb | proxy (resolve_catalogue)
+    config_hash: str = ""  # everything else that changes the episode (config_hash)
+    fingerprint: str = ""  # the sweep config it belongs to (config_fingerprint)
 
     @property
     def key(self) -> str:
-        return f"{self.scene_sha}|{self.strategy}|{self.setting}"
+        # the config hash too: a record made under another seed, step cap or model never
+        # stands in for this episode
+        return f"{self.scene_sha}|{self.strategy}|{self.setting}|{self.config_hash}"
 
 
 @dataclass(frozen=True)
@@ -67,12 +74,27 @@ def setting_label(threshold: float | None, cameras: int, budget: int | None = No
 
 
 def config_fingerprint(config: EpisodeConfig, object_set: str, model_sha: str | None) -> str:
-    """What must agree for records to share a table: all but strategy and its setting."""
+    """What must agree for records to share a table: all but strategy and its setting
+    (the base seed too: two seeds' episodes of one scene are not one sample)."""
     d = config.to_dict()
-    for k in ("strategy", "threshold", "budget", "seed", "pictures"):
+    for k in ("strategy", "threshold", "budget", "pictures", "model"):
         d.pop(k)
     d["rig"].pop("cameras")
     d.update(object_set=object_set, model_sha=model_sha, smartx_version=__version__)
+    return _digest(d)
+
+
+def config_hash(config: EpisodeConfig, object_set: str, model_sha: str | None) -> str:
+    """Everything that changes one episode: its whole config (seed included), the object
+    set, the model's bytes (not its path) and the smartx version."""
+    d = config.to_dict()
+    for k in ("pictures", "model"):
+        d.pop(k)
+    d.update(object_set=object_set, model_sha=model_sha, smartx_version=__version__)
+    return _digest(d)
+
+
+def _digest(d: dict) -> str:
     return hashlib.sha256(json.dumps(d, sort_keys=True, default=str).encode()).hexdigest()[:16]
 
 
@@ -92,18 +114,27 @@ def run_job(job: Job) -> dict[str, Any]:
     from .scene import SceneSpec
     from .segmentation.registry import open_segmenter
 
-    base = {"key": job.key, "scene": job.scene_path, "scene_sha256": job.scene_sha, "level": job.level, "strategy": job.strategy, "setting": job.setting}
+    base = {
+        "key": job.key,
+        "fingerprint": job.fingerprint,
+        "config_hash": job.config_hash,
+        "scene": job.scene_path,
+        "scene_sha256": job.scene_sha,
+        "level": job.level,
+        "strategy": job.strategy,
+        "setting": job.setting,
+    }
     try:
         spec = SceneSpec.load(job.scene_path)
-        cat = resolve_catalogue(job.ycb_root)
+        cat = resolve_catalogue(job.ycb_root, job.objects)
         cache_key = (job.config.segmenter, job.config.model, cat.object_set, job.config.seed if job.config.segmenter == "oracle" else None)
         if cache_key not in _SEGMENTERS:  # loading a model per episode would dominate short episodes
             _SEGMENTERS[cache_key] = open_segmenter(job.config.segmenter, cat, model=job.config.model, seed=job.config.seed)
         episode = run_episode(spec, job.config, out=None, catalogue=cat, segmenter=_SEGMENTERS[cache_key])
     except SmartxError as e:
-        return {**base, "status": "failed", "error": str(e)}
+        return {**base, "status": "failed", "error": str(e), "traceback": traceback.format_exc()}
     except Exception as e:  # a crash in one episode must not end the sweep
-        return {**base, "status": "failed", "error": f"{type(e).__name__}: {e}"}
+        return {**base, "status": "failed", "error": f"{type(e).__name__}: {e}", "traceback": traceback.format_exc()}
     s = episode["score"]
     return {
         **base,
@@ -131,36 +162,10 @@ def run_job(job: Job) -> dict[str, Any]:
     }
 
 
-# ---- results file ---------------------------------------------------------------------
-
-
-def read_records(path: Path) -> list[dict[str, Any]]:
-    """Every complete record; a torn last line (a crash mid-write) is ignored."""
-    if not path.exists():
-        return []
-    records = []
-    for line in path.read_text().splitlines():
-        try:
-            rec = json.loads(line)
-        except json.JSONDecodeError:
-            continue
-        if isinstance(rec, dict) and "key" in rec:
-            records.append(rec)
-    return records
-
-
-def append_record(path: Path, record: dict[str, Any]) -> None:
-    line = json.dumps(record, sort_keys=True) + "\n"
-    with open(path, "a") as f:  # one write of a whole line, flushed to disk
-        f.write(line)
-        f.flush()
-        os.fsync(f.fileno())
-
-
 # ---- running --------------------------------------------------------------------------
 
 
-def make_jobs(scenes: list[Path], strategies: Iterable[str], settings: list[tuple[float | None, int, int | None]], base: EpisodeConfig, ycb_root: str | None) -> list[Job]:
+def make_jobs(scenes: list[Path], strategies: Iterable[str], settings: list[tuple[float | None, int, int | None]], base: EpisodeConfig, ycb_root: str | None, objects: str = "ycb") -> list[Job]:
     from .scene import SceneSpec
 
     jobs = []
@@ -183,7 +188,7 @@ def make_jobs(scenes: list[Path], strategies: Iterable[str], settings: list[tupl
                     pictures=False,
                     seed=episode_seed(sha, strategy, label, base.seed),
                 )
-                jobs.append(Job(str(path), sha, level, strategy, label, cfg, ycb_root))
+                jobs.append(Job(str(path), sha, level, strategy, label, cfg, ycb_root, objects))
     unique = {j.key: j for j in jobs}  # `none` ignores the setting: one episode per scene
     return list(unique.values())
 
@@ -232,7 +237,10 @@ def _execute_ray(jobs: list[Job], results: Path, address: str | None, on_done) -
     except ImportError:
         raise SmartxError("--executor ray needs Ray: pip install 'smartx[ray]'") from None
     if not ray.is_initialized():
-        ray.init(address=address, include_dashboard=False, log_to_driver=False, configure_logging=False)
+        # No --ray-address: a fresh instance of our own ("local", not whatever cluster is
+        # found), listening on the loopback only; Ray's dashboard stays off either way (#18).
+        where = {"address": address} if address else {"address": "local", "_node_ip_address": "127.0.0.1", "dashboard_host": "127.0.0.1"}
+        ray.init(**where, include_dashboard=False, log_to_driver=False, configure_logging=False)
     remote = ray.remote(run_job)
     pending = [remote.remote(job) for job in jobs]
     while pending:
@@ -262,6 +270,7 @@ def run_sweep(
     allow_mixed: bool = False,
     on_total: Callable[[int], None] = lambda n: None,
     on_done: Callable[[dict], None] = lambda r: None,
+    objects: str = "ycb",
 ) -> list[dict]:
     from .catalogue import resolve_catalogue
     from .plugins import available
@@ -272,7 +281,7 @@ def run_sweep(
     scenes = find_scenes(scenes_dir)
     out.mkdir(parents=True, exist_ok=True)
     results = out / "results.jsonl"
-    cat = resolve_catalogue(ycb_root)
+    cat = resolve_catalogue(ycb_root, objects)
     from .segmentation.registry import checkpoint_for
 
     checkpoint = checkpoint_for(base.segmenter, cat, base.model)
@@ -292,9 +301,9 @@ def run_sweep(
     direct = [(t, c, None) for t in plan.thresholds for c in plan.cameras]
     plain = [s for s in plan.strategies if s not in BUDGETED]
     budgeted = [s for s in plan.strategies if s in BUDGETED]
-    jobs = make_jobs(scenes, plain, direct, base, ycb_root)
+    jobs = make_jobs(scenes, plain, direct, base, ycb_root, objects)
     if plan.budgets is not None:
-        jobs += make_jobs(scenes, budgeted, [(None, c, b) for b in plan.budgets for c in plan.cameras], base, ycb_root)
+        jobs += make_jobs(scenes, budgeted, [(None, c, b) for b in plan.budgets for c in plan.cameras], base, ycb_root, objects)
     later_strategies = budgeted if plan.budgets is None else []
     on_total(len(jobs) + len(scenes) * len(later_strategies) * len(direct))
     todo = [j for j in jobs if j.key not in done]
@@ -309,7 +318,7 @@ def run_sweep(
             budget = smart_budgets(records, label)
             if budget is None:
                 raise SmartxError(f"random baselines match smart's pushes, but no smart episode at {label} finished; add smart to --strategies or give --budgets")
-            for j in make_jobs(scenes, later_strategies, [(t, c, budget)], base, ycb_root):
+            for j in make_jobs(scenes, later_strategies, [(t, c, budget)], base, ycb_root, objects):
                 later.append(j)
         todo = [j for j in later if j.key not in done]
         for _ in range(len(later) - len(todo)):

@@ -10,7 +10,7 @@ import typer
 
 from .errors import SmartxError
 from .explore_cli import MaxSteps, MergeH, Model, Segmenter, episode_config
-from .options import Backend, ImageSize, Renderer, Robot, RobotRoot, Tilt, YcbRoot
+from .options import Backend, ImageSize, Objects, Renderer, Robot, RobotRoot, Tilt, YcbRoot
 
 
 def _floats(text: str, option: str) -> tuple[float, ...]:
@@ -50,6 +50,7 @@ def evaluate(
     tilt: Tilt = 30.0,
     image_size: ImageSize = "640x480",
     ycb_root: YcbRoot = None,
+    objects: Objects = "ycb",
     merge_h: MergeH = None,
 ) -> None:
     """Run every (scene, strategy, setting) episode and report the paper's tables and plots."""
@@ -84,7 +85,7 @@ def evaluate(
                 last = "" if rec is None else f"{rec['strategy']} {rec['setting']} {rec['status']}"
                 progress.update(task, advance=1, last=last)
 
-            run_sweep(scenes, out, plan, base, str(ycb_root) if ycb_root else None, workers, executor, ray_address, allow_mixed, on_total=lambda n: progress.update(task, total=n), on_done=done)
+            run_sweep(scenes, out, plan, base, str(ycb_root) if ycb_root else None, workers, executor, ray_address, allow_mixed, on_total=lambda n: progress.update(task, total=n), on_done=done, objects=objects)
     records = read_records(results)
     if not records:
         raise SmartxError(f"{results} holds no records")

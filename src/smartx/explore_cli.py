@@ -8,7 +8,7 @@ from typing import Annotated, Optional
 import typer
 
 from .errors import SmartxError
-from .options import Backend, Cameras, ImageSize, Renderer, Robot, RobotRoot, Tilt, YcbRoot, backend_config, rig_config
+from .options import Backend, Cameras, ImageSize, Objects, Renderer, Robot, RobotRoot, Tilt, YcbRoot, backend_config, rig_config
 
 Strategy = Annotated[str, typer.Option(help="Push strategy (entry point group smartx.strategies): smart, smart-paper, none, random, sce-random.")]
 Threshold = Annotated[float, typer.Option(help="Stop when the maximum recognition uncertainty falls below this (0: only --max-steps stops).")]
@@ -82,6 +82,7 @@ def explore(
     tilt: Tilt = 30.0,
     image_size: ImageSize = "640x480",
     ycb_root: YcbRoot = None,
+    objects: Objects = "ycb",
     merge_h: MergeH = None,
     pictures: Annotated[bool, typer.Option(help="Write one picture per step.")] = True,
 ) -> None:
@@ -94,7 +95,7 @@ def explore(
 
     spec = SceneSpec.load(scene_file)
     cfg = episode_config(strategy, threshold, max_steps, budget, segmenter, model, seed, backend, robot, robot_root, renderer, cameras, tilt, image_size, merge_h, pictures)
-    cat = resolve_catalogue(ycb_root)
+    cat = resolve_catalogue(ycb_root, objects)
     console = Console()
     with console.status("exploring...") as status:
         episode = run_episode(
@@ -112,6 +113,7 @@ def demo(
     out: Annotated[Path, typer.Option(help="Folder for the scene, episode.json and pictures.")] = Path("runs/demo"),
     seed: Annotated[int, typer.Option(help="Scene seed.")] = 0,
     ycb_root: YcbRoot = None,
+    objects: Objects = "ycb",
 ) -> None:
     """The main job on defaults: generate a hard clutter and explore it with Smart Explorer."""
     from rich.console import Console
@@ -121,7 +123,7 @@ def demo(
     from .scene import BackendConfig, SceneSpec, open_scene
     from .scenes import generate_scene, write_atomic
 
-    cat = resolve_catalogue(ycb_root)
+    cat = resolve_catalogue(ycb_root, objects)
     console = Console()
     scene_path = out / "scene.json"
     if scene_path.exists():

@@ -10,8 +10,9 @@ import typer
 Backend = Annotated[str, typer.Option("--backend", help="Simulator backend (entry point group smartx.backends): pybullet or mujoco.")]
 YcbRoot = Annotated[
     Optional[Path],
-    typer.Option("--ycb-root", help="YCB meshes in the google_16k layout [env SMARTX_YCB_ROOT]; without one, procedural proxies stand in."),
+    typer.Option("--ycb-root", help="Full YCB meshes in the google_16k layout [env SMARTX_YCB_ROOT]; without one, the embedded subset (assets/ycb_subset)."),
 ]
+Objects = Annotated[str, typer.Option("--objects", help="ycb (the embedded subset, or --ycb-root meshes) or proxy (procedural boxes, cylinders, spheres).")]
 Robot = Annotated[str, typer.Option("--robot", help="Pushing robot: gripper (floating, 2.4 cm footprint) or ur5.")]
 RobotRoot = Annotated[Optional[Path], typer.Option("--robot-root", help="UR5 + Robotiq files (ur5_robotiq85/) [env SMARTX_ROBOT_ROOT].")]
 Renderer = Annotated[str, typer.Option("--renderer", help="auto, or a backend renderer: pybullet egl|tiny, mujoco egl|osmesa.")]

@@ -53,12 +53,13 @@ def view_images(view: View) -> dict[str, np.ndarray]:
     return {"rgb": view.rgb, "depth": colour_depth(view.depth), "ids": colour_ids(view.seg)}
 
 
-def render_scene_pngs(spec: SceneSpec, out: Path, backend: str, config: BackendConfig, rig_cfg: RigConfig, ycb_root=None) -> list[Path]:
+def render_scene_pngs(spec: SceneSpec, out: Path, backend: str, config: BackendConfig, rig_cfg: RigConfig, ycb_root=None, objects: str = "ycb") -> list[Path]:
     """Render ``spec`` and write PNGs into ``out``, all or nothing."""
-    from .catalogue import resolve_catalogue
+    from .catalogue import check_scene_objects, resolve_catalogue
     from .scene import open_scene
 
-    cat = resolve_catalogue(ycb_root)
+    cat = resolve_catalogue(ycb_root, objects)
+    check_scene_objects(cat, spec.object_set, "the scene")
     rig = CameraRig.build(rig_cfg)
     with open_scene(backend, config, cat) as scene:
         scene.load(spec)

@@ -7,7 +7,7 @@ from typing import Annotated, Optional
 
 import typer
 
-from ..options import Backend, Cameras, ImageSize, Renderer, Tilt, YcbRoot
+from ..options import Backend, Cameras, ImageSize, Objects, Renderer, Tilt, YcbRoot
 
 
 def register(app: typer.Typer) -> None:
@@ -29,6 +29,7 @@ def make_dataset_cmd(
     tilt: Tilt = 30.0,
     image_size: ImageSize = "640x480",
     ycb_root: YcbRoot = None,
+    objects: Objects = "ycb",
 ) -> None:
     """Render simulated clutters to PNG + a COCO instance JSON (resumable: done scenes are kept)."""
     from ..options import rig_config
@@ -36,7 +37,7 @@ def make_dataset_cmd(
 
     rig = rig_config(cameras, tilt, image_size)
     path = make_dataset(
-        out, scenes, seed, tuple(x.strip() for x in levels.split(",") if x.strip()), backend=backend, ycb_root=ycb_root,
+        out, scenes, seed, tuple(x.strip() for x in levels.split(",") if x.strip()), backend=backend, ycb_root=ycb_root, objects=objects,
         renderer=renderer, cameras=rig.cameras, width=rig.width, height=rig.height, tilt_deg=rig.tilt_deg,
         renders_per_scene=renders_per_scene, min_area=min_area,
     )

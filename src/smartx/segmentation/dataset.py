@@ -29,6 +29,7 @@ import numpy as np
 
 from ..catalogue import NUM_CLASSES, class_by_name, class_names
 from ..errors import SmartxError
+from ..safe_io import resolve_inside
 from ..scene import Intrinsics, Lighting, Observation, View
 
 ANNOTATIONS = "annotations.json"
@@ -193,6 +194,7 @@ def make_dataset(
     levels: tuple[str, ...] | list[str] = ALL_LEVELS,
     backend: str = "pybullet",
     ycb_root: str | Path | None = None,
+    objects: str = "ycb",
     renderer: str = "auto",
     cameras: int = 5,
     width: int = 640,
@@ -218,7 +220,7 @@ def make_dataset(
     for lv in levels:
         if lv not in LEVELS:
             raise SmartxError(f"unknown level {lv!r}; choose from {', '.join(LEVELS)}")
-    catalogue = resolve_catalogue(ycb_root)
+    catalogue = resolve_catalogue(ycb_root, objects)
     config = DatasetConfig(
         scenes=scenes, seed=seed, levels=levels, backend=backend, object_set=catalogue.object_set, renderer=renderer,
         cameras=cameras, width=width, height=height, tilt_deg=tilt_deg, renders_per_scene=renders_per_scene, min_area=min_area,
@@ -312,13 +314,19 @@ def load_coco(data: str | Path) -> tuple[dict[str, Any], Path]:
     expected = dict(enumerate(class_names(), start=1))
     if names != expected:
         raise SmartxError(f"{path}: categories differ from the catalogue's 27 classes")
+    for i, im in enumerate(coco["images"]):  # names from the file stay in its folder (#18)
+        if not isinstance(im, dict):
+            raise SmartxError(f"{path}: images[{i}] is not an object")
+        resolve_inside(path.parent, im.get("file_name"), f"{path}: images[{i}].file_name")
+        if im.get("depth_file"):
+            resolve_inside(path.parent, im["depth_file"], f"{path}: images[{i}].depth_file")
     return coco, path.parent
 
 
 def read_rgb(root: Path, image: dict[str, Any]) -> np.ndarray:
     import cv2
 
-    path = root / image["file_name"]
+    path = resolve_inside(root, image.get("file_name"), "image file_name")
     bgr = cv2.imread(str(path), cv2.IMREAD_COLOR)
     if bgr is None:
         raise SmartxError(f"cannot read image {path}")
@@ -364,8 +372,9 @@ def observations(data: str | Path) -> Iterator[tuple[list[dict[str, Any]], Obser
             for a in anns:
                 classes[int(a.get("object_id", a["id"]))] = names[a["category_id"] - 1]
             depth = np.full(ids.shape, np.inf, np.float32)
-            if im.get("depth_file") and (root / im["depth_file"]).exists():
-                depth = decode_depth(cv2.imread(str(root / im["depth_file"]), cv2.IMREAD_UNCHANGED))
+            depth_path = resolve_inside(root, im["depth_file"], "image depth_file") if im.get("depth_file") else None
+            if depth_path is not None and depth_path.exists():
+                depth = decode_depth(cv2.imread(str(depth_path), cv2.IMREAD_UNCHANGED))
             fx, fy, cx, cy = im.get("intrinsics", [im["width"], im["width"], im["width"] / 2, im["height"] / 2])
             T = np.asarray(im.get("T_world_cam", np.eye(4)), dtype=np.float64)
             intr = Intrinsics(im["width"], im["height"], fx, fy, cx, cy)
