@@ -232,6 +232,10 @@ def _worker_init() -> None:
 
 
 def _execute_ray(jobs: list[Job], results: Path, address: str | None, on_done) -> None:
+    if not address:
+        # On Linux Ray swaps 127.0.0.1 for the machine's network address (and listens there)
+        # unless told it runs one machine only; it reads this once, at import (#18).
+        os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")
     try:
         import ray
     except ImportError:

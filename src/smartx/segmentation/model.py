@@ -188,8 +188,21 @@ def read_checkpoint(path: str | Path) -> dict[str, Any]:
     path = Path(path)
     if not path.is_file():
         raise SmartxError(f"checkpoint {path} does not exist")
+    import pickle
+    import re
+
+    from torch.torch_version import TorchVersion
+
     try:
-        ckpt = torch.load(path, map_location="cpu", weights_only=False)
+        # Data only (#18): unpickling may build tensors and plain containers, never call code.
+        # TorchVersion (a str) is allowed because every checkpoint's metadata records it.
+        with torch.serialization.safe_globals([TorchVersion]):
+            ckpt = torch.load(path, map_location="cpu", weights_only=True)
+    except pickle.UnpicklingError as e:
+        found = re.search(r"GLOBAL ([\w.]+)", str(e))  # what the file asked to import or call
+        if found:
+            raise SmartxError(f"checkpoint {path} holds code or objects other than tensors and plain data ({found.group(1)}); smartx loads checkpoints as data only and refuses it") from None
+        raise SmartxError(f"checkpoint {path} is not a readable torch file (UnpicklingError)") from None
     except Exception as e:  # torch raises many types for a corrupt or foreign file
         raise SmartxError(f"checkpoint {path} is not a readable torch file ({type(e).__name__})") from None
     if not isinstance(ckpt, dict) or "format_version" not in ckpt:

@@ -178,9 +178,14 @@ def train(
 
     state = {"epoch": 0, "step": 0, "elapsed": 0.0, "best_ap50": -1.0}
     if resume:
-        old = read_checkpoint(ckpt_path)
-        model.load_state_dict(old["state_dict"])
-        opt.load_state_dict(old["optimizer"])
+        old = read_checkpoint(ckpt_path)  # data only: a crafted checkpoint.pt runs nothing (#18)
+        if not isinstance(old.get("optimizer"), dict) or not isinstance(old.get("train_state"), dict):
+            raise SmartxError(f"--resume: {ckpt_path} has no optimiser state (a shipped best.pt?); resume needs the run's own checkpoint.pt")
+        try:
+            model.load_state_dict(old["state_dict"])
+            opt.load_state_dict(old["optimizer"])
+        except (KeyError, RuntimeError, ValueError) as e:
+            raise SmartxError(f"--resume: {ckpt_path} does not fit this model and optimiser ({str(e).splitlines()[0]})") from None
         state.update(old["train_state"])
         saved = old.get("metadata", {}).get("config", {})
         if saved.get("seed") != config.seed or saved.get("batch_size") != config.batch_size:
