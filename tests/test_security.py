@@ -201,9 +201,9 @@ def test_a_crafted_tar_is_refused_and_writes_nothing(tmp_path, attack):
     tar = _tar(tmp_path / "evil.tar.gz", _tar_attacks(tmp_path)[attack])
     before = tree(tmp_path)
     with pytest.raises(SmartxError, match="not extracting") as e:
-        safe_extract(tar, tmp_path / "dest", sha256=_sha(tar))
+        safe_extract(tar, tmp_path / "new" / "dest", sha256=_sha(tar))
     assert "\n" not in str(e.value)
-    assert tree(tmp_path) == before  # no dest, no partial folder, no outside.txt
+    assert tree(tmp_path) == before  # no dest, no folder made for it, no partial folder, no outside.txt
 
 
 def _zip_attacks() -> dict[str, tuple[str, int]]:
@@ -311,13 +311,17 @@ def test_ray_starts_its_own_instance_on_the_loopback_only(tmp_path, monkeypatch,
 
     calls: list = []
     monkeypatch.setitem(sys.modules, "ray", _fake_ray(calls))
+    monkeypatch.delenv("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", raising=False)  # restored afterwards
     _execute_ray([], tmp_path / "results.jsonl", address, lambda r: None)
     (kw,) = calls
     assert kw["include_dashboard"] is False
     if address is None:  # ours: a new instance, never a cluster found on the machine
         assert kw["address"] == "local" and kw["_node_ip_address"] == "127.0.0.1" and kw["dashboard_host"] == "127.0.0.1"
+        # without this, Ray on Linux replaces 127.0.0.1 by the machine's network address
+        assert os.environ["RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"] == "0"
     else:  # the user's cluster: its own addresses
         assert kw["address"] == address and "_node_ip_address" not in kw
+        assert "RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER" not in os.environ
 
 
 # Run in a fresh interpreter, as the CLI does: Ray reads its network settings at import.

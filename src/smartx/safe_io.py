@@ -75,6 +75,7 @@ def safe_extract(archive: str | Path, dest: str | Path, *, sha256: str | None) -
             raise SmartxError(f"archive {archive} has sha256 {actual}, expected {sha256.strip().lower()}; not extracting")
     if dest.exists() and (not dest.is_dir() or any(dest.iterdir())):
         raise SmartxError(f"{dest} exists and is not an empty folder; not extracting {archive} over it")
+    made = [p for p in (dest.parent, *dest.parent.parents) if not p.exists()]
     dest.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{dest.name}.", suffix=".partial", dir=dest.parent))
     os.chmod(tmp, 0o755)  # mkdtemp's 0o700 would become dest's mode
@@ -88,15 +89,17 @@ def safe_extract(archive: str | Path, dest: str | Path, *, sha256: str | None) -
         if dest.exists():
             dest.rmdir()  # empty, checked above
         tmp.replace(dest)
-    except SmartxError:
+    except BaseException as e:
         shutil.rmtree(tmp, ignore_errors=True)
-        raise
-    except (OSError, EOFError, tarfile.TarError, zipfile.BadZipFile, RuntimeError, ValueError) as e:
-        # zlib, lzma, a truncated download, an encrypted zip: all one line, nothing left.
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise SmartxError(f"archive {archive} cannot be extracted ({type(e).__name__}: {str(e).splitlines()[0] if str(e) else ''})") from None
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
+        for p in made:  # the folders made for it, innermost first
+            try:
+                p.rmdir()
+            except OSError:  # something else was put there meanwhile: keep it
+                break
+        if isinstance(e, Exception) and not isinstance(e, SmartxError):
+            # Decoding untrusted bytes fails in many ways (a truncated download, zlib, lzma,
+            # an encrypted zip, a file where a folder should be): each is one line.
+            raise SmartxError(f"archive {archive} cannot be extracted ({type(e).__name__}: {str(e).splitlines()[0] if str(e) else ''})") from None
         raise
     return dest
 
