@@ -73,12 +73,17 @@ def test_another_config_is_refused_in_the_same_folder(tmp_path):
         run_sweep(scenes, tmp_path / "out", plan, replace(BASE, lam=0.3), None, objects="proxy")
 
 
-def test_a_broken_scene_is_recorded_as_failed_and_the_sweep_goes_on(tmp_path):
+def test_bad_scene_files_are_all_named_before_anything_runs(tmp_path):
+    from smartx.errors import SmartxError
+
     scenes = _scenes(tmp_path / "scenes")
     (scenes / "scene_0002.json").write_text("{broken")
-    records = run_sweep(scenes, tmp_path / "out", SweepPlan(strategies=("none",)), BASE, None, objects="proxy")
-    assert sorted(r["status"] for r in records) == ["failed", "ok", "ok"]
-    assert "not valid JSON" in next(r["error"] for r in records if r["status"] == "failed")
+    (scenes / "scene_0003.json").write_bytes(b"\x89PNG\r\n\x1a\n\x00\xff")
+    with pytest.raises(SmartxError) as err:
+        run_sweep(scenes, tmp_path / "out", SweepPlan(strategies=("none",)), BASE, None, objects="proxy")
+    assert "2 of 4 scene files are invalid" in str(err.value)
+    assert "scene_0002.json: not valid JSON" in str(err.value) and "scene_0003.json" in str(err.value)
+    assert not (tmp_path / "out").exists()
 
 
 @pytest.mark.skipif(importlib.util.find_spec("ray") is None, reason="Ray not installed (pip install 'smartx[ray]')")

@@ -12,6 +12,7 @@ from typing import Annotated, Optional
 
 import typer
 
+from .checks import check_cache, check_output_dir, check_output_file, check_seed
 from .errors import SmartxError
 from .options import Backend, Cameras, ImageSize, Objects, Renderer, RobotRoot, Tilt, YcbRoot, backend_config, rig_config
 
@@ -98,6 +99,9 @@ def generate_scenes_cmd(
         raise SmartxError(f"--level must be one of {', '.join(LEVELS)}, got {level!r}")
     if count < 1:
         raise SmartxError(f"--count must be at least 1, got {count}")
+    check_seed(seed)
+    check_output_dir(out)
+    check_cache()
     cat = resolve_catalogue(ycb_root, objects)
     console = _console()
     removed = 0
@@ -131,6 +135,8 @@ def render_cmd(
 
     spec = SceneSpec.load(scene_file)
     rig = rig_config(cameras, tilt, image_size)
+    check_output_dir(out)
+    check_cache()
     written = render_scene_pngs(spec, out, backend, backend_config(renderer=renderer), rig, ycb_root, objects)
     _console().print(f"wrote {len(written)} images to {out}")
 
@@ -153,6 +159,9 @@ def bench_cmd(
 
     if repeats < 1:
         raise SmartxError(f"--repeats must be at least 1, got {repeats}")
+    if json_out:
+        check_output_file(json_out, "--json")
+    check_cache()
     rows = run_bench([b for b in backend.split(",") if b], [r for r in robots.split(",") if r], repeats, ycb_root, robot_root, console=_console(), objects=objects, steps=steps, segmenter=segmenter, model=model)
     print_table(rows, _console())
     if json_out:

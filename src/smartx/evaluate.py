@@ -112,7 +112,7 @@ def run_job(job: Job) -> dict[str, Any]:
     from .catalogue import resolve_catalogue
     from .episode import run_episode
     from .scene import SceneSpec
-    from .segmentation.registry import open_segmenter
+    from .segmentation.registry import checkpoint_for, open_segmenter
 
     base = {
         "key": job.key,
@@ -127,7 +127,10 @@ def run_job(job: Job) -> dict[str, Any]:
     try:
         spec = SceneSpec.load(job.scene_path)
         cat = resolve_catalogue(job.ycb_root, job.objects)
-        cache_key = (job.config.segmenter, job.config.model, cat.object_set, job.config.seed if job.config.segmenter == "oracle" else None)
+        # the oracle (also when auto picks it) is seeded per episode: shared, its noise would
+        # depend on which episodes a worker ran before
+        oracle = checkpoint_for(job.config.segmenter, cat, job.config.model) is None
+        cache_key = (job.config.segmenter, job.config.model, cat.object_set, job.config.seed if oracle else None)
         if cache_key not in _SEGMENTERS:  # loading a model per episode would dominate short episodes
             _SEGMENTERS[cache_key] = open_segmenter(job.config.segmenter, cat, model=job.config.model, seed=job.config.seed)
         episode = run_episode(spec, job.config, out=None, catalogue=cat, segmenter=_SEGMENTERS[cache_key])
@@ -165,31 +168,71 @@ def run_job(job: Job) -> dict[str, Any]:
 # ---- running --------------------------------------------------------------------------
 
 
-def make_jobs(scenes: list[Path], strategies: Iterable[str], settings: list[tuple[float | None, int, int | None]], base: EpisodeConfig, ycb_root: str | None, objects: str = "ycb") -> list[Job]:
+@dataclass(frozen=True)
+class SceneRef:
+    path: str
+    sha: str
+    level: str
+
+
+@dataclass(frozen=True)
+class Stamp:
+    """What a sweep adds to each job's config for its key: the resolved object set and model."""
+
+    object_set: str
+    model_sha: str | None
+    fingerprint: str
+
+
+def load_scenes(paths: list[Path], catalogue=None) -> list[SceneRef]:
+    """Every scene file validated (and, given a catalogue, made with its object set) before
+    anything runs; all bad files named in one error."""
+    from .catalogue import check_scene_objects
     from .scene import SceneSpec
 
-    jobs = []
-    for path in scenes:
+    refs, bad = [], []
+    for path in paths:
         try:
             spec = SceneSpec.load(path)
-            sha, level = spec.sha256(), spec.level
-        except SmartxError:
-            sha, level = hashlib.sha256(str(path).encode()).hexdigest(), "unknown"  # recorded as failed by run_job
+            if catalogue is not None:
+                check_scene_objects(catalogue, spec.object_set, str(path))
+        except SmartxError as e:
+            bad.append(str(e))
+            continue
+        refs.append(SceneRef(str(path), spec.sha256(), spec.level))
+    if bad:
+        raise SmartxError(f"{len(bad)} of {len(paths)} scene files are invalid; nothing was run:\n  " + "\n  ".join(bad))
+    return refs
+
+
+def make_jobs(
+    scenes: list[SceneRef],
+    strategies: Iterable[str],
+    settings: list[tuple[float | None, int, int | None]],
+    base: EpisodeConfig,
+    ycb_root: str | None,
+    objects: str = "ycb",
+    stamp: Stamp = Stamp("", None, ""),
+) -> list[Job]:
+    jobs = []
+    for ref in scenes:
         for strategy in strategies:
             for threshold, cams, budget in settings:
-                label = "-" if strategy == "none" else setting_label(threshold, cams, budget if strategy in BUDGETED and threshold is None else None)
-                rig = replace(base.rig, cameras=cams)
+                fixed = strategy in BUDGETED and threshold is None
+                label = setting_label(None if strategy == "none" else threshold, cams, budget if fixed else None)
                 cfg = replace(
                     base,
                     strategy=strategy,
-                    threshold=threshold if threshold is not None else base.threshold,
+                    # no push or a fixed budget: the threshold changes nothing, so one config
+                    threshold=0.0 if strategy == "none" or fixed else threshold if threshold is not None else base.threshold,
                     budget=budget if strategy in BUDGETED else None,
-                    rig=rig,
+                    rig=replace(base.rig, cameras=cams),
                     pictures=False,
-                    seed=episode_seed(sha, strategy, label, base.seed),
+                    seed=episode_seed(ref.sha, strategy, label, base.seed),
                 )
-                jobs.append(Job(str(path), sha, level, strategy, label, cfg, ycb_root, objects))
-    unique = {j.key: j for j in jobs}  # `none` ignores the setting: one episode per scene
+                digest = config_hash(cfg, stamp.object_set, stamp.model_sha)
+                jobs.append(Job(ref.path, ref.sha, ref.level, strategy, label, cfg, ycb_root, objects, digest, stamp.fingerprint))
+    unique = {j.key: j for j in jobs}  # `none` ignores the threshold: one episode per scene and camera count
     return list(unique.values())
 
 
@@ -216,13 +259,17 @@ def execute(jobs: list[Job], results: Path, workers: int, executor: str, ray_add
                 append_record(results, rec)
                 on_done(rec)
         except BaseException:  # Ctrl-C, SIGTERM, a callback's error: stop the workers too
+            procs = list((getattr(pool, "_processes", None) or {}).values())  # shutdown sets it to None
             pool.shutdown(wait=False, cancel_futures=True)
-            for proc in list(getattr(pool, "_processes", {}).values()):
+            for proc in procs:
                 proc.terminate()
             raise
 
 
 def _worker_init() -> None:
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C reaches the whole group: the parent stops the workers
     try:
         import torch
 
@@ -262,6 +309,26 @@ def smart_budgets(records: list[dict], setting: str) -> int | None:
     return max(1, round(sum(pushes) / len(pushes)))
 
 
+def check_config(base: EpisodeConfig, catalogue) -> None:
+    """Open the backend and the segmenter once: a wrong --backend, --renderer, --robot-root
+    or --model is one error before the sweep, not a failed record per episode."""
+    from .scene import open_scene
+    from .segmentation.registry import checkpoint_for, open_segmenter
+
+    for what, opener in (
+        (f"--backend {base.backend}", lambda: open_scene(base.backend, base.backend_config, catalogue).close()),
+        (f"--segmenter {base.segmenter}", lambda: open_segmenter(base.segmenter, catalogue, model=base.model, seed=base.seed)),
+    ):
+        try:
+            made = opener()
+        except SmartxError:
+            raise
+        except Exception as e:
+            raise SmartxError(f"{what} does not start: {type(e).__name__}: {(str(e).splitlines() or [''])[0]}") from None
+        if made is not None and checkpoint_for(base.segmenter, catalogue, base.model) is not None:
+            _SEGMENTERS[(base.segmenter, base.model, catalogue.object_set, None)] = made  # run_job's key: loaded once
+
+
 def run_sweep(
     scenes_dir: Path,
     out: Path,
@@ -276,56 +343,88 @@ def run_sweep(
     on_done: Callable[[dict], None] = lambda r: None,
     objects: str = "ycb",
 ) -> list[dict]:
+    """Run what ``results.jsonl`` lacks for this plan and config; returns this config's
+    records, one per key. Everything is checked before the first write."""
     from .catalogue import resolve_catalogue
+    from .checks import check_cache, check_output_dir
     from .plugins import available
+    from .scenes import write_atomic
+    from .segmentation.registry import checkpoint_for
 
     unknown = [s for s in plan.strategies if s not in available("strategy")]
     if unknown:
         raise SmartxError(f"unknown strategies: {', '.join(unknown)}; available: {', '.join(available('strategy'))}")
-    scenes = find_scenes(scenes_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    results = out / "results.jsonl"
+    check_output_dir(out)
+    check_cache()
     cat = resolve_catalogue(ycb_root, objects)
-    from .segmentation.registry import checkpoint_for
-
+    scenes = load_scenes(find_scenes(scenes_dir), cat)
     checkpoint = checkpoint_for(base.segmenter, cat, base.model)
     model = str(checkpoint) if checkpoint else None
+    check_config(base, cat)
     fingerprint = config_fingerprint(base, cat.object_set, file_sha(model))
-    meta_path = out / "sweep.json"
-    if meta_path.exists() and not allow_mixed:
-        old = json.loads(meta_path.read_text()).get("fingerprint")
-        if old != fingerprint:
-            raise SmartxError(f"{results} was made with another config ({old} != {fingerprint}); use another --out or --allow-mixed")
-    from .scenes import write_atomic
+    stamp = Stamp(cat.object_set, file_sha(model), fingerprint)
 
-    write_atomic(meta_path, json.dumps({"fingerprint": fingerprint, "config": base.to_dict(), "plan": asdict(plan), "object_set": cat.object_set, "model": model, "smartx_version": __version__}, indent=1, default=str) + "\n")
-
-    records = read_records(results)
-    done = {r["key"] for r in records}
-    direct = [(t, c, None) for t in plan.thresholds for c in plan.cameras]
-    plain = [s for s in plan.strategies if s not in BUDGETED]
-    budgeted = [s for s in plan.strategies if s in BUDGETED]
-    jobs = make_jobs(scenes, plain, direct, base, ycb_root, objects)
-    if plan.budgets is not None:
-        jobs += make_jobs(scenes, budgeted, [(None, c, b) for b in plan.budgets for c in plan.cameras], base, ycb_root, objects)
-    later_strategies = budgeted if plan.budgets is None else []
-    on_total(len(jobs) + len(scenes) * len(later_strategies) * len(direct))
-    todo = [j for j in jobs if j.key not in done]
-    for _ in range(len(jobs) - len(todo)):
-        on_done(None)
-    execute(todo, results, workers, executor, ray_address, on_done)
-    if later_strategies:
+    out.mkdir(parents=True, exist_ok=True)
+    results = out / "results.jsonl"
+    with SweepLock(out):
         records = read_records(results)
-        later: list[Job] = []
-        for t, c, _ in direct:
-            label = setting_label(t, c)
-            budget = smart_budgets(records, label)
-            if budget is None:
-                raise SmartxError(f"random baselines match smart's pushes, but no smart episode at {label} finished; add smart to --strategies or give --budgets")
-            for j in make_jobs(scenes, later_strategies, [(t, c, budget)], base, ycb_root, objects):
-                later.append(j)
-        todo = [j for j in later if j.key not in done]
-        for _ in range(len(later) - len(todo)):
+        others = sum(r.get("fingerprint") != fingerprint for r in records)
+        if others and not allow_mixed:
+            raise SmartxError(
+                f"{results} holds {others} records of another config (another seed, step cap, segmenter, backend... or an older smartx); "
+                "use another --out, or --allow-mixed to add this config's records beside them (a report covers one config)"
+            )
+        heal_tail(results)  # a writer killed mid-line: the next record must not join its fragment
+        meta = {"fingerprint": fingerprint, "config": base.to_dict(), "plan": asdict(plan), "object_set": cat.object_set, "model": model, "smartx_version": __version__}
+        write_atomic(out / "sweep.json", json.dumps(meta, indent=1, default=str) + "\n")
+
+        done = {r["key"] for r in records if r["status"] == "ok"}  # failed ones run again
+        direct = [(t, c, None) for t in plan.thresholds for c in plan.cameras]
+        plain = [s for s in plan.strategies if s not in BUDGETED]
+        budgeted = [s for s in plan.strategies if s in BUDGETED]
+        jobs = make_jobs(scenes, plain, direct, base, ycb_root, objects, stamp)
+        if plan.budgets is not None:
+            jobs += make_jobs(scenes, budgeted, [(None, c, b) for b in plan.budgets for c in plan.cameras], base, ycb_root, objects, stamp)
+        later_strategies = budgeted if plan.budgets is None else []
+        on_total(len(jobs) + len(scenes) * len(later_strategies) * len(direct))
+        todo = [j for j in jobs if j.key not in done]
+        for _ in range(len(jobs) - len(todo)):
             on_done(None)
         execute(todo, results, workers, executor, ray_address, on_done)
-    return read_records(results)
+        if later_strategies:
+            mine = of_config(read_records(results), fingerprint)
+            later: list[Job] = []
+            for t, c, _ in direct:
+                label = setting_label(t, c)
+                budget = smart_budgets(mine, label)
+                if budget is None:
+                    raise SmartxError(f"random baselines match smart's pushes, but no smart episode at {label} finished; add smart to --strategies or give --budgets")
+                later += make_jobs(scenes, later_strategies, [(t, c, budget)], base, ycb_root, objects, stamp)
+            todo = [j for j in later if j.key not in done]
+            for _ in range(len(later) - len(todo)):
+                on_done(None)
+            execute(todo, results, workers, executor, ray_address, on_done)
+        return of_config(read_records(results), fingerprint)
+
+
+def report_records(out: Path) -> tuple[list[dict], dict]:
+    """The records ``--report-only`` reports: those of the config in ``sweep.json`` (the
+    last run), one per key; without sweep.json, the one config the records hold."""
+    results, meta_path = out / "results.jsonl", out / "sweep.json"
+    records = read_records(results)
+    meta: dict = {}
+    if meta_path.exists():
+        try:
+            meta = json.loads(meta_path.read_text())
+        except (json.JSONDecodeError, UnicodeDecodeError):
+            raise SmartxError(f"{meta_path} is damaged (not JSON); rerun the sweep to rewrite it") from None
+    fingerprint = meta.get("fingerprint")
+    if fingerprint is None:
+        kinds = {r.get("fingerprint") for r in records}
+        if len(kinds) > 1:
+            raise SmartxError(f"{results} holds records of {len(kinds)} configs and {meta_path} is missing: rerun one sweep's command to say which")
+        fingerprint = next(iter(kinds), None)
+    mine = of_config(records, fingerprint) if fingerprint is not None else []
+    if not mine:
+        raise SmartxError(f"{results} holds no records" + (" of the config in sweep.json" if records else ""))
+    return mine, meta

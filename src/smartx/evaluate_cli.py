@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Annotated, Optional
 
@@ -57,7 +56,9 @@ def evaluate(
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
-    from .evaluate import SweepPlan, read_records, run_sweep
+    from .checks import check_output_dir, check_seed
+    from .errors import Interrupted
+    from .evaluate import SweepPlan, report_records, run_sweep
     from .report import write_report
 
     console = Console()
@@ -65,7 +66,11 @@ def evaluate(
         raise SmartxError(f"--executor must be local or ray, got {executor!r}")
     if workers < 1:
         raise SmartxError(f"--workers must be at least 1, got {workers}")
+    check_seed(seed)
+    check_output_dir(out)
     results = out / "results.jsonl"
+    if report_only and not results.exists():
+        raise SmartxError(f"--report-only: {results} does not exist")
     if not report_only:
         if scenes is None:
             raise SmartxError("--scenes is required (or --report-only)")
@@ -85,16 +90,20 @@ def evaluate(
                 last = "" if rec is None else f"{rec['strategy']} {rec['setting']} {rec['status']}"
                 progress.update(task, advance=1, last=last)
 
-            run_sweep(scenes, out, plan, base, str(ycb_root) if ycb_root else None, workers, executor, ray_address, allow_mixed, on_total=lambda n: progress.update(task, total=n), on_done=done, objects=objects)
-    records = read_records(results)
-    if not records:
-        raise SmartxError(f"{results} holds no records")
-    meta_path = out / "sweep.json"
-    meta = json.loads(meta_path.read_text()) if meta_path.exists() else {}
+            try:
+                run_sweep(scenes, out, plan, base, str(ycb_root) if ycb_root else None, workers, executor, ray_address, allow_mixed, on_total=lambda n: progress.update(task, total=n), on_done=done, objects=objects)
+            except KeyboardInterrupt:  # Ctrl-C or SIGTERM: finished episodes are on record
+                progress.stop()
+                raise Interrupted(f"interrupted: finished episodes are kept in {results}; rerun the same command to resume (the episodes in flight run again)") from None
+    records, meta = report_records(out)
     rows, comps = write_report(records, out, meta)
     _print_summary(rows, comps, console)
-    failed = sum(r["status"] != "ok" for r in records)
-    console.print(f"{len(records)} episodes ({failed} failed); wrote {out}/summary.csv, summary.md and plots")
+    failed = [r for r in records if r["status"] != "ok"]
+    console.print(f"{len(records)} episodes ({len(failed)} failed); wrote {out}/summary.csv, summary.md and plots")
+    if failed:
+        first = failed[0]
+        console.print(f"{len(failed)} episodes failed, e.g. {first['scene']} {first['strategy']} {first['setting']}: {first.get('error', '?')} (tracebacks in {results}); fix the cause and rerun the same command: failed episodes run again", style="red", markup=False)
+        raise typer.Exit(1)
 
 
 def _print_summary(rows, comps, console) -> None:

@@ -29,6 +29,11 @@ def episode_config(strategy, threshold, max_steps, budget, segmenter, model, see
         raise SmartxError(f"unknown strategy {strategy!r}; available: {', '.join(available('strategy'))}")
     if segmenter not in ("auto", *available("segmenter")):
         raise SmartxError(f"unknown segmenter {segmenter!r}; available: auto, {', '.join(available('segmenter'))}")
+    if backend not in available("backend"):  # before any output folder is made (#16)
+        raise SmartxError(f"unknown backend {backend!r}; available: {', '.join(available('backend'))}")
+    from .checks import check_seed
+
+    check_seed(seed)
     if model is not None and not Path(model).is_file():
         raise SmartxError(f"--model {model} does not exist")
     if merge_h is not None and merge_h <= 0:
@@ -95,6 +100,10 @@ def explore(
 
     spec = SceneSpec.load(scene_file)
     cfg = episode_config(strategy, threshold, max_steps, budget, segmenter, model, seed, backend, robot, robot_root, renderer, cameras, tilt, image_size, merge_h, pictures)
+    from .checks import check_cache, check_output_dir
+
+    check_output_dir(out)
+    check_cache()
     cat = resolve_catalogue(ycb_root, objects)
     console = Console()
     with console.status("exploring...") as status:
@@ -121,8 +130,12 @@ def demo(
     from .catalogue import resolve_catalogue
     from .episode import run_episode
     from .scene import BackendConfig, SceneSpec, open_scene
+    from .checks import check_cache, check_output_dir, check_seed
     from .scenes import generate_scene, write_atomic
 
+    check_seed(seed)
+    check_output_dir(out)
+    check_cache()
     cat = resolve_catalogue(ycb_root, objects)
     console = Console()
     scene_path = out / "scene.json"

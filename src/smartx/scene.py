@@ -9,8 +9,10 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 from collections import Counter
 from dataclasses import asdict, dataclass, field
+from functools import cache
 from pathlib import Path
 from typing import Any, Protocol, runtime_checkable
 
@@ -72,51 +74,127 @@ class SceneSpec:
 
     @staticmethod
     def from_json(text: str, source: str = "scene") -> "SceneSpec":
+        """Parse and validate: the JSON Schema (``scene_schema()``), then what a schema
+        cannot say. Every problem is a one-line ``SmartxError`` naming ``source`` and the field."""
         try:
             data = json.loads(text)
         except json.JSONDecodeError as e:
             raise SmartxError(f"{source}: not valid JSON ({e.msg} at line {e.lineno})") from None
+        except RecursionError:
+            raise SmartxError(f"{source}: not a scene (JSON nested too deeply)") from None
         if not isinstance(data, dict):
             raise SmartxError(f"{source}: expected a JSON object")
         version = data.get("schema_version")
-        if not isinstance(version, int):
-            raise SmartxError(f"{source}: missing field 'schema_version'")
-        if version > SCHEMA_VERSION:
+        if isinstance(version, int) and not isinstance(version, bool) and version > SCHEMA_VERSION:
             raise SmartxError(f"{source}: schema_version {version} is newer than this smartx reads ({SCHEMA_VERSION}); upgrade smartx")
+        _check_schema(data, source)
+        ws = Workspace(**data.get("workspace", {}))
+        _check_physics(data, ws, source)
         from .catalogue import class_by_name
 
-        try:
-            objects = tuple(
-                ObjectSpec(str(o["class_name"]), _vec(o["position"], 3), _vec(o["quaternion"], 4)) for o in data["objects"]
-            )
-            removed = tuple(RemovedObject(str(r["class_name"]), _vec(r["position"], 3), str(r["reason"])) for r in data.get("removed", []))
-            ws = Workspace(**data.get("workspace", {}))
-            spec = SceneSpec(
-                objects=objects,
-                workspace=ws,
-                level=str(data.get("level", "custom")),
-                seed=data.get("seed"),
-                object_set=str(data.get("object_set", "proxy")),
-                backend=str(data.get("backend", "pybullet")),
-                generator=dict(data.get("generator", {})),
-                removed=removed,
-                schema_version=version,
-            )
-        except (KeyError, TypeError, ValueError) as e:
-            raise SmartxError(f"{source}: malformed scene ({type(e).__name__}: {e})") from None
-        for o in objects:
+        for i, o in enumerate(data["objects"]):
             try:
-                class_by_name(o.class_name)
+                class_by_name(o["class_name"])
             except SmartxError as e:
-                raise SmartxError(f"{source}: {e}") from None
-        return spec
+                raise SmartxError(f"{source}: objects[{i}].class_name: {e}") from None
+        return SceneSpec(
+            objects=tuple(ObjectSpec(o["class_name"], _vec(o["position"], 3), _vec(o["quaternion"], 4)) for o in data["objects"]),
+            workspace=ws,
+            level=data.get("level", "custom"),
+            seed=data.get("seed"),
+            object_set=data.get("object_set", "proxy"),
+            backend=data.get("backend", "pybullet"),
+            generator=dict(data.get("generator", {})),
+            removed=tuple(RemovedObject(r["class_name"], _vec(r["position"], 3), r["reason"]) for r in data.get("removed", [])),
+            schema_version=data["schema_version"],
+        )
 
     @staticmethod
     def load(path: str | Path) -> "SceneSpec":
         path = Path(path)
-        if not path.is_file():
+        if not path.exists():
             raise SmartxError(f"scene file {path} does not exist")
-        return SceneSpec.from_json(path.read_text(), source=str(path))
+        if not path.is_file():
+            raise SmartxError(f"scene file {path} is not a file")
+        try:
+            if path.stat().st_size > MAX_SCENE_BYTES:
+                raise SmartxError(f"{path}: {path.stat().st_size} bytes is too large for a scene file (at most {MAX_SCENE_BYTES})")
+            text = path.read_bytes().decode("utf-8")
+        except UnicodeDecodeError:
+            raise SmartxError(f"{path}: not a scene file (not UTF-8 text)") from None
+        except OSError as e:
+            raise SmartxError(f"{path}: cannot be read ({e.strerror})") from None
+        return SceneSpec.from_json(text, source=str(path))
+
+
+MAX_OBJECTS = 50  # the schema's objects.maxItems; the densest level has 20
+MAX_SCENE_BYTES = 16 * 2**20  # a 50-object scene is ~10 kB
+MAX_HEIGHT = 2.0  # metres above the table: higher is no settled clutter
+QUATERNION_TOLERANCE = 1e-3  # |q| - 1: files round each component to 1e-7
+
+
+def scene_schema() -> dict[str, Any]:
+    """The SceneSpec format as a JSON Schema (draft 2020-12), shipped in the package."""
+    from importlib.resources import files
+
+    return json.loads(files("smartx").joinpath("scene.schema.json").read_text())
+
+
+@cache
+def _validator():
+    from jsonschema import Draft202012Validator
+
+    schema = scene_schema()
+    Draft202012Validator.check_schema(schema)
+    return Draft202012Validator(schema)
+
+
+def _field(path) -> str:
+    out = ""
+    for part in path:
+        out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
+    return out or "(top level)"
+
+
+def _check_schema(data: dict, source: str) -> None:
+    from jsonschema.exceptions import best_match
+
+    error = best_match(_validator().iter_errors(data))
+    if error is None:
+        return
+    message = error.message
+    if error.validator == "additionalProperties":  # name the field rather than quote the rule
+        allowed = set(error.schema.get("properties", {}))
+        unknown = sorted(k for k in error.instance if k not in allowed)
+        message = f"unknown field{'s' if len(unknown) > 1 else ''} {', '.join(map(repr, unknown))} (known: {', '.join(sorted(allowed))})"
+    elif error.validator in ("minItems", "maxItems") and list(error.absolute_path) == ["objects"]:
+        message = f"{len(error.instance)} objects; a scene holds 1 to {MAX_OBJECTS}"
+    raise SmartxError(f"{source}: {_field(error.absolute_path)}: {message[:300]}")
+
+
+def _check_physics(data: dict, ws: Workspace, source: str) -> None:
+    """What the schema cannot say: finite numbers (JSON readers accept NaN and Infinity),
+    unit quaternions, objects on the table and not above it."""
+    for name in ("size_x", "size_y"):
+        if not math.isfinite(getattr(ws, name)):
+            raise SmartxError(f"{source}: workspace.{name}: must be finite, got {getattr(ws, name)}")
+    for group in ("objects", "removed"):
+        for i, o in enumerate(data.get(group, [])):
+            where = f"{source}: {group}[{i}]"
+            for key in ("position", "quaternion") if group == "objects" else ("position",):
+                if not all(math.isfinite(v) for v in o[key]):
+                    raise SmartxError(f"{where}.{key}: must be finite numbers, got {o[key]}")
+            if group == "removed":
+                continue
+            norm = math.sqrt(sum(v * v for v in o["quaternion"]))
+            if abs(norm - 1.0) > QUATERNION_TOLERANCE:
+                raise SmartxError(f"{where}.quaternion: must have unit length (x, y, z, w), got length {norm:.6g}")
+            x, y, z = o["position"]
+            if not ws.contains(x, y, z) or z > MAX_HEIGHT:
+                raise SmartxError(
+                    f"{where}.position: ({x:g}, {y:g}, {z:g}) is off the table "
+                    f"(|x| <= {ws.size_x / 2:g}, |y| <= {ws.size_y / 2:g}, -0.05 < z <= {MAX_HEIGHT:g})"
+                )
 
 
 def _vec(value: Any, n: int) -> tuple[float, ...]:

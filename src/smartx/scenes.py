@@ -83,6 +83,8 @@ def generate_scene(scene: Scene, level: str, seed: int, settings: GeneratorSetti
     """Build one clutter in ``scene`` and return its settled SceneSpec."""
     if level not in LEVELS:
         raise SmartxError(f"unknown level {level!r}; choose from {', '.join(LEVELS)}")
+    if seed < 0:
+        raise SmartxError(f"a scene seed must be non-negative, got {seed}")
     rng = np.random.default_rng(seed)
     n = LEVELS[level]
     base = SceneSpec(
@@ -190,6 +192,10 @@ def generate_scenes(
         raise SmartxError(f"unknown level {level!r}; choose from {', '.join(LEVELS)}")
     if count < 1:
         raise SmartxError(f"--count must be at least 1, got {count}")
+    from .checks import check_output_dir, check_seed
+
+    check_seed(seed)
+    check_output_dir(out)
     paths = []
     for i in range(count):
         path = Path(out) / f"scene_{i:04d}.json"
