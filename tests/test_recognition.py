@@ -93,9 +93,9 @@ def test_same_class_neighbours_stay_two(gap):
     assert sorted(o.members for o in rec.objects) == [((0, 0), (1, 0)), ((0, 1), (1, 1))]
 
 
-def test_different_classes_never_merge():
+def test_paper_rule_never_merges_different_classes():
     f = box_faces(0.0, 0.0, 0.08, 0.06, 0.05)
-    rec = merge([part(f["top"], "sugar_box", 0), part(f["top"], "pudding_box", 1)], CFG)
+    rec = merge([part(f["top"], "sugar_box", 0), part(f["top"], "pudding_box", 1)], RecognitionConfig(fusion="paper"))
     assert rec.counts == {"pudding_box": 1, "sugar_box": 1}
 
 

@@ -2,23 +2,33 @@
 
 Every instance of every view becomes a point-cloud partition (its eroded mask lifted with
 that view's depth, minus the table and whatever lies outside the workspace, voxel
-down-sampled). Partitions merge into objects iteratively (paper eq. 1): two objects
-merge when their predicted classes agree and their Chamfer distance is below ``h``; the
-merged object is compared again until no object grows. The result is a count per class.
+down-sampled). Partitions merge into objects iteratively until no object grows; the
+result is a count per class. Two fusion rules (``RecognitionConfig.fusion``):
+
+- ``"paper"`` (eq. 1): two objects merge when their predicted classes agree and their
+  Chamfer distance is below ``h``. One object that two views label differently, or that
+  one view splits in two, is counted twice.
+- ``"v2"`` (the default): partitions associate by geometry alone (Chamfer below ``h``,
+  closest pairs first), with two guards against joining touching objects: the merged
+  points must fit the voted class's size (``catalogue`` extents), and two partitions of
+  one view join only when they carry the same label (a split mask, not two objects).
+  Each fused object takes the class of its views' score-weighted class distributions
+  (kept as ``RecognisedObject.class_probs``); an object that a single view saw with a
+  low score is not counted (``Recognition.unconfirmed``).
 
 Only the segmenter's output and the depth images are used, never ``View.seg``.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import ClassVar, Sequence
 
 import cv2
 import numpy as np
 from scipy.spatial import cKDTree
 
-from .catalogue import class_by_index
+from .catalogue import NUM_CLASSES, class_by_index
 from .errors import SmartxError
 from .scene import View, Workspace
 from .segmentation.base import SCORE_THRESHOLD, Instances
@@ -28,6 +38,11 @@ MERGE_H_HELP = (
     "Chamfer distance is below h; Chamfer = the smaller of the two directed mean nearest-neighbour "
     "distances (mean over A of the distance to the nearest point of B, and B to A), unsquared"
 )
+
+
+FUSIONS = ("v2", "paper")
+DEFAULT_FUSION = "v2"
+VOTES = ("sum", "log")
 
 
 @dataclass(frozen=True)
@@ -57,7 +72,14 @@ class RecognitionConfig:
     min_points: int = 10  # voxels; fewer is a sliver or a false detection
     min_score: float = SCORE_THRESHOLD  # the paper's 0.35; a no-op when the segmenter already applied it
     max_query: int | None = 256  # points per directed query (strided subset); None: all
+    v2_max_query: int | None = 128  # the same for v2, which compares every nearby pair, not only same-class ones
     max_rounds: int = 100
+    fusion: str = "v2"  # v2 | paper (see the module docstring)
+    vote: str = "sum"  # v2's class vote: sum (score-weighted probabilities) | log (score-weighted log-probabilities)
+    size_tolerance: float = 1.25  # v2: each sorted extent of a fused object may exceed its class's by this factor ...
+    size_margin: float = 0.015  # ... plus this many metres (partial views, bled masks, tilted poses)
+    min_single_score: float = 0.4  # v2: an object seen by one view only counts from this score up
+    cross_h: float = 0.08  # v2: metres; objects of different classes join only if both directed distances are below this
 
     HELP: ClassVar[dict[str, str]] = {
         "h": MERGE_H_HELP,
@@ -66,6 +88,7 @@ class RecognitionConfig:
         "table_z": "points lower than this (metres above the table top) are dropped as table",
         "min_points": "partitions with fewer voxels than this after filtering are dropped",
         "min_score": "instances scoring below this are ignored",
+        "fusion": "how partitions become objects: v2 (geometry first, then a class vote; the default) or paper (eq. 1: same class and Chamfer < h)",
     }
 
     def __post_init__(self) -> None:
@@ -75,6 +98,12 @@ class RecognitionConfig:
             raise SmartxError(f"voxel size must be positive (metres), got {self.voxel}")
         if self.erode_px < 0 or self.min_points < 1:
             raise SmartxError("erode_px must be >= 0 and min_points >= 1")
+        if self.fusion not in FUSIONS:
+            raise SmartxError(f"unknown fusion {self.fusion!r}; use one of {', '.join(FUSIONS)}")
+        if self.vote not in VOTES:
+            raise SmartxError(f"unknown class vote {self.vote!r}; use one of {', '.join(VOTES)}")
+        if not (self.size_tolerance >= 1 and self.size_margin >= 0):
+            raise SmartxError("size_tolerance must be >= 1 and size_margin >= 0")
 
 
 @dataclass(frozen=True, eq=False)
@@ -100,6 +129,18 @@ class RecognisedObject:
     score: float  # the best detection score among its members
     members: tuple[tuple[int, int], ...]  # (view index, instance index) of each merged partition
     class_index: int = 0  # 1..27
+    class_probs: np.ndarray | None = None  # (28,) the fused class distribution (sums to 1)
+    labels: tuple[int, ...] = ()  # each member's own predicted class, in ``members`` order
+
+    @property
+    def views(self) -> int:
+        """Number of distinct views that saw it."""
+        return len({v for v, _ in self.members})
+
+    @property
+    def agreement(self) -> float:
+        """Fused probability of the voted class: 1 when every view agrees and is sure."""
+        return 1.0 if self.class_probs is None else float(self.class_probs[self.class_index])
 
 
 @dataclass(frozen=True, eq=False)
@@ -109,6 +150,7 @@ class Recognition:
     partitions: int = 0  # partitions that survived filtering, before merging
     dropped: int = 0  # instances dropped (low score, too few points on the table)
     rounds: int = 0  # merge iterations until nothing grew
+    unconfirmed: tuple[RecognisedObject, ...] = ()  # fused objects not counted: one view, low score (v2)
 
     @property
     def total(self) -> int:
@@ -124,6 +166,8 @@ class _Part:
     vec: np.ndarray  # score-weighted sum of class probability vectors
     score: float
     members: list[tuple[int, int]]
+    labels: list[int] = field(default_factory=list)  # each member's own label (v2's same-view guard)
+    logv: np.ndarray | None = None  # score-weighted sum of log class probabilities (v2, vote "log")
     lo: np.ndarray = field(init=False)
     hi: np.ndarray = field(init=False)
     _tree: cKDTree | None = field(default=None, init=False)
@@ -274,7 +318,7 @@ def lift_instances(
 
 def _merge(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[list[_Part], int]:
     """Paper eq. 1: merge same-class objects closer than h until no object grows."""
-    objs = [_Part(p.points, p.label, p.score * p.class_probs, p.score, [(p.view, p.index)]) for p in parts]
+    objs = [_Part(p.points, p.label, p.score * p.class_probs, p.score, [(p.view, p.index)], [p.label]) for p in parts]
     dirty = np.ones(len(objs), bool)
     rounds = 0
     h = config.h
@@ -318,30 +362,204 @@ def _merge(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[list[
                 new_objs.append(objs[members[0]])
                 new_dirty.append(False)
                 continue
-            group = [objs[k] for k in members]
-            pts = voxel_downsample(np.concatenate([g.points for g in group]), config.voxel)
-            vec = np.sum([g.vec for g in group], axis=0)
-            new_objs.append(
-                _Part(pts, group[0].cls, vec, max(g.score for g in group), sorted(m for g in group for m in g.members))
-            )
+            new_objs.append(_combine([objs[k] for k in members], config.voxel))
+            new_dirty.append(True)
+        objs, dirty = new_objs, np.array(new_dirty)
+    return objs, rounds
+
+
+def _class_extents() -> np.ndarray:
+    """(28, 3) each class's extents in metres, sorted longest first (row 0 unused)."""
+    global _EXTENTS
+    if _EXTENTS is None:
+        ext = np.zeros((NUM_CLASSES + 1, 3))
+        for c in range(1, NUM_CLASSES + 1):
+            ext[c] = sorted(class_by_index(c).extents, reverse=True)
+        _EXTENTS = ext
+    return _EXTENTS
+
+
+_EXTENTS: np.ndarray | None = None
+
+
+def extents(points: np.ndarray) -> np.ndarray:
+    """Robust extents of a point set, longest first: its 2-98 % spans along its principal
+    axes (a pose-free box, so a tilted object measures its own size). Percentiles,
+    because a bled mask edge lifts a few points onto the neighbour behind."""
+    if len(points) < 4:
+        return np.zeros(3)
+    x = points.astype(np.float64)
+    x = x - x.mean(axis=0)
+    _, vecs = np.linalg.eigh(x.T @ x)
+    lo, hi = np.percentile(x @ vecs, [2, 98], axis=0)
+    return np.sort(hi - lo)[::-1]
+
+
+def fits_class(points: np.ndarray, cls: int, config: RecognitionConfig) -> bool:
+    """Whether ``points`` can be one object of class ``cls``: every sorted extent within
+    the class's (sorted) one times the tolerance plus the margin."""
+    limit = _class_extents()[cls] * config.size_tolerance + config.size_margin
+    return bool(np.all(extents(points) <= limit))
+
+
+def _subset(points: np.ndarray, max_query: int | None) -> np.ndarray:
+    if max_query is not None and len(points) > max_query:
+        return points[:: -(-len(points) // max_query)]
+    return points
+
+
+def _association(a: "_Part", b: "_Part", config: RecognitionConfig) -> float:
+    """v2's association distance: the Chamfer distance when it is below h and, for two
+    objects whose classes differ, both directed distances are below ``cross_h`` (each
+    explains the other, not just the smaller one lying against the larger); else inf.
+    Box bounds (cheap lower bounds of each directed distance) settle most pairs unqueried."""
+    inf = float("inf")
+    qa, qb = _subset(a.points, config.max_query), _subset(b.points, config.max_query)
+    ba, bb = _box_bound(qa, b.lo, b.hi), _box_bound(qb, a.lo, a.hi)
+    if min(ba, bb) >= config.h:
+        return inf
+    if a.cls == b.cls:
+        best = inf
+        for bound, q, dst in sorted(((ba, qa, b), (bb, qb, a)), key=lambda t: (t[0], len(t[1]))):
+            if bound < min(best, config.h):
+                best = min(best, float(dst.tree.query(q, k=1)[0].mean()))
+        return best if best < config.h else inf
+    if max(ba, bb) >= config.cross_h:
+        return inf
+    d1 = float(b.tree.query(qa, k=1)[0].mean())
+    if d1 >= config.cross_h:
+        return inf
+    d2 = float(a.tree.query(qb, k=1)[0].mean())
+    d = min(d1, d2)
+    return d if d2 < config.cross_h and d < config.h else inf
+
+
+def _vote(vec: np.ndarray, logv: np.ndarray | None, vote: str) -> np.ndarray:
+    """The fused class distribution (28,) from summed score-weighted probabilities or
+    log-probabilities; background (column 0) is kept in it but never wins the vote."""
+    if vote == "log" and logv is not None:
+        z = np.exp(logv - logv.max())
+        return z / z.sum()
+    total = vec.sum()
+    return vec / total if total > 0 else np.full(len(vec), 1.0 / len(vec))
+
+
+def _voted(vec: np.ndarray, logv: np.ndarray | None, vote: str) -> int:
+    return 1 + int(np.argmax(_vote(vec, logv, vote)[1:]))
+
+
+def _joinable(a: "_Part", b: "_Part", config: RecognitionConfig) -> bool:
+    """v2's guard against joining two objects that merely touch: two partitions of one
+    view are two objects unless they look like one mask split in two (the segmenter gave
+    them the same label, and together they fit that class's size)."""
+    shared = {v for v, _ in a.members} & {v for v, _ in b.members}
+    if not shared:
+        return True
+    if len({lab for (v, _), lab in zip(a.members + b.members, a.labels + b.labels) if v in shared}) > 1:
+        return False
+    logv = None if a.logv is None or b.logv is None else a.logv + b.logv
+    return fits_class(np.concatenate([a.points, b.points]), _voted(a.vec + b.vec, logv, config.vote), config)
+
+
+def _combine(group: list["_Part"], voxel: float, vote: str | None = None) -> "_Part":
+    """One object from a group; its class is the first member's (paper: all agree) or,
+    with ``vote``, the group's voted class."""
+    pts = voxel_downsample(np.concatenate([g.points for g in group]), voxel)
+    vec = np.sum([g.vec for g in group], axis=0)
+    logv = None if any(g.logv is None for g in group) else np.sum([g.logv for g in group], axis=0)
+    members = [(m, lab) for g in group for m, lab in zip(g.members, g.labels)]
+    members.sort()
+    cls = group[0].cls if vote is None else _voted(vec, logv, vote)
+    return _Part(pts, cls, vec, max(g.score for g in group), [m for m, _ in members], [lab for _, lab in members], logv)
+
+
+def _merge_v2(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[list[_Part], int]:
+    """Class-agnostic association: closest pairs under h first, each join checked against
+    the guards on the two groups as they stand, until no object grows."""
+    eps = 1e-6
+    objs = [
+        _Part(p.points, p.label, p.score * p.class_probs, p.score, [(p.view, p.index)], [p.label], p.score * np.log(p.class_probs + eps))
+        for p in parts
+    ]
+    dirty = np.ones(len(objs), bool)
+    rounds = 0
+    h = config.h
+    cfg = replace(config, max_query=config.v2_max_query)
+    while dirty.any() and rounds < config.max_rounds and len(objs) > 1:
+        rounds += 1
+        n = len(objs)
+        lo = np.stack([o.lo for o in objs])
+        hi = np.stack([o.hi for o in objs])
+        gap = np.maximum(0.0, np.maximum(lo[:, None] - hi[None], lo[None] - hi[:, None]))
+        near = np.linalg.norm(gap, axis=2) < h
+        near &= dirty[:, None] | dirty[None]
+        ii, jj = np.nonzero(np.triu(near, 1))
+        pairs = []
+        for i, j in zip(ii.tolist(), jj.tolist()):
+            d = _association(objs[i], objs[j], cfg)
+            if d < h:
+                pairs.append((d, i, j))
+        pairs.sort()
+        parent = list(range(n))
+        state: dict[int, _Part] = {}  # root -> the group as it stands (members, labels, points, votes)
+
+        def root(x: int) -> int:
+            while parent[x] != x:
+                parent[x] = parent[parent[x]]
+                x = parent[x]
+            return x
+
+        merged_any = False
+        for _, i, j in pairs:
+            ri, rj = root(i), root(j)
+            if ri == rj:
+                continue
+            a, b = state.get(ri, objs[ri]), state.get(rj, objs[rj])
+            if not _joinable(a, b, config):
+                continue
+            keep, gone = min(ri, rj), max(ri, rj)
+            parent[gone] = keep
+            state[keep] = _Part(np.concatenate([a.points, b.points]), a.cls, a.vec + b.vec, max(a.score, b.score), a.members + b.members, a.labels + b.labels, None if a.logv is None or b.logv is None else a.logv + b.logv)
+            state.pop(gone, None)
+            merged_any = True
+        if not merged_any:
+            break
+        groups: dict[int, list[int]] = {}
+        for k in range(n):
+            groups.setdefault(root(k), []).append(k)
+        new_objs, new_dirty = [], []
+        for members in groups.values():
+            if len(members) == 1:
+                new_objs.append(objs[members[0]])
+                new_dirty.append(False)
+                continue
+            new_objs.append(_combine([objs[k] for k in members], config.voxel, config.vote))
             new_dirty.append(True)
         objs, dirty = new_objs, np.array(new_dirty)
     return objs, rounds
 
 
 def merge(partitions: Sequence[Partition], config: RecognitionConfig = RecognitionConfig(), dropped: int = 0) -> Recognition:
-    """Objects and counts per class from partitions (paper eq. 1, then a class vote)."""
-    objs, rounds = _merge(partitions, config)
-    recognised = []
+    """Objects and counts per class from partitions (``config.fusion``: v2 or paper eq. 1)."""
+    if config.fusion == "paper":
+        objs, rounds = _merge(partitions, config)
+    else:
+        objs, rounds = _merge_v2(partitions, config)
+    recognised, unconfirmed = [], []
     for o in objs:
-        # Score-weighted class vote over the members; background (column 0) never wins.
-        index = 1 + int(np.argmax(o.vec[1:]))
-        recognised.append(RecognisedObject(class_by_index(index).name, o.points, o.score, tuple(o.members), index))
+        # The fused class distribution; background (column 0) never wins the vote.
+        dist = _vote(o.vec, o.logv, config.vote if config.fusion == "v2" else "sum")
+        index = 1 + int(np.argmax(dist[1:]))
+        r = RecognisedObject(class_by_index(index).name, o.points, o.score, tuple(o.members), index, dist, tuple(o.labels))
+        # One view's weak detection is not enough evidence that an object is there (v2).
+        weak = config.fusion == "v2" and r.views == 1 and o.score < config.min_single_score
+        (unconfirmed if weak else recognised).append(r)
     recognised.sort(key=lambda r: (r.class_name, r.members))
+    unconfirmed.sort(key=lambda r: (r.class_name, r.members))
     counts: dict[str, int] = {}
     for r in recognised:
         counts[r.class_name] = counts.get(r.class_name, 0) + 1
-    return Recognition(tuple(recognised), dict(sorted(counts.items())), len(partitions), dropped, rounds)
+    return Recognition(tuple(recognised), dict(sorted(counts.items())), len(partitions), dropped, rounds, tuple(unconfirmed))
 
 
 def lift(
