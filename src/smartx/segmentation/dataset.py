@@ -474,7 +474,12 @@ def make_targets(ids: np.ndarray, classes: np.ndarray, crowd: np.ndarray, cfg: T
     }
 
 
-def augment(rgb: np.ndarray, ids: np.ndarray, rng: np.random.Generator, cfg: AugmentConfig = AugmentConfig()) -> tuple[np.ndarray, np.ndarray]:
+def augment(
+    rgb: np.ndarray, ids: np.ndarray, rng: np.random.Generator, cfg: AugmentConfig = AugmentConfig(), height: np.ndarray | None = None
+) -> tuple[np.ndarray, np.ndarray] | tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Zoom-crop, flips and colour jitter; a ``height`` channel gets the same geometry
+    (a pixel's height above the table does not change when the image is flipped or
+    cropped) and is returned third."""
     import cv2
 
     h, w = ids.shape
@@ -484,10 +489,14 @@ def augment(rgb: np.ndarray, ids: np.ndarray, rng: np.random.Generator, cfg: Aug
         x0, y0 = int(rng.integers(0, w - cw + 1)), int(rng.integers(0, h - ch + 1))
         rgb = cv2.resize(rgb[y0 : y0 + ch, x0 : x0 + cw], (w, h), interpolation=cv2.INTER_LINEAR)
         ids = _sample_ids(ids[y0 : y0 + ch, x0 : x0 + cw], h, w)
+        if height is not None:
+            height = cv2.resize(np.ascontiguousarray(height[y0 : y0 + ch, x0 : x0 + cw]), (w, h), interpolation=cv2.INTER_LINEAR)
     if rng.random() < cfg.hflip:
         rgb, ids = rgb[:, ::-1], ids[:, ::-1]
+        height = None if height is None else height[:, ::-1]
     if rng.random() < cfg.vflip:
         rgb, ids = rgb[::-1], ids[::-1]
+        height = None if height is None else height[::-1]
     hsv = cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2HSV).astype(np.float32)
     hsv[..., 0] = (hsv[..., 0] + rng.uniform(-cfg.hue_deg, cfg.hue_deg) / 2) % 180  # OpenCV hue is 0..180
     hsv[..., 1] *= rng.uniform(1 - cfg.saturation, 1 + cfg.saturation)
@@ -497,7 +506,24 @@ def augment(rgb: np.ndarray, ids: np.ndarray, rng: np.random.Generator, cfg: Aug
     rgb = rgb * rng.uniform(1 - cfg.brightness, 1 + cfg.brightness)
     if cfg.noise:
         rgb = rgb + rng.normal(0, rng.uniform(0, cfg.noise), rgb.shape)
-    return np.clip(rgb, 0, 255).astype(np.uint8), np.ascontiguousarray(ids)
+    out = np.clip(rgb, 0, 255).astype(np.uint8), np.ascontiguousarray(ids)
+    return out if height is None else (*out, np.ascontiguousarray(height))
+
+
+def read_height(root: Path, image: dict[str, Any]) -> np.ndarray:
+    """The height channel of a dataset view (its depth PNG, intrinsics and pose)."""
+    import cv2
+
+    from .lite import height_channel
+
+    if not image.get("depth_file"):
+        raise SmartxError(f"image {image.get('file_name')} has no depth_file: an RGB-D model needs depth")
+    path = resolve_inside(root, image["depth_file"], "image depth_file")
+    png = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
+    if png is None:
+        raise SmartxError(f"cannot read depth image {path}")
+    fx, fy, cx, cy = image["intrinsics"]
+    return height_channel(decode_depth(png), fx, fy, cx, cy, np.asarray(image["T_world_cam"], np.float64))
 
 
 class SegDataset:
@@ -514,6 +540,7 @@ class SegDataset:
         augment_config: AugmentConfig | None = None,
         seed: int = 0,
         progress: bool = False,
+        depth: bool = False,
     ):
         import cv2
 
@@ -530,6 +557,8 @@ class SegDataset:
         self.images = [im for coco, _ in loaded for im in coco["images"]]
         self.rgb = np.zeros((len(self.images), h, w, 3), np.uint8)
         self.ids = np.zeros((len(self.images), h, w), np.int16)
+        # float16: 0.001 of a unit (0.1 mm) near the table, half the memory of float32
+        self.height = np.zeros((len(self.images), h, w), np.float16) if depth else None
         self.classes: list[np.ndarray] = []
         self.crowd: list[np.ndarray] = []
         bar = _progress() if progress else None
@@ -544,6 +573,8 @@ class SegDataset:
                     anns = by_image[im["id"]]
                     self.rgb[i] = cv2.resize(read_rgb(root, im), (w, h), interpolation=cv2.INTER_AREA)
                     self.ids[i] = _sample_ids(id_map(im, anns), h, w)
+                    if self.height is not None:
+                        self.height[i] = cv2.resize(read_height(root, im), (w, h), interpolation=cv2.INTER_AREA)
                     cls = np.array([a["category_id"] for a in anns], np.int64)
                     if len(cls) and (cls.min() < 1 or cls.max() > NUM_CLASSES):
                         raise SmartxError(f"{path}: category ids must be 1..{NUM_CLASSES}")
@@ -567,14 +598,20 @@ class SegDataset:
         import torch
 
         rgb, ids = self.rgb[i], self.ids[i].astype(np.int64)
+        height = None if self.height is None else self.height[i].astype(np.float32)
         if self.augment_config is not None:
             rng = np.random.default_rng(np.random.SeedSequence([self.seed, self.epoch, i]))
-            rgb, ids = augment(rgb, ids, rng, self.augment_config)
+            if height is None:
+                rgb, ids = augment(rgb, ids, rng, self.augment_config)
+            else:
+                rgb, ids, height = augment(rgb, ids, rng, self.augment_config, height)
         s = self.target.stride
         ids = _sample_ids(ids, ids.shape[0] // s, ids.shape[1] // s) if s > 1 else ids
         t = make_targets(ids, self.classes[i], self.crowd[i], self.target)
         sample = {k: torch.from_numpy(np.ascontiguousarray(v)) for k, v in t.items()}
         sample["image"] = torch.from_numpy(np.ascontiguousarray(rgb)).permute(2, 0, 1)
+        if height is not None:
+            sample["height"] = torch.from_numpy(height)[None]
         return sample
 
     def class_pixel_counts(self) -> np.ndarray:

@@ -10,7 +10,12 @@ encoder-decoder then predicts, at half the input resolution (192x144 by default)
 
 Instances come from grouping: heatmap peaks (max-pool NMS) are the centres, every
 foreground pixel votes for the centre its offset points to. Masks are returned at the
-view's full size. ``UNetSegmenter`` reads only ``view.rgb``.
+view's full size. ``UNetSegmenter`` reads ``view.rgb``, and for an RGB-D model also the
+view's depth and camera (the height of every pixel above the table).
+
+Two architectures share the heads, the grouping and the checkpoint format: this
+module's from-scratch U-Net (``unet-panoptic-v1``) and an EfficientNet-Lite0 encoder
+with a light decoder (``lite0-panoptic-v2``, ``lite.py``).
 """
 
 from __future__ import annotations
@@ -31,7 +36,8 @@ from ..scene import Observation
 from .base import SCORE_THRESHOLD, Instances, mask_boxes, mask_nms
 
 FORMAT_VERSION = 1
-ARCHITECTURE = "unet-panoptic-v1"
+ARCHITECTURES = {"unet": "unet-panoptic-v1", "lite0": "lite0-panoptic-v2"}  # encoder -> checkpoint name
+ARCHITECTURE = ARCHITECTURES["unet"]
 OFFSET_SCALE = 16.0  # offsets are predicted in units of 16 input pixels: keeps targets ~O(1)
 MEAN = (0.485, 0.456, 0.406)
 STD = (0.229, 0.224, 0.225)
@@ -42,15 +48,31 @@ class ModelConfig:
     widths: tuple[int, ...] = (16, 32, 64, 128, 192)  # channels per level, strides stem * 1, 2, 4, 8, 16
     input_width: int = 384
     input_height: int = 288
-    stem: int = 2  # pixel-unshuffle factor; outputs are at input size / stem
+    stem: int = 2  # pixel-unshuffle factor (unet); outputs are at input size / stem for both
     num_classes: int = NUM_CLASSES + 1
+    encoder: str = "unet"  # unet (from scratch) | lite0 (EfficientNet-Lite0)
+    depth: bool = False  # a 4th input channel: height above the table
 
     @property
     def output_size(self) -> tuple[int, int]:
         return (self.input_width // self.stem, self.input_height // self.stem)
 
+    @property
+    def in_channels(self) -> int:
+        return 4 if self.depth else 3
+
+    @property
+    def architecture(self) -> str:
+        return ARCHITECTURES[self.encoder]
+
     def __post_init__(self) -> None:
-        f = self.stem * 2 ** (len(self.widths) - 1)
+        if self.encoder not in ARCHITECTURES:
+            raise SmartxError(f"--encoder must be one of {', '.join(ARCHITECTURES)}, got {self.encoder!r}")
+        if self.encoder == "lite0" and self.stem != 2:
+            raise SmartxError("the lite0 decoder ends at stride 2: stem must be 2")
+        if self.encoder == "unet" and self.depth:
+            raise SmartxError("depth input is built for --encoder lite0 only")
+        f = 32 if self.encoder == "lite0" else self.stem * 2 ** (len(self.widths) - 1)
         if self.input_width % f or self.input_height % f:
             raise SmartxError(f"input size {self.input_width}x{self.input_height} must be divisible by {f}")
 
@@ -121,12 +143,23 @@ class PanopticUNet(nn.Module):
         return {"semantic": self.sem_head(x), "center": inst[:, :1], "offset": inst[:, 1:]}
 
 
-def fuse_for_inference(model: PanopticUNet) -> PanopticUNet:
+def build_model(config: ModelConfig) -> nn.Module:
+    """The network a config describes (randomly initialised)."""
+    if config.encoder == "lite0":
+        from .lite import LitePanoptic
+
+        return LitePanoptic(config)
+    return PanopticUNet(config)
+
+
+def fuse_for_inference(model: nn.Module) -> nn.Module:
     """Fold every BatchNorm into the convolution before it (eval only): same outputs,
-    about a fifth less forward time on a CPU."""
+    about a fifth less forward time on a CPU. (The lite0 encoder's blocks keep theirs.)"""
     from torch.nn.utils.fusion import fuse_conv_bn_eval
 
     model.eval()
+    if not isinstance(model, PanopticUNet):
+        return model
     for blocks in (model.enc, model.dec):
         for i, seq in enumerate(blocks):
             layers = list(seq)
@@ -147,13 +180,15 @@ def count_parameters(model: nn.Module) -> int:
     return sum(p.numel() for p in model.parameters())
 
 
-def normalise(rgb: torch.Tensor) -> torch.Tensor:
-    """uint8 (B, 3, H, W) or float in [0, 1] -> the network's input normalisation."""
+def normalise(rgb: torch.Tensor, height: torch.Tensor | None = None) -> torch.Tensor:
+    """uint8 (B, 3, H, W) or float in [0, 1] -> the network's input normalisation; with
+    ``height`` (B, 1, H, W, already in the height channel's units) appended as channel 4."""
     if rgb.dtype == torch.uint8:
         rgb = rgb.float() / 255.0
     mean = torch.tensor(MEAN, dtype=rgb.dtype, device=rgb.device).view(1, 3, 1, 1)
     std = torch.tensor(STD, dtype=rgb.dtype, device=rgb.device).view(1, 3, 1, 1)
-    return (rgb - mean) / std
+    x = (rgb - mean) / std
+    return x if height is None else torch.cat([x, height.to(x.dtype)], dim=1)
 
 
 # ---------------------------------------------------------------- checkpoints
@@ -163,8 +198,8 @@ def make_checkpoint(model: PanopticUNet, metadata: dict[str, Any], extra: dict[s
     c = model.config
     ckpt = {
         "format_version": FORMAT_VERSION,
-        "architecture": ARCHITECTURE,
-        "hyper_params": {"widths": list(c.widths), "stem": c.stem, "offset_scale": OFFSET_SCALE, "mean": MEAN, "std": STD},
+        "architecture": c.architecture,
+        "hyper_params": {"widths": list(c.widths), "stem": c.stem, "offset_scale": OFFSET_SCALE, "mean": MEAN, "std": STD, "encoder": c.encoder, "depth": c.depth},
         "class_names": ["background", *class_names()],
         "input_size": [c.input_width, c.input_height],
         "state_dict": {k: v.detach().cpu() for k, v in model.state_dict().items()},
@@ -209,8 +244,8 @@ def read_checkpoint(path: str | Path) -> dict[str, Any]:
         raise SmartxError(f"checkpoint {path} is not a smartx segmenter checkpoint (no format_version)")
     if ckpt["format_version"] != FORMAT_VERSION:
         raise SmartxError(f"checkpoint {path} has format version {ckpt['format_version']}; this smartx reads version {FORMAT_VERSION}")
-    if ckpt.get("architecture") != ARCHITECTURE:
-        raise SmartxError(f"checkpoint {path} is architecture {ckpt.get('architecture')!r}; this smartx builds {ARCHITECTURE!r}")
+    if ckpt.get("architecture") not in ARCHITECTURES.values():
+        raise SmartxError(f"checkpoint {path} is architecture {ckpt.get('architecture')!r}; this smartx builds {' or '.join(map(repr, ARCHITECTURES.values()))}")
     names = list(ckpt.get("class_names", []))
     expected = ["background", *class_names()]
     if len(names) != len(expected):
@@ -224,10 +259,11 @@ def model_from_checkpoint(ckpt: dict[str, Any], source: str = "checkpoint") -> P
     hp = ckpt.get("hyper_params", {})
     w, h = ckpt.get("input_size", (384, 288))
     try:
-        config = ModelConfig(widths=tuple(hp["widths"]), input_width=int(w), input_height=int(h), stem=int(hp["stem"]))
+        encoder = {v: k for k, v in ARCHITECTURES.items()}[ckpt["architecture"]]
+        config = ModelConfig(widths=tuple(hp["widths"]), input_width=int(w), input_height=int(h), stem=int(hp["stem"]), encoder=encoder, depth=bool(hp.get("depth", False)))
     except (KeyError, TypeError, ValueError) as e:
         raise SmartxError(f"{source}: malformed hyper-parameters ({type(e).__name__}: {e})") from None
-    model = PanopticUNet(config)
+    model = build_model(config)
     try:
         model.load_state_dict(ckpt["state_dict"])
     except (RuntimeError, KeyError) as e:
@@ -390,8 +426,14 @@ class UNetSegmenter:
         if rgb.shape[0] < 16 or rgb.shape[1] < 16:
             raise SmartxError(f"view {name}: rgb of {rgb.shape[1]}x{rgb.shape[0]} is too small")
 
+    @property
+    def uses_depth(self) -> bool:
+        return self.model.config.depth
+
     @torch.inference_mode()
-    def predict(self, rgbs: list[np.ndarray], names: list[str] | None = None) -> list[Instances]:
+    def predict(self, rgbs: list[np.ndarray], names: list[str] | None = None, heights: list[np.ndarray] | None = None) -> list[Instances]:
+        """Instances of each view; an RGB-D model also needs each view's ``heights``
+        (``lite.height_channel`` at the view's size)."""
         import cv2
 
         names = names or [str(i) for i in range(len(rgbs))]
@@ -399,9 +441,14 @@ class UNetSegmenter:
             self._check(rgb, n)
         if not rgbs:
             return []
+        if self.uses_depth and (heights is None or len(heights) != len(rgbs)):
+            raise SmartxError(f"{self.checkpoint} is an RGB-D model: every view needs its depth")
         w, h = self.input_size
         batch = np.stack([cv2.resize(r, (w, h), interpolation=cv2.INTER_AREA) for r in rgbs])
-        x = normalise(torch.from_numpy(batch).permute(0, 3, 1, 2).to(self.device))
+        height = None
+        if self.uses_depth:
+            height = torch.from_numpy(np.stack([cv2.resize(z, (w, h), interpolation=cv2.INTER_AREA) for z in heights]))[:, None].to(self.device)
+        x = normalise(torch.from_numpy(batch).permute(0, 3, 1, 2).to(self.device), height)
         x = x.contiguous(memory_format=torch.channels_last)
         with torch.autocast(self.device.type, dtype=torch.bfloat16, enabled=self.autocast):
             out = self.model(x)
@@ -411,14 +458,18 @@ class UNetSegmenter:
         return [instances_from_outputs(sem[i], cen[i], off[i], rgbs[i].shape[:2], self.post) for i in range(len(rgbs))]
 
     def segment(self, observation: Observation) -> list[Instances]:
-        return self.predict([v.rgb for v in observation.views], [v.name for v in observation.views])
+        views = observation.views
+        heights = [view_height(v) for v in views] if self.uses_depth else None
+        return self.predict([v.rgb for v in views], [v.name for v in views], heights)
 
     def describe(self) -> dict:
         meta = self.ckpt.get("metadata", {})
         return {
             "name": self.name,
             "uses_ground_truth": False,
-            "description": "U-Net with semantic, centre and offset heads (Panoptic-DeepLab grouping)",
+            "description": ("EfficientNet-Lite0 encoder, " if self.model.config.encoder == "lite0" else "U-Net ")
+            + ("on RGB-D, " if self.uses_depth else "")
+            + "with semantic, centre and offset heads (Panoptic-DeepLab grouping)",
             "checkpoint": self.checkpoint,
             "architecture": self.ckpt["architecture"],
             "format_version": self.ckpt["format_version"],
@@ -428,6 +479,14 @@ class UNetSegmenter:
             "device": str(self.device),
             "trained": {k: meta[k] for k in ("epochs", "train_seconds", "seed", "train_data") if k in meta},
         }
+
+
+def view_height(view) -> np.ndarray:
+    """The height channel of a view, from its depth and camera only."""
+    from .lite import height_channel
+
+    i = view.intrinsics
+    return height_channel(view.depth, i.fx, i.fy, i.cx, i.cy, view.T_world_cam)
 
 
 def _cpu_has_bf16() -> bool:

@@ -1,4 +1,5 @@
-"""Training the U-Net segmenter from scratch, on a CPU in under an hour.
+"""Training the segmenter: the U-Net from scratch, or the EfficientNet-Lite0 model from
+ImageNet weights (``init="imagenet"``), on RGB or RGB-D.
 
 Seeded end to end; AdamW with a one-cycle schedule (linear warm-up, cosine decay) over
 the epoch count or the ``minutes`` budget, whichever ends first; bf16 autocast and
@@ -42,6 +43,9 @@ class TrainConfig:
     input_height: int = 288
     stem: int = 2
     widths: tuple[int, ...] = (16, 32, 64, 128, 192)
+    encoder: str = "unet"  # unet | lite0 (model.ARCHITECTURES)
+    depth: bool = False  # RGB-D input (lite0 only)
+    init: str = "random"  # random | imagenet (lite0 only: the packaged ImageNet weights)
     center_weight: float = 1.0
     offset_weight: float = 1.0
     val_every: int = 1  # epochs
@@ -57,6 +61,15 @@ class TrainConfig:
             raise SmartxError(f"--batch-size must be at least 1, got {self.batch_size}")
         if not self.lr > 0:
             raise SmartxError(f"--lr must be positive, got {self.lr}")
+        if self.init not in ("random", "imagenet"):
+            raise SmartxError(f"--init must be random or imagenet, got {self.init!r}")
+        if self.init == "imagenet" and self.encoder != "lite0":
+            raise SmartxError("--init imagenet needs --encoder lite0 (ImageNet weights exist for that encoder only)")
+
+    def model_config(self):
+        from .model import ModelConfig
+
+        return ModelConfig(self.widths, self.input_width, self.input_height, self.stem, encoder=self.encoder, depth=self.depth)
 
 
 def schedule(progress: float, lr: float, warmup: float) -> float:
@@ -152,7 +165,7 @@ def train(
 
     from .dataset import AugmentConfig, SegDataset, TargetConfig, load_coco
     from .evaluate import evaluate_segmenter
-    from .model import ModelConfig, PanopticUNet, UNetSegmenter, count_parameters, make_checkpoint, normalise, read_checkpoint, save_checkpoint
+    from .model import UNetSegmenter, build_model, count_parameters, make_checkpoint, normalise, read_checkpoint, save_checkpoint
 
     if config.device.startswith("cuda") and not torch.cuda.is_available():
         raise SmartxError("--device cuda asked for, but torch sees no CUDA device")
@@ -166,12 +179,21 @@ def train(
         load_coco(val)  # fail now, not after the first epoch
 
     torch.manual_seed(config.seed)
+    model_config = config.model_config()  # bad encoder/depth combinations fail before loading data
+    weights = None
+    if config.init == "imagenet" and not resume:
+        from .lite import imagenet_weights_path
+
+        weights = imagenet_weights_path()
     target = TargetConfig(config.input_width, config.input_height, stride=config.stem)
-    train_set = SegDataset(data, target, AugmentConfig(), seed=config.seed, progress=progress)
+    train_set = SegDataset(data, target, AugmentConfig(), seed=config.seed, progress=progress, depth=config.depth)
     if len(train_set) < config.batch_size:
         raise SmartxError(f"{data} has {len(train_set)} images, fewer than one batch of {config.batch_size}")
     device = torch.device(config.device)
-    model = PanopticUNet(ModelConfig(config.widths, config.input_width, config.input_height, config.stem)).to(device)
+    model = build_model(model_config)
+    if weights is not None:
+        model.load_imagenet(weights)
+    model = model.to(device)
     model = model.to(memory_format=torch.channels_last)
     opt = torch.optim.AdamW(model.parameters(), lr=config.lr, weight_decay=config.weight_decay)
     use_bf16 = device.type == "cuda" or _native_bf16()
@@ -181,6 +203,9 @@ def train(
         old = read_checkpoint(ckpt_path)  # data only: a crafted checkpoint.pt runs nothing (#18)
         if not isinstance(old.get("optimizer"), dict) or not isinstance(old.get("train_state"), dict):
             raise SmartxError(f"--resume: {ckpt_path} has no optimiser state (a shipped best.pt?); resume needs the run's own checkpoint.pt")
+        made = old.get("metadata", {}).get("config", {})
+        if (made.get("encoder", "unet"), made.get("depth", False)) != (config.encoder, config.depth):
+            raise SmartxError(f"--resume: {ckpt_path} is encoder {made.get('encoder', 'unet')} with depth {made.get('depth', False)}; pass the same --encoder and --depth")
         try:
             model.load_state_dict(old["state_dict"])
             opt.load_state_dict(old["optimizer"])
@@ -253,7 +278,7 @@ def train(
                 for g in opt.param_groups:
                     g["lr"] = lr
                 batch = {k: v.to(device) for k, v in batch.items()}
-                x = normalise(batch["image"]).contiguous(memory_format=torch.channels_last)
+                x = normalise(batch["image"], batch.get("height")).contiguous(memory_format=torch.channels_last)
                 with torch.autocast(device.type, dtype=torch.bfloat16, enabled=use_bf16):
                     outputs = model(x)
                 parts = losses(outputs, batch, config)
