@@ -229,3 +229,149 @@ def test_evaluate_exits_1_when_an_episode_failed(tmp_path, monkeypatch):
     code, out, err = run_main(monkeypatch, *args)
     assert code == 1
     assert "1 episodes failed" in out and "simulated crash" in out and "rerun" in out
+
+
+# ---- 4. a torn last line ----------------------------------------------------------------
+
+
+def test_a_torn_last_line_is_healed_before_the_next_record(tmp_path):
+    from smartx.results import read_records
+
+    scenes = scenes_folder(tmp_path / "scenes")
+    whole = sweep(scenes, tmp_path / "ev")
+    results = tmp_path / "ev" / "results.jsonl"
+    text = results.read_bytes()
+    last = text.rstrip(b"\n").rfind(b"\n") + 1
+    results.write_bytes(text[: last + (len(text) - last) // 2])  # killed mid-write
+    again = sweep(scenes, tmp_path / "ev")
+    lines = results.read_bytes().splitlines()
+    assert all(json.loads(line) for line in lines) and results.read_bytes().endswith(b"\n")
+    assert len(lines) == 4 and sorted(r["key"] for r in again) == sorted(r["key"] for r in whole)
+    assert len(read_records(results)) == 4
+
+
+def test_a_whole_last_record_without_its_newline_is_kept(tmp_path):
+    from smartx.results import append_record, heal_tail, read_records
+
+    path = tmp_path / "results.jsonl"
+    append_record(path, {"key": "a", "status": "ok"})
+    path.write_bytes(path.read_bytes() + b'{"key": "b", "status": "ok"}')
+    assert heal_tail(path) and not heal_tail(path)
+    append_record(path, {"key": "c", "status": "ok"})
+    assert [r["key"] for r in read_records(path)] == ["a", "b", "c"]
+
+
+# ---- 5. one writer at a time; reports count each key once -------------------------------
+
+
+def test_a_second_writer_is_refused_and_writes_nothing(tmp_path, monkeypatch):
+    from smartx.results import SweepLock
+
+    scenes = scenes_folder(tmp_path / "scenes", n=1)
+    (tmp_path / "ev").mkdir()
+    with SweepLock(tmp_path / "ev"):  # another `smartx evaluate` holds the folder
+        args = ("evaluate", "--scenes", str(scenes), "--strategies", "none", "--cameras", "1", "--max-steps", "1", "--segmenter", "oracle", "--objects", "proxy", "--out", str(tmp_path / "ev"))
+        code, out, err = run_main(monkeypatch, *args)
+    assert code == 2 and "another smartx evaluate is writing to" in err, err
+    assert list((tmp_path / "ev").iterdir()) == []
+    code, out, err = run_main(monkeypatch, *args)  # the lock went with its holder
+    assert code == 0, err
+
+
+def test_duplicated_records_are_reported_once(tmp_path):
+    from smartx.evaluate import report_records
+    from smartx.results import read_records
+
+    scenes = scenes_folder(tmp_path / "scenes")
+    records = sweep(scenes, tmp_path / "ev")
+    results = tmp_path / "ev" / "results.jsonl"
+    results.write_bytes(results.read_bytes() * 2)  # what two unlocked writers used to leave
+    assert len(read_records(results)) == 8
+    reported, meta = report_records(tmp_path / "ev")
+    assert sorted(r["key"] for r in reported) == sorted(r["key"] for r in records)
+    assert meta["fingerprint"] == records[0]["fingerprint"]
+
+
+# ---- 6. Ctrl-C with workers -------------------------------------------------------------
+
+
+def test_ctrl_c_with_two_workers_stops_cleanly_keeps_finished_records_and_says_how_to_resume(tmp_path, monkeypatch):
+    import smartx.evaluate
+    from smartx.results import read_records
+
+    scenes = scenes_folder(tmp_path / "scenes")
+    real = smartx.evaluate.append_record
+
+    def then_ctrl_c(path, record):
+        real(path, record)
+        raise KeyboardInterrupt  # Ctrl-C right after the first episode is on record
+
+    monkeypatch.setattr(smartx.evaluate, "append_record", then_ctrl_c)
+    args = ("evaluate", "--scenes", str(scenes), "--strategies", "none,random", "--budgets", "1", "--cameras", "1", "--max-steps", "1", "--segmenter", "oracle", "--objects", "proxy", "--workers", "2", "--out", str(tmp_path / "ev"))
+    code, out, err = run_main(monkeypatch, *args)
+    assert code == 130, err
+    assert "rerun the same command to resume" in err and "Traceback" not in err and "AttributeError" not in err, err
+    assert len(read_records(tmp_path / "ev" / "results.jsonl")) == 1
+    monkeypatch.setattr(smartx.evaluate, "append_record", real)
+    code, out, err = run_main(monkeypatch, *args)
+    assert code == 0, err
+    assert len(read_records(tmp_path / "ev" / "results.jsonl")) == 4
+
+
+# ---- 8. paths ---------------------------------------------------------------------------
+
+
+def _scene_cmds(tmp_path, out):
+    scene = one_object_scene(tmp_path / "s.json")
+    return [
+        ("explore", str(scene), "--max-steps", "0", "--segmenter", "oracle", "--objects", "proxy", "--out", str(out)),
+        ("evaluate", "--scenes", str(tmp_path / "scenes"), "--strategies", "none", "--segmenter", "oracle", "--objects", "proxy", "--out", str(out)),
+        ("generate-scenes", "--level", "easy", "--count", "1", "--objects", "proxy", "--out", str(out)),
+        ("render", str(scene), "--objects", "proxy", "--out", str(out)),
+    ]
+
+
+def _listing(root):
+    return sorted(str(p.relative_to(root)) for p in root.rglob("*"))
+
+
+@pytest.mark.parametrize("case", ["out is a file", "out under a file", "read-only out", "cache is a file", "read-only cache"])
+def test_bad_output_paths_are_one_line_errors_and_nothing_is_written(tmp_path, monkeypatch, case):
+    scenes_folder(tmp_path / "scenes", n=1)
+    (tmp_path / "afile").write_text("x")
+    out = {"out is a file": tmp_path / "afile", "out under a file": tmp_path / "afile" / "sub"}.get(case, tmp_path / "out")
+    if case == "cache is a file":
+        monkeypatch.setenv("SMARTX_CACHE", str(tmp_path / "afile"))
+    readonly = {"read-only out": tmp_path / "ro", "read-only cache": tmp_path / "cache"}.get(case)
+    if readonly is not None:  # chmod does not stop root: say the folder is read-only the way the kernel would
+        readonly.mkdir()
+        out = out if case == "read-only cache" else readonly / "out"
+        if case == "read-only cache":
+            monkeypatch.setenv("SMARTX_CACHE", str(readonly))
+        real_access = os.access
+        monkeypatch.setattr(os, "access", lambda p, mode, **kw: False if str(p).startswith(str(readonly)) else real_access(p, mode, **kw))
+    commands = _scene_cmds(tmp_path, out)
+    before = _listing(tmp_path)
+    for args in commands:
+        code, stdout, err = run_main(monkeypatch, *args)
+        assert code == 2, (args, err)
+        assert err.startswith("error: ") and err.count("\n") == 1 and ("--out" in err or "SMARTX_CACHE" in err), (args, err)
+        assert _listing(tmp_path) == before, args
+
+
+@pytest.mark.parametrize("command", ["explore", "generate-scenes", "evaluate", "demo"])
+def test_a_negative_seed_is_refused(tmp_path, monkeypatch, command):
+    scene = one_object_scene(tmp_path / "s.json")
+    scenes_folder(tmp_path / "scenes", n=1)
+    args = {"explore": ("explore", str(scene)), "generate-scenes": ("generate-scenes",), "evaluate": ("evaluate", "--scenes", str(tmp_path / "scenes")), "demo": ("demo",)}[command]
+    before = _listing(tmp_path)
+    code, out, err = run_main(monkeypatch, *args, "--seed", "-1", "--objects", "proxy", "--out", str(tmp_path / "out"))
+    assert code == 2 and "--seed must be in" in err, err
+    assert _listing(tmp_path) == before
+
+
+def test_explore_with_an_unknown_backend_leaves_no_folder(tmp_path, monkeypatch):
+    scene = one_object_scene(tmp_path / "s.json")
+    code, out, err = run_main(monkeypatch, "explore", str(scene), "--backend", "foo", "--objects", "proxy", "--out", str(tmp_path / "run"))
+    assert code == 2 and "unknown backend 'foo'" in err
+    assert not (tmp_path / "run").exists()

@@ -374,7 +374,8 @@ def run_sweep(
                 f"{results} holds {others} records of another config (another seed, step cap, segmenter, backend... or an older smartx); "
                 "use another --out, or --allow-mixed to add this config's records beside them (a report covers one config)"
             )
-        heal_tail(results)  # a writer killed mid-line: the next record must not join its fragment
+        if heal_tail(results):  # a writer killed mid-line: the next record must not join its fragment
+            records = read_records(results)
         meta = {"fingerprint": fingerprint, "config": base.to_dict(), "plan": asdict(plan), "object_set": cat.object_set, "model": model, "smartx_version": __version__}
         write_atomic(out / "sweep.json", json.dumps(meta, indent=1, default=str) + "\n")
 

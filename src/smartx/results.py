@@ -43,8 +43,9 @@ def append_record(path: Path, record: dict[str, Any]) -> None:
 
 
 def heal_tail(path: Path) -> bool:
-    """Cut a last line that has no newline (a writer died mid-line), so the next append
-    starts a line of its own instead of joining the fragment. True when it cut."""
+    """Mend a last line that has no newline (a writer died mid-line), so the next append
+    starts a line of its own instead of joining the fragment: a whole record gets its
+    newline, a fragment is cut. True when it changed the file."""
     if not path.exists():
         return False
     with open(path, "rb+") as f:
@@ -64,7 +65,16 @@ def heal_tail(path: Path) -> bool:
                 start = begin + cut + 1
                 break
             end = begin
-        f.truncate(start)
+        f.seek(start)
+        try:
+            whole = "key" in json.loads(f.read())
+        except (json.JSONDecodeError, UnicodeDecodeError, TypeError):
+            whole = False
+        if whole:
+            f.seek(0, os.SEEK_END)
+            f.write(b"\n")
+        else:
+            f.truncate(start)
         f.flush()
         os.fsync(f.fileno())
     return True
