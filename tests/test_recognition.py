@@ -210,3 +210,38 @@ def test_table_low_scores_and_empty_views_are_dropped():
     assert rec.counts == {} and rec.objects == ()
     with pytest.raises(SmartxError):
         recognise([v], [])
+
+
+class _TrapView(View):
+    """A view whose ground-truth ids raise when anything reads them."""
+
+    def __getattribute__(self, name):
+        if name == "seg":
+            raise AssertionError("the recognition path read View.seg (ground truth)")
+        return super().__getattribute__(name)
+
+
+def _trapped(view: View) -> View:
+    v = View(view.name, view.rgb, view.depth, view.seg, view.intrinsics, view.T_world_cam)
+    object.__setattr__(v, "__class__", _TrapView)
+    return v
+
+
+@pytest.mark.parametrize("fusion", ["v2", "paper"])
+def test_recognition_and_uncertainty_never_touch_view_seg(fusion):
+    from smartx.breakdown import recognition_breakdown
+    from smartx.uncertainty import uncertainty_map
+
+    boxes = [(-0.03, 0.0, 0.05, 0.094, 0.035), (0.025, 0.0, 0.05, 0.094, 0.035), (0.0, 0.11, 0.13, 0.12, 0.04)]
+    views = raycast(boxes, 160, 120)
+    inst = oracle_instances(views, ["sugar_box", "sugar_box", "pudding_box"])
+    trapped = [_trapped(v) for v in views]
+    with pytest.raises(AssertionError, match="View.seg"):
+        trapped[0].seg  # the trap works
+    rec = recognise(trapped, inst, RecognitionConfig(fusion=fusion, erode_px=1))
+    assert rec.counts == {"pudding_box": 1, "sugar_box": 2}
+    uncertainty_map(trapped, inst, recognition=rec)
+    # Scoring reads the ids, so it refuses the trapped views and works on the real ones.
+    with pytest.raises(AssertionError, match="View.seg"):
+        recognition_breakdown(rec, trapped, inst, {0: "sugar_box", 1: "sugar_box", 2: "pudding_box"})
+    assert recognition_breakdown(rec, views, inst, {0: "sugar_box", 1: "sugar_box", 2: "pudding_box"}).counts["correct"] == 3

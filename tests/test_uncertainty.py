@@ -206,3 +206,36 @@ def test_box_mean_and_best_square():
     assert box_mean(corner, 4)[0, 0] == pytest.approx(1.0)
     assert best_square(a, 4) == (10, 20, 14, 24)
     assert box_mean(np.ones((7, 9), np.float32), 12) == pytest.approx(np.ones((7, 9)))
+
+
+def test_views_that_disagree_fuse_into_one_object_and_stay_uncertain():
+    # Two views see the same slab; one calls it class 3, the other class 5. Fusion v2
+    # counts one object with a split vote; U_obj still marks its cells with 2 classes.
+    from smartx.recognition import RecognitionConfig, recognise
+
+    a, b = overhead_view(name="a"), overhead_view(name="b")
+    three = instances(120, 160, [{"box": (40, 30, 100, 90), "probs": onehot(3, 0.8), "score": 0.9}])
+    five = instances(120, 160, [{"box": (40, 30, 100, 90), "probs": onehot(5, 0.8), "score": 0.7}])
+    rec = recognise([a, b], [three, five])
+    assert rec.total == 1 and rec.objects[0].class_index == 3 and rec.objects[0].agreement < 0.6
+    assert recognise([a, b], [three, five], RecognitionConfig(fusion="paper")).total == 2
+    um = uncertainty_map([a, b], [three, five], GRID, recognition=rec)
+    assert um.obj[pixel_cell(a, 70, 60)] == 2
+    agree = uncertainty_map([a, b], [three, three], GRID, recognition=recognise([a, b], [three, three]))
+    assert agree.obj[pixel_cell(a, 70, 60)] == 1
+
+
+def test_an_object_one_weak_view_saw_adds_a_hypothesis():
+    from smartx.recognition import recognise
+
+    a, b = overhead_view(name="a"), overhead_view(name="b")
+    weak = instances(120, 160, [{"box": (40, 30, 100, 90), "probs": onehot(3, 0.8), "score": 0.38}])
+    none = Instances.empty(120, 160)
+    rec = recognise([a, b], [weak, none])
+    assert rec.total == 0 and len(rec.unconfirmed) == 1  # not counted on one weak view
+    plain = uncertainty_map([a, b], [weak, none], GRID)
+    um = uncertainty_map([a, b], [weak, none], GRID, recognition=rec)
+    cell = pixel_cell(a, 70, 60)
+    assert plain.obj[cell] == 1 and um.obj[cell] == 2
+    assert um.total[cell] == pytest.approx(plain.total[cell] + um.lam)
+    assert um.obj[pixel_cell(a, 140, 110)] == plain.obj[pixel_cell(a, 140, 110)] == 0  # nothing elsewhere

@@ -144,6 +144,11 @@ def recognition_breakdown(recognition, views: Sequence[View], instances_per_view
     return breakdown(objs, member_pixels(views, instances_per_view), truth)
 
 
+def truth_objects(scene, workspace=None) -> dict[int, str]:
+    """True object id -> class name of the objects on the table now (GROUND TRUTH)."""
+    return {s.id: s.class_name for s in scene.object_states() if workspace is None or workspace.contains(*s.position)}
+
+
 def add_counts(a: Mapping[str, int] | None, b: Mapping[str, int] | None) -> dict[str, int]:
     """Kind-wise sum of two breakdown count dicts (None: nothing)."""
     out = {kind: 0 for kind in KINDS}

@@ -37,6 +37,8 @@ class EpisodeConfig:
     backend_config: BackendConfig = BackendConfig()
     rig: RigConfig = RigConfig()
     merge_h: float | None = None  # None = recognition's default
+    fusion: str = "v2"  # how partitions become objects: v2 | paper (recognition.FUSIONS)
+    noise_seed: int | None = None  # the segmenter's seed (oracle noise); None: ``seed``. Sweeps give every episode the user's seed
     lam: float = 0.1  # disagreement weight (paper eq. 5)
     eta: float = 0.5  # validity weight (paper eq. 8)
     pictures: bool = True
@@ -48,6 +50,16 @@ class EpisodeConfig:
             raise SmartxError(f"--max-steps must be in 0..200, got {self.max_steps}")
         if self.budget is not None and self.budget < 0:
             raise SmartxError(f"--budget must be non-negative, got {self.budget}")
+        from .recognition import FUSIONS
+
+        if self.fusion not in FUSIONS:
+            raise SmartxError(f"unknown --fusion {self.fusion!r}; use one of {', '.join(FUSIONS)}")
+
+    @property
+    def segmenter_seed(self) -> int:
+        """The oracle's noise seed: with the observation's content it fixes the noise, so one
+        view gives one output whichever strategy (and episode seed) produced it."""
+        return self.seed if self.noise_seed is None else self.noise_seed
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
@@ -80,8 +92,10 @@ def run_episode(
     check_scene_objects(cat, spec.object_set, f"the scene (level {spec.level}, seed {spec.seed})")
     strategy_config = StrategyConfig(threshold=config.threshold, max_steps=config.max_steps, budget=config.budget, eta=config.eta, seed=config.seed)
     strategy = create_strategy(config.strategy, strategy_config)
-    seg = segmenter or open_segmenter(config.segmenter, cat, model=config.model, seed=config.seed)
-    rec_cfg = RecognitionConfig() if config.merge_h is None else RecognitionConfig(h=config.merge_h)
+    from .breakdown import recognition_breakdown, truth_objects
+
+    seg = segmenter or open_segmenter(config.segmenter, cat, model=config.model, seed=config.segmenter_seed)
+    rec_cfg = RecognitionConfig(fusion=config.fusion) if config.merge_h is None else RecognitionConfig(h=config.merge_h, fusion=config.fusion)
     unc_cfg = UncertaintyConfig(lam=config.lam)
     rig = CameraRig.build(config.rig)
     grid = TopDownGrid()
@@ -111,9 +125,11 @@ def run_episode(
             recognition = recognise(obs.views, instances, rec_cfg, spec.workspace, points)
             timings["lift_merge"] = time.perf_counter() - t
             t = time.perf_counter()
-            unc = uncertainty_map(obs.views, instances, grid, unc_cfg, points)
+            unc = uncertainty_map(obs.views, instances, grid, unc_cfg, points, recognition)
             hmap = height_map(obs.views[:1], grid, points[:1])  # the overhead camera's height map (paper eq. 7)
             timings["uncertainty"] = time.perf_counter() - t
+            # SCORING ONLY, after recognition: what kind of error each wrong object is
+            errors = recognition_breakdown(recognition, obs.views, instances, truth_objects(scene, spec.workspace))
             occupied = hmap > strategy_config.occupied_height
             blocked = np.zeros(grid.shape, bool)
             failures: list[dict[str, Any]] = []
@@ -157,6 +173,12 @@ def run_episode(
                 "counts": dict(sorted(recognition.counts.items())),
                 "objects_recognised": int(sum(recognition.counts.values())),
                 "ground_truth": truth_now,
+                "breakdown": errors.to_dict(),
+                "unconfirmed": len(recognition.unconfirmed),
+                "objects": [
+                    {"class": o.class_name, "views": o.views, "agreement": round(o.agreement, 3), "kind": v.kind, "true_class": v.owner_class}
+                    for o, v in zip(recognition.objects, errors.objects)
+                ],
                 # the stop rule's quantity: the highest gripper-window mean of U
                 "max_uncertainty": float(decision.peak_uncertainty if decision.peak_uncertainty is not None else unc.total.max()),
                 "max_cell_uncertainty": float(unc.total.max()),
@@ -203,6 +225,7 @@ def run_episode(
         "ground_truth": truth_end,
         "ground_truth_at_start": truth_start,
         "score": {"tp": score.tp, "fp": score.fp, "fn": score.fn, "precision": score.precision, "recall": score.recall, "f1": score.f1},
+        "breakdown": steps[-1]["breakdown"],
         "seconds": round(time.perf_counter() - t_episode, 3),
     }
     if out is not None:

@@ -50,6 +50,7 @@ class SweepPlan:
     thresholds: tuple[float, ...] = (0.6,)
     cameras: tuple[int, ...] = (5,)
     budgets: tuple[int, ...] | None = None  # None: match smart's mean pushes per setting
+    fusions: tuple[str, ...] = ("v2",)  # recognition rules run side by side (a setting each)
 
 
 def find_scenes(folder: Path) -> list[Path]:
@@ -62,7 +63,7 @@ def find_scenes(folder: Path) -> list[Path]:
     return paths
 
 
-def setting_label(threshold: float | None, cameras: int, budget: int | None = None) -> str:
+def setting_label(threshold: float | None, cameras: int, budget: int | None = None, fusion: str = "v2") -> str:
     parts = []
     if threshold is not None:
         parts.append(f"t={threshold:g}")
@@ -70,6 +71,8 @@ def setting_label(threshold: float | None, cameras: int, budget: int | None = No
         parts.append(f"budget={budget}")
     if cameras != 5:
         parts.append(f"cameras={cameras}")
+    if fusion != "v2":  # the default fusion leaves labels as they were
+        parts.append(f"fusion={fusion}")
     return ",".join(parts) or "-"
 
 
@@ -77,7 +80,7 @@ def config_fingerprint(config: EpisodeConfig, object_set: str, model_sha: str | 
     """What must agree for records to share a table: all but strategy and its setting
     (the base seed too: two seeds' episodes of one scene are not one sample)."""
     d = config.to_dict()
-    for k in ("strategy", "threshold", "budget", "pictures", "model"):
+    for k in ("strategy", "threshold", "budget", "pictures", "model", "fusion"):
         d.pop(k)
     d["rig"].pop("cameras")
     d.update(object_set=object_set, model_sha=model_sha, smartx_version=__version__)
@@ -130,9 +133,9 @@ def run_job(job: Job) -> dict[str, Any]:
         # the oracle (also when auto picks it) is seeded per episode: shared, its noise would
         # depend on which episodes a worker ran before
         oracle = checkpoint_for(job.config.segmenter, cat, job.config.model) is None
-        cache_key = (job.config.segmenter, job.config.model, cat.object_set, job.config.seed if oracle else None)
+        cache_key = (job.config.segmenter, job.config.model, cat.object_set, job.config.segmenter_seed if oracle else None)
         if cache_key not in _SEGMENTERS:  # loading a model per episode would dominate short episodes
-            _SEGMENTERS[cache_key] = open_segmenter(job.config.segmenter, cat, model=job.config.model, seed=job.config.seed)
+            _SEGMENTERS[cache_key] = open_segmenter(job.config.segmenter, cat, model=job.config.model, seed=job.config.segmenter_seed)
         episode = run_episode(spec, job.config, out=None, catalogue=cat, segmenter=_SEGMENTERS[cache_key])
     except SmartxError as e:
         return {**base, "status": "failed", "error": str(e), "traceback": traceback.format_exc()}
@@ -152,6 +155,9 @@ def run_job(job: Job) -> dict[str, Any]:
         # what each step counted and what was there: any prefix of the episode can be scored
         "step_counts": [st["counts"] for st in episode["steps"]],
         "step_truth": [st["ground_truth"] for st in episode["steps"]],
+        # scoring only: the kinds of error (breakdown.KINDS) at the end and at every step
+        "breakdown": episode["breakdown"],
+        "step_breakdown": [st["breakdown"] for st in episode["steps"]],
         "step_uncertainty": {k: [st[k] for st in episode["steps"]] for k in ("uncertainty_total", "uncertainty_mean_occupied")},
         "seconds": episode["seconds"],
         "seed": job.config.seed,
@@ -213,13 +219,14 @@ def make_jobs(
     ycb_root: str | None,
     objects: str = "ycb",
     stamp: Stamp = Stamp("", None, ""),
+    fusions: Iterable[str] | None = None,
 ) -> list[Job]:
     jobs = []
     for ref in scenes:
         for strategy in strategies:
-            for threshold, cams, budget in settings:
+            for (threshold, cams, budget), fusion in ((s, f) for s in settings for f in (fusions or (base.fusion,))):
                 fixed = strategy in BUDGETED and threshold is None
-                label = setting_label(None if strategy == "none" else threshold, cams, budget if fixed else None)
+                label = setting_label(None if strategy == "none" else threshold, cams, budget if fixed else None, fusion)
                 cfg = replace(
                     base,
                     strategy=strategy,
@@ -229,6 +236,8 @@ def make_jobs(
                     rig=replace(base.rig, cameras=cams),
                     pictures=False,
                     seed=episode_seed(ref.sha, strategy, label, base.seed),
+                    fusion=fusion,
+                    noise_seed=base.segmenter_seed,  # the oracle's noise: the same for every strategy (fair pairs)
                 )
                 digest = config_hash(cfg, stamp.object_set, stamp.model_sha)
                 jobs.append(Job(ref.path, ref.sha, ref.level, strategy, label, cfg, ycb_root, objects, digest, stamp.fingerprint))
@@ -383,11 +392,11 @@ def run_sweep(
         direct = [(t, c, None) for t in plan.thresholds for c in plan.cameras]
         plain = [s for s in plan.strategies if s not in BUDGETED]
         budgeted = [s for s in plan.strategies if s in BUDGETED]
-        jobs = make_jobs(scenes, plain, direct, base, ycb_root, objects, stamp)
+        jobs = make_jobs(scenes, plain, direct, base, ycb_root, objects, stamp, plan.fusions)
         if plan.budgets is not None:
-            jobs += make_jobs(scenes, budgeted, [(None, c, b) for b in plan.budgets for c in plan.cameras], base, ycb_root, objects, stamp)
+            jobs += make_jobs(scenes, budgeted, [(None, c, b) for b in plan.budgets for c in plan.cameras], base, ycb_root, objects, stamp, plan.fusions)
         later_strategies = budgeted if plan.budgets is None else []
-        on_total(len(jobs) + len(scenes) * len(later_strategies) * len(direct))
+        on_total(len(jobs) + len(scenes) * len(later_strategies) * len(direct) * len(plan.fusions))
         todo = [j for j in jobs if j.key not in done]
         for _ in range(len(jobs) - len(todo)):
             on_done(None)
@@ -395,12 +404,12 @@ def run_sweep(
         if later_strategies:
             mine = of_config(read_records(results), fingerprint)
             later: list[Job] = []
-            for t, c, _ in direct:
-                label = setting_label(t, c)
+            for (t, c, _), fusion in ((d, f) for d in direct for f in plan.fusions):
+                label = setting_label(t, c, fusion=fusion)
                 budget = smart_budgets(mine, label)
                 if budget is None:
                     raise SmartxError(f"random baselines match smart's pushes, but no smart episode at {label} finished; add smart to --strategies or give --budgets")
-                later += make_jobs(scenes, later_strategies, [(t, c, budget)], base, ycb_root, objects, stamp)
+                later += make_jobs(scenes, later_strategies, [(t, c, budget)], base, ycb_root, objects, stamp, (fusion,))
             todo = [j for j in later if j.key not in done]
             for _ in range(len(later) - len(todo)):
                 on_done(None)

@@ -51,6 +51,7 @@ def evaluate(
     ycb_root: YcbRoot = None,
     objects: Objects = "ycb",
     merge_h: MergeH = None,
+    fusion: Annotated[str, typer.Option(help="Comma-separated recognition fusion rules run side by side: v2 (the default; geometry first, then a class vote) and/or paper (eq. 1). Settings of a rule other than v2 carry fusion=<rule>.")] = "v2",
 ) -> None:
     """Run every (scene, strategy, setting) episode and report the paper's tables and plots."""
     from rich.console import Console
@@ -80,7 +81,12 @@ def evaluate(
             raise SmartxError(f"--thresholds must be numbers in [0, 100) (0: run to --max-steps), got {thresholds!r}")
         if any(not 1 <= c <= 5 for c in cams):
             raise SmartxError(f"--cameras must be in 1..5, got {cameras!r}")
-        plan = SweepPlan(tuple(s for s in strategies.split(",") if s), threshold_list, cams, _ints(budgets, "--budgets") if budgets else None)
+        fusions = tuple(dict.fromkeys(f.strip() for f in fusion.split(",") if f.strip()))
+        from .recognition import FUSIONS
+
+        if not fusions or any(f not in FUSIONS for f in fusions):
+            raise SmartxError(f"--fusion must be a comma-separated list of {', '.join(FUSIONS)}, got {fusion!r}")
+        plan = SweepPlan(tuple(s for s in strategies.split(",") if s), threshold_list, cams, _ints(budgets, "--budgets") if budgets else None, fusions)
         base = episode_config("smart", threshold_list[0], max_steps, None, segmenter, model, seed, backend, robot, robot_root, renderer, 5, tilt, image_size, merge_h, pictures=False)
         columns = (TextColumn("[bold]episodes"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[last]}"), TimeElapsedColumn(), TimeRemainingColumn())
         with Progress(*columns, console=console) as progress:

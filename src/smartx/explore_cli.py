@@ -19,9 +19,10 @@ MergeH = Annotated[
     Optional[float],
     typer.Option("--merge-h", help="Merge threshold h of paper eq. 1: the symmetric mean nearest-neighbour (Chamfer) distance in metres under which two same-class partitions are one object."),
 ]
+Fusion = Annotated[str, typer.Option(help="How partitions become objects: v2 (geometry first, then a class vote; the default) or paper (eq. 1: same class and Chamfer < h).")]
 
 
-def episode_config(strategy, threshold, max_steps, budget, segmenter, model, seed, backend, robot, robot_root, renderer, cameras, tilt, image_size, merge_h, pictures=True):
+def episode_config(strategy, threshold, max_steps, budget, segmenter, model, seed, backend, robot, robot_root, renderer, cameras, tilt, image_size, merge_h, pictures=True, fusion="v2"):
     from .episode import EpisodeConfig
     from .plugins import available
 
@@ -51,6 +52,7 @@ def episode_config(strategy, threshold, max_steps, budget, segmenter, model, see
         rig=rig_config(cameras, tilt, image_size),
         merge_h=merge_h,
         pictures=pictures,
+        fusion=fusion,
     )
 
 
@@ -66,6 +68,26 @@ def show_episode(episode: dict, console) -> None:
         table.add_row(name, str(p), str(t), "" if p == t else ("over" if p > t else "under"))
     s = episode["score"]
     table.caption = f"P {100 * s['precision']:.1f}  R {100 * s['recall']:.1f}  F1 {100 * s['f1']:.1f}   (TP {s['tp']}, FP {s['fp']}, FN {s['fn']})"
+    console.print(table)
+    if episode.get("breakdown"):
+        show_breakdown(episode, console)
+
+
+def show_breakdown(episode: dict, console) -> None:
+    """The last step's error kinds (ground truth, scoring only) and the objects behind them."""
+    from rich.table import Table
+
+    from .breakdown import KINDS
+
+    b = episode["breakdown"]
+    fusion = episode.get("config", {}).get("fusion", "?")
+    table = Table(title=f"errors by kind, last step (fusion {fusion}; ground truth, scoring only)")
+    for kind in KINDS:
+        table.add_column(kind.replace("_", " "), justify="right")
+    table.add_row(*(str(b.get(kind, 0)) for kind in KINDS))
+    wrong = [o for o in episode["steps"][-1].get("objects", []) if o["kind"] != "correct"]
+    if wrong:
+        table.caption = "; ".join(f"{o['kind']}: {o['class']}" + (f" (is {o['true_class']})" if o["kind"] == "confusion" else "") + f", {o['views']} view{'s' * (o['views'] != 1)}" for o in wrong)
     console.print(table)
 
 
@@ -89,6 +111,7 @@ def explore(
     ycb_root: YcbRoot = None,
     objects: Objects = "ycb",
     merge_h: MergeH = None,
+    fusion: Fusion = "v2",
     pictures: Annotated[bool, typer.Option(help="Write one picture per step.")] = True,
 ) -> None:
     """Explore one clutter: observe, segment, recognise, push where uncertainty is highest, repeat."""
@@ -99,7 +122,7 @@ def explore(
     from .scene import SceneSpec
 
     spec = SceneSpec.load(scene_file)
-    cfg = episode_config(strategy, threshold, max_steps, budget, segmenter, model, seed, backend, robot, robot_root, renderer, cameras, tilt, image_size, merge_h, pictures)
+    cfg = episode_config(strategy, threshold, max_steps, budget, segmenter, model, seed, backend, robot, robot_root, renderer, cameras, tilt, image_size, merge_h, pictures, fusion)
     from .checks import check_cache, check_output_dir
 
     check_output_dir(out)

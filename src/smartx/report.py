@@ -104,12 +104,17 @@ def paired_bootstrap(
     return res if at is None else {**res, "budget": at}
 
 
+def _no_push_setting(setting: str) -> str:
+    """The no-push baseline's setting beside ``setting``: "-", or its fusion=... part."""
+    return ",".join(p for p in setting.split(",") if p.startswith("fusion=")) or "-"
+
+
 def comparisons(records: list[dict]) -> list[dict]:
     settings = sorted({r["setting"] for r in records if r["strategy"] == "smart"})
     out = []
     for level in ("random clutters", "challenging", None):
         for s in settings:
-            for other, other_setting in (("random", s), ("sce-random", s), ("smart-paper", s), ("none", "-")):
+            for other, other_setting in (("random", s), ("sce-random", s), ("smart-paper", s), ("none", _no_push_setting(s))):
                 res = paired_bootstrap(records, "smart", other, s, other_setting, level=level)
                 if res:
                     out.append(res)
@@ -167,6 +172,61 @@ def stop_rules_csv(points: list[ReplayPoint]) -> str:
     return _csv_text(out)
 
 
+@dataclass(frozen=True)
+class BreakdownRow:
+    level: str
+    strategy: str
+    setting: str
+    counts: dict[str, int]  # breakdown.KINDS -> summed over the episodes' last steps
+    episodes: int
+
+
+def breakdown_rows(records: list[dict]) -> list[BreakdownRow]:
+    """Error kinds (breakdown.py) summed per level, strategy and setting, over the records
+    that carry them (older records do not)."""
+    from .breakdown import add_counts
+
+    groups: dict[tuple[str, str, str], list[dict]] = defaultdict(list)
+    for r in records:
+        if r["status"] != "ok" or not r.get("breakdown"):
+            continue
+        for level in (r["level"], "random clutters" if r["level"] in RANDOM_LEVELS else None, "all"):
+            if level:
+                groups[(level, r["strategy"], r["setting"])].append(r)
+    rows = []
+    for (level, strategy, setting), recs in groups.items():
+        counts = add_counts(None, None)
+        for r in recs:
+            counts = add_counts(counts, r["breakdown"])
+        rows.append(BreakdownRow(level, strategy, setting, counts, len(recs)))
+    levels = LEVEL_ORDER + ["random clutters", "all"]
+    return sorted(rows, key=lambda r: (_order(r.level, levels), r.setting != "-", r.setting, _order(r.strategy, STRATEGY_ORDER)))
+
+
+def breakdown_csv(rows: list[BreakdownRow]) -> str:
+    from .breakdown import KINDS
+
+    out = [["level", "strategy", "setting", *KINDS, "episodes"]]
+    out += [[r.level, r.strategy, r.setting, *(r.counts.get(k, 0) for k in KINDS), r.episodes] for r in rows if r.level != "random clutters"]
+    return _csv_text(out)
+
+
+def _breakdown_md(rows: list[BreakdownRow]) -> list[str]:
+    from .breakdown import KINDS
+
+    lines = [
+        "### Errors by kind at the last step (ground truth, scoring only: breakdown.py)",
+        "",
+        "Recognised objects that are correct, a duplicate of a true object already counted, a confusion (right object, wrong class) or a phantom (no single object's points); true objects merged into another's object or missed.",
+        "",
+        "| level | method | setting | " + " | ".join(k.replace("_", " ") for k in KINDS) + " | episodes |",
+        "|---|---|---|" + "---|" * (len(KINDS) + 1),
+    ]
+    for r in rows:
+        lines.append(f"| {r.level} | {NAMES.get(r.strategy, r.strategy)} | {r.setting} | " + " | ".join(str(r.counts.get(k, 0)) for k in KINDS) + f" | {r.episodes} |")
+    return lines + [""]
+
+
 def _md_table(rows: list[SummaryRow], title: str) -> list[str]:
     lines = [f"### {title}", "", "| Method | setting | P (%) | R (%) | F1 (%) | #Motions | episodes | per-scene F1 |", "|---|---|---|---|---|---|---|---|"]
     for r in rows:
@@ -177,7 +237,7 @@ def _md_table(rows: list[SummaryRow], title: str) -> list[str]:
     return lines + [""]
 
 
-def summary_md(rows: list[SummaryRow], comps: list[dict], meta: dict, curves: list[AnytimePoint] = (), anytime_comps: list[dict] = ()) -> str:
+def summary_md(rows: list[SummaryRow], comps: list[dict], meta: dict, curves: list[AnytimePoint] = (), anytime_comps: list[dict] = (), errors: list[BreakdownRow] = ()) -> str:
     lines = ["# smartx evaluation", "", f"config fingerprint `{meta.get('fingerprint', '?')}`, object set {meta.get('object_set', '?')}, smartx {meta.get('smartx_version', '?')}", ""]
     cam_rows = [r for r in rows if "cameras=" in r.setting or (r.setting != "-" and r.strategy == "smart")]
     for level, title in (("random clutters", "Table I: random clutters (easy, normal, hard)"), ("challenging", "Table III: challenging clutters"), ("all", "All scenes")):
@@ -188,6 +248,8 @@ def summary_md(rows: list[SummaryRow], comps: list[dict], meta: dict, curves: li
     if cams:
         full = [r for r in cam_rows if r.level == "all" and r.strategy == "smart" and "cameras=" not in r.setting]
         lines += _md_table(sorted(cams, key=lambda r: r.setting) + full, "Table II: camera settings (1 overhead + k-1 side views)")
+    if errors:
+        lines += _breakdown_md(errors)
     if comps:
         lines += ["### Paired bootstrap (scenes resampled, 2000 draws): F1 difference, 95% interval", "", "| level | smart setting | vs | F1 diff (points) | 95% CI | scenes |", "|---|---|---|---|---|---|"]
         for c in comps:
@@ -351,7 +413,10 @@ def write_report(records: list[dict], out: Path, meta: dict) -> tuple[list[Summa
     curves = anytime_curves(records)
     anytime_comps = anytime_comparisons(records)
     write_atomic(out / "summary.csv", summary_csv(rows))
-    write_atomic(out / "summary.md", summary_md(rows, comps, meta, curves, anytime_comps))
+    errors = breakdown_rows(records)
+    write_atomic(out / "summary.md", summary_md(rows, comps, meta, curves, anytime_comps, errors))
+    if errors:
+        write_atomic(out / "breakdown.csv", breakdown_csv(errors))
     write_atomic(out / "comparisons.json", json.dumps(comps + anytime_comps, indent=1) + "\n")
     replays = replay_stop_rules(records)
     if curves:

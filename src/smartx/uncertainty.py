@@ -7,6 +7,15 @@ point (eq. 2). The disagreement U_obj (eq. 4) is the number of distinct foregrou
 classes predicted for a cell across views, a pixel's class being the label of the
 highest-scoring instance whose mask covers it. U = U_seg + lambda * U_obj (eq. 5).
 
+U_obj and fusion. Recognition's default fusion (v2) joins the views of one object
+whatever class each gave it and takes a vote, so a cell where views disagree is counted
+once but is still where the count is least sure: U_obj keeps counting the classes the
+views gave it (eq. 4 unchanged), and the fused object's ``agreement`` says the same per
+object. What the vote cannot show is an object that fusion did not count because a
+single view saw it, weakly (``Recognition.unconfirmed``): given the recognition, its
+cells get one more hypothesis in U_obj ("an object" against "nothing", which the other
+views said by not seeing it), so a push can settle it.
+
 Normalisation. Eq. 2 sums raw pixels, so U_seg grows with the square of the image
 resolution (a 2 mm cell holds about 1.9 pixels of a 640x480 overhead view at 0.5 m and
 about 8 of a 1440x1024 one), and steep surfaces (object sides seen by the side cameras)
@@ -175,8 +184,10 @@ def uncertainty_map(
     grid: TopDownGrid = TopDownGrid(),
     config: UncertaintyConfig = UncertaintyConfig(),
     points: Sequence[np.ndarray] | None = None,
+    recognition=None,
 ) -> UncertaintyMap:
-    """U_seg, U_obj and U on ``grid`` (``points``: precomputed ``camera.view_points``)."""
+    """U_seg, U_obj and U on ``grid`` (``points``: precomputed ``camera.view_points``;
+    ``recognition``: its unconfirmed objects add a hypothesis to U_obj, see above)."""
     if len(views) != len(instances_per_view):
         raise SmartxError(f"{len(views)} views but {len(instances_per_view)} instance sets")
     rows, cols = grid.shape
@@ -229,6 +240,8 @@ def uncertainty_map(
     seg = seg_raw if mode == "none" else seg_scaled / max(1, len(views))
     seg = seg.reshape(rows, cols).astype(np.float32)
     obj = obj.reshape(rows, cols)
+    if recognition is not None and recognition.unconfirmed:
+        obj = obj + unconfirmed_cells(recognition.unconfirmed, grid)
     total = seg + np.float32(config.lam) * obj
     return UncertaintyMap(
         seg=seg,
@@ -240,6 +253,21 @@ def uncertainty_map(
         normalisation=mode,
         grid=grid,
     )
+
+
+def unconfirmed_cells(objects, grid: TopDownGrid) -> np.ndarray:
+    """(rows, cols) float32: 1 on the cells under any of ``objects``' points, the 5 mm
+    voxels spread over the 2 mm cells they cover."""
+    from scipy.ndimage import binary_dilation
+
+    rows, cols = grid.shape
+    hit = np.zeros((rows, cols), bool)
+    for o in objects:
+        r, c, inside = grid.cells(o.points[:, :2])
+        hit[r[inside], c[inside]] = True
+    if hit.any():
+        hit = binary_dilation(hit, np.ones((3, 3), bool))
+    return hit.astype(np.float32)
 
 
 compute_uncertainty = uncertainty_map  # the name the episode loop uses

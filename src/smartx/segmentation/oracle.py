@@ -14,7 +14,10 @@ errors:
   that band makes the thresholded mask edges ragged;
 - *scores* follow the confidence: detections under SCORE_THRESHOLD are dropped.
 
-Same seed and same observation give the same output. It reads ground truth
+Same seed and same observation give the same output: the noise is drawn from the seed and
+the observation's content (each view's name, ids and depth, and the objects' classes), so
+one view gets the same masks whichever strategy or episode produced it, and strategies
+start from equal no-push scores on one scene. It reads ground truth
 (``uses_ground_truth = True``): a labelled upper bound and a test fixture, never a
 result.
 """
@@ -70,6 +73,8 @@ class OracleSegmenter:
         for v in observation.views:
             h.update(v.name.encode())
             h.update(np.ascontiguousarray(v.seg).tobytes())
+            if v.depth is not None:
+                h.update(np.ascontiguousarray(v.depth).tobytes())
         for k in sorted(observation.object_classes):
             h.update(f"{k}:{observation.object_classes[k]};".encode())
         words = np.frombuffer(h.digest(), dtype=np.uint32)
