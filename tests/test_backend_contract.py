@@ -25,7 +25,8 @@ import pytest
 from smartx.camera import CameraRig, RigConfig, TopDownGrid, height_map, project
 from smartx.catalogue import Catalogue, class_names, resolve_catalogue
 from smartx.errors import SmartxError
-from smartx.scene import BackendConfig, ObjectSpec, Push, Scene, SceneSpec, open_scene
+from smartx.pushing import Robot, check_push
+from smartx.scene import BackendConfig, ObjectSpec, Push, Scene, SceneSpec, Workspace, open_scene
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared"
 PROXY = Catalogue("proxy")
@@ -55,8 +56,8 @@ def resting(cat: Catalogue, name: str, x: float, y: float, yaw: float = 0.0) -> 
     return ObjectSpec(name, (x, y, hz + 0.0005), (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2)))
 
 
-def spec_of(*objects: ObjectSpec, object_set: str = "proxy") -> SceneSpec:
-    return SceneSpec(objects=tuple(objects), object_set=object_set)
+def spec_of(*objects: ObjectSpec, object_set: str = "proxy", workspace: Workspace = Workspace()) -> SceneSpec:
+    return SceneSpec(objects=tuple(objects), object_set=object_set, workspace=workspace)
 
 
 def positions(s: Scene) -> dict[int, np.ndarray]:
@@ -359,6 +360,53 @@ def test_push_outside_the_workspace_is_reported_and_changes_nothing(scene):
     assert scene.object_states() == before
 
 
+def test_the_robot_and_the_push_checks_are_the_cores(scene):
+    assert isinstance(scene.robot, Robot)
+    scene.load(spec_of(resting(PROXY, "sugar_box", 0.0, 0.0)))
+    scene.settle()
+    before = scene.object_states()
+    for push in (
+        Push(start=(-0.1, 0.0), angle=0.0, distance=0.1, height=0.6),  # too high to push anything
+        Push(start=(-0.1, 0.0), angle=0.0, distance=0.0),
+        Push(start=(-0.1, float("nan")), angle=0.0, distance=0.1),
+        Push(start=(0.7, 0.0), angle=0.0, distance=0.1),
+    ):
+        result = scene.push(push)
+        assert not result.executed and result.reason == check_push(push, Workspace()) != ""
+    assert scene.object_states() == before
+
+
+WIDE = Workspace(size_x=2.0, size_y=1.2)
+NARROW = Workspace(size_x=0.8, size_y=0.6)
+
+
+def test_a_wider_workspace_is_a_wider_table_that_holds_and_pushes(scene):
+    """Beyond the default table's 0.75 m: the table, the push checks and the robot follow the spec."""
+    scene.load(spec_of(resting(PROXY, "sugar_box", 0.9, 0.0), workspace=WIDE))
+    scene.settle()
+    (box,) = scene.object_states()
+    assert box.position[2] > 0.02 and abs(box.position[0] - 0.9) < 2e-3  # resting on the table
+    result = scene.push(Push(start=(0.8, 0.0), angle=0.0, distance=0.12))
+    assert result.executed, result.reason
+    (after,) = scene.object_states()
+    assert after.position[0] - box.position[0] > 0.02 and after.position[2] > 0.02
+    refused = scene.push(Push(start=(0.95, 0.0), angle=0.0, distance=0.1))  # ends past x = 1.0
+    assert not refused.executed and "2 m x 1.2 m workspace" in refused.reason
+
+
+def test_a_narrower_workspace_is_a_narrower_table(scene):
+    scene.load(spec_of(workspace=NARROW))
+    oid = scene.add_object("foam_brick", (0.5, 0.0, 0.05), (0, 0, 0, 1))  # past the edge at x = 0.4
+    scene.step(240)
+    assert {s.id: s.position for s in scene.object_states()}[oid][2] < -0.1  # fell past the table
+    view = scene.observe(RIG).view("overhead")
+    uv, z = project(np.array([[0.3, 0.0, 0.0], [0.0, 0.25, 0.0], [0.46, 0.0, 0.0], [0.0, 0.34, 0.0]]), view.intrinsics, view.T_world_cam)
+    (u0, v0), (u1, v1), (u2, v2), (u3, v3) = np.round(uv).astype(int)
+    assert abs(view.depth[v0, u0] - z[0]) < 2e-3 and abs(view.depth[v1, u1] - z[1]) < 2e-3  # table inside
+    assert np.isinf(view.depth[v2, u2]) and np.isinf(view.depth[v3, u3])  # nothing past its edges
+    assert not scene.push(Push(start=(0.3, 0.0), angle=0.0, distance=0.15)).executed  # ends past x = 0.4
+
+
 def test_gripper_is_parked_out_of_view(scene):
     scene.load(spec_of(resting(PROXY, "sugar_box", 0.0, 0.0)))
     scene.settle()
@@ -382,6 +430,18 @@ def test_ur5_push_moves_the_pushed_object_only(backend, ur5_scene):
     _push_moves_only_the_pushed(backend, ur5_scene, PROXY)
     if backend.ur5_logs_nothing:
         assert not Path("MUJOCO_LOG.TXT").exists()  # attaching the models logged no conflict
+
+
+@pytest.mark.slow
+def test_ur5_stands_beside_a_narrower_table(ur5_scene):
+    """Its base follows the table's -y edge: pushes on a narrower table are reachable and clear it."""
+    assert isinstance(ur5_scene.robot, Robot)
+    ur5_scene.load(spec_of(resting(PROXY, "sugar_box", 0.0, 0.05), workspace=NARROW))
+    ur5_scene.settle()
+    before = positions(ur5_scene)[0]
+    result = ur5_scene.push(Push(start=(0.0, -0.05), angle=math.pi / 2, distance=0.12))
+    assert result.executed, result.reason
+    assert positions(ur5_scene)[0][1] - before[1] > 0.02
 
 
 @pytest.mark.slow

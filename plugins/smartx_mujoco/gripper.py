@@ -50,7 +50,7 @@ def add_gripper(spec: mujoco.MjSpec) -> None:
 
 
 class Gripper:
-    """The motion.Tool of the floating gripper in a compiled model."""
+    """The floating gripper in a compiled model, a ``smartx.pushing.Robot``."""
 
     def __init__(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         self.model, self.data = model, data
@@ -77,6 +77,12 @@ class Gripper:
 
     def park(self) -> None:
         self.teleport(np.array(PARK), 0.0)
+
+    def mount(self, workspace) -> None:
+        pass  # floating: nothing to mount
+
+    def plan(self, push, approach: float) -> str:
+        return ""  # floating: every start in the workspace is reachable
 
 
 def _yaw_quat(yaw: float) -> np.ndarray:

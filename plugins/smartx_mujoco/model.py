@@ -16,8 +16,9 @@ import numpy as np
 from scipy.spatial import ConvexHull, QhullError
 
 from smartx.errors import SmartxError
+from smartx.scene import Workspace
 
-TABLE_HALF = (0.75, 0.5, 0.025)  # the 1.5 m x 1.0 m workspace, 5 cm thick, top at z = 0
+TABLE_THICKNESS = 0.05  # the table is the workspace's footprint, top at z = 0
 TABLE_RGBA = (0.78, 0.74, 0.68, 1.0)
 WALL_THICKNESS = 0.02
 # Sliding, torsional and rolling friction matching the pybullet backend's (0.8, and its
@@ -46,7 +47,7 @@ def wxyz_to_xyzw(q) -> tuple[float, float, float, float]:
     return (x, y, z, w)
 
 
-def new_spec(time_step: float) -> mujoco.MjSpec:
+def new_spec(time_step: float, workspace: Workspace = Workspace()) -> mujoco.MjSpec:
     """Options tuned for a dense pile: elliptic friction cones with a high impratio stop
     the slow creep of stacked objects; multi-point convex contacts keep flat faces flat."""
     spec = mujoco.MjSpec()
@@ -76,8 +77,8 @@ def new_spec(time_step: float) -> mujoco.MjSpec:
     table = spec.worldbody.add_geom()
     table.name = "table"
     table.type = mujoco.mjtGeom.mjGEOM_BOX
-    table.size = list(TABLE_HALF)
-    table.pos = [0.0, 0.0, -TABLE_HALF[2]]
+    table.size = [workspace.size_x / 2, workspace.size_y / 2, TABLE_THICKNESS / 2]
+    table.pos = [0.0, 0.0, -TABLE_THICKNESS / 2]
     table.rgba = list(TABLE_RGBA)
 
     light = spec.worldbody.add_light()

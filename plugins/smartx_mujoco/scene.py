@@ -21,6 +21,7 @@ import mujoco
 import numpy as np
 
 from smartx.errors import SmartxError
+from smartx.pushing import Robot, approach_height, approach_points, check_push, check_robot
 from smartx.scene import BackendConfig, Lighting, Observation, ObjectState, Push, PushResult, SceneSpec, Workspace
 
 from . import gl
@@ -30,8 +31,6 @@ from smartx.motion import run_push
 from .render import FrameRenderer
 
 MAX_PHYSICS_DT = 0.0025  # s
-CLEARANCE = 0.04  # the tool appears this far above the highest surface near the push start
-APPROACH_RADIUS = 0.04
 RAY_TOP, DOWN = 1.0, np.array([0.0, 0.0, -1.0])  # rays start above any pile, below the parked gripper
 AWAKE_STEPS = 60  # settle: this long with every body awake before sleeping is allowed
 SLEEP = int(mujoco.mjtEnableBit.mjENBL_SLEEP)
@@ -48,8 +47,7 @@ class MujocoScene:
     backend = "mujoco"
 
     def __init__(self, config: BackendConfig, catalogue, renderer: str) -> None:
-        if config.robot not in ("gripper", "ur5"):
-            raise SmartxError(f"unknown robot {config.robot!r}; choose gripper or ur5")
+        check_robot(config.robot)
         if config.time_step <= 0 or config.settle_max_steps < 0:
             raise SmartxError("time_step must be positive and settle_max_steps non-negative")
         self.config, self.catalogue, self.renderer = config, catalogue, renderer
@@ -69,10 +67,11 @@ class MujocoScene:
 
     def _reset(self, spec: SceneSpec) -> None:
         self.workspace: Workspace = spec.workspace
-        self._spec = M.new_spec(self.config.time_step / self._substeps)
+        self._spec = M.new_spec(self.config.time_step / self._substeps, spec.workspace)
         if self._robot is None:
             add_gripper(self._spec)
         else:
+            self._robot.mount(spec.workspace)  # before it is built in: the base stands under this table's edge
             self._robot.add_to(self._spec)
         self._assets: dict[str, M.ClassAssets | None] = {}
         self._classes: dict[int, str] = {}  # live object id -> class
@@ -220,16 +219,20 @@ class MujocoScene:
             atexit.register(self._at_exit)
         return self._renderers[size]
 
+    @property
+    def robot(self) -> Robot:
+        return self._tool
+
     def push(self, push: Push) -> PushResult:
-        reason = self._check_push(push)
+        reason = check_push(push, self.workspace)
         if reason:
             return PushResult(False, reason)
-        approach = max(self._top_near(push.start), push.height) + CLEARANCE
+        approach = approach_height(self._top_near(push.start), push)
         tool = self._tool
+        reason = tool.plan(push, approach)
+        if reason:
+            return PushResult(False, reason)
         if self._robot is not None:
-            reason = tool.plan(push, approach)
-            if reason:
-                return PushResult(False, reason)
             tool.teleport(np.array([*push.start, approach]), push.angle)
             if tool.touching_objects(self._geom_to_object):
                 tool.park()
@@ -239,28 +242,16 @@ class MujocoScene:
         tool.park()
         return PushResult(True, settle_steps=self.settle())
 
-    def _check_push(self, push: Push) -> str:
-        for label, (x, y) in (("start", push.start), ("end", push.end)):
-            if not (math.isfinite(x) and math.isfinite(y)) or not self.workspace.contains(x, y, 0.0):
-                return f"push {label} ({x:.3f}, {y:.3f}) is outside the {self.workspace.size_x} m x {self.workspace.size_y} m workspace"
-        if not (push.distance > 0 and math.isfinite(push.distance)):
-            return f"push distance must be positive, got {push.distance}"
-        if not 0 <= push.height < 0.5:
-            return f"push height {push.height} m is not between the table and 0.5 m"
-        return ""
-
     def _top_near(self, xy) -> float:
-        """Highest object surface within APPROACH_RADIUS of ``xy``: a 7 x 7 grid of rays
-        cast down from above any pile (the pybullet backend's rule)."""
+        """Highest object surface near ``xy`` (``pushing.approach_points``): rays cast
+        down from above any pile."""
         m, d = self.model, self.data
         geomid = np.zeros(1, np.int32)
         top = 0.0
-        for dx in np.linspace(-APPROACH_RADIUS, APPROACH_RADIUS, 7):
-            for dy in np.linspace(-APPROACH_RADIUS, APPROACH_RADIUS, 7):
-                start = np.array([xy[0] + dx, xy[1] + dy, RAY_TOP])
-                dist = mujoco.mj_ray(m, d, start, DOWN, None, 1, -1, geomid)
-                if dist >= 0 and self._geom_to_object[geomid[0]] >= 0:
-                    top = max(top, RAY_TOP - dist)
+        for x, y in approach_points(xy):
+            dist = mujoco.mj_ray(m, d, np.array([x, y, RAY_TOP]), DOWN, None, 1, -1, geomid)
+            if dist >= 0 and self._geom_to_object[geomid[0]] >= 0:
+                top = max(top, RAY_TOP - dist)
         return top
 
     def close(self) -> None:

@@ -17,10 +17,8 @@ import mujoco
 import numpy as np
 
 from smartx.errors import SmartxError
-from smartx.scene import Push
-
-from .model import TABLE_HALF
 from smartx.motion import LIFT
+from smartx.scene import Push, Workspace
 
 # Mounted under the table, 10 cm in from its -y edge and 35 cm below its top: parked
 # hanging straight down, the arm is hidden by the table from every camera above it (side
@@ -28,7 +26,7 @@ from smartx.motion import LIFT
 # Reaching over the table, the base, shoulder, upper arm and forearm pass through the
 # table's edge and do not collide with it (think of a thin top with the arm mounted
 # under it); the wrists and the hand do, and a path on which they would is refused.
-BASE_POS = (0.0, -0.40, -0.35)
+BASE_IN, BASE_DOWN = 0.10, 0.35  # m in from the -y edge, below the top
 PARK_Q = np.array([0.0, np.pi / 2, 0.0, -np.pi / 2, -np.pi / 2, 0.0])
 THROUGH_TABLE = ("base", "shoulder_link", "upper_arm_link", "forearm_link")
 # IK seeds for the first point of a push: elbow up or down, hand down, all around the base.
@@ -54,10 +52,16 @@ def _assets():
 
 
 class UR5:
-    """Builds the robot into a scene spec; bound to a compiled model it is a motion.Tool."""
+    """Builds the robot into a scene spec; bound to a compiled model it is a ``smartx.pushing.Robot``."""
 
     def __init__(self) -> None:
         self._assets = _assets()
+        self.mount(Workspace())
+
+    def mount(self, workspace: Workspace) -> None:
+        """Stand under this table's -y edge (takes effect at the next ``add_to``)."""
+        self._half = (workspace.size_x / 2, workspace.size_y / 2)
+        self.base_pos = (0.0, -workspace.size_y / 2 + BASE_IN, -BASE_DOWN)
 
     # --- building ------------------------------------------------------------
 
@@ -81,7 +85,7 @@ class UR5:
             warnings.simplefilter("ignore")
             arm.attach(hand, site=arm.site("attachment_site"), prefix="hand/")
             frame = spec.worldbody.add_frame()
-            frame.pos = list(BASE_POS)
+            frame.pos = list(self.base_pos)
             spec.attach(arm, frame=frame, prefix=PREFIX)
         for body in spec.bodies:
             if body.name.startswith(PREFIX):
@@ -179,7 +183,7 @@ class UR5:
         top over the table, in the IK data's last configuration."""
         m, d, g = self.model, self._ik_data, self._low_geoms
         pos, r = d.geom_xpos[g], m.geom_rbound[g]
-        over = (np.abs(pos[:, 0]) < TABLE_HALF[0] + r) & (np.abs(pos[:, 1]) < TABLE_HALF[1] + r)
+        over = (np.abs(pos[:, 0]) < self._half[0] + r) & (np.abs(pos[:, 1]) < self._half[1] + r)
         return bool(np.any(over & (pos[:, 2] - r < -0.002)))
 
     def _first_ik(self, pos, direction) -> tuple[np.ndarray, float]:

@@ -1,7 +1,8 @@
 """The pushing robots: a floating closed gripper (default) and a UR5 with a Robotiq 2F-85.
 
-Both run ``smartx.motion.run_push`` (the motion every backend shares) and are parked
-out of every camera's view between pushes.
+Both implement ``smartx.pushing.Robot``, run ``smartx.motion.run_push`` (the motion
+every backend shares) and are parked out of every camera's view between pushes. The
+scene sets ``table`` (the table's body) before ``mount``.
 
 "Fingertip" means the lowest point of the closed fingers.
 """
@@ -22,7 +23,6 @@ from smartx.scene import BackendConfig, Push, Workspace
 
 from .client import pybullet, quiet
 
-ROBOTS = ("gripper", "ur5")
 WARM_STARTING = 0.85  # Bullet's default solver warm-starting factor (the scene sets it too)
 
 
@@ -65,13 +65,15 @@ class FloatingGripper:
         self.constraint = p.createConstraint(self.body, -1, -1, -1, p.JOINT_FIXED, [0, 0, 0], [0, 0, 0], PARK, physicsClientId=cid)
         self.park()
 
-    def attach(self, table: int, workspace: Workspace) -> None:
+    table = -1
+
+    def mount(self, workspace: Workspace) -> None:
         pass  # floating: nothing to mount
 
     def park(self) -> None:
         self.teleport(np.array(PARK), 0.0)
 
-    def plan(self, push: Push, approach: float, table: int) -> str:
+    def plan(self, push: Push, approach: float) -> str:
         return ""  # floating: every start in the workspace is reachable
 
     def execute(self, push: Push, approach: float, dt: float, step: Callable[[], None]) -> None:
@@ -157,7 +159,7 @@ class UR5:
         if self.body < 0:
             raise SmartxError(f"pybullet could not load {urdf}")
         self.j = self._joints()
-        self.mount = (0.0, -Workspace().size_y / 2 - UR5_BASE_OUT, 0.0)
+        self.base = (0.0, -Workspace().size_y / 2 - UR5_BASE_OUT, 0.0)
         self.tool_length = self._tool_length()
         self.park()
 
@@ -242,9 +244,11 @@ class UR5:
 
     # --- the Robot interface
 
-    def attach(self, table: int, workspace: Workspace) -> None:
+    table = -1  # the table's body, for the arm's collision check
+
+    def mount(self, workspace: Workspace) -> None:
         """Push from beside a (new) table."""
-        self.mount = (0.0, -workspace.size_y / 2 - UR5_BASE_OUT, 0.0)
+        self.base = (0.0, -workspace.size_y / 2 - UR5_BASE_OUT, 0.0)
 
     def park(self) -> None:
         p = pybullet()
@@ -265,7 +269,7 @@ class UR5:
         self._wake()
         p.resetBasePositionAndOrientation(self.body, list(base), [0, 0, 0, 1], physicsClientId=self.cid)
 
-    def plan(self, push: Push, approach: float, table: int) -> str:
+    def plan(self, push: Push, approach: float) -> str:
         """Why the push cannot be done ("" if it can), checked kinematically along the
         path every PATH_CHECK: IK within IK_TOLERANCE, the arm clear of the table, and
         nothing in the way at the approach pose. The robot ends parked either way."""
@@ -273,7 +277,7 @@ class UR5:
         (x, y), (ex, ey) = push.start, push.end
         h = push.height
         corners = [np.array([x, y, approach]), np.array([x, y, h]), np.array([ex, ey, h]), np.array([ex, ey, h + LIFT])]
-        self._place(self.mount)
+        self._place(self.base)
         self._set(self.j.arm, UR5_READY)
         try:
             for k, q in enumerate(_samples(corners, PATH_CHECK)):
@@ -282,7 +286,7 @@ class UR5:
                     return f"the UR5 cannot reach ({q[0]:.3f}, {q[1]:.3f}, {q[2]:.3f}) with the fingers down (IK misses by {miss * 100:.1f} cm)"
                 if k == 0 and self._touching(None):
                     return "the UR5 would collide with the scene at the approach pose above the push start"
-                if self._touching(table, arm_only=True):
+                if self._touching(self.table, arm_only=True):
                     return f"the UR5's arm would hit the table reaching ({q[0]:.3f}, {q[1]:.3f}, {q[2]:.3f})"
             return ""
         finally:
@@ -301,7 +305,7 @@ class UR5:
 
     def execute(self, push: Push, approach: float, dt: float, step: Callable[[], None]) -> None:
         self._forget_motor_history(step)
-        self._place(self.mount)
+        self._place(self.base)
         self._set(self.j.arm, UR5_READY)
         run_push(self, push, approach, dt, step)
 

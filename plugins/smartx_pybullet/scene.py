@@ -14,13 +14,13 @@ from typing import Any
 import numpy as np
 
 from smartx.catalogue import Catalogue
-from smartx.errors import SmartxError
+from smartx.pushing import approach_height, approach_points, check_push, check_robot
 from smartx.scene import BackendConfig, Lighting, Observation, ObjectState, Push, PushResult, SceneSpec, Workspace
 
 from .assets import ShapeLibrary, object_dynamics, table_mesh
 from .client import connect, pybullet, quiet
 from .render import Renderer, close_renderer, open_renderer, render_view
-from .robots import ROBOTS, WARM_STARTING, make_robot
+from .robots import WARM_STARTING, make_robot
 
 TABLE_THICKNESS = 0.05
 TABLE_RGBA = (0.78, 0.74, 0.66, 1.0)
@@ -28,16 +28,13 @@ WALL_THICKNESS = 0.01
 SETTLE_CHECK_EVERY = 8  # steps between velocity checks
 SOLVER_ITERATIONS = 30  # piles hold; 50 (pybullet default) costs 1.6x the time a step
 OFF_TABLE_Z = -0.05  # objects below this have fallen off: settling does not wait for them
-APPROACH_RADIUS = 0.04  # the tool appears above the highest surface this close to the push start
-APPROACH_CLEARANCE = 0.04
 
 
 class PyBulletScene:
     backend = "pybullet"
 
     def __init__(self, config: BackendConfig, catalogue: Catalogue) -> None:
-        if config.robot not in ROBOTS:
-            raise SmartxError(f"unknown robot {config.robot!r}; choose from {', '.join(ROBOTS)}")
+        check_robot(config.robot)
         self.config = config
         self.catalogue = catalogue
         self._p = pybullet()
@@ -92,7 +89,8 @@ class PyBulletScene:
         self._table = p.createMultiBody(0, col, vis, basePosition=[0, 0, -TABLE_THICKNESS / 2], physicsClientId=self.cid)
         p.changeDynamics(self._table, -1, lateralFriction=0.5, restitution=0.0, physicsClientId=self.cid)
         self._workspace = ws
-        self.robot.attach(self._table, ws)
+        self.robot.table = self._table
+        self.robot.mount(ws)
 
     @property
     def workspace(self) -> Workspace:
@@ -224,17 +222,14 @@ class PyBulletScene:
         return Observation(views=views, renderer=self.renderer, object_classes=dict(sorted(self._classes.items())))
 
     def push(self, push: Push) -> PushResult:
-        ws = self.workspace
-        for name, (x, y) in (("start", push.start), ("end", push.end)):
-            if not ws.contains(x, y, 0.0):
-                return PushResult(False, f"push {name} ({x:.3f}, {y:.3f}) is outside the {ws.size_x} x {ws.size_y} m workspace")
-        if not push.distance > 0:
-            return PushResult(False, f"push distance must be positive, got {push.distance}")
+        reason = check_push(push, self.workspace)
+        if reason:
+            return PushResult(False, reason)
         # Appear just above what is under the start; if the robot would collide there (the
         # UR5's finger linkages reach out sideways), above everything.
         for top in (self._top_near(push.start), self._top()):
-            approach = max(top, push.height) + APPROACH_CLEARANCE
-            reason = self.robot.plan(push, approach, self._table)
+            approach = approach_height(top, push)
+            reason = self.robot.plan(push, approach)
             if not reason:
                 break
         if reason:
@@ -248,9 +243,8 @@ class PyBulletScene:
         return max((p.getAABB(uid, physicsClientId=self.cid)[1][2] for uid in self._bodies.values()), default=0.0)
 
     def _top_near(self, xy: tuple[float, float]) -> float:
-        """Highest surface within APPROACH_RADIUS of ``xy`` (a grid of rays cast downwards)."""
-        g = np.linspace(-APPROACH_RADIUS, APPROACH_RADIUS, 7)
-        starts = [[xy[0] + dx, xy[1] + dy, 5.0] for dx in g for dy in g]
+        """Highest surface near ``xy`` (``pushing.approach_points``: rays cast downwards)."""
+        starts = [[x, y, 5.0] for x, y in approach_points(xy)]
         ends = [[s[0], s[1], -0.01] for s in starts]
         hits = self._p.rayTestBatch(starts, ends, physicsClientId=self.cid)
         return max([h[3][2] for h in hits if h[0] >= 0] + [0.0])

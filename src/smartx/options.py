@@ -37,9 +37,12 @@ def backend_config(robot: str = "gripper", renderer: str = "auto", robot_root: P
     import os
 
     from .errors import SmartxError
+    from .pushing import check_robot
     from .scene import BackendConfig
 
-    if robot not in ("gripper", "ur5"):
-        raise SmartxError(f"--robot must be gripper or ur5, got {robot!r}")
+    try:
+        check_robot(robot)
+    except SmartxError as e:
+        raise SmartxError(f"--robot: {e}") from None
     root = robot_root or os.environ.get("SMARTX_ROBOT_ROOT")
     return BackendConfig(robot=robot, renderer=renderer, robot_root=Path(root) if root else None)

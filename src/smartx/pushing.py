@@ -1,0 +1,174 @@
+"""Rules every push obeys, whichever backend and strategy: the robots there are, what a
+robot must do, which pushes a backend accepts, where the tool appears, and how close to
+the table's edge a push may drive what lies ahead of it.
+
+The backends call ``check_robot``, ``check_push`` and ``approach_points``; the episode
+loop calls ``edge_safe_push`` on every strategy's push and ``remove_fallen`` after it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING, Protocol, runtime_checkable
+
+import numpy as np
+
+from .errors import SmartxError
+from .motion import Tool
+from .scene import ObjectState, Push, Workspace
+
+if TYPE_CHECKING:
+    from .camera import TopDownGrid
+    from .scene import Scene
+
+ROBOTS = ("gripper", "ur5")
+MAX_PUSH_HEIGHT = 0.5  # m: a fingertip higher than this pushes nothing on the table
+APPROACH_RADIUS = 0.04  # the tool appears above the highest surface this close to the push start
+APPROACH_RAYS = 7  # per side of the square grid of downward rays that finds that surface
+APPROACH_CLEARANCE = 0.04  # and this far above it
+
+
+def check_robot(name: str) -> None:
+    if name not in ROBOTS:
+        raise SmartxError(f"unknown robot {name!r}; choose from {', '.join(ROBOTS)}")
+
+
+@runtime_checkable
+class Robot(Tool, Protocol):
+    """A backend's pushing robot: the motion's tool, plus where it stands and what it can reach."""
+
+    def mount(self, workspace: Workspace) -> None:
+        """Stand beside this table (called whenever the workspace changes)."""
+
+    def plan(self, push: Push, approach: float) -> str:
+        """Why the push cannot be done ("" if it can), from the approach height down; changes nothing."""
+
+    def park(self) -> None:
+        """Out of every camera's view."""
+
+
+def check_push(push: Push, workspace: Workspace) -> str:
+    """Why a backend must refuse ``push`` ("" if it may try it): both ends on the table,
+    a positive distance, the fingertip between the table and MAX_PUSH_HEIGHT."""
+    for label, (x, y) in (("start", push.start), ("end", push.end)):
+        if not (math.isfinite(x) and math.isfinite(y)) or not workspace.contains(x, y, 0.0):
+            return f"push {label} ({x:.3f}, {y:.3f}) is outside the {workspace.size_x:g} m x {workspace.size_y:g} m workspace"
+    if not (push.distance > 0 and math.isfinite(push.distance)):
+        return f"push distance must be positive, got {push.distance}"
+    if not 0 <= push.height < MAX_PUSH_HEIGHT:
+        return f"push height {push.height} m is not between the table and {MAX_PUSH_HEIGHT} m"
+    return ""
+
+
+def approach_points(xy: tuple[float, float]) -> np.ndarray:
+    """(APPROACH_RAYS², 2) points around ``xy`` where the backends cast rays down for the
+    highest surface under the approaching tool."""
+    g = np.linspace(-APPROACH_RADIUS, APPROACH_RADIUS, APPROACH_RAYS)
+    dx, dy = np.meshgrid(g, g, indexing="ij")
+    return np.stack([xy[0] + dx.ravel(), xy[1] + dy.ravel()], axis=1)
+
+
+def approach_height(top: float, push: Push) -> float:
+    """Fingertip height the tool appears at above the start: clear of what is there."""
+    return max(top, push.height) + APPROACH_CLEARANCE
+
+
+# --- the table's edge ------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class EdgeRule:
+    """How far pushed objects may be driven towards the edge, judged from the overhead
+    height map only (never the ground truth)."""
+
+    margin: float = 0.06  # m the predicted front of the pushed objects keeps from the edge (rolling, sideways slip)
+    corridor: float = 0.06  # m: width of the strip ahead of the push whose occupied cells count
+    occupied_height: float = 0.01  # m: cells higher than this hold objects (the baselines' rule)
+    min_distance: float = 0.02  # m: a push shortened below this is refused
+
+
+def push_front(push: Push, height_map: np.ndarray, grid: "TopDownGrid", rule: EdgeRule, reach: float) -> np.ndarray:
+    """For each stride s = 0, res, 2 res, ... up to ``reach`` along the push: the occupied
+    length of the corridor ahead of the start from 0 to s, and the stations themselves.
+
+    Returns an (n, 2) array of (station, occupied length up to it) where the station is occupied."""
+    res = grid.resolution
+    n = max(1, int(reach / res))
+    s = (np.arange(n) + 0.5) * res
+    (x0, y0), (dx, dy) = push.start, push.direction
+    half = rule.corridor / 2
+    offsets = np.arange(-half, half + 1e-9, res)
+    # sample the corridor's cross-sections: (n, k) points
+    px = x0 + s[:, None] * dx - offsets[None, :] * dy
+    py = y0 + s[:, None] * dy + offsets[None, :] * dx
+    rows, cols, inside = grid.cells(np.stack([px.ravel(), py.ravel()], axis=1))
+    high = np.zeros(rows.shape, bool)
+    high[inside] = height_map[rows[inside], cols[inside]] > rule.occupied_height
+    occupied = high.reshape(n, -1).any(axis=1)
+    cumulative = np.cumsum(occupied) * res
+    return np.stack([s[occupied], cumulative[occupied]], axis=1)
+
+
+def predicted_front(distance: float, occupied: np.ndarray) -> float:
+    """Where the farthest pushed object ends up after a push of ``distance``, in the push's
+    1-D snowplough picture: the gripper gathers what it meets into a solid block in front
+    of it and that block pushes what it reaches; nothing slides aside. The block's front
+    is ``distance`` plus the occupied length up to the farthest object it reaches.
+    ``occupied``: rows of (station, occupied length from the start up to it)."""
+    front = distance
+    for station, length in occupied:
+        if station > front:  # a gap the block does not close: nothing beyond moves
+            break
+        front = max(front, distance + length)
+    return front
+
+
+def edge_distance(start: tuple[float, float], direction: tuple[float, float], workspace: Workspace) -> float:
+    """How far from ``start`` along ``direction`` the table's edge is."""
+    t = math.inf
+    for p, d, half in ((start[0], direction[0], workspace.size_x / 2), (start[1], direction[1], workspace.size_y / 2)):
+        if d > 1e-12:
+            t = min(t, (half - p) / d)
+        elif d < -1e-12:
+            t = min(t, (-half - p) / d)
+    return max(0.0, t)
+
+
+@dataclass(frozen=True)
+class EdgeCheck:
+    push: Push | None  # the push to execute (perhaps shortened), None: refused
+    reason: str  # "" when the push was left as it was
+
+
+def edge_safe_push(push: Push, height_map: np.ndarray, grid: "TopDownGrid", workspace: Workspace, rule: EdgeRule = EdgeRule()) -> EdgeCheck:
+    """``push`` as far as it can go without driving what lies ahead of it over the edge:
+    unchanged, shortened, or refused when less than ``rule.min_distance`` would be left.
+    The same for every strategy; reads the observed height map and the workspace only."""
+    limit = edge_distance(push.start, push.direction, workspace) - rule.margin
+    occupied = push_front(push, height_map, grid, rule, max(0.0, limit) + push.distance)
+    if predicted_front(push.distance, occupied) <= limit:
+        return EdgeCheck(push, "")
+    # The front grows with the distance: the longest safe push on a grid-cell ladder.
+    step = grid.resolution
+    best = 0.0
+    d = step
+    while d < push.distance and predicted_front(d, occupied) <= limit:
+        best = d
+        d += step
+    if best < rule.min_distance:
+        return EdgeCheck(None, f"would push objects over the table's edge (predicted front {predicted_front(push.distance, occupied):.3f} m ahead, edge {limit + rule.margin:.3f} m)")
+    return EdgeCheck(replace(push, distance=round(best, 4)), f"shortened from {push.distance:.3f} m to {best:.3f} m: objects ahead near the table's edge")
+
+
+# --- what fell ---------------------------------------------------------------------------
+
+
+def remove_fallen(scene: "Scene", workspace: Workspace) -> tuple[ObjectState, ...]:
+    """Take every object that left the table (below it, or its centre outside the
+    workspace) out of the simulation; returns them. Bookkeeping of the simulator, for
+    scoring: no strategy sees it."""
+    fallen = tuple(s for s in scene.object_states() if not workspace.contains(*s.position))
+    if fallen:
+        scene.remove_objects([s.id for s in fallen])
+    return fallen
