@@ -360,6 +360,8 @@ def run_sweep(
     from .scenes import write_atomic
     from .segmentation.registry import checkpoint_for
 
+    if not plan.strategies:
+        raise SmartxError("--strategies names no strategy")
     unknown = [s for s in plan.strategies if s not in available("strategy")]
     if unknown:
         raise SmartxError(f"unknown strategies: {', '.join(unknown)}; available: {', '.join(available('strategy'))}")
@@ -372,9 +374,12 @@ def run_sweep(
     check_config(base, cat)
     fingerprint = config_fingerprint(base, cat.object_set, file_sha(model))
     stamp = Stamp(cat.object_set, file_sha(model), fingerprint)
+    results = out / "results.jsonl"
+    matched = plan.budgets is None and any(s in BUDGETED for s in plan.strategies) and "smart" not in plan.strategies
+    if matched and not any(r["strategy"] == "smart" and r["status"] == "ok" for r in of_config(read_records(results), fingerprint)):
+        raise SmartxError("random baselines match smart's mean pushes, but --strategies has no smart and --out no smart episodes of this config; add smart or give --budgets")
 
     out.mkdir(parents=True, exist_ok=True)
-    results = out / "results.jsonl"
     with SweepLock(out):
         records = read_records(results)
         others = sum(r.get("fingerprint") != fingerprint for r in records)

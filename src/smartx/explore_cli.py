@@ -37,8 +37,8 @@ def episode_config(strategy, threshold, max_steps, budget, segmenter, model, see
     check_seed(seed)
     if model is not None and not Path(model).is_file():
         raise SmartxError(f"--model {model} does not exist")
-    if merge_h is not None and merge_h <= 0:
-        raise SmartxError(f"--merge-h must be positive, got {merge_h}")
+    if merge_h is not None and not 0 < merge_h < 1:  # also refuses nan and inf
+        raise SmartxError(f"--merge-h must be in (0, 1) metres, got {merge_h}")
     return EpisodeConfig(
         strategy=strategy,
         threshold=threshold,
