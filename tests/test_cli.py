@@ -14,7 +14,7 @@ def smartx(*args, env=None, cwd=None):
 
 def test_help_lists_the_commands():
     out = smartx("--help").stdout
-    for command in ("generate-scenes", "render", "explore", "evaluate", "make-dataset", "train-seg", "eval-seg", "bench", "assets", "demo"):
+    for command in ("generate-scenes", "render", "explore", "evaluate", "make-dataset", "train-seg", "eval-seg", "bench", "assets", "demo", "recognise"):
         assert command in out
 
 
@@ -32,6 +32,7 @@ def test_render_writes_pictures_a_person_can_check(tmp_path):
     res = smartx("render", str(tmp_path / "s.json"), "--out", str(tmp_path / "views"), "--cameras", "3", "--objects", "proxy", env=env)
     assert res.returncode == 0, res.stderr
     names = sorted(p.name for p in (tmp_path / "views").iterdir())
-    assert names == sorted([f"{v}_{k}.png" for v in ("overhead", "side1", "side2") for k in ("rgb", "depth", "ids")] + ["heightmap.png", "overview.png"])
+    # the previews, and the frames smartx recognise reads (frames.json, 16-bit depth in mm)
+    assert names == sorted([f"{v}_{k}.png" for v in ("overhead", "side1", "side2") for k in ("rgb", "depth", "ids", "depth_mm")] + ["heightmap.png", "overview.png", "frames.json"])
     ids = cv2.imread(str(tmp_path / "views" / "overhead_ids.png"))
     assert ids.reshape(-1, 3).max(axis=0).sum() > 0  # the mug shows in the instance image

@@ -129,7 +129,7 @@ def render_cmd(
     tilt: Tilt = 30.0,
     image_size: ImageSize = "640x480",
 ) -> None:
-    """Render every view's RGB, depth and instance ids, and the height map, as PNGs."""
+    """Render every view's RGB, depth and instance ids, and the height map, as PNGs, with frames.json (what smartx recognise reads)."""
     from .render import render_scene_pngs
     from .scene import SceneSpec
 
@@ -174,10 +174,10 @@ def bench_cmd(
 
 def _register_subsystems() -> None:
     """Commands that live beside their subsystem (each module imports only typer at load)."""
-    from . import evaluate_cli, explore_cli
+    from . import evaluate_cli, explore_cli, recognise_cli
     from .segmentation import cli as segmentation_cli
 
-    for module in (explore_cli, segmentation_cli, evaluate_cli):
+    for module in (explore_cli, recognise_cli, segmentation_cli, evaluate_cli):
         module.register(app)
 
 

@@ -1,4 +1,9 @@
-"""Pictures a person can check a scene with: per-view RGB, depth, ids, and the height map."""
+"""Pictures a person can check a scene with: per-view RGB, depth, ids, and the height map.
+
+The same folder is a frames folder (``frames.py``): ``frames.json`` with every view's
+intrinsics and pose, the RGB PNGs and the depth as 16-bit millimetre PNGs, so
+``smartx recognise`` reads a rendered scene back as it would a real camera's.
+"""
 
 from __future__ import annotations
 
@@ -53,9 +58,13 @@ def view_images(view: View) -> dict[str, np.ndarray]:
     return {"rgb": view.rgb, "depth": colour_depth(view.depth), "ids": colour_ids(view.seg)}
 
 
+PREVIEWS = ("depth", "ids")  # for people; frames.py writes rgb with the frames (ids are ground truth: recognise never reads them)
+
+
 def render_scene_pngs(spec: SceneSpec, out: Path, backend: str, config: BackendConfig, rig_cfg: RigConfig, ycb_root=None, objects: str = "ycb") -> list[Path]:
-    """Render ``spec`` and write PNGs into ``out``, all or nothing."""
+    """Render ``spec`` and write the frames and preview PNGs into ``out``, all or nothing."""
     from .catalogue import check_scene_objects, resolve_catalogue
+    from .frames import write_frames
     from .scene import open_scene
 
     cat = resolve_catalogue(ycb_root, objects)
@@ -68,10 +77,11 @@ def render_scene_pngs(spec: SceneSpec, out: Path, backend: str, config: BackendC
     out.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(dir=out, prefix=".render-"))
     try:
-        names = []
+        names = write_frames(obs.views, tmp, spec.workspace)
         for view in obs.views:
-            for kind, img in view_images(view).items():
-                write_png(tmp / f"{view.name}_{kind}.png", img)
+            images = view_images(view)
+            for kind in PREVIEWS:
+                write_png(tmp / f"{view.name}_{kind}.png", images[kind])
                 names.append(f"{view.name}_{kind}.png")
         hm = height_map(obs.views, TopDownGrid())
         write_png(tmp / "heightmap.png", colour_heights(hm))
