@@ -19,6 +19,7 @@ import numpy as np
 from . import __version__
 from .camera import CameraRig, RigConfig, TopDownGrid, height_map, view_points
 from .errors import SmartxError
+from .pushing import edge_safe_push, remove_fallen
 from .scene import BackendConfig, Push, SceneSpec, ground_truth_counts, open_scene
 
 MAX_PUSH_RETRIES = 3  # a push the robot cannot execute: mask its start region and ask again
@@ -108,15 +109,17 @@ def run_episode(
     t_episode = time.perf_counter()
     with open_scene(config.backend, config.backend_config, cat) as scene:
         scene.load(spec)
+        # The episode's GROUND TRUTH is the clutter it started with: an object pushed off
+        # the table is a miss, so no strategy gains by pushing hard objects away.
         truth_start = ground_truth_counts(scene, spec.workspace)
+        lost: list[dict[str, Any]] = []
         step = 0
         while True:
             timings: dict[str, float] = {}
             t = time.perf_counter()
             obs = scene.observe(rig)
             timings["render"] = time.perf_counter() - t
-            # GROUND TRUTH of what this step observed: only to score every step afterwards
-            truth_now = ground_truth_counts(scene, spec.workspace)
+            lost_before = len(lost)  # objects off the table when this step looked
             t = time.perf_counter()
             instances = seg.segment(obs)
             timings["segment"] = time.perf_counter() - t
@@ -132,6 +135,7 @@ def run_episode(
             errors = recognition_breakdown(recognition, obs.views, instances, truth_objects(scene, spec.workspace))
             occupied = hmap > strategy_config.occupied_height
             blocked = np.zeros(grid.shape, bool)
+            edge_map = None  # every view's height map: the overhead alone misses the table's edges
             failures: list[dict[str, Any]] = []
             decide_time = 0.0
             push_time = 0.0
@@ -155,11 +159,24 @@ def run_episode(
                 decide_time += time.perf_counter() - t
                 if decision.push is None:
                     break
+                # Every strategy's push alike: shortened or refused where it would drive
+                # what the views show ahead of it over the table's edge (never the ground truth).
+                if edge_map is None:
+                    edge_map = height_map(obs.views, grid, points)
+                edge = edge_safe_push(decision.push, edge_map, grid, spec.workspace)
+                if edge.push is None:
+                    failures.append({"push": _push_dict(decision.push), "reason": edge.reason})
+                    blocked = blocked | _disc(grid, decision.push.start, 0.03)
+                    continue
+                if edge.push is not decision.push:
+                    decision = replace(decision, push=edge.push, reason=f"{decision.reason}; {edge.reason}")
                 t = time.perf_counter()
                 result = scene.push(decision.push)
                 push_time += time.perf_counter() - t
                 if result.executed:
                     pushes.append(decision.push)
+                    # bodies that left the table leave the simulation; scored as misses
+                    lost += [{"step": step, "id": o.id, "class": o.class_name, "position": [round(v, 4) for v in o.position]} for o in remove_fallen(scene, spec.workspace)]
                     break
                 failures.append({"push": _push_dict(decision.push), "reason": result.reason})
                 blocked = blocked | _disc(grid, decision.push.start, 0.03)
@@ -172,7 +189,8 @@ def run_episode(
                 "step": step,
                 "counts": dict(sorted(recognition.counts.items())),
                 "objects_recognised": int(sum(recognition.counts.values())),
-                "ground_truth": truth_now,
+                "ground_truth": truth_start,
+                "objects_lost": lost_before,
                 "breakdown": errors.to_dict(),
                 "unconfirmed": len(recognition.unconfirmed),
                 "objects": [
@@ -204,12 +222,12 @@ def run_episode(
             if executed is None:
                 break
             step += 1
-        truth_end = ground_truth_counts(scene, spec.workspace)  # objects pushed off the table no longer count
+        truth_end = ground_truth_counts(scene, spec.workspace)
         renderer = scene.renderer
     final = steps[-1]["counts"]
     from .metrics import score_counts
 
-    score = score_counts(final, truth_end)
+    score = score_counts(final, truth_start)
     episode = {
         "smartx_version": __version__,
         "scene": {"level": spec.level, "seed": spec.seed, "sha256": spec.sha256(), "object_set": spec.object_set, "settled_by": spec.backend},
@@ -222,8 +240,10 @@ def run_episode(
         "steps": steps,
         "pushes": len(pushes),
         "final_counts": final,
-        "ground_truth": truth_end,
-        "ground_truth_at_start": truth_start,
+        "ground_truth": truth_start,
+        "ground_truth_on_table": truth_end,
+        "objects_lost": len(lost),
+        "lost_objects": lost,
         "score": {"tp": score.tp, "fp": score.fp, "fn": score.fn, "precision": score.precision, "recall": score.recall, "f1": score.f1},
         "breakdown": steps[-1]["breakdown"],
         "seconds": round(time.perf_counter() - t_episode, 3),

@@ -151,6 +151,7 @@ def run_job(job: Job) -> dict[str, Any]:
         "motions": episode["pushes"],
         "final_counts": episode["final_counts"],
         "ground_truth": episode["ground_truth"],
+        "objects_lost": episode["objects_lost"],  # pushed off the table: misses in fn
         "max_uncertainty": [st["max_uncertainty"] for st in episode["steps"]],
         # what each step counted and what was there: any prefix of the episode can be scored
         "step_counts": [st["counts"] for st in episode["steps"]],

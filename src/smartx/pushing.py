@@ -89,10 +89,9 @@ class EdgeRule:
 
 
 def push_front(push: Push, height_map: np.ndarray, grid: "TopDownGrid", rule: EdgeRule, reach: float) -> np.ndarray:
-    """For each stride s = 0, res, 2 res, ... up to ``reach`` along the push: the occupied
-    length of the corridor ahead of the start from 0 to s, and the stations themselves.
-
-    Returns an (n, 2) array of (station, occupied length up to it) where the station is occupied."""
+    """The occupied stations of the corridor ahead of the push, every grid cell up to
+    ``reach`` from its start: an (n, 2) array of (station, occupied length from the
+    start up to it), both in metres along the push."""
     res = grid.resolution
     n = max(1, int(reach / res))
     s = (np.arange(n) + 0.5) * res
@@ -114,14 +113,15 @@ def predicted_front(distance: float, occupied: np.ndarray) -> float:
     """Where the farthest pushed object ends up after a push of ``distance``, in the push's
     1-D snowplough picture: the gripper gathers what it meets into a solid block in front
     of it and that block pushes what it reaches; nothing slides aside. The block's front
-    is ``distance`` plus the occupied length up to the farthest object it reaches.
+    is ``distance`` plus the occupied length up to the farthest object it reaches; 0
+    when it reaches none (the gripper alone drops nothing off the table).
     ``occupied``: rows of (station, occupied length from the start up to it)."""
-    front = distance
+    front, reached = distance, False
     for station, length in occupied:
         if station > front:  # a gap the block does not close: nothing beyond moves
             break
-        front = max(front, distance + length)
-    return front
+        front, reached = max(front, distance + length), True
+    return front if reached else 0.0
 
 
 def edge_distance(start: tuple[float, float], direction: tuple[float, float], workspace: Workspace) -> float:

@@ -31,6 +31,7 @@ class SummaryRow:
     failed: int
     f1_mean: float
     f1_std: float
+    objects_lost: int = 0  # pushed off the table over these episodes (counted as misses)
 
 
 def _order(key: str, order: list[str]) -> tuple[int, str]:
@@ -60,6 +61,7 @@ def summarise(records: list[dict]) -> list[SummaryRow]:
                 len(recs) - len(ok),
                 float(np.mean(f1s)) if f1s else 0.0,
                 float(np.std(f1s)) if f1s else 0.0,
+                sum(r.get("objects_lost", 0) for r in ok),
             )
         )
     levels = LEVEL_ORDER + ["random clutters", "all"]
@@ -152,11 +154,11 @@ def _prf(score: CountScore) -> list[str]:
 
 
 def summary_csv(rows: list[SummaryRow]) -> str:
-    out = [["level", "strategy", "setting", "P", "R", "F1", "motions", "episodes", "failed", "F1_scene_mean", "F1_scene_std"]]
+    out = [["level", "strategy", "setting", "P", "R", "F1", "motions", "episodes", "failed", "F1_scene_mean", "F1_scene_std", "objects_lost"]]
     for r in rows:
         if r.level == "random clutters":
             continue
-        out.append([r.level, r.strategy, r.setting, *_prf(r.score), f"{r.motions:.2f}", r.episodes, r.failed, f"{100 * r.f1_mean:.2f}", f"{100 * r.f1_std:.2f}"])
+        out.append([r.level, r.strategy, r.setting, *_prf(r.score), f"{r.motions:.2f}", r.episodes, r.failed, f"{100 * r.f1_mean:.2f}", f"{100 * r.f1_std:.2f}", r.objects_lost])
     return _csv_text(out)
 
 
@@ -228,11 +230,11 @@ def _breakdown_md(rows: list[BreakdownRow]) -> list[str]:
 
 
 def _md_table(rows: list[SummaryRow], title: str) -> list[str]:
-    lines = [f"### {title}", "", "| Method | setting | P (%) | R (%) | F1 (%) | #Motions | episodes | per-scene F1 |", "|---|---|---|---|---|---|---|---|"]
+    lines = [f"### {title}", "", "| Method | setting | P (%) | R (%) | F1 (%) | #Motions | episodes | per-scene F1 | objects lost |", "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         motions = "-" if r.strategy == "none" else f"{r.motions:.2f}"
         lines.append(
-            f"| {NAMES.get(r.strategy, r.strategy)} | {r.setting} | {100 * r.score.precision:.2f} | {100 * r.score.recall:.2f} | {100 * r.score.f1:.2f} | {motions} | {r.episodes}{f' (+{r.failed} failed)' if r.failed else ''} | {100 * r.f1_mean:.1f} ± {100 * r.f1_std:.1f} |"
+            f"| {NAMES.get(r.strategy, r.strategy)} | {r.setting} | {100 * r.score.precision:.2f} | {100 * r.score.recall:.2f} | {100 * r.score.f1:.2f} | {motions} | {r.episodes}{f' (+{r.failed} failed)' if r.failed else ''} | {100 * r.f1_mean:.1f} ± {100 * r.f1_std:.1f} | {r.objects_lost} |"
         )
     return lines + [""]
 
