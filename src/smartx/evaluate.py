@@ -145,6 +145,7 @@ def run_job(job: Job) -> dict[str, Any]:
     return {
         **base,
         "status": "ok",
+        "scene_name": spec.name,  # the SceneSpec's label for reports (None: the file's name is used)
         "tp": s["tp"],
         "fp": s["fp"],
         "fn": s["fn"],

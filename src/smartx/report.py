@@ -311,7 +311,10 @@ def plots(records: list[dict], rows: list[SummaryRow], out: Path, curves: list[A
     # Fig. 8: per-scene P/R on the challenging set, no-push mean dashed
     chal = [r for r in records if r["level"] == "challenging" and r["status"] == "ok"]
     if chal:
-        scenes = sorted({r["scene"] for r in chal})
+        from .per_scene import scene_labels
+
+        labels = scene_labels(chal)
+        scenes = sorted({r["scene"] for r in chal}, key=lambda sc: labels[next(r["scene_sha256"] for r in chal if r["scene"] == sc)])
         smart_setting = sorted({r["setting"] for r in chal if r["strategy"] == "smart"} or ["-"])[0]
         fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
         for ax, metric in zip(axes, ("precision", "recall")):
@@ -323,7 +326,8 @@ def plots(records: list[dict], rows: list[SummaryRow], out: Path, curves: list[A
             if base:
                 ax.axhline(100 * np.mean(base), ls="--", color="gray", label="no push (mean)")
             ax.set_title(f"{metric.capitalize()}, challenging scenes")
-            ax.set_xlabel("scene")
+            names = [labels[next(r["scene_sha256"] for r in chal if r["scene"] == sc)] for sc in scenes]
+            ax.set_xticks(range(1, len(scenes) + 1), names, rotation=60, ha="right", fontsize=7)  # scenes by name, not by position
             ax.set_ylim(0, 105)
             ax.grid(alpha=0.3)
         axes[0].set_ylabel("%")
@@ -416,7 +420,13 @@ def write_report(records: list[dict], out: Path, meta: dict) -> tuple[list[Summa
     anytime_comps = anytime_comparisons(records)
     write_atomic(out / "summary.csv", summary_csv(rows))
     errors = breakdown_rows(records)
-    write_atomic(out / "summary.md", summary_md(rows, comps, meta, curves, anytime_comps, errors))
+    from .per_scene import per_scene, per_scene_csv, per_scene_figure, per_scene_md
+
+    scenes = per_scene(records)  # labelled by SceneSpec name, else by file
+    write_atomic(out / "summary.md", summary_md(rows, comps, meta, curves, anytime_comps, errors) + "\n".join(["", *per_scene_md(scenes, STRATEGY_ORDER, NAMES)]))
+    if scenes:
+        write_atomic(out / "per_scene.csv", per_scene_csv(scenes, STRATEGY_ORDER))
+        per_scene_figure(scenes, out / "per_scene_f1.png", STRATEGY_ORDER, NAMES, _save)
     if errors:
         write_atomic(out / "breakdown.csv", breakdown_csv(errors))
     write_atomic(out / "comparisons.json", json.dumps(comps + anytime_comps, indent=1) + "\n")

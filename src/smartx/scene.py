@@ -61,16 +61,24 @@ class SceneSpec:
     generator: dict[str, Any] = field(default_factory=dict)
     removed: tuple[RemovedObject, ...] = ()
     schema_version: int = SCHEMA_VERSION
+    name: str | None = None  # a label for reports (imported or hand-built clutters); not part of sha256
 
     def ground_truth_counts(self) -> dict[str, int]:
         return dict(sorted(Counter(o.class_name for o in self.objects).items()))
 
-    def to_json(self) -> str:
+    def _data(self, with_name: bool = True) -> dict[str, Any]:
         data = asdict(self)
-        return json.dumps(_rounded(data), indent=1, sort_keys=True) + "\n"
+        if data["name"] is None or not with_name:  # unnamed scenes keep the files (and hashes) they had
+            del data["name"]
+        return data
+
+    def to_json(self) -> str:
+        return json.dumps(_rounded(self._data()), indent=1, sort_keys=True) + "\n"
 
     def sha256(self) -> str:
-        return hashlib.sha256(self.to_json().encode()).hexdigest()
+        """The clutter's identity: renaming a scene keeps its hash, hence its episode seeds and result keys."""
+        text = json.dumps(_rounded(self._data(with_name=False)), indent=1, sort_keys=True) + "\n"
+        return hashlib.sha256(text.encode()).hexdigest()
 
     @staticmethod
     def from_json(text: str, source: str = "scene") -> "SceneSpec":
@@ -107,6 +115,7 @@ class SceneSpec:
             generator=dict(data.get("generator", {})),
             removed=tuple(RemovedObject(r["class_name"], _vec(r["position"], 3), r["reason"]) for r in data.get("removed", [])),
             schema_version=data["schema_version"],
+            name=data.get("name"),
         )
 
     @staticmethod
