@@ -277,6 +277,10 @@ def test_frames_in_metres_give_explores_push_exactly(rendered, tmp_path):
     assert [round(v, 5) for v in p.push.start] == step0["push"]["start"]
     assert round(p.push.angle, 5) == step0["push"]["angle"]
     assert p.decision.peak_uncertainty == pytest.approx(step0["max_uncertainty"], abs=1e-6)
+    # the whole map, not only its peak: its integral and its highest cell
+    assert float(p.uncertainty.total.sum() * p.grid.resolution**2) == pytest.approx(step0["uncertainty_total"], rel=1e-9)
+    assert float(p.uncertainty.total.max()) == pytest.approx(step0["max_cell_uncertainty"], rel=1e-9)
+    assert p.decision.reason == step0["reason"]
 
 
 @pytest.mark.slow

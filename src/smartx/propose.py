@@ -1,14 +1,15 @@
 """One look at a clutter: counts per class, the uncertainty map and the next push.
 
 This is one exploration step without a simulator: the same segmenter, recognition,
-uncertainty map, height map and strategy calls ``episode.run_episode`` makes on its
-first step, so recorded frames of a rendered scene give the counts and the push that
-``explore`` gives at step 0.
+uncertainty map, height map, strategy and edge-safety calls ``episode.run_episode``
+makes on its first step, so recorded frames of a rendered scene give the counts and the
+push that ``explore`` gives at step 0. ``tests/test_frames.py`` holds the two equal
+(``.npy`` depth: exactly); a change to the episode's step belongs here too.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -40,8 +41,11 @@ def propose(
     seed: int = 0,
     previous_pushes: tuple[Push, ...] = (),
 ) -> Proposal:
-    """Segment ``obs``, recognise, map uncertainty and ask ``strategy`` for a push; the
-    generator is seeded as an episode seeds it, so the decision is the episode's first."""
+    """Segment ``obs``, recognise, map uncertainty and ask ``strategy`` for a push that
+    the table's edge allows; the generator is seeded as an episode seeds it, so the
+    decision is the episode's first."""
+    from .episode import MAX_PUSH_RETRIES, _disc
+    from .pushing import edge_safe_push
     from .recognition import RecognitionConfig, recognise
     from .strategies.base import StepContext
     from .uncertainty import UncertaintyConfig, uncertainty_map
@@ -50,22 +54,40 @@ def propose(
     instances = segmenter.segment(obs)
     points = [view_points(v) for v in obs.views]  # lifted once, shared by both stages (as the episode does)
     recognition = recognise(obs.views, instances, recognition_config or RecognitionConfig(), workspace, points)
-    unc = uncertainty_map(obs.views, instances, grid, uncertainty_config or UncertaintyConfig(), points)
+    unc = uncertainty_map(obs.views, instances, grid, uncertainty_config or UncertaintyConfig(), points, recognition)
     hmap = height_map(obs.views[:1], grid, points[:1])  # the first (overhead) view's height map, paper eq. 7
-    ctx = StepContext(
-        observation=obs,
-        instances=tuple(instances),
-        recognition=recognition,
-        uncertainty=unc,
-        height_map=hmap,
-        grid=grid,
-        workspace=workspace,
-        step=len(previous_pushes),
-        previous_pushes=tuple(previous_pushes),
-        rng=np.random.default_rng(seed),
-        blocked=np.zeros(grid.shape, bool),
-    )
-    decision = strategy.decide(ctx)
+    rng = np.random.default_rng(seed)
+    blocked = np.zeros(grid.shape, bool)
+    edge_map = None  # every view's height map, for the edge check (as the episode)
+    decision = None
+    for _ in range(MAX_PUSH_RETRIES + 1):
+        ctx = StepContext(
+            observation=obs,
+            instances=tuple(instances),
+            recognition=recognition,
+            uncertainty=unc,
+            height_map=hmap,
+            grid=grid,
+            workspace=workspace,
+            step=len(previous_pushes),
+            previous_pushes=tuple(previous_pushes),
+            rng=rng,
+            blocked=blocked,
+        )
+        decision = strategy.decide(ctx)
+        if decision.push is None:
+            break
+        if edge_map is None:
+            edge_map = height_map(obs.views, grid, points)
+        edge = edge_safe_push(decision.push, edge_map, grid, workspace)
+        if edge.push is None:  # it would drive objects off the table: mask its start, ask again
+            blocked = blocked | _disc(grid, decision.push.start, 0.03)
+            continue
+        if edge.push is not decision.push:
+            decision = replace(decision, push=edge.push, reason=f"{decision.reason}; {edge.reason}")
+        break
+    else:
+        decision = replace(decision, push=None, reason=f"no push the table's edge allows after {MAX_PUSH_RETRIES + 1} tries")
     return Proposal(dict(sorted(recognition.counts.items())), recognition, unc, decision, grid)
 
 
