@@ -74,7 +74,9 @@ def test_partly_occluded_views_of_one_object_merge():
     d = chamfer(overhead.points, side.points)
     assert 0.005 < d < CFG.h
     assert merge([overhead, side], CFG).counts == {"foam_brick": 1}
-    assert merge([overhead, side], RecognitionConfig(h=0.005)).counts == {"foam_brick": 2}
+    assert merge([overhead, side], RecognitionConfig(h=0.005, fusion="paper")).counts == {"foam_brick": 2}
+    # v2 still joins them at that h: most of the side view lies against the overhead one
+    assert merge([overhead, side], RecognitionConfig(h=0.005)).counts == {"foam_brick": 1}
 
 
 @pytest.mark.parametrize("gap", [0.0, 0.01])
@@ -105,8 +107,9 @@ def test_merge_is_transitive_across_three_views():
     east = part(np.concatenate([f["top"], f["+x"]]), "wood_block", 1)
     west = part(np.concatenate([f["top"], f["-x"]]), "wood_block", 3)
     overhead = part(f["top"], "wood_block", 0)
-    assert chamfer(east.points, west.points) > CFG.h  # not mergeable directly
-    assert merge([east, west], CFG).counts == {"wood_block": 2}
+    assert chamfer(east.points, west.points) > CFG.h  # not mergeable directly by the paper's rule
+    assert merge([east, west], RecognitionConfig(fusion="paper")).counts == {"wood_block": 2}
+    assert merge([east, west], CFG).counts == {"wood_block": 1}  # v2: they share the top face
     rec = merge([east, west, overhead], CFG)
     assert rec.counts == {"wood_block": 1}
     assert {v for v, _ in rec.objects[0].members} == {0, 1, 3}

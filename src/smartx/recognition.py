@@ -8,13 +8,21 @@ result is a count per class. Two fusion rules (``RecognitionConfig.fusion``):
 - ``"paper"`` (eq. 1): two objects merge when their predicted classes agree and their
   Chamfer distance is below ``h``. One object that two views label differently, or that
   one view splits in two, is counted twice.
-- ``"v2"`` (the default): partitions associate by geometry alone (Chamfer below ``h``,
-  closest pairs first), with two guards against joining touching objects: the merged
-  points must fit the voted class's size (``catalogue`` extents), and two partitions of
-  one view join only when they carry the same label (a split mask, not two objects).
+- ``"v2"`` (the default): partitions associate by geometry first, closest pairs first.
+  Objects of one class join below ``h``, or below ``overlap_h`` when at least
+  ``min_overlap`` of the nearer one's points lie within ``contact`` of the other (a face
+  that only one view saw is far from the rest on average, not everywhere); objects whose
+  classes differ join below ``h`` only if each also explains the other (both directed
+  distances under ``cross_h``: a small object against a large one's side does not).
+  Two partitions of one view join only when they carry the same label and together fit
+  that class's size (``catalogue`` extents): a split mask, not two touching objects.
   Each fused object takes the class of its views' score-weighted class distributions
   (kept as ``RecognisedObject.class_probs``); an object that a single view saw with a
-  low score is not counted (``Recognition.unconfirmed``).
+  score under ``min_single_score`` is not counted (``Recognition.unconfirmed``).
+
+  Calibrated on 43 generated scenes (seeds 21-24 and 31-34, the oracle and the shipped
+  U-Net, no pushes) with the error breakdown (``breakdown.py``): with the oracle, 157 of
+  the paper rule's 205 duplicates were one object that two views labelled differently.
 
 Only the segmenter's output and the depth images are used, never ``View.seg``.
 """
@@ -80,6 +88,9 @@ class RecognitionConfig:
     size_margin: float = 0.015  # ... plus this many metres (partial views, bled masks, tilted poses)
     min_single_score: float = 0.4  # v2: an object seen by one view only counts from this score up
     cross_h: float = 0.08  # v2: metres; objects of different classes join only if both directed distances are below this
+    overlap_h: float = 0.035  # v2: metres; same-class objects up to this Chamfer distance join if ...
+    min_overlap: float = 0.15  # ... this fraction of the nearer one's points lies within ``contact`` of the other
+    contact: float = 0.01  # metres
 
     HELP: ClassVar[dict[str, str]] = {
         "h": MERGE_H_HELP,
@@ -416,14 +427,21 @@ def _association(a: "_Part", b: "_Part", config: RecognitionConfig) -> float:
     inf = float("inf")
     qa, qb = _subset(a.points, config.max_query), _subset(b.points, config.max_query)
     ba, bb = _box_bound(qa, b.lo, b.hi), _box_bound(qb, a.lo, a.hi)
-    if min(ba, bb) >= config.h:
+    if min(ba, bb) >= (max(config.h, config.overlap_h) if a.cls == b.cls else config.h):
         return inf
     if a.cls == b.cls:
-        best = inf
+        # Beyond h, a same-class pair still joins when much of one lies against the other:
+        # a face that only one view saw is far from the rest on average, not everywhere.
+        limit = max(config.h, config.overlap_h)
+        best, touching = inf, 0.0
         for bound, q, dst in sorted(((ba, qa, b), (bb, qb, a)), key=lambda t: (t[0], len(t[1]))):
-            if bound < min(best, config.h):
-                best = min(best, float(dst.tree.query(q, k=1)[0].mean()))
-        return best if best < config.h else inf
+            if bound < min(best, limit):
+                dist = dst.tree.query(q, k=1)[0]
+                if dist.mean() < best:
+                    best, touching = float(dist.mean()), float((dist < config.contact).mean())
+        if best < config.h or (best < config.overlap_h and touching >= config.min_overlap):
+            return best
+        return inf
     if max(ba, bb) >= config.cross_h:
         return inf
     d1 = float(b.tree.query(qa, k=1)[0].mean())
@@ -497,7 +515,7 @@ def _merge_v2(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[li
         pairs = []
         for i, j in zip(ii.tolist(), jj.tolist()):
             d = _association(objs[i], objs[j], cfg)
-            if d < h:
+            if d < float("inf"):
                 pairs.append((d, i, j))
         pairs.sort()
         parent = list(range(n))
