@@ -174,11 +174,12 @@ def bench_cmd(
 
 def _register_subsystems() -> None:
     """Commands that live beside their subsystem (each module imports only typer at load)."""
-    from . import evaluate_cli, explore_cli, recognise_cli
+    from . import evaluate_cli, explore_cli, fetch_cli, recognise_cli
     from .segmentation import cli as segmentation_cli
 
     for module in (explore_cli, recognise_cli, segmentation_cli, evaluate_cli):
         module.register(app)
+    fetch_cli.register(assets_app)  # smartx assets fetch
 
 
 _register_subsystems()
