@@ -92,7 +92,7 @@ def test_scene_spec_json_round_trip_and_hash():
         ('{"objects": []}', "schema_version"),
         ('{"schema_version": 99, "objects": []}', "newer than this smartx"),
         ('{"schema_version": 1, "objects": [{"class_name": "unicorn", "position": [0,0,0], "quaternion": [0,0,0,1]}]}', "unknown object class"),
-        ('{"schema_version": 1, "objects": [{"class_name": "banana", "position": [0,0], "quaternion": [0,0,0,1]}]}', "malformed"),
+        ('{"schema_version": 1, "objects": [{"class_name": "banana", "position": [0,0], "quaternion": [0,0,0,1]}]}', r"objects\[0\]\.position: \[0, 0\] is too short"),
     ],
 )
 def test_bad_scene_files_are_one_line_errors(text, message):

@@ -114,4 +114,18 @@ def test_malformed_and_extreme_scenes_are_refused_in_one_line_or_are_sound(edits
     for o in spec.objects:
         assert all(math.isfinite(v) for v in (*o.position, *o.quaternion))
         assert spec.workspace.contains(*o.position) and abs(math.hypot(*o.quaternion) - 1) <= 1e-3
-    assert SceneSpec.from_json(spec.to_json()) == spec  # what loads, writes back and loads again
+    assert SceneSpec.from_json(spec.to_json()).to_json() == spec.to_json()  # what loads, writes back and loads again
+
+
+def test_an_unreadable_scene_file_is_a_one_line_error(tmp_path, monkeypatch):
+    from pathlib import Path
+
+    path = tmp_path / "s.json"
+    path.write_text(json.dumps(GOOD))
+
+    def denied(self):
+        raise PermissionError(13, "Permission denied", str(self))
+
+    monkeypatch.setattr(Path, "read_bytes", denied)  # chmod 000 does not stop root
+    with pytest.raises(SmartxError, match=r"s\.json: cannot be read \(Permission denied\)"):
+        SceneSpec.load(path)

@@ -187,6 +187,7 @@ def _check_physics(data: dict, ws: Workspace, source: str) -> None:
     for name in ("size_x", "size_y"):
         if not math.isfinite(getattr(ws, name)):
             raise SmartxError(f"{source}: workspace.{name}: must be finite, got {getattr(ws, name)}")
+    ws = Workspace(*_rounded([float(ws.size_x), float(ws.size_y)]))
     for group in ("objects", "removed"):
         for i, o in enumerate(data.get(group, [])):
             where = f"{source}: {group}[{i}]"
@@ -198,7 +199,7 @@ def _check_physics(data: dict, ws: Workspace, source: str) -> None:
             norm = math.sqrt(sum(v * v for v in o["quaternion"]))
             if abs(norm - 1.0) > QUATERNION_TOLERANCE:
                 raise SmartxError(f"{where}.quaternion: must have unit length (x, y, z, w), got length {norm:.6g}")
-            x, y, z = o["position"]
+            x, y, z = _rounded([float(v) for v in o["position"]])  # as to_json writes it: what loads, reloads
             if not ws.contains(x, y, z) or z > MAX_HEIGHT:
                 raise SmartxError(
                     f"{where}.position: ({x:g}, {y:g}, {z:g}) is off the table "
