@@ -80,7 +80,7 @@ class RecognitionConfig:
     min_points: int = 10  # voxels; fewer is a sliver or a false detection
     min_score: float = SCORE_THRESHOLD  # the paper's 0.35; a no-op when the segmenter already applied it
     max_query: int | None = 256  # points per directed query (strided subset); None: all
-    v2_max_query: int | None = 128  # the same for v2, which compares every nearby pair, not only same-class ones
+    v2_max_query: int | None = 64  # the same for v2, which compares every nearby pair, not only same-class ones
     max_rounds: int = 100
     fusion: str = "v2"  # v2 | paper (see the module docstring)
     vote: str = "sum"  # v2's class vote: sum (score-weighted probabilities) | log (score-weighted log-probabilities)
@@ -419,14 +419,21 @@ def _subset(points: np.ndarray, max_query: int | None) -> np.ndarray:
     return points
 
 
-def _association(a: "_Part", b: "_Part", config: RecognitionConfig) -> float:
-    """v2's association distance: the Chamfer distance when it is below h and, for two
-    objects whose classes differ, both directed distances are below ``cross_h`` (each
-    explains the other, not just the smaller one lying against the larger); else inf.
-    Box bounds (cheap lower bounds of each directed distance) settle most pairs unqueried."""
+def _box_bounds(q: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """``_box_bound`` of one point set against k boxes (k, 3) at once: (k,)."""
+    d = q[None] - np.clip(q[None], lo[:, None], hi[:, None])
+    return np.sqrt((d * d).sum(axis=2)).mean(axis=1)
+
+
+def _association(a: "_Part", b: "_Part", config: RecognitionConfig, qa: np.ndarray, qb: np.ndarray, ba: float, bb: float) -> float:
+    """v2's association distance between a and b (``qa``, ``qb``: their query subsets;
+    ``ba``, ``bb``: the box bounds of qa against b's box and qb against a's): the Chamfer
+    distance, for two objects of one class below h or below ``overlap_h`` when they touch
+    enough, for two whose classes differ below h with both directed distances under
+    ``cross_h`` (each explains the other, not just the smaller one lying against the
+    larger); else inf. The box bounds (lower bounds of each directed distance) settle most
+    pairs without a KD-tree query."""
     inf = float("inf")
-    qa, qb = _subset(a.points, config.max_query), _subset(b.points, config.max_query)
-    ba, bb = _box_bound(qa, b.lo, b.hi), _box_bound(qb, a.lo, a.hi)
     if min(ba, bb) >= (max(config.h, config.overlap_h) if a.cls == b.cls else config.h):
         return inf
     if a.cls == b.cls:
@@ -511,10 +518,18 @@ def _merge_v2(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[li
         gap = np.maximum(0.0, np.maximum(lo[:, None] - hi[None], lo[None] - hi[:, None]))
         near = np.linalg.norm(gap, axis=2) < h
         near &= dirty[:, None] | dirty[None]
+        np.fill_diagonal(near, False)
+        near |= near.T
+        # Each object's query subset against every candidate partner's box in one go.
+        subsets = [_subset(o.points, cfg.max_query) for o in objs]
+        bound = np.full((n, n), np.inf)
+        for i in np.flatnonzero(near.any(axis=1)):
+            js = np.flatnonzero(near[i])
+            bound[i, js] = _box_bounds(subsets[i], lo[js], hi[js])
         ii, jj = np.nonzero(np.triu(near, 1))
         pairs = []
         for i, j in zip(ii.tolist(), jj.tolist()):
-            d = _association(objs[i], objs[j], cfg)
+            d = _association(objs[i], objs[j], cfg, subsets[i], subsets[j], bound[i, j], bound[j, i])
             if d < float("inf"):
                 pairs.append((d, i, j))
         pairs.sort()
