@@ -100,7 +100,7 @@ def test_a_damaged_file_under_a_ycb_root_is_named(ycb, tmp_path):
     obj.write_bytes(obj.read_bytes()[: obj.stat().st_size * 9 // 10])
     res = smartx("assets", "check", "--ycb-root", str(root))
     assert res.returncode == 2 and "025_mug/google_16k/textured.obj: sha256" in res.stdout
-    with pytest.raises(SmartxError, match="textured.obj is damaged"):
+    with pytest.raises(SmartxError, match="textured.obj does not match the checksum"):
         catalogue_module._ycb_geometry(root.resolve(), catalogue_module.class_by_name("mug"))
 
 

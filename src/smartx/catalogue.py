@@ -251,7 +251,9 @@ def _ycb_geometry(root: Path, c: ObjectClass) -> ObjectGeometry:
         damage = _verify_raw(root, manifest, names)
         if damage:
             d = damage[0]
-            raise SmartxError(f"YCB root: {root / d.path} is damaged ({d.problem} differs from the published file; see 'smartx assets check')")
+            # A checksum cannot tell a damaged file from another YCB release: both would
+            # change renders, physics and every score, so both are refused.
+            raise SmartxError(f"YCB root: {root / d.path} does not match the checksum recorded in the subset manifest ({d.problem}: damaged, or another YCB release); see 'smartx assets check'")
         try:
             derive_object(src, out)
         except OSError as e:
