@@ -12,6 +12,7 @@ import pytest
 from smartx.camera import CameraRig, RigConfig, project
 from smartx.catalogue import Catalogue, ObjectGeometry, class_by_name, resolve_catalogue
 from smartx.errors import SmartxError
+from smartx.ycb_subset import hull_obj_text
 from smartx.scene import BackendConfig, Lighting, ObjectSpec, Push
 
 if importlib.util.find_spec("mujoco") is None:  # not importorskip: importing mujoco here would bind its GL backend
@@ -142,9 +143,9 @@ def test_a_mesh_mujoco_cannot_compile_is_named(tmp_path):
     """A visual OBJ MuJoCo rejects, and collision pieces too flat for a hull: each error
     names the file."""
     cube = np.array([[x, y, z] for x in (-0.01, 0.01) for y in (-0.01, 0.01) for z in (-0.01, 0.01)], np.float32)
-    good, flat = tmp_path / "good.npz", tmp_path / "flat.npz"
-    np.savez(good, piece_0=cube)
-    np.savez(flat, piece_0=np.array([[0, 0, 0], [0.01, 0, 0], [0, 0.01, 0], [0.01, 0.01, 0]], np.float32))
+    good, flat = tmp_path / "good.obj", tmp_path / "flat.obj"
+    good.write_text(hull_obj_text([cube]))
+    flat.write_text("o piece_0\nv 0 0 0\nv 0.01 0 0\nv 0 0.01 0\nv 0.01 0.01 0\nf 1 2 3\nf 2 4 3\n")
     garbage, fine = tmp_path / "garbage.obj", tmp_path / "fine.obj"
     garbage.write_text("not a mesh\nv 1 2\n")
     fine.write_text("".join(f"v {x} {y} {z}\n" for x, y, z in cube) + "f 1 2 4\nf 1 4 3\nf 5 7 8\nf 5 8 6\nf 1 5 6\nf 1 6 2\nf 3 4 8\nf 3 8 7\nf 1 3 7\nf 1 7 5\nf 2 6 8\nf 2 8 4\n")
@@ -157,7 +158,7 @@ def test_a_mesh_mujoco_cannot_compile_is_named(tmp_path):
 
         return Broken("ycb", tmp_path)
 
-    for visual, pieces, culprit in ((garbage, good, "garbage.obj"), (fine, flat, "flat.npz")):
+    for visual, pieces, culprit in ((garbage, good, "garbage.obj"), (fine, flat, "flat.obj")):
         with create_scene(BackendConfig(), catalogue(visual, pieces)) as s:
             with pytest.raises(SmartxError, match=culprit):
                 s.add_object("sugar_box", (0, 0, 0.05), (0, 0, 0, 1))
