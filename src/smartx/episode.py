@@ -112,6 +112,7 @@ def run_episode(
         # The episode's GROUND TRUTH is the clutter it started with: an object pushed off
         # the table is a miss, so no strategy gains by pushing hard objects away.
         truth_start = ground_truth_counts(scene, spec.workspace)
+        truth_ids = truth_objects(scene, spec.workspace)  # the same clutter, by object: what the breakdown scores against
         lost: list[dict[str, Any]] = []
         step = 0
         while True:
@@ -132,7 +133,7 @@ def run_episode(
             hmap = height_map(obs.views[:1], grid, points[:1])  # the overhead camera's height map (paper eq. 7)
             timings["uncertainty"] = time.perf_counter() - t
             # SCORING ONLY, after recognition: what kind of error each wrong object is
-            errors = recognition_breakdown(recognition, obs.views, instances, truth_objects(scene, spec.workspace))
+            errors = recognition_breakdown(recognition, obs.views, instances, truth_ids)
             occupied = hmap > strategy_config.occupied_height
             blocked = np.zeros(grid.shape, bool)
             edge_map = None  # every view's height map: the overhead alone misses the table's edges
