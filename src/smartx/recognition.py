@@ -473,6 +473,13 @@ def _voted(vec: np.ndarray, logv: np.ndarray | None, vote: str) -> int:
     return 1 + int(np.argmax(_vote(vec, logv, vote)[1:]))
 
 
+def _labels_clash(a: "_Part", b: "_Part", shared: set[int] | None = None) -> bool:
+    """Whether a and b hold partitions of one view with different labels (two objects)."""
+    if shared is None:
+        shared = {v for v, _ in a.members} & {v for v, _ in b.members}
+    return bool(shared) and len({lab for (v, _), lab in zip(a.members + b.members, a.labels + b.labels) if v in shared}) > 1
+
+
 def _joinable(a: "_Part", b: "_Part", config: RecognitionConfig) -> bool:
     """v2's guard against joining two objects that merely touch: two partitions of one
     view are two objects unless they look like one mask split in two (the segmenter gave
@@ -480,7 +487,7 @@ def _joinable(a: "_Part", b: "_Part", config: RecognitionConfig) -> bool:
     shared = {v for v, _ in a.members} & {v for v, _ in b.members}
     if not shared:
         return True
-    if len({lab for (v, _), lab in zip(a.members + b.members, a.labels + b.labels) if v in shared}) > 1:
+    if _labels_clash(a, b, shared):
         return False
     logv = None if a.logv is None or b.logv is None else a.logv + b.logv
     return fits_class(np.concatenate([a.points, b.points]), _voted(a.vec + b.vec, logv, config.vote), config)
@@ -529,6 +536,8 @@ def _merge_v2(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[li
         ii, jj = np.nonzero(np.triu(near, 1))
         pairs = []
         for i, j in zip(ii.tolist(), jj.tolist()):
+            if _labels_clash(objs[i], objs[j]):
+                continue  # the guard refuses them whatever their distance: spare the queries
             d = _association(objs[i], objs[j], cfg, subsets[i], subsets[j], bound[i, j], bound[j, i])
             if d < float("inf"):
                 pairs.append((d, i, j))
