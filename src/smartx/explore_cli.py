@@ -17,7 +17,7 @@ Segmenter = Annotated[str, typer.Option(help="auto (shipped model with YCB objec
 Model = Annotated[Optional[Path], typer.Option(help="Segmenter checkpoint for --segmenter unet (default: assets/models/seg_unet.pt).")]
 MergeH = Annotated[
     Optional[float],
-    typer.Option("--merge-h", help="Merge threshold h of paper eq. 1: the symmetric mean nearest-neighbour (Chamfer) distance in metres under which two same-class partitions are one object."),
+    typer.Option("--merge-h", help="Merge threshold h of paper eq. 1: the mean nearest-neighbour (Chamfer) distance in metres under which two partitions (of one class, with --fusion paper) are one object."),
 ]
 Fusion = Annotated[str, typer.Option(help="How partitions become objects: v2 (geometry first, then a class vote; the default) or paper (eq. 1: same class and Chamfer < h).")]
 

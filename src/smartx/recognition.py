@@ -42,14 +42,13 @@ from .scene import View, Workspace
 from .segmentation.base import SCORE_THRESHOLD, Instances
 
 MERGE_H_HELP = (
-    "merge threshold h in metres (default 0.018): two same-class partitions are one object when their "
+    "merge threshold h in metres (default 0.018): two partitions (of one class, with --fusion paper) are one object when their "
     "Chamfer distance is below h; Chamfer = the smaller of the two directed mean nearest-neighbour "
     "distances (mean over A of the distance to the nearest point of B, and B to A), unsquared"
 )
 
 
 FUSIONS = ("v2", "paper")
-DEFAULT_FUSION = "v2"
 VOTES = ("sum", "log")
 
 
