@@ -30,6 +30,7 @@ Only the segmenter's output and the depth images are used, never ``View.seg``.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from functools import cache
 from typing import ClassVar, Sequence
 
 import cv2
@@ -378,18 +379,13 @@ def _merge(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[list[
     return objs, rounds
 
 
+@cache
 def _class_extents() -> np.ndarray:
     """(28, 3) each class's extents in metres, sorted longest first (row 0 unused)."""
-    global _EXTENTS
-    if _EXTENTS is None:
-        ext = np.zeros((NUM_CLASSES + 1, 3))
-        for c in range(1, NUM_CLASSES + 1):
-            ext[c] = sorted(class_by_index(c).extents, reverse=True)
-        _EXTENTS = ext
-    return _EXTENTS
-
-
-_EXTENTS: np.ndarray | None = None
+    ext = np.zeros((NUM_CLASSES + 1, 3))
+    for c in range(1, NUM_CLASSES + 1):
+        ext[c] = sorted(class_by_index(c).extents, reverse=True)
+    return ext
 
 
 def extents(points: np.ndarray) -> np.ndarray:
@@ -505,8 +501,8 @@ def _combine(group: list["_Part"], voxel: float, vote: str | None = None) -> "_P
 
 
 def _merge_v2(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[list[_Part], int]:
-    """Class-agnostic association: closest pairs under h first, each join checked against
-    the guards on the two groups as they stand, until no object grows."""
+    """Class-agnostic association: the closest associated pairs first, each join checked
+    against the guards on the two groups as they stand, until no object grows."""
     eps = 1e-6
     objs = [
         _Part(p.points, p.label, p.score * p.class_probs, p.score, [(p.view, p.index)], [p.label], p.score * np.log(p.class_probs + eps))
