@@ -117,6 +117,23 @@ class LitePanoptic(nn.Module):
         return {"semantic": self.sem_head(x), "center": inst[:, :1], "offset": inst[:, 1:]}
 
 
+def fuse_lite(model: LitePanoptic) -> LitePanoptic:
+    """Fold every BatchNorm into the convolution before it (eval only, same outputs):
+    the encoder's blocks call their norms by name, so each becomes an identity."""
+    from torch.nn.utils.fusion import fuse_conv_bn_eval
+
+    model.eval()
+    model.stem, model.bn0 = fuse_conv_bn_eval(model.stem, model.bn0), nn.Identity()
+    for block in model.blocks:
+        for conv, bn in (("_expand_conv", "_bn0"), ("_depthwise_conv", "_bn1"), ("_project_conv", "_bn2")):
+            if hasattr(block, conv):
+                setattr(block, conv, fuse_conv_bn_eval(getattr(block, conv), getattr(block, bn)))
+                setattr(block, bn, nn.Identity())
+    for seq in (model.bottom, *model.ups):
+        seq[0], seq[1] = fuse_conv_bn_eval(seq[0], seq[1]), nn.Identity()
+    return model
+
+
 def _widen_stem(conv: nn.Conv2d, in_channels: int) -> nn.Conv2d:
     """The stem convolution with more input channels (same padding module, zero weights
     for the new ones: ``load_imagenet`` copies RGB into the first three)."""

@@ -154,12 +154,14 @@ def build_model(config: ModelConfig) -> nn.Module:
 
 def fuse_for_inference(model: nn.Module) -> nn.Module:
     """Fold every BatchNorm into the convolution before it (eval only): same outputs,
-    about a fifth less forward time on a CPU. (The lite0 encoder's blocks keep theirs.)"""
+    about a fifth less forward time on a CPU."""
     from torch.nn.utils.fusion import fuse_conv_bn_eval
 
     model.eval()
     if not isinstance(model, PanopticUNet):
-        return model
+        from .lite import fuse_lite
+
+        return fuse_lite(model)
     for blocks in (model.enc, model.dec):
         for i, seq in enumerate(blocks):
             layers = list(seq)
