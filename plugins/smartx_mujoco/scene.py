@@ -33,6 +33,7 @@ from .render import FrameRenderer
 MAX_PHYSICS_DT = 0.0025  # s
 RAY_TOP, DOWN = 1.0, np.array([0.0, 0.0, -1.0])  # rays start above any pile, below the parked gripper
 AWAKE_STEPS = 60  # settle: this long with every body awake before sleeping is allowed
+REST_STEPS = 24  # settle_after_push: still this many steps in a row (0.1 s at 240 Hz)
 SLEEP = int(mujoco.mjtEnableBit.mjENBL_SLEEP)
 FALLEN_Z = -0.1  # m: an object this far below the table top fell off it
 
@@ -168,6 +169,29 @@ class MujocoScene:
             opt.enableflags &= ~SLEEP
         return steps
 
+    def settle_after_push(self) -> int:
+        """Settling after a push: ``settle``'s rule (sleeping after AWAKE_STEPS, fallen
+        objects not waited for), but every object must stay still for REST_STEPS steps
+        in a row, not one: a box the gripper left leaning rocks back and is still for an
+        instant at the top (it moved 8 mm after ``settle`` had stopped). ``settle`` stays
+        as it is for scene generation, so scenes stay byte-identical for a seed.
+        """
+        limit, cap, steps, still = self.config.settle_velocity, self.config.settle_max_steps, 0, 0
+        opt = self.model.opt
+        try:
+            while steps < cap:
+                if steps == AWAKE_STEPS:
+                    opt.sleep_tolerance = limit
+                    opt.enableflags |= SLEEP
+                self.step(1)
+                steps += 1
+                still = still + 1 if self._still(limit) else 0
+                if still >= REST_STEPS:
+                    break
+        finally:
+            opt.enableflags &= ~SLEEP
+        return steps
+
     def _still(self, limit: float) -> bool:
         """Every object still on or above the table slower than ``limit``, linearly and angularly."""
         if not len(self._dofs):
@@ -240,7 +264,7 @@ class MujocoScene:
                 return PushResult(False, f"the ur5's approach pose above ({push.start[0]:.3f}, {push.start[1]:.3f}) runs into the clutter")
         run_push(tool, push, approach, self.config.time_step, lambda: self.step(1))
         tool.park()
-        return PushResult(True, settle_steps=self.settle())
+        return PushResult(True, settle_steps=self.settle_after_push())
 
     def _top_near(self, xy) -> float:
         """Highest object surface near ``xy`` (``pushing.approach_points``): rays cast

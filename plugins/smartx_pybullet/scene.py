@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from smartx.catalogue import Catalogue
+from smartx.catalogue import Catalogue, class_by_name
 from smartx.pushing import approach_height, approach_points, check_push, check_robot
 from smartx.scene import BackendConfig, Lighting, Observation, ObjectState, Push, PushResult, SceneSpec, Workspace
 
@@ -28,6 +28,7 @@ WALL_THICKNESS = 0.01
 SETTLE_CHECK_EVERY = 8  # steps between velocity checks
 SOLVER_ITERATIONS = 30  # piles hold; 50 (pybullet default) costs 1.6x the time a step
 OFF_TABLE_Z = -0.05  # objects below this have fallen off: settling does not wait for them
+REST_WINDOWS = 3  # after a push: this many check windows in a row with every body at rest
 
 
 class PyBulletScene:
@@ -56,6 +57,8 @@ class PyBulletScene:
             self._walls: list[int] = []
             self._bodies: dict[int, int] = {}  # object id -> body uid
             self._classes: dict[int, str] = {}  # object id -> class name
+            self._radius: dict[int, float] = {}  # object id -> half its longest side (m)
+            self._frozen: set[int] = set()  # objects off the table, no longer simulated
             self._next_id = 0
             self.robot = make_robot(config, self.cid)
             self._build_table(Workspace())  # after the robot: it is mounted beside the table
@@ -125,6 +128,7 @@ class PyBulletScene:
         self._next_id += 1
         self._bodies[oid] = uid
         self._classes[oid] = class_name
+        self._radius[oid] = max(class_by_name(class_name).extents) / 2
         return oid
 
     def remove_objects(self, ids: list[int]) -> None:
@@ -134,6 +138,8 @@ class PyBulletScene:
             if uid is not None:
                 self._p.removeBody(uid, physicsClientId=self.cid)
                 del self._classes[oid]
+                del self._radius[oid]
+                self._frozen.discard(oid)
         self._wake_all()
 
     def _wake_all(self) -> None:
@@ -201,11 +207,52 @@ class PyBulletScene:
             before = after
         return taken
 
+    def settle_after_push(self) -> int:
+        """Step until every point of every object on the table moves slower than
+        ``settle_velocity`` for REST_WINDOWS check windows in a row, or the step cap.
+
+        Unlike ``settle`` (scene generation's rule, kept as it was so scenes stay
+        byte-identical), a body's rotation counts as the speed it gives the body's
+        surface (rad/s times half its longest side): resting bodies rock on the facets
+        of their convex hulls at a few hundredths of a rad/s, well under 1 mm/s at
+        their surface, which kept ``settle`` running to its cap after almost every
+        push. Bodies that left the table are frozen out of the simulation at once.
+        """
+        cap, taken, still = self.config.settle_max_steps, 0, 0
+        self._freeze_fallen()
+        before = self._poses()
+        while taken < cap:
+            n = min(SETTLE_CHECK_EVERY, cap - taken)
+            self.step(n)
+            taken += n
+            self._freeze_fallen()
+            after = self._poses()
+            still = still + 1 if _max_surface_speed(before, after, n * self.config.time_step, self._radius) < self.config.settle_velocity else 0
+            if still >= REST_WINDOWS:
+                break
+            before = after
+        return taken
+
+    def _freeze_fallen(self) -> None:
+        """Bodies that left the table (below it, or centre outside the workspace under
+        its top) become static and collide with nothing: not simulated any more, their
+        pose kept for ``pushing.remove_fallen`` to find and report."""
+        p, ws = self._p, self.workspace
+        for oid, uid in self._bodies.items():
+            if oid in self._frozen:
+                continue
+            (x, y, z), _ = p.getBasePositionAndOrientation(uid, physicsClientId=self.cid)
+            if z < OFF_TABLE_Z or (z < 0 and not ws.contains(x, y, 0.0)):
+                p.resetBaseVelocity(uid, [0, 0, 0], [0, 0, 0], physicsClientId=self.cid)
+                p.setCollisionFilterGroupMask(uid, -1, 0, 0, physicsClientId=self.cid)
+                p.changeDynamics(uid, -1, mass=0.0, physicsClientId=self.cid)
+                self._frozen.add(oid)
+
     def _poses(self) -> dict[int, tuple]:
         """Poses of the objects still on the table (fallen ones are not waited for)."""
         p = self._p
         poses = {oid: p.getBasePositionAndOrientation(uid, physicsClientId=self.cid) for oid, uid in self._bodies.items()}
-        return {oid: pose for oid, pose in poses.items() if pose[0][2] > OFF_TABLE_Z}
+        return {oid: pose for oid, pose in poses.items() if pose[0][2] > OFF_TABLE_Z and oid not in self._frozen}
 
     # --- sensing and acting -----------------------------------------------------
 
@@ -236,7 +283,7 @@ class PyBulletScene:
             return PushResult(False, reason)
         self.robot.execute(push, approach, self.config.time_step, lambda: self._p.stepSimulation(physicsClientId=self.cid))
         self.robot.park()
-        return PushResult(True, settle_steps=self.settle())
+        return PushResult(True, settle_steps=self.settle_after_push())
 
     def _top(self) -> float:
         p = self._p
@@ -277,4 +324,17 @@ def _max_speed(before: dict[int, tuple], after: dict[int, tuple], dt: float) -> 
         p0, q0 = before[oid]
         angle = 2 * math.acos(min(1.0, abs(float(np.dot(q0, q1)))))
         top = max(top, float(np.linalg.norm(np.subtract(p1, p0))) / dt, angle / dt)
+    return top
+
+
+def _max_surface_speed(before: dict[int, tuple], after: dict[int, tuple], dt: float, radius: dict[int, float]) -> float:
+    """Largest mean speed (m/s) of any object's surface between two sets of poses: its
+    centre's speed plus its rotation times half its longest side."""
+    top = 0.0
+    for oid, (p1, q1) in after.items():
+        if oid not in before:
+            continue
+        p0, q0 = before[oid]
+        angle = 2 * math.acos(min(1.0, abs(float(np.dot(q0, q1)))))
+        top = max(top, (float(np.linalg.norm(np.subtract(p1, p0))) + angle * radius[oid]) / dt)
     return top

@@ -1,7 +1,9 @@
-"""``smartx bench``: medians of the operations users wait for, side by side per backend."""
+"""``smartx bench``: medians of the operations users wait for, side by side per backend;
+``--compare REF`` times another checkout in the same run, alternating with this one."""
 
 from __future__ import annotations
 
+import resource
 import statistics
 import time
 from dataclasses import dataclass
@@ -21,12 +23,26 @@ class BenchRow:
     median_s: float
     runs: int
     target_s: float | None = None
+    unit: str = "s"  # "s", "MB", or "share" (a fraction of the runs)
 
     @property
     def verdict(self) -> str:
         if self.target_s is None:
             return ""
         return "ok" if self.median_s <= self.target_s else "SLOW"
+
+
+# Pushes for the settling statistics: the same ones every run, on every generated scene.
+SETTLE_PUSHES = (
+    Push(start=(-0.12, 0.0), angle=0.0, distance=0.1),
+    Push(start=(0.0, -0.12), angle=1.5708, distance=0.1),
+    Push(start=(0.1, 0.05), angle=3.0, distance=0.1),
+)
+
+
+def peak_rss_mb() -> float:
+    """Peak resident memory of this process so far (Linux reports KiB)."""
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
 
 def _median(fn: Callable[[int], None], repeats: int) -> float:
@@ -61,8 +77,28 @@ def scene_rows(backend: str, robots: list[str], repeats: int, ycb_root: Path | N
                     raise RuntimeError(f"bench push failed: {result.reason}")
 
             scene.load(specs[0])
-            rows.append(BenchRow(f"one push + settle ({robot})", backend, _median(push, repeats), repeats, 2.0))
+            rows.append(BenchRow(f"one push + settle ({robot})", backend, _median(push, repeats), repeats, 0.35 if robot == "gripper" else 1.0))
+            rows += settle_rows(scene, specs, robot, backend)
     return rows
+
+
+def settle_rows(scene, specs, robot: str, backend: str) -> list[BenchRow]:
+    """How long settling after a push ran, and how often it stopped at the cap instead of
+    at rest: SETTLE_PUSHES on every generated scene."""
+    cap, steps = scene.config.settle_max_steps, []
+    for spec in specs:
+        for p in SETTLE_PUSHES:
+            scene.load(spec)
+            result = scene.push(p)
+            if result.executed:
+                steps.append(result.settle_steps)
+    if not steps:
+        return []
+    dt = scene.config.time_step
+    return [
+        BenchRow(f"settle after a push, simulated ({robot})", backend, statistics.median(steps) * dt, len(steps)),
+        BenchRow(f"settle after a push reached the cap ({robot})", backend, sum(s >= cap for s in steps) / len(steps), len(steps), unit="share"),
+    ]
 
 
 def step_rows(backend: str, repeats: int, ycb_root: Path | None, segmenter: str = "auto", model: Path | None = None, objects: str = "ycb") -> list[BenchRow]:
@@ -106,7 +142,13 @@ def run_bench(backends: list[str], robots: list[str], repeats: int, ycb_root=Non
         rows += scene_rows(backend, robots, repeats, ycb_root, robot_root, objects)
         if steps:
             rows += step_rows(backend, repeats, ycb_root, segmenter, model, objects)
+    # One bench process does what one evaluate worker does (scene, renderer, segmenter, episode).
+    rows.append(BenchRow("peak RSS of the process (one worker's work)", ",".join(sorted(backends)), peak_rss_mb(), 1, 2048.0, unit="MB"))
     return rows
+
+
+def _fmt(value: float, unit: str) -> str:
+    return f"{value:.0f} MB" if unit == "MB" else f"{value:.0%}" if unit == "share" else f"{value:.3f}"
 
 
 def print_table(rows: list[BenchRow], console) -> None:
@@ -116,8 +158,9 @@ def print_table(rows: list[BenchRow], console) -> None:
     for col in ("what", "backend", "median", "target", "", "runs"):
         table.add_column(col)
     for r in rows:
-        table.add_row(r.what, r.backend, f"{r.median_s:.3f}", "" if r.target_s is None else f"< {r.target_s:g}", r.verdict, str(r.runs))
-    backends = sorted({r.backend for r in rows})
+        target = "" if r.target_s is None else f"< {_fmt(r.target_s, r.unit)}"
+        table.add_row(r.what, r.backend, _fmt(r.median_s, r.unit), target, r.verdict, str(r.runs))
+    backends = sorted({r.backend for r in rows if "," not in r.backend})
     console.print(table)
     if len(backends) == 2:
         a, b = backends

@@ -153,15 +153,38 @@ def bench_cmd(
     steps: Annotated[bool, typer.Option(help="Also time the stages of exploration steps on a hard scene.")] = True,
     segmenter: Annotated[str, typer.Option(help="Segmenter for the step timings (auto: the shipped model with YCB objects).")] = "auto",
     model: Annotated[Optional[Path], typer.Option(help="Checkpoint for --segmenter unet.")] = None,
+    compare: Annotated[Optional[str], typer.Option("--compare", help="Also time REF (a smartx checkout folder or a git revision), alternating with this one in the same run, and print REF / this.")] = None,
+    rounds: Annotated[int, typer.Option(help="With --compare: bench runs per side, alternating.")] = 2,
 ) -> None:
     """Time scene generation, rendering, pushing and the exploration step (medians)."""
     from .bench import print_table, run_bench
 
     if repeats < 1:
         raise SmartxError(f"--repeats must be at least 1, got {repeats}")
+    if rounds < 1:
+        raise SmartxError(f"--rounds must be at least 1, got {rounds}")
     if json_out:
         check_output_file(json_out, "--json")
     check_cache()
+    if compare is not None:
+        from dataclasses import asdict
+
+        from .bench_compare import compare as run_compare
+        from .bench_compare import print_compare
+
+        args = ["--backend", backend, "--repeats", str(repeats), "--robots", robots, "--objects", objects, "--segmenter", segmenter, "--steps" if steps else "--no-steps"]
+        for flag, value in (("--ycb-root", ycb_root), ("--robot-root", robot_root), ("--model", model)):
+            if value is not None:
+                args += [flag, str(Path(value).resolve())]
+        cmp_rows, this, ref = run_compare(compare, args, rounds, console=_console())
+        print_compare(cmp_rows, this, ref, rounds, _console())
+        if json_out:
+            import json
+
+            from .scenes import write_atomic
+
+            write_atomic(json_out, json.dumps({"this": this.source, "ref": ref.source, "rounds": rounds, "rows": [{**asdict(r), "ratio": r.ratio} for r in cmp_rows]}, indent=1) + "\n")
+        return
     rows = run_bench([b for b in backend.split(",") if b], [r for r in robots.split(",") if r], repeats, ycb_root, robot_root, console=_console(), objects=objects, steps=steps, segmenter=segmenter, model=model)
     print_table(rows, _console())
     if json_out:

@@ -8,6 +8,7 @@ the mean number of pushes ``smart`` used at the same threshold (equal effort).
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import os
@@ -262,8 +263,8 @@ def execute(jobs: list[Job], results: Path, workers: int, executor: str, ray_add
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
     # spawn, not fork: simulators and torch keep threads and GL state that fork copies badly
-    with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"), initializer=_worker_init) as pool:
-        futures = [pool.submit(run_job, job) for job in jobs]
+    with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"), initializer=_worker_init) as pool, _one_thread_env():
+        futures = [pool.submit(run_job, job) for job in jobs]  # the workers start here, inside the pinned environment
         try:
             for fut in as_completed(futures):
                 rec = fut.result()
@@ -277,14 +278,47 @@ def execute(jobs: list[Job], results: Path, workers: int, executor: str, ray_add
             raise
 
 
+# One thread per worker for every pool a worker's libraries start (OpenBLAS under numpy,
+# OpenMP under torch and OpenCV, MKL): N workers on N cores, not N x cores threads
+# thrashing. Read once when each library loads, which in a spawned worker happens while
+# it unpickles its first job, before any initializer: so they are set for the children.
+THREAD_ENV = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMEXPR_NUM_THREADS")
+
+
+@contextlib.contextmanager
+def _one_thread_env():
+    saved = {k: os.environ.get(k) for k in THREAD_ENV}
+    os.environ.update({k: "1" for k in THREAD_ENV})
+    try:
+        yield
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+
+
 def _worker_init() -> None:
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C reaches the whole group: the parent stops the workers
+    for k in THREAD_ENV:
+        os.environ[k] = "1"  # for anything loaded later (a worker started outside execute)
     try:
         import torch
 
         torch.set_num_threads(1)  # one core per worker: N workers share N cores without thrashing
+        try:
+            torch.set_num_interop_threads(1)
+        except RuntimeError:  # already set, or parallel work already ran
+            pass
+    except ImportError:
+        pass
+    try:
+        import cv2
+
+        cv2.setNumThreads(1)  # OpenCV's own pool (resizing, morphology in the segmenter)
     except ImportError:
         pass
 
