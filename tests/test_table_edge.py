@@ -135,9 +135,9 @@ def _episode():
 
 
 def test_without_the_edge_rule_a_lost_object_is_counted_and_scored_as_a_miss(edge_pusher, monkeypatch):
-    import smartx.episode
+    import smartx.propose
 
-    monkeypatch.setattr(smartx.episode, "edge_safe_push", lambda push, *a, **k: EdgeCheck(push, ""))
+    monkeypatch.setattr(smartx.propose, "edge_safe_push", lambda push, *a, **k: EdgeCheck(push, ""))
     ep = _episode()
     assert ep["pushes"] == 1 and ep["objects_lost"] == 1
     assert ep["lost_objects"][0]["class"] == "foam_brick" and ep["lost_objects"][0]["step"] == 0

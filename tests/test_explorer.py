@@ -1,0 +1,118 @@
+"""The Explorer (#15.1): ``run_episode`` is a loop over it, ``step(push)`` makes given pushes,
+records are typed, and the step's perception and decision are ``propose``'s (proxy objects,
+the oracle, small views: seconds)."""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+import pytest
+from smartx.camera import RigConfig
+from smartx.catalogue import resolve_catalogue
+from smartx.episode import EpisodeConfig, run_episode
+from smartx.errors import SmartxError
+from smartx.explorer import Explorer, StepRecord
+from smartx.scene import ObjectSpec, Push, SceneSpec
+from smartx.timer import Timer
+
+SPEC = SceneSpec(
+    objects=(
+        ObjectSpec("cracker_box", (0.0, 0.0, 0.036), (0.7071068, 0.0, 0.0, 0.7071068)),
+        ObjectSpec("tomato_soup_can", (0.06, 0.07, 0.051), (0.0, 0.0, 0.0, 1.0)),
+        ObjectSpec("foam_brick", (0.05, -0.1, 0.026), (0.0, 0.0, 0.0, 1.0)),
+    ),
+    level="custom",
+)
+RIG = RigConfig(cameras=2, width=160, height=120)
+
+
+@pytest.fixture(scope="module")
+def proxies():
+    return resolve_catalogue(None, "proxy")
+
+
+def _cfg(**kw) -> EpisodeConfig:
+    return EpisodeConfig(**{"strategy": "smart", "threshold": 0.0, "max_steps": 2, "segmenter": "oracle", "seed": 4, "pictures": False, "rig": RIG, **kw})
+
+
+def _strip(record: dict) -> dict:
+    return {k: v for k, v in record.items() if k != "timings"}
+
+
+def test_run_episode_is_the_explorer_loop(proxies):
+    ep = run_episode(SPEC, _cfg(), catalogue=proxies)
+    with Explorer(SPEC, _cfg(), catalogue=proxies) as ex:
+        ex.reset()
+        records = []
+        while not records or records[-1].push is not None:
+            records.append(ex.step())
+        manual = ex.episode()
+    assert ex.scene is None  # the context manager closed the simulation
+    assert all(isinstance(r, StepRecord) for r in records)
+    assert [_strip(s) for s in ep["steps"]] == [_strip(r.to_dict()) for r in records]
+    assert {k: v for k, v in ep.items() if k not in ("steps", "seconds")} == {k: v for k, v in manual.items() if k not in ("steps", "seconds")}
+    assert [r.step for r in records] == [0, 1, 2] and ep["pushes"] == 2
+    assert set(records[0].timings) == {"render", "segment", "lift_merge", "uncertainty", "decide", "push_settle"}
+
+
+def test_a_given_push_is_made_once_and_none_stops(proxies):
+    with Explorer(SPEC, _cfg(), catalogue=proxies) as ex:
+        first = ex.reset()
+        assert ex.observe() is first  # one render per state
+        r0 = ex.step(Push((-0.2, 0.0), 0.0, 0.1))
+        assert r0.push is not None and r0.reason == "push given" and r0.step == 0
+        assert r0.push["start"] == [-0.2, 0.0] and math.isclose(r0.push["end"][0], -0.1, abs_tol=1e-4)
+        assert ex.observe() is not first  # the clutter moved: looked at again
+        r1 = ex.step(None)
+        assert r1.push is None and r1.step == 1 and r1.reason == "stop asked for"
+        assert len(ex.pushes) == 1 and ex.episode()["pushes"] == 1
+
+
+def test_a_push_off_the_table_is_refused_and_recorded(proxies):
+    with Explorer(SPEC, _cfg(), catalogue=proxies) as ex:
+        ex.reset()
+        r = ex.step(Push((0.0, 0.0), math.pi / 2, 0.6))  # drives the box over the +y edge
+        assert r.push is None or r.push["distance"] < 0.6  # refused, or shortened by the edge rule
+        if r.push is None:
+            assert r.failed_pushes and r.failed_pushes[0]["push"]["start"] == [0.0, 0.0]
+
+
+def test_reset_replays_the_episode(proxies):
+    with Explorer(SPEC, _cfg(strategy="random", budget=1), catalogue=proxies) as ex:
+        runs = []
+        for _ in range(2):
+            ex.reset()
+            runs.append([_strip(ex.step().to_dict()) for _ in range(2)])
+    assert runs[0] == runs[1] and runs[0][0]["push"] is not None
+
+
+def test_the_episode_step_is_propose(proxies):
+    """Step 0's counts and push equal ``propose`` on the same observation: one implementation."""
+    from smartx.propose import propose
+    from smartx.strategies.base import StrategyConfig, create_strategy
+
+    with Explorer(SPEC, _cfg(max_steps=1), catalogue=proxies) as ex:
+        look = ex.reset()
+        record = ex.step()
+    p = propose(look.observation, SPEC.workspace, ex.segmenter, create_strategy("smart", StrategyConfig(threshold=0.0, max_steps=1, seed=4)), seed=4)
+    assert p.counts == record.counts
+    assert [round(v, 5) for v in p.push.start] == record.push["start"] and round(p.push.angle, 5) == record.push["angle"]
+
+
+def test_explorer_refuses_use_before_reset(proxies):
+    ex = Explorer(SPEC, _cfg(), catalogue=proxies)
+    with pytest.raises(SmartxError, match="before reset"):
+        ex.observe()
+    with pytest.raises(SmartxError, match="unknown strategy"):
+        Explorer(SPEC, _cfg(strategy="nope"), catalogue=proxies)
+
+
+def test_timer_sums_a_stage_timed_twice():
+    t = Timer("a", "b")
+    for _ in range(2):
+        with t("a"):
+            time.sleep(0.01)
+    assert t.seconds["b"] == 0.0 and t.seconds["a"] >= 0.02 and set(t.rounded()) == {"a", "b"}
+    assert np.isclose(t.rounded(2)["a"], round(t.seconds["a"], 2))
