@@ -70,13 +70,15 @@ def test_a_given_push_is_made_once_and_none_stops(proxies):
         assert len(ex.pushes) == 1 and ex.episode()["pushes"] == 1
 
 
-def test_a_push_off_the_table_is_refused_and_recorded(proxies):
+def test_a_given_push_is_shortened_or_refused_at_the_edge_and_recorded(proxies):
     with Explorer(SPEC, _cfg(), catalogue=proxies) as ex:
         ex.reset()
-        r = ex.step(Push((0.0, 0.0), math.pi / 2, 0.6))  # drives the box over the +y edge
-        assert r.push is None or r.push["distance"] < 0.6  # refused, or shortened by the edge rule
-        if r.push is None:
-            assert r.failed_pushes and r.failed_pushes[0]["push"]["start"] == [0.0, 0.0]
+        refused = ex.step(Push((0.0, 0.42), math.pi / 2, 0.3))  # would end 0.22 m off the table
+        assert refused.push is None and refused.step == 0 and "outside" in refused.reason
+        assert refused.failed_pushes == [{"push": {"start": [0.0, 0.42], "angle": 1.5708, "distance": 0.3, "end": [0.0, 0.72]}, "reason": refused.failed_pushes[0]["reason"]}]
+        assert not ex.pushes  # nothing moved: the same state, looked at once
+        shortened = ex.step(Push((0.0, 0.0), math.pi / 2, 0.6))  # drives the box towards the +y edge
+        assert shortened.push is not None and shortened.push["distance"] < 0.6 and "shortened" in shortened.reason
 
 
 def test_reset_replays_the_episode(proxies):

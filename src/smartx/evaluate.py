@@ -398,9 +398,13 @@ def run_sweep(
 
     if not plan.strategies:
         raise SmartxError("--strategies names no strategy")
-    unknown = [s for s in plan.strategies if s not in available("strategy")]
+    unknown = [s for s in plan.strategies if not s.startswith("policy:") and s not in available("strategy")]
     if unknown:
-        raise SmartxError(f"unknown strategies: {', '.join(unknown)}; available: {', '.join(available('strategy'))}")
+        raise SmartxError(f"unknown strategies: {', '.join(unknown)}; available: {', '.join(available('strategy'))}, or policy:MODULE:FUNCTION")
+    from .strategies.base import check_strategy
+
+    for name in plan.strategies:  # a policy (policy:MODULE:FUNCTION) must load before anything runs
+        check_strategy(name)
     check_output_dir(out)
     check_cache()
     cat = resolve_catalogue(ycb_root, objects)

@@ -10,7 +10,7 @@ import typer
 from .errors import SmartxError
 from .options import Backend, Cameras, ImageSize, Objects, Renderer, Robot, RobotRoot, Tilt, YcbRoot, backend_config, rig_config
 
-Strategy = Annotated[str, typer.Option(help="Push strategy (entry point group smartx.strategies): smart, smart-paper, none, random, sce-random.")]
+Strategy = Annotated[str, typer.Option(help="Push strategy (entry point group smartx.strategies): smart, smart-paper, none, random, sce-random; or a gym policy, policy:MODULE:FUNCTION.")]
 Threshold = Annotated[float, typer.Option(help="Stop when the maximum recognition uncertainty falls below this (0: only --max-steps stops).")]
 MaxSteps = Annotated[int, typer.Option(help="At most this many pushes (paper: 20).")]
 Segmenter = Annotated[str, typer.Option(help="auto (shipped model with YCB objects, oracle with proxies), unet, or oracle (ground truth + noise: an upper bound, not a result).")]
@@ -26,8 +26,9 @@ def episode_config(strategy, threshold, max_steps, budget, segmenter, model, see
     from .episode import EpisodeConfig
     from .plugins import available
 
-    if strategy not in available("strategy"):
-        raise SmartxError(f"unknown strategy {strategy!r}; available: {', '.join(available('strategy'))}")
+    from .strategies.base import check_strategy
+
+    check_strategy(strategy)
     if segmenter not in ("auto", *available("segmenter")):
         raise SmartxError(f"unknown segmenter {segmenter!r}; available: auto, {', '.join(available('segmenter'))}")
     if backend not in available("backend"):  # before any output folder is made (#16)

@@ -159,6 +159,8 @@ class Explorer:
             kwargs = {} if tries is None else {"tries": tries}
             choice = choose_push(look, chooser, self.rng, tuple(self.pushes), execute=self._execute, timer=timer, **kwargs)
             decision = choice.decision
+            if tries == 1 and decision.push is None and choice.failures:  # a given push: say why it was refused
+                decision = replace(decision, reason=f"push given, refused: {choice.failures[0][1]}")
         executed = decision.push
         unc = look.uncertainty
         occupied = look.height_map > self.strategy_config.occupied_height

@@ -133,7 +133,7 @@ def choose_push(
         if failure is None:
             break
         failures.append((decision.push, failure))
-        blocked = blocked | _disc(p.grid, decision.push.start, 0.03)
+        blocked = blocked | disc(p.grid, decision.push.start, 0.03)
     else:
         what = "no executable push" if execute is not None else "no push the table's edge allows"
         decision = replace(decision, push=None, reason=f"{what} after {tries} tries")
@@ -171,7 +171,7 @@ def propose(
     return Proposal(p.counts, p.recognition, p.uncertainty, choice.decision, p.grid)
 
 
-def _disc(grid: TopDownGrid, xy: tuple[float, float], radius: float) -> np.ndarray:
+def disc(grid: TopDownGrid, xy: tuple[float, float], radius: float) -> np.ndarray:
     rows, cols = grid.shape
     r, c, _ = grid.cells(np.array([xy]))
     rr, cc = np.ogrid[:rows, :cols]

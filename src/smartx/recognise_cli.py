@@ -34,8 +34,9 @@ def recognise_frames_cmd(
     from .plugins import available
 
     # Every option is checked before the frames are read and anything is written.
-    if strategy not in available("strategy"):
-        raise SmartxError(f"unknown strategy {strategy!r}; available: {', '.join(available('strategy'))}")
+    from .strategies.base import check_strategy
+
+    check_strategy(strategy)  # a registered strategy, or a gym policy (policy:MODULE:FUNCTION)
     if segmenter == "oracle":
         raise SmartxError("--segmenter oracle reads a simulator's ground truth, which recorded frames do not have; use auto or unet")
     if segmenter not in ("auto", *available("segmenter")):

@@ -103,10 +103,27 @@ class Strategy(Protocol):
 
 
 def create_strategy(name: str, config: StrategyConfig = StrategyConfig()) -> Strategy:
-    """The strategy registered as ``name`` in ``smartx.strategies``; unknown names raise SmartxError."""
+    """The strategy registered as ``name`` in ``smartx.strategies``, or a policy named
+    ``policy:MODULE:FUNCTION`` (``envs.adapters.PolicyStrategy``); unknown names raise SmartxError."""
+    if name.startswith("policy:"):
+        from ..envs.adapters import policy_strategy
+
+        return policy_strategy(name, config)
     from ..plugins import load
 
     return load("strategy", name)(config)
+
+
+def check_strategy(name: str) -> None:
+    """A one-line error unless ``name`` is a registered strategy or a loadable policy."""
+    from ..plugins import available
+
+    if name.startswith("policy:"):
+        from ..envs.adapters import load_policy
+
+        load_policy(name)
+    elif name not in available("strategy"):
+        raise SmartxError(f"unknown strategy {name!r}; available: {', '.join(available('strategy'))}, or policy:MODULE:FUNCTION")
 
 
 def budget_stop(ctx: StepContext, config: StrategyConfig, peak: float | None = None) -> str | None:
