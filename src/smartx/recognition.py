@@ -364,18 +364,7 @@ def _merge(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[list[
                 merged_any = True
         if not merged_any:
             break
-        groups: dict[int, list[int]] = {}
-        for k in range(n):
-            groups.setdefault(root(k), []).append(k)
-        new_objs, new_dirty = [], []
-        for members in groups.values():
-            if len(members) == 1:
-                new_objs.append(objs[members[0]])
-                new_dirty.append(False)
-                continue
-            new_objs.append(_combine([objs[k] for k in members], config.voxel))
-            new_dirty.append(True)
-        objs, dirty = new_objs, np.array(new_dirty)
+        objs, dirty = _regroup(objs, root, config.voxel)
     return objs, rounds
 
 
@@ -488,6 +477,18 @@ def _joinable(a: "_Part", b: "_Part", config: RecognitionConfig) -> bool:
     return fits_class(np.concatenate([a.points, b.points]), _voted(a.vec + b.vec, logv, config.vote), config)
 
 
+def _regroup(objs: list["_Part"], root, voxel: float, vote: str | None = None) -> tuple[list["_Part"], np.ndarray]:
+    """One object per union-find root; the merged ones are marked to be compared again."""
+    groups: dict[int, list[int]] = {}
+    for k in range(len(objs)):
+        groups.setdefault(root(k), []).append(k)
+    new_objs, dirty = [], []
+    for members in groups.values():
+        new_objs.append(objs[members[0]] if len(members) == 1 else _combine([objs[k] for k in members], voxel, vote))
+        dirty.append(len(members) > 1)
+    return new_objs, np.array(dirty)
+
+
 def _combine(group: list["_Part"], voxel: float, vote: str | None = None) -> "_Part":
     """One object from a group; its class is the first member's (paper: all agree) or,
     with ``vote``, the group's voted class."""
@@ -561,18 +562,7 @@ def _merge_v2(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[li
             merged_any = True
         if not merged_any:
             break
-        groups: dict[int, list[int]] = {}
-        for k in range(n):
-            groups.setdefault(root(k), []).append(k)
-        new_objs, new_dirty = [], []
-        for members in groups.values():
-            if len(members) == 1:
-                new_objs.append(objs[members[0]])
-                new_dirty.append(False)
-                continue
-            new_objs.append(_combine([objs[k] for k in members], config.voxel, config.vote))
-            new_dirty.append(True)
-        objs, dirty = new_objs, np.array(new_dirty)
+        objs, dirty = _regroup(objs, root, config.voxel, config.vote)
     return objs, rounds
 
 
