@@ -154,20 +154,7 @@ class MujocoScene:
         keeping the whole pile awake to the cap. Objects that fell off the table are
         not waited for. Sleeping ends with the call: every body is awake afterwards.
         """
-        limit, cap, steps = self.config.settle_velocity, self.config.settle_max_steps, 0
-        opt = self.model.opt
-        try:
-            while steps < cap:
-                if steps == AWAKE_STEPS:
-                    opt.sleep_tolerance = limit
-                    opt.enableflags |= SLEEP
-                self.step(1)
-                steps += 1
-                if self._still(limit):
-                    break
-        finally:
-            opt.enableflags &= ~SLEEP
-        return steps
+        return self._settle(rest_steps=1)
 
     def settle_after_push(self) -> int:
         """Settling after a push: ``settle``'s rule (sleeping after AWAKE_STEPS, fallen
@@ -176,6 +163,10 @@ class MujocoScene:
         instant at the top (it moved 8 mm after ``settle`` had stopped). ``settle`` stays
         as it is for scene generation, so scenes stay byte-identical for a seed.
         """
+        return self._settle(REST_STEPS)
+
+    def _settle(self, rest_steps: int) -> int:
+        """Step until every object has been still for ``rest_steps`` steps in a row, or the cap."""
         limit, cap, steps, still = self.config.settle_velocity, self.config.settle_max_steps, 0, 0
         opt = self.model.opt
         try:
@@ -186,7 +177,7 @@ class MujocoScene:
                 self.step(1)
                 steps += 1
                 still = still + 1 if self._still(limit) else 0
-                if still >= REST_STEPS:
+                if still >= rest_steps:
                     break
         finally:
             opt.enableflags &= ~SLEEP
