@@ -153,3 +153,23 @@ def test_the_old_unet_format_still_loads(tmp_path):
     save_checkpoint(ckpt, path)
     seg = UNetSegmenter(path)
     assert not seg.uses_depth and seg.describe()["architecture"] == "unet-panoptic-v1"
+
+
+@pytest.mark.parametrize("command", ["make-dataset", "train-seg"])
+def test_segmentation_commands_check_their_output_before_writing(command, tmp_path, capsys):
+    from smartx.cli import main
+
+    (tmp_path / "taken").write_text("a file")
+    args = {"make-dataset": ["--scenes", "1"], "train-seg": ["--data", str(tmp_path)]}[command]
+    import sys
+
+    argv, sys.argv = sys.argv, ["smartx", command, "--out", str(tmp_path / "taken"), *args]
+    try:
+        with pytest.raises(SystemExit) as done:
+            main()
+    finally:
+        sys.argv = argv
+    assert done.value.code == 2
+    err = capsys.readouterr().err.strip()
+    assert err == f"error: --out {tmp_path / 'taken'} is a file, not a folder"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["taken"]

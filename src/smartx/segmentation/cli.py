@@ -32,9 +32,13 @@ def make_dataset_cmd(
     objects: Objects = "ycb",
 ) -> None:
     """Render simulated clutters to PNG + a COCO instance JSON (resumable: done scenes are kept)."""
+    from ..checks import check_cache, check_output_dir, check_seed
     from ..options import rig_config
     from .dataset import make_dataset
 
+    check_output_dir(out)
+    check_seed(seed)
+    check_cache()
     rig = rig_config(cameras, tilt, image_size)
     path = make_dataset(
         out, scenes, seed, tuple(x.strip() for x in levels.split(",") if x.strip()), backend=backend, ycb_root=ycb_root, objects=objects,
@@ -63,10 +67,13 @@ def train_seg_cmd(
     depth: Annotated[bool, typer.Option("--depth/--no-depth", help="Height above the table as a 4th input channel (lite0).")] = False,
 ) -> None:
     """Train the instance segmenter (U-Net from scratch, or EfficientNet-Lite0 from ImageNet weights)."""
+    from ..checks import check_output_dir, check_seed
     from ..errors import SmartxError
     from .model import set_threads
     from .train import TrainConfig, train
 
+    check_output_dir(out)
+    check_seed(seed)
     set_threads(threads, "--threads")
 
     try:
