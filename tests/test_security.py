@@ -115,7 +115,7 @@ def test_train_seg_resume_of_a_crafted_checkpoint_exits_2_and_runs_nothing(evil,
 
 
 def test_shipped_and_saved_checkpoints_load_as_data(tmp_path):
-    shipped = read_checkpoint(REPO / "assets" / "models" / "seg_unet.pt")
+    shipped = read_checkpoint(REPO / "assets" / "models" / "segmenter.pt")
     assert shipped["state_dict"] and shipped["metadata"]
     # What train-seg writes: weights, AdamW state with a step taken, training state.
     model = PanopticUNet(ModelConfig(widths=(8, 16, 32), input_width=64, input_height=48))

@@ -14,7 +14,7 @@ Strategy = Annotated[str, typer.Option(help="Push strategy (entry point group sm
 Threshold = Annotated[float, typer.Option(help="Stop when the maximum recognition uncertainty falls below this (0: only --max-steps stops).")]
 MaxSteps = Annotated[int, typer.Option(help="At most this many pushes (paper: 20).")]
 Segmenter = Annotated[str, typer.Option(help="auto (shipped model with YCB objects, oracle with proxies), unet, or oracle (ground truth + noise: an upper bound, not a result).")]
-Model = Annotated[Optional[Path], typer.Option(help="Segmenter checkpoint for --segmenter unet (default: assets/models/seg_unet.pt).")]
+Model = Annotated[Optional[Path], typer.Option(help="Segmenter checkpoint for --segmenter unet (default: assets/models/segmenter.pt).")]
 MergeH = Annotated[
     Optional[float],
     typer.Option("--merge-h", help="Merge threshold h of paper eq. 1: the mean nearest-neighbour (Chamfer) distance in metres under which two partitions (of one class, with --fusion paper) are one object."),

@@ -87,7 +87,7 @@ def train_seg_cmd(
 
 def eval_seg_cmd(
     data: Annotated[Path, typer.Option(help="Dataset folder (from make-dataset) to score on.")],
-    model: Annotated[Optional[Path], typer.Option(help="unet checkpoint [default: the shipped assets/models/seg_unet.pt].")] = None,
+    model: Annotated[Optional[Path], typer.Option(help="unet checkpoint [default: the shipped assets/models/segmenter.pt].")] = None,
     segmenter: Annotated[str, typer.Option(help="Segmenter entry point: unet or oracle.")] = "unet",
     seed: Annotated[int, typer.Option(help="Oracle noise seed.")] = 0,
     device: Annotated[str, typer.Option(help="cpu or cuda (unet).")] = "cpu",

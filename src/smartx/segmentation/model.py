@@ -500,9 +500,9 @@ def _cpu_has_bf16() -> bool:
 
 
 def default_checkpoint() -> Path:
-    from ..catalogue import ASSETS
+    from .registry import SHIPPED_MODEL
 
-    return ASSETS / "models" / "seg_unet.pt"
+    return SHIPPED_MODEL
 
 
 def set_threads(threads: int | None, what: str = "threads") -> None:

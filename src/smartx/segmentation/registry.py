@@ -8,7 +8,7 @@ from ..catalogue import ASSETS, Catalogue
 from ..errors import SmartxError
 from ..plugins import available, load
 
-SHIPPED_MODEL = ASSETS / "models" / "seg_unet.pt"
+SHIPPED_MODEL = ASSETS / "models" / "segmenter.pt"  # see assets/models/MODEL_CARD.md
 
 
 class Explained:
