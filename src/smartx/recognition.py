@@ -348,10 +348,7 @@ def _merge(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[list[
         parent = np.arange(n)
 
         def root(x: int) -> int:
-            while parent[x] != x:
-                parent[x] = parent[parent[x]]
-                x = parent[x]
-            return x
+            return _find(parent, x)
 
         merged_any = False
         for i, j in zip(ii.tolist(), jj.tolist()):
@@ -477,6 +474,14 @@ def _joinable(a: "_Part", b: "_Part", config: RecognitionConfig) -> bool:
     return fits_class(np.concatenate([a.points, b.points]), _voted(a.vec + b.vec, logv, config.vote), config)
 
 
+def _find(parent, x: int) -> int:
+    """Union-find root of ``x``, halving the path on the way."""
+    while parent[x] != x:
+        parent[x] = parent[parent[x]]
+        x = parent[x]
+    return x
+
+
 def _regroup(objs: list["_Part"], root, voxel: float, vote: str | None = None) -> tuple[list["_Part"], np.ndarray]:
     """One object per union-find root; the merged ones are marked to be compared again."""
     groups: dict[int, list[int]] = {}
@@ -542,10 +547,7 @@ def _merge_v2(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[li
         state: dict[int, _Part] = {}  # root -> the group as it stands (members, labels, points, votes)
 
         def root(x: int) -> int:
-            while parent[x] != x:
-                parent[x] = parent[parent[x]]
-                x = parent[x]
-            return x
+            return _find(parent, x)
 
         merged_any = False
         for _, i, j in pairs:
