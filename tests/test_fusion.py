@@ -129,14 +129,31 @@ def test_two_masks_of_one_view_with_different_labels_stay_two_objects():
     assert merge(parts, V2).total == 2
 
 
+def test_a_split_mask_joins_an_object_that_a_bled_mask_made_too_large():
+    # View 1's mask bled onto the neighbour behind the box, so the object it starts is
+    # wider than any sugar box; view 0 split the top in two. The size guard reads view 0's
+    # pieces (together one box top), not the bled union, so the halves still join.
+    f = box(0.0, 0.0, *SUGAR)
+    top = f["top"]
+    left, right = top[top[:, 0] < 0], top[top[:, 0] >= 0]
+    bleed = face(2, 0.03, (-0.08, SUGAR[1] / 2 + 0.004), (0.08, SUGAR[1] / 2 + 0.07))
+    bled = np.concatenate([top, f["+y"], bleed])
+    assert not fits_class(voxel_downsample(bled, V2.voxel), class_by_name("sugar_box").index, V2)
+    parts = [part(left, "sugar_box", 0, 0), part(right, "sugar_box", 0, 1), part(bled, "sugar_box", 1, 0)]
+    rec = merge(parts, V2)
+    assert rec.counts == {"sugar_box": 1}
+    assert rec.objects[0].members == ((0, 0), (0, 1), (1, 0))
+
+
 def test_a_weak_object_seen_by_one_view_is_not_counted_but_kept():
     f = box(0.0, 0.0, *SUGAR)
     g = box(0.3, 0.0, *SUGAR)
     parts = [part(f["top"], "sugar_box", 0, score=0.9), part(np.concatenate([f["top"], f["+y"]]), "sugar_box", 1, score=0.5), part(g["top"], "sugar_box", 0, 1, score=0.38)]
-    rec = merge(parts, V2)
+    strict = RecognitionConfig(min_single_score=0.4)  # the default (0) counts every detection the segmenter kept
+    rec = merge(parts, strict)
     assert rec.counts == {"sugar_box": 1}
     assert [o.members for o in rec.unconfirmed] == [((0, 1),)]
-    assert merge(parts, RecognitionConfig(min_single_score=0)).counts == {"sugar_box": 2}
+    assert merge(parts, V2).counts == {"sugar_box": 2}
     assert merge(parts, PAPER).counts == {"sugar_box": 2} and merge(parts, PAPER).unconfirmed == ()
 
 

@@ -226,12 +226,12 @@ def test_views_that_disagree_fuse_into_one_object_and_stay_uncertain():
 
 
 def test_an_object_one_weak_view_saw_adds_a_hypothesis():
-    from smartx.recognition import recognise
+    from smartx.recognition import RecognitionConfig, recognise
 
     a, b = overhead_view(name="a"), overhead_view(name="b")
     weak = instances(120, 160, [{"box": (40, 30, 100, 90), "probs": onehot(3, 0.8), "score": 0.38}])
     none = Instances.empty(120, 160)
-    rec = recognise([a, b], [weak, none])
+    rec = recognise([a, b], [weak, none], RecognitionConfig(min_single_score=0.4))
     assert rec.total == 0 and len(rec.unconfirmed) == 1  # not counted on one weak view
     plain = uncertainty_map([a, b], [weak, none], GRID)
     um = uncertainty_map([a, b], [weak, none], GRID, recognition=rec)

@@ -14,8 +14,9 @@ result is a count per class. Two fusion rules (``RecognitionConfig.fusion``):
   that only one view saw is far from the rest on average, not everywhere); objects whose
   classes differ join below ``h`` only if each also explains the other (both directed
   distances under ``cross_h``: a small object against a large one's side does not).
-  Two partitions of one view join only when they carry the same label and together fit
-  that class's size (``catalogue`` extents): a split mask, not two touching objects.
+  Two partitions of one view join only when they carry the same label and that view's
+  pieces of the two together fit that class's size (``catalogue`` extents): a split mask,
+  not two touching objects.
   Each fused object takes the class of its views' score-weighted class distributions
   (kept as ``RecognisedObject.class_probs``); an object that a single view saw with a
   score under ``min_single_score`` is not counted (``Recognition.unconfirmed``).
@@ -23,6 +24,12 @@ result is a count per class. Two fusion rules (``RecognitionConfig.fusion``):
   Calibrated on 43 generated scenes (seeds 21-24 and 31-34, the oracle and the shipped
   U-Net, no pushes) with the error breakdown (``breakdown.py``): with the oracle, 157 of
   the paper rule's 205 duplicates were one object that two views labelled differently.
+  Recalibrated on the same scenes for segmenter v2 (Lite0, RGB-D): its single-view
+  detections above its own 0.35 threshold are real objects more often than duplicates
+  (32 found for 24 duplicates), so ``min_single_score`` is 0 (off); and the size guard
+  checks the shared view's pieces, not the whole union, which another view's bled mask
+  can make overrun the class: F1 81.9 -> 83.0 there (P 87.4 -> 85.4, R 77.0 -> 80.7);
+  the oracle's 95.9 -> 95.6 (P 95.3 -> 94.6).
 
 Only the segmenter's output and the depth images are used, never ``View.seg``.
 """
@@ -86,7 +93,7 @@ class RecognitionConfig:
     vote: str = "sum"  # v2's class vote: sum (score-weighted probabilities) | log (score-weighted log-probabilities)
     size_tolerance: float = 1.25  # v2: each sorted extent of a fused object may exceed its class's by this factor ...
     size_margin: float = 0.015  # ... plus this many metres (partial views, bled masks, tilted poses)
-    min_single_score: float = 0.4  # v2: an object seen by one view only counts from this score up
+    min_single_score: float = 0.0  # v2: an object seen by one view only counts from this score up (0.4 suited the old U-Net)
     cross_h: float = 0.08  # v2: metres; objects of different classes join only if both directed distances are below this
     overlap_h: float = 0.035  # v2: metres; same-class objects up to this Chamfer distance join if ...
     min_overlap: float = 0.15  # ... this fraction of the nearer one's points lies within ``contact`` of the other
@@ -179,6 +186,7 @@ class _Part:
     members: list[tuple[int, int]]
     labels: list[int] = field(default_factory=list)  # each member's own label (v2's same-view guard)
     logv: np.ndarray | None = None  # score-weighted sum of log class probabilities (v2, vote "log")
+    pieces: list[np.ndarray] = field(default_factory=list)  # each member's own points, in ``members`` order (v2)
     lo: np.ndarray = field(init=False)
     hi: np.ndarray = field(init=False)
     _tree: cKDTree | None = field(default=None, init=False)
@@ -464,14 +472,17 @@ def _labels_clash(a: "_Part", b: "_Part", shared: set[int] | None = None) -> boo
 def _joinable(a: "_Part", b: "_Part", config: RecognitionConfig) -> bool:
     """v2's guard against joining two objects that merely touch: two partitions of one
     view are two objects unless they look like one mask split in two (the segmenter gave
-    them the same label, and together they fit that class's size)."""
+    them the same label, and that view's pieces of the two together fit that class's size)."""
     shared = {v for v, _ in a.members} & {v for v, _ in b.members}
     if not shared:
         return True
     if _labels_clash(a, b, shared):
         return False
     logv = None if a.logv is None or b.logv is None else a.logv + b.logv
-    return fits_class(np.concatenate([a.points, b.points]), _voted(a.vec + b.vec, logv, config.vote), config)
+    # The shared view's own pieces, not the whole union: another view's bled mask can make
+    # an object overrun its class already, and a piece of it should still join.
+    own = [p for (v, _), p in zip(a.members + b.members, a.pieces + b.pieces) if v in shared]
+    return fits_class(np.concatenate(own or [a.points, b.points]), _voted(a.vec + b.vec, logv, config.vote), config)
 
 
 def _find(parent, x: int) -> int:
@@ -500,10 +511,13 @@ def _combine(group: list["_Part"], voxel: float, vote: str | None = None) -> "_P
     pts = voxel_downsample(np.concatenate([g.points for g in group]), voxel)
     vec = np.sum([g.vec for g in group], axis=0)
     logv = None if any(g.logv is None for g in group) else np.sum([g.logv for g in group], axis=0)
-    members = [(m, lab) for g in group for m, lab in zip(g.members, g.labels)]
-    members.sort()
+    members = sorted((m, lab, k) for k, (m, lab) in enumerate((m, lab) for g in group for m, lab in zip(g.members, g.labels)))
+    pieces = [p for g in group for p in g.pieces]
     cls = group[0].cls if vote is None else _voted(vec, logv, vote)
-    return _Part(pts, cls, vec, max(g.score for g in group), [m for m, _ in members], [lab for _, lab in members], logv)
+    return _Part(
+        pts, cls, vec, max(g.score for g in group), [m for m, _, _ in members], [lab for _, lab, _ in members], logv,
+        [pieces[k] for _, _, k in members] if len(pieces) == len(members) else [],
+    )
 
 
 def _merge_v2(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[list[_Part], int]:
@@ -511,7 +525,7 @@ def _merge_v2(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[li
     against the guards on the two groups as they stand, until no object grows."""
     eps = 1e-6
     objs = [
-        _Part(p.points, p.label, p.score * p.class_probs, p.score, [(p.view, p.index)], [p.label], p.score * np.log(p.class_probs + eps))
+        _Part(p.points, p.label, p.score * p.class_probs, p.score, [(p.view, p.index)], [p.label], p.score * np.log(p.class_probs + eps), [p.points])
         for p in parts
     ]
     dirty = np.ones(len(objs), bool)
@@ -559,7 +573,7 @@ def _merge_v2(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[li
                 continue
             keep, gone = min(ri, rj), max(ri, rj)
             parent[gone] = keep
-            state[keep] = _Part(np.concatenate([a.points, b.points]), a.cls, a.vec + b.vec, max(a.score, b.score), a.members + b.members, a.labels + b.labels, None if a.logv is None or b.logv is None else a.logv + b.logv)
+            state[keep] = _Part(np.concatenate([a.points, b.points]), a.cls, a.vec + b.vec, max(a.score, b.score), a.members + b.members, a.labels + b.labels, None if a.logv is None or b.logv is None else a.logv + b.logv, a.pieces + b.pieces)
             state.pop(gone, None)
             merged_any = True
         if not merged_any:
