@@ -129,3 +129,15 @@ def test_stop_rules_replayed_stop_at_the_first_step_under_the_threshold():
     # at t = 1.5, b runs one push further and still has one bowl
     p = pts[1.5]
     assert (p.score.tp, p.score.fn, p.pushes) == (4, 2, 1.5)
+
+
+def test_count_change_rule_stops_once_the_recognised_counts_settle():
+    from smartx.anytime import count_changes, replay_stop_rules
+
+    steps = [{"mug": 1}, {"mug": 2}, {"mug": 2, "bowl": 1}, {"mug": 2, "bowl": 1}, {"bowl": 1, "mug": 2}, {"mug": 1, "bowl": 1}]
+    assert count_changes(steps, 1) == [float("inf"), 1.0, 1.0, 0.0, 0.0, 1.0]
+    assert count_changes(steps, 2) == [float("inf"), float("inf"), 2.0, 1.0, 0.0, 1.0]
+    a = {**stepped("a", "smart", "t=0.01", steps[:5], TRUTH), "max_uncertainty": [3.0, 2.0, 1.0, 1.0, 1.0], "config": {"threshold": 0.01}}
+    pts = {p.threshold: p for p in replay_stop_rules([a], levels=("all",)) if p.statistic == "count-change-2"}
+    # stop when no object changed over the last two pushes: after push 4
+    assert pts[1.0].pushes == 4.0

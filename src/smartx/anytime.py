@@ -70,11 +70,23 @@ def anytime_curves(records: list[dict], levels: tuple[str, ...] = ("random clutt
 
 # ---- stop rules replayed on recorded episodes ------------------------------------------
 
+def count_changes(step_counts: list[dict[str, int]], window: int) -> list[float]:
+    """Per step, how many objects the recognised counts gained or lost, class by class,
+    over the last ``window`` pushes (the sum of the step-to-step changes); inf before
+    ``window`` pushes were made. Recognition's own output: no ground truth."""
+    diffs = [0.0]
+    for a, b in zip(step_counts, step_counts[1:]):
+        diffs.append(float(sum(abs(a.get(c, 0) - b.get(c, 0)) for c in set(a) | set(b))))
+    return [float("inf") if i < window else sum(diffs[i - window + 1 : i + 1]) for i in range(len(step_counts))]
+
+
 # statistic name -> how to read its per-step values from a record
 STOP_STATISTICS = {
     "peak": lambda r: r.get("max_uncertainty"),  # the stop rule smart uses: highest gripper-window mean
     "total": lambda r: r.get("step_uncertainty", {}).get("uncertainty_total"),
     "mean-occupied": lambda r: r.get("step_uncertainty", {}).get("uncertainty_mean_occupied"),
+    # the counts settled: fewer than t objects changed over the last k pushes
+    **{f"count-change-{k}": (lambda r, k=k: count_changes(r["step_counts"], k)) for k in (1, 2, 3)},
 }
 
 

@@ -232,10 +232,10 @@ def uncertainty_map(
         cells = np.concatenate([c for c, _ in cell_class])
         labels = np.concatenate([lab for _, lab in cell_class])
         if len(cells):
-            present, compact = np.unique(labels, return_inverse=True)
-            seen = np.zeros((len(present), n_cells), bool)
-            seen[compact, cells] = True
-            obj = seen.sum(axis=0).astype(np.float32)
+            # One bit per class (1..27) per cell; the count of distinct classes is the popcount.
+            bits = np.zeros(n_cells, np.uint32)
+            np.bitwise_or.at(bits, cells, np.left_shift(np.uint32(1), labels.astype(np.uint32)))
+            obj = np.bitwise_count(bits).astype(np.float32)
 
     seg = seg_raw if mode == "none" else seg_scaled / max(1, len(views))
     seg = seg.reshape(rows, cols).astype(np.float32)
