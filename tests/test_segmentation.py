@@ -259,6 +259,35 @@ def test_a_few_training_steps_reduce_the_loss(tiny_data, tmp_path):
     assert last["train_state"]["epoch"] == 7 and last["train_state"]["step"] == 14
 
 
+def test_a_run_interrupted_mid_epoch_resumes_where_it_stopped(tiny_data, tmp_path, monkeypatch):
+    import torch
+
+    import smartx.segmentation.train as T
+
+    cfg = TrainConfig(epochs=2, batch_size=2, widths=TINY.widths, input_width=64, input_height=48, log_every=1)
+    straight = read_checkpoint(train(tiny_data, tmp_path / "a", config=cfg, progress=False))
+    real, calls = T.losses, []
+
+    def interrupt_third(*args):
+        calls.append(1)
+        if len(calls) == 3:
+            raise KeyboardInterrupt
+        return real(*args)
+
+    monkeypatch.setattr(T, "losses", interrupt_third)
+    with pytest.raises(KeyboardInterrupt):
+        train(tiny_data, tmp_path / "b", config=cfg, progress=False)
+    assert read_checkpoint(tmp_path / "b" / "checkpoint.pt")["train_state"]["batch"] == 2  # two batches of epoch 0 done
+    monkeypatch.setattr(T, "losses", real)
+    resumed = read_checkpoint(train(tiny_data, tmp_path / "b", config=cfg, resume=True, progress=False))
+    # the same batches in the same order, each once: the same losses and the same weights
+    # (BatchNorm's running statistics aside: the interrupted batch's forward had moved them)
+    log = lambda run: [(r["step"], r["loss"]) for r in map(json.loads, (tmp_path / run / "log.jsonl").read_text().splitlines()) if r["kind"] == "step"]
+    assert log("b") == log("a") and resumed["train_state"]["step"] == straight["train_state"]["step"] == len(log("a"))
+    weights = [k for k in straight["state_dict"] if not k.endswith(("running_mean", "running_var", "num_batches_tracked"))]
+    assert weights and all(torch.equal(resumed["state_dict"][k], straight["state_dict"][k]) for k in weights)
+
+
 @pytest.mark.slow
 def test_trained_checkpoint_finds_objects_in_a_rendered_scene(tmp_path):
     """Render a 3-object clutter in the simulator, overfit a tiny net on its views,

@@ -6,8 +6,9 @@ the epoch count or the ``minutes`` budget, whichever ends first; bf16 autocast a
 channels_last (on CPUs with native bf16 this halves the step time). Every epoch writes
 ``checkpoint.pt`` atomically (weights + optimiser, for ``resume``) and, when a
 validation set is given, keeps the best validation AP50 as ``best.pt``. Losses and
-validation scores go to ``log.jsonl`` and ``loss.png``. Ctrl-C saves a usable
-checkpoint before it stops.
+validation scores go to ``log.jsonl`` and ``loss.png``. Ctrl-C (or SIGTERM) saves a
+usable checkpoint before it stops, and ``resume`` goes on at the next batch of the
+interrupted epoch: every batch is trained on once, as in an uninterrupted run.
 """
 
 from __future__ import annotations
@@ -198,7 +199,7 @@ def train(
     opt = torch.optim.AdamW(model.parameters(), lr=config.lr, weight_decay=config.weight_decay)
     use_bf16 = device.type == "cuda" or _native_bf16()
 
-    state = {"epoch": 0, "step": 0, "elapsed": 0.0, "best_ap50": -1.0}
+    state = {"epoch": 0, "step": 0, "batch": 0, "elapsed": 0.0, "best_ap50": -1.0}  # batch: done in this epoch
     if resume:
         old = read_checkpoint(ckpt_path)  # data only: a crafted checkpoint.pt runs nothing (#18)
         if not isinstance(old.get("optimizer"), dict) or not isinstance(old.get("train_state"), dict):
@@ -273,7 +274,9 @@ def train(
             model.train()
             sums: dict[str, float] = {}
             n = 0
-            for batch in _batches(train_set, order, config.batch_size):
+            # An interrupted epoch goes on where it stopped: no batch is seen twice or skipped.
+            done = int(state.get("batch", 0)) * config.batch_size
+            for batch in _batches(train_set, order[done:], config.batch_size):
                 lr = schedule(progress_fraction(), config.lr, config.warmup)
                 for g in opt.param_groups:
                     g["lr"] = lr
@@ -287,6 +290,7 @@ def train(
                 torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
                 opt.step()
                 state["step"] += 1
+                state["batch"] = state.get("batch", 0) + 1
                 now = time.perf_counter()  # wall clock: data loading and validation count too
                 state["elapsed"] += now - tick
                 tick = now
@@ -303,6 +307,7 @@ def train(
                 if progress_fraction() >= 1.0:
                     break
             state["epoch"] += 1
+            state["batch"] = 0
             row = {"kind": "epoch", "epoch": state["epoch"], "step": state["step"], "elapsed": round(state["elapsed"], 1), **{k: v / max(1, n) for k, v in sums.items()}}
             last = state["epoch"] >= config.epochs or progress_fraction() >= 1.0
             if val is not None and (state["epoch"] % config.val_every == 0 or last):
