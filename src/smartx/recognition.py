@@ -511,12 +511,13 @@ def _combine(group: list["_Part"], voxel: float, vote: str | None = None) -> "_P
     pts = voxel_downsample(np.concatenate([g.points for g in group]), voxel)
     vec = np.sum([g.vec for g in group], axis=0)
     logv = None if any(g.logv is None for g in group) else np.sum([g.logv for g in group], axis=0)
-    members = sorted((m, lab, k) for k, (m, lab) in enumerate((m, lab) for g in group for m, lab in zip(g.members, g.labels)))
-    pieces = [p for g in group for p in g.pieces]
+    members = [(m, lab) for g in group for m, lab in zip(g.members, g.labels)]
+    pieces = [p for g in group for p in g.pieces]  # empty for the paper's rule
+    order = sorted(range(len(members)), key=members.__getitem__)
     cls = group[0].cls if vote is None else _voted(vec, logv, vote)
     return _Part(
-        pts, cls, vec, max(g.score for g in group), [m for m, _, _ in members], [lab for _, lab, _ in members], logv,
-        [pieces[k] for _, _, k in members] if len(pieces) == len(members) else [],
+        pts, cls, vec, max(g.score for g in group), [members[k][0] for k in order], [members[k][1] for k in order], logv,
+        [pieces[k] for k in order] if len(pieces) == len(members) else [],
     )
 
 
