@@ -136,10 +136,12 @@ class TopDownGrid:
     def cells(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(rows, cols, inside) of world xy points (N, 2)."""
         rows_n, cols_n = self.shape
-        finite = np.isfinite(xy).all(axis=1)
-        xy = np.where(finite[:, None], xy, 1e6)  # unseen pixels land far outside, not in cell 0
-        col = np.floor((xy[:, 0] - (self.centre[0] - self.size_x / 2)) / self.resolution).astype(np.int64)
-        row = np.floor(((self.centre[1] + self.size_y / 2) - xy[:, 1]) / self.resolution).astype(np.int64)
+        x, y = xy[:, 0], xy[:, 1]  # per column: a 2-D isfinite(...).all(axis=1) costs 5x more
+        finite = np.isfinite(x) & np.isfinite(y)
+        if not finite.all():  # unseen pixels land far outside, not in cell 0
+            x, y = np.where(finite, x, 1e6), np.where(finite, y, 1e6)
+        col = np.floor((x - (self.centre[0] - self.size_x / 2)) / self.resolution).astype(np.int64)
+        row = np.floor(((self.centre[1] + self.size_y / 2) - y) / self.resolution).astype(np.int64)
         inside = (row >= 0) & (row < rows_n) & (col >= 0) & (col < cols_n) & finite
         return row, col, inside
 
@@ -152,11 +154,13 @@ class TopDownGrid:
 def height_map(views: tuple[View, ...] | list[View], grid: TopDownGrid = TopDownGrid(), points: list[np.ndarray] | None = None) -> np.ndarray:
     """Highest observed surface per cell (metres above the table), 0 where unseen
     (``points``: the views' ``view_points``, if the caller has them already)."""
-    hm = np.zeros(grid.shape, dtype=np.float32)
+    rows, cols = grid.shape
+    hm = np.zeros(rows * cols, dtype=np.float32)
     for k, view in enumerate(views):
         pts = (view_points(view) if points is None else points[k]).reshape(-1, 3)
         row, col, inside = grid.cells(pts[:, :2])
         z = pts[:, 2]
         keep = inside & np.isfinite(z)
-        np.maximum.at(hm, (row[keep], col[keep]), np.clip(z[keep], 0, None).astype(np.float32))
-    return hm
+        # ufunc.at on one flat index takes numpy's fast path: 6x a (row, col) pair
+        np.maximum.at(hm, row[keep] * cols + col[keep], np.clip(z[keep], 0, None).astype(np.float32))
+    return hm.reshape(rows, cols)
