@@ -206,15 +206,16 @@ def uncertainty_map(
         if len(inst) == 0:
             continue  # contributes zeros on every scale
         cls = pixel_classes(inst, shape)
-        # Only pixels with depth inside some box or mask carry anything: lift just those.
-        pv, pu = np.nonzero(((u > 0) | (cls > 0)) & np.isfinite(view.depth))
-        if len(pv) == 0:
+        # Only pixels with depth inside some box or mask carry anything: lift just those
+        # (flat pixel indices: gathering with them is several times faster than (row, col)).
+        idx = np.flatnonzero(((u > 0) | (cls > 0)) & np.isfinite(view.depth))
+        if len(idx) == 0:
             continue
-        z = view.depth[pv, pu].astype(np.float32)
-        p = lift_pixels(view, pv, pu, z) if points is None else points[k][pv, pu]
+        z = view.depth.ravel()[idx].astype(np.float32)
+        p = lift_pixels(view, *np.divmod(idx, shape[1]), z) if points is None else points[k].reshape(-1, 3)[idx]
         r, c, inside = grid.cells(p[:, :2])
         cell = (r * cols + c)[inside]
-        ua = u[pv, pu][inside].astype(np.float64)
+        ua = u.ravel()[idx][inside].astype(np.float64)
         view_sum = np.bincount(cell, weights=ua, minlength=n_cells)
         seg_raw += view_sum
         if mode == "mean":
@@ -224,7 +225,7 @@ def uncertainty_map(
             zi = z[inside].astype(np.float64)
             area = zi * zi / (view.intrinsics.fx * view.intrinsics.fy * cell_area)
             seg_scaled += np.bincount(cell, weights=ua * area, minlength=n_cells)
-        ca = cls[pv, pu][inside]
+        ca = cls.ravel()[idx][inside]
         fg = ca > 0
         cell_class.append((cell[fg], ca[fg]))
 
