@@ -320,12 +320,14 @@ def lift_instances(
         mv, mu = np.nonzero(mask)
         mv += y0
         mu += x0
-        p = lift_pixels(view, mv, mu) if points is None else points[mv, mu]
+        # flat indices and per-column tests: a (row, col) gather and a 2-D all(axis=1) cost several times more
+        p = lift_pixels(view, mv, mu) if points is None else points.reshape(-1, 3)[mv * w + mu]
+        x, y, z = p[:, 0], p[:, 1], p[:, 2]
         keep = (
-            np.isfinite(p).all(axis=1)
-            & (p[:, 2] > config.table_z)
-            & (np.abs(p[:, 0]) <= workspace.size_x / 2)
-            & (np.abs(p[:, 1]) <= workspace.size_y / 2)
+            np.isfinite(x) & np.isfinite(y) & np.isfinite(z)
+            & (z > config.table_z)
+            & (np.abs(x) <= workspace.size_x / 2)
+            & (np.abs(y) <= workspace.size_y / 2)
         )
         p = voxel_downsample(p[keep], config.voxel)
         if len(p) < config.min_points:
