@@ -259,6 +259,18 @@ def test_a_few_training_steps_reduce_the_loss(tiny_data, tmp_path):
     assert last["train_state"]["epoch"] == 7 and last["train_state"]["step"] == 14
 
 
+def test_best_is_chosen_on_the_views_every_epoch_was_scored_on(tiny_data, tmp_path):
+    cfg = TrainConfig(epochs=2, batch_size=4, widths=TINY.widths, input_width=64, input_height=48, val_images=2)
+    train(tiny_data, tmp_path / "run", val=tiny_data, config=cfg, progress=False)
+    rows = [json.loads(l) for l in (tmp_path / "run" / "log.jsonl").read_text().splitlines()]
+    first, final = [r for r in rows if r["kind"] == "epoch"]
+    # the last validation reports every view but selects on the same two as the first
+    assert first["val_images"] == 2 and final["val_images"] > 2
+    assert "val_ap50_selection" in final and "val_ap50_selection" not in first
+    best = read_checkpoint(tmp_path / "run" / "checkpoint.pt")["train_state"]["best_ap50"]
+    assert best == max(first["val_ap50"], final["val_ap50_selection"])
+
+
 def test_a_run_interrupted_mid_epoch_resumes_where_it_stopped(tiny_data, tmp_path, monkeypatch):
     import torch
 

@@ -5,7 +5,8 @@ Seeded end to end; AdamW with a one-cycle schedule (linear warm-up, cosine decay
 the epoch count or the ``minutes`` budget, whichever ends first; bf16 autocast and
 channels_last (on CPUs with native bf16 this halves the step time). Every epoch writes
 ``checkpoint.pt`` atomically (weights + optimiser, for ``resume``) and, when a
-validation set is given, keeps the best validation AP50 as ``best.pt``. Losses and
+validation set is given, keeps the best validation AP50 as ``best.pt`` (always on the
+first ``val_images`` views, so epochs compare like with like; the last one also scores all). Losses and
 validation scores go to ``log.jsonl`` and ``loss.png``. Ctrl-C (or SIGTERM) saves a
 usable checkpoint before it stops, and ``resume`` goes on at the next batch of the
 interrupted epoch: every batch is trained on once, as in an uninterrupted run.
@@ -314,8 +315,13 @@ def train(
                 t0 = time.perf_counter()
                 res = validate(None if last else config.val_images)
                 row.update({"val_ap50": res["ap50"], "val_ap": res["ap"], "val_count_f1": res["count_f1"], "val_images": res["images"], "val_seconds": round(time.perf_counter() - t0, 1)})
-                if res["ap50"] > state["best_ap50"]:
-                    state["best_ap50"] = res["ap50"]
+                chosen_by = res["ap50"]
+                if last and config.val_images is not None and res["images"] > config.val_images:
+                    # best.pt is chosen on the views every earlier epoch was scored on
+                    chosen_by = validate(config.val_images)["ap50"]
+                    row["val_ap50_selection"] = chosen_by
+                if chosen_by > state["best_ap50"]:
+                    state["best_ap50"] = chosen_by
                     save_checkpoint(_weights_only(checkpoint("best")), best_path)
             log(row)
             save_checkpoint(checkpoint("epoch"), ckpt_path)
