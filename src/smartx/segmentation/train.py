@@ -136,10 +136,10 @@ def _plot(log_path: Path, png: Path) -> None:
         for key in ("loss", "semantic", "offset"):
             ax.plot(x, [r[key] for r in steps], label=key)
         ax.plot(x, [r["center"] * r.get("center_weight", 1) for r in steps], label="centre (weighted)")
+        ax.legend(loc="upper left")  # a run shorter than one log interval has no step rows
     ax.set_yscale("log")
     ax.set_xlabel("step")
     ax.set_ylabel("training loss")
-    ax.legend(loc="upper left")
     if vals:
         ax2 = ax.twinx()
         ax2.plot([r["step"] for r in vals], [r["val_ap50"] for r in vals], "ko-", label="val AP50")
