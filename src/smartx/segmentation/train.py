@@ -5,9 +5,9 @@ Seeded end to end; AdamW with a one-cycle schedule (linear warm-up, cosine decay
 the epoch count or the ``minutes`` budget, whichever ends first; bf16 autocast and
 channels_last (on CPUs with native bf16 this halves the step time). Every epoch writes
 ``checkpoint.pt`` atomically (weights + optimiser, for ``resume``) and, when a
-validation set is given, keeps the best validation AP50 as ``best.pt`` (always on the
-first ``val_images`` views, so epochs compare like with like; the last one also scores all). Losses and
-validation scores go to ``log.jsonl`` and ``loss.png``. Ctrl-C (or SIGTERM) saves a
+validation set is given, keeps the best validation AP50 as ``best.pt``, always judged on
+the first ``val_images`` views so epochs compare like with like (the last validation also
+scores them all). Losses and validation scores go to ``log.jsonl`` and ``loss.png``. Ctrl-C (or SIGTERM) saves a
 usable checkpoint before it stops, and ``resume`` goes on at the next batch of the
 interrupted epoch: every batch is trained on once, as in an uninterrupted run.
 """
