@@ -7,9 +7,10 @@ channels_last (on CPUs with native bf16 this halves the step time). Every epoch 
 ``checkpoint.pt`` atomically (weights + optimiser, for ``resume``) and, when a
 validation set is given, keeps the best validation AP50 as ``best.pt``, always judged on
 the first ``val_images`` views so epochs compare like with like (the last validation also
-scores them all). Losses and validation scores go to ``log.jsonl`` and ``loss.png``. Ctrl-C (or SIGTERM) saves a
-usable checkpoint before it stops, and ``resume`` goes on at the next batch of the
-interrupted epoch: every batch is trained on once, as in an uninterrupted run.
+scores them all). Losses and validation scores go to ``log.jsonl`` and ``loss.png``.
+Ctrl-C (or SIGTERM) saves a usable checkpoint before it stops, and ``resume`` goes on at
+the next batch of the interrupted epoch: every batch is trained on once, as in an
+uninterrupted run.
 """
 
 from __future__ import annotations
