@@ -194,18 +194,7 @@ class PyBulletScene:
         the solver's instantaneous velocities: bodies resting in a pile jitter at a few
         cm/s from one step to the next while going nowhere (measured: 0.1 mm in 200 steps).
         """
-        cap, taken, still = self.config.settle_max_steps, 0, 0
-        before = self._poses()
-        while taken < cap:
-            n = min(SETTLE_CHECK_EVERY, cap - taken)
-            self.step(n)
-            taken += n
-            after = self._poses()
-            still = still + 1 if _max_speed(before, after, n * self.config.time_step) < self.config.settle_velocity else 0
-            if still >= 2:
-                break
-            before = after
-        return taken
+        return self._settle(_max_speed, 2)
 
     def settle_after_push(self) -> int:
         """Step until every point of every object on the table moves slower than
@@ -218,17 +207,25 @@ class PyBulletScene:
         their surface, which kept ``settle`` running to its cap after almost every
         push. Bodies that left the table are frozen out of the simulation at once.
         """
+        return self._settle(lambda before, after, dt: _max_surface_speed(before, after, dt, self._radius), REST_WINDOWS, freeze=True)
+
+    def _settle(self, speed, rest_windows: int, freeze: bool = False) -> int:
+        """Step in check windows of SETTLE_CHECK_EVERY steps until ``speed(before, after,
+        dt)`` stays under ``settle_velocity`` for ``rest_windows`` windows in a row, or the
+        cap; ``freeze``: fallen bodies leave the simulation before each look."""
         cap, taken, still = self.config.settle_max_steps, 0, 0
-        self._freeze_fallen()
+        if freeze:
+            self._freeze_fallen()
         before = self._poses()
         while taken < cap:
             n = min(SETTLE_CHECK_EVERY, cap - taken)
             self.step(n)
             taken += n
-            self._freeze_fallen()
+            if freeze:
+                self._freeze_fallen()
             after = self._poses()
-            still = still + 1 if _max_surface_speed(before, after, n * self.config.time_step, self._radius) < self.config.settle_velocity else 0
-            if still >= REST_WINDOWS:
+            still = still + 1 if speed(before, after, n * self.config.time_step) < self.config.settle_velocity else 0
+            if still >= rest_windows:
                 break
             before = after
         return taken
@@ -315,26 +312,20 @@ def _release(cid: int, renderer: Renderer | None) -> None:
         pybullet().disconnect(physicsClientId=cid)
 
 
+def _moves(before: dict[int, tuple], after: dict[int, tuple]):
+    """(object id, metres its centre moved, radians it turned) for each object in both."""
+    for oid, (p1, q1) in after.items():
+        if oid in before:
+            p0, q0 = before[oid]
+            yield oid, float(np.linalg.norm(np.subtract(p1, p0))), 2 * math.acos(min(1.0, abs(float(np.dot(q0, q1)))))
+
+
 def _max_speed(before: dict[int, tuple], after: dict[int, tuple], dt: float) -> float:
     """Largest linear (m/s) or angular (rad/s) mean speed between two sets of poses."""
-    top = 0.0
-    for oid, (p1, q1) in after.items():
-        if oid not in before:
-            continue
-        p0, q0 = before[oid]
-        angle = 2 * math.acos(min(1.0, abs(float(np.dot(q0, q1)))))
-        top = max(top, float(np.linalg.norm(np.subtract(p1, p0))) / dt, angle / dt)
-    return top
+    return max((max(d / dt, a / dt) for _, d, a in _moves(before, after)), default=0.0)
 
 
 def _max_surface_speed(before: dict[int, tuple], after: dict[int, tuple], dt: float, radius: dict[int, float]) -> float:
     """Largest mean speed (m/s) of any object's surface between two sets of poses: its
     centre's speed plus its rotation times half its longest side."""
-    top = 0.0
-    for oid, (p1, q1) in after.items():
-        if oid not in before:
-            continue
-        p0, q0 = before[oid]
-        angle = 2 * math.acos(min(1.0, abs(float(np.dot(q0, q1)))))
-        top = max(top, (float(np.linalg.norm(np.subtract(p1, p0))) + angle * radius[oid]) / dt)
-    return top
+    return max(((d + a * radius[oid]) / dt for oid, d, a in _moves(before, after)), default=0.0)

@@ -403,8 +403,9 @@ def run_sweep(
         raise SmartxError(f"unknown strategies: {', '.join(unknown)}; available: {', '.join(available('strategy'))}, or policy:MODULE:FUNCTION")
     from .strategies.base import check_strategy
 
-    for name in plan.strategies:  # a policy (policy:MODULE:FUNCTION) must load before anything runs
-        check_strategy(name)
+    for name in plan.strategies:
+        if name.startswith("policy:"):  # registered names were checked above; a policy must load before anything runs
+            check_strategy(name)
     check_output_dir(out)
     check_cache()
     cat = resolve_catalogue(ycb_root, objects)
