@@ -9,7 +9,7 @@ import math
 
 import pytest
 
-from smartx.bench import settle_rows
+from smartx.bench import push_rows
 from smartx.catalogue import Catalogue
 from smartx.errors import SmartxError
 from smartx.pushing import remove_fallen
@@ -61,9 +61,11 @@ def test_the_settle_cap_is_reported_by_the_step_count_and_by_bench():
         spec = SceneSpec(objects=(ObjectSpec("foam_brick", (0.0, 0.0, 0.3), (0.0, 0.0, 0.0, 1.0)),), object_set="proxy")
         s.load(spec)
         assert s.settle_after_push() == 16  # still falling at the cap: the cap's count comes back
-        rows = {r.what: r for r in settle_rows(s, [spec], "gripper", "pybullet")}
+        rows = {r.what: r for r in push_rows(s, [spec], "gripper", "pybullet")}
     capped = rows["settle after a push reached the cap (gripper)"]
     assert capped.unit == "share" and capped.median_s == 1.0 and capped.runs == 3
+    timed = rows["one push + settle (gripper)"]
+    assert timed.runs == 3 and 0 < timed.median_s < 60
 
 
 def test_a_body_off_the_table_is_frozen_and_still_reported_as_fallen():

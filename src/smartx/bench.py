@@ -70,32 +70,27 @@ def scene_rows(backend: str, robots: list[str], repeats: int, ycb_root: Path | N
         rows.append(BenchRow("observe 5 views 640x480 (rgb+depth+ids)", backend, _median(lambda i: scene.observe(rig), repeats), repeats, 1.0))
     for robot in robots:
         with open_scene(backend, BackendConfig(robot=robot, robot_root=robot_root), cat) as scene:
-            def push(i):
-                scene.load(specs[0])
-                result = scene.push(Push(start=(-0.12, 0.0), angle=0.0, distance=0.1))
-                if not result.executed:
-                    raise RuntimeError(f"bench push failed: {result.reason}")
-
-            scene.load(specs[0])
-            rows.append(BenchRow(f"one push + settle ({robot})", backend, _median(push, repeats), repeats, 0.35 if robot == "gripper" else 1.0))
-            rows += settle_rows(scene, specs, robot, backend)
+            rows += push_rows(scene, specs, robot, backend)
     return rows
 
 
-def settle_rows(scene, specs, robot: str, backend: str) -> list[BenchRow]:
-    """How long settling after a push ran, and how often it stopped at the cap instead of
-    at rest: SETTLE_PUSHES on every generated scene."""
-    cap, steps = scene.config.settle_max_steps, []
+def push_rows(scene, specs, robot: str, backend: str) -> list[BenchRow]:
+    """SETTLE_PUSHES on every generated scene: how long a push with its settling takes
+    (the push alone: loading the scene before it is not timed), how long settling ran in
+    simulated time, and how often it stopped at the cap instead of at rest."""
+    cap, steps, seconds = scene.config.settle_max_steps, [], []
     for spec in specs:
         for p in SETTLE_PUSHES:
             scene.load(spec)
+            t = time.perf_counter()
             result = scene.push(p)
-            if result.executed:
-                steps.append(result.settle_steps)
-    if not steps:
-        return []
+            if not result.executed:
+                raise RuntimeError(f"bench push failed: {result.reason}")
+            seconds.append(time.perf_counter() - t)
+            steps.append(result.settle_steps)
     dt = scene.config.time_step
     return [
+        BenchRow(f"one push + settle ({robot})", backend, statistics.median(seconds), len(seconds), 0.35 if robot == "gripper" else 1.0),
         BenchRow(f"settle after a push, simulated ({robot})", backend, statistics.median(steps) * dt, len(steps)),
         BenchRow(f"settle after a push reached the cap ({robot})", backend, sum(s >= cap for s in steps) / len(steps), len(steps), unit="share"),
     ]
