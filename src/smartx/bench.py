@@ -75,19 +75,20 @@ def scene_rows(backend: str, robots: list[str], repeats: int, ycb_root: Path | N
 
 
 def push_rows(scene, specs, robot: str, backend: str) -> list[BenchRow]:
-    """SETTLE_PUSHES on every generated scene: how long a push with its settling takes
-    (the push alone: loading the scene before it is not timed), how long settling ran in
-    simulated time, and how often it stopped at the cap instead of at rest."""
+    """SETTLE_PUSHES on every generated scene: how long an executed push with its
+    settling takes (the push alone: loading the scene before it is not timed), how long
+    settling ran in simulated time, and how often it stopped at the cap instead of at rest."""
     cap, steps, seconds = scene.config.settle_max_steps, [], []
     for spec in specs:
         for p in SETTLE_PUSHES:
             scene.load(spec)
             t = time.perf_counter()
             result = scene.push(p)
-            if not result.executed:
-                raise RuntimeError(f"bench push failed: {result.reason}")
-            seconds.append(time.perf_counter() - t)
-            steps.append(result.settle_steps)
+            if result.executed:  # a refused push (the UR5 cannot reach every start) is not timed
+                seconds.append(time.perf_counter() - t)
+                steps.append(result.settle_steps)
+    if not steps:
+        raise RuntimeError(f"bench: the {robot} executed none of the pushes")
     dt = scene.config.time_step
     return [
         BenchRow(f"one push + settle ({robot})", backend, statistics.median(seconds), len(seconds), 0.35 if robot == "gripper" else 1.0),
