@@ -118,8 +118,11 @@ class LitePanoptic(nn.Module):
 
 
 def fuse_lite(model: LitePanoptic) -> LitePanoptic:
-    """Fold every BatchNorm into the convolution before it (eval only, same outputs):
-    the encoder's blocks call their norms by name, so each becomes an identity."""
+    """For inference (same outputs): fold every BatchNorm into the convolution before it
+    (the encoder's blocks call their norms by name, so each becomes an identity); let
+    each convolution whose "same" padding is symmetric pad by itself instead of through
+    a separate zero-pad copy of its input; apply the blocks' ReLU6 in place. The last two
+    took a third of the forward time on a CPU."""
     from torch.nn.utils.fusion import fuse_conv_bn_eval
 
     model.eval()
@@ -127,11 +130,33 @@ def fuse_lite(model: LitePanoptic) -> LitePanoptic:
     for block in model.blocks:
         for conv, bn in (("_expand_conv", "_bn0"), ("_depthwise_conv", "_bn1"), ("_project_conv", "_bn2")):
             if hasattr(block, conv):
-                setattr(block, conv, fuse_conv_bn_eval(getattr(block, conv), getattr(block, bn)))
+                setattr(block, conv, _self_padding(fuse_conv_bn_eval(getattr(block, conv), getattr(block, bn))))
                 setattr(block, bn, nn.Identity())
+        block._swish = nn.ReLU6(inplace=True)
     for seq in (model.bottom, *model.ups):
         seq[0], seq[1] = fuse_conv_bn_eval(seq[0], seq[1]), nn.Identity()
     return model
+
+
+def _self_padding(conv: nn.Conv2d) -> nn.Conv2d:
+    """``conv`` (a static-"same"-padding convolution) as a plain one that pads itself,
+    when its padding is the same on both sides of each axis; else ``conv`` as it is."""
+    pad = getattr(conv, "static_padding", None)
+    if isinstance(pad, nn.ZeroPad2d):
+        left, right, top, bottom = pad.padding
+        if left != right or top != bottom:
+            return conv  # TensorFlow's "same" at stride 2: one more row and column after
+        padding = (top, left)
+    elif pad is None or type(pad).__name__ == "Identity":  # the package's own Identity, or torch's
+        padding = (0, 0)
+    else:
+        return conv
+    plain = nn.Conv2d(conv.in_channels, conv.out_channels, conv.kernel_size, conv.stride, padding, conv.dilation, conv.groups, bias=conv.bias is not None)
+    with torch.no_grad():
+        plain.weight.copy_(conv.weight)
+        if conv.bias is not None:
+            plain.bias.copy_(conv.bias)
+    return plain
 
 
 def _widen_stem(conv: nn.Conv2d, in_channels: int) -> nn.Conv2d:
