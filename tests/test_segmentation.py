@@ -377,6 +377,26 @@ def test_perfect_predictions_score_one(tiny_data):
     assert set(res["per_class"]) <= set(class_names()) and res["images"] == 8
 
 
+def test_wrong_labels_show_in_the_confusion_table_and_not_in_class_agnostic_ap(tiny_data):
+    """Every object found with its mask but called a mug, and the first of each view
+    missed: AP50 collapses, class-agnostic AP50 does not, and the confusion table says why."""
+
+    class AllMugs(GroundTruth):
+        def segment(self, obs):
+            out = []
+            for inst in super().segment(obs):
+                probs = np.zeros_like(inst.class_probs)
+                probs[:, class_names().index("mug") + 1] = 1.0
+                out.append(Instances(inst.masks, probs, inst.scores, inst.boxes, inst.fg_probs).select(np.arange(1, len(inst))))
+            return out
+
+    res = evaluate_segmenter(AllMugs(), tiny_data)
+    assert res["ap50"] < 0.3 and res["ap50_agnostic"] > 0.7
+    found = sum(n for row in res["confusion"].values() for d, n in row.items() if d != "missed")
+    assert found > 0 and all(d in ("mug", "missed") for row in res["confusion"].values() for d in row)
+    assert sum(row.get("missed", 0) for row in res["confusion"].values()) >= res["images"]  # one dropped a view at least
+
+
 def test_oracle_scores_below_perfect(tiny_data):
     res = evaluate_segmenter(OracleSegmenter(seed=0), tiny_data)
     assert 0.3 < res["ap50"] <= 1.0 and 0 <= res["ap"] <= res["ap50"] and res["uses_ground_truth"]

@@ -119,7 +119,7 @@ def eval_seg_cmd(
     table = Table(title=f"{res['segmenter']} on {data} ({res['images']} views)")
     table.add_column("metric")
     table.add_column("value", justify="right")
-    for key in ("ap50", "ap", "count_precision", "count_recall", "count_f1"):
+    for key in ("ap50", "ap", "ap50_agnostic", "count_precision", "count_recall", "count_f1"):
         table.add_row(key, f"{res[key]:.4f}")
     table.add_row("ms per view", f"{1000 * res['seconds_per_view']:.1f}")
     per = Table(title="AP50 per class")
@@ -127,6 +127,13 @@ def eval_seg_cmd(
     per.add_column("AP50", justify="right")
     for name, ap in sorted(res["per_class"].items(), key=lambda kv: kv[1]):
         per.add_row(name, f"{ap:.3f}")
+    mixed = Table(title="most confused: true class detected as another (class-agnostic match, IoU >= 0.5)")
+    for col in ("true class", "detected as", "times", "of its instances"):
+        mixed.add_column(col, justify="right" if col in ("times", "of its instances") else "left")
+    pairs = [(n, t, d, sum(row.values())) for t, row in res["confusion"].items() for d, n in row.items() if d not in (t, "missed")]
+    for n, t, d, of in sorted(pairs, key=lambda x: (-x[0], x[1], x[2]))[:10]:
+        mixed.add_row(t, d, str(n), f"{n / of:.0%}")
     console = Console()
     console.print(table)
     console.print(per)
+    console.print(mixed)

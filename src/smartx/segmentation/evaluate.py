@@ -4,6 +4,10 @@
   (``COCOeval(iouType="segm")``, all areas, 100 detections). Instances marked
   ``iscrowd=1`` (barely visible) are ignored: detecting them is neither a hit nor a miss.
 - ``per_class``: AP50 per class name (NaN-free: classes absent from the data are left out).
+- ``ap50_agnostic``: AP50 with every class made one: how good the masks and instances
+  are whatever their labels (the gap to ``ap50`` is what wrong classes cost).
+- ``confusion``: what each true instance was detected as, class-agnostically matched
+  (``confusion_table``): ``{true class: {detected class or "missed": n}}``.
 - ``count_*``: the paper's count metric applied to each view alone: per class
   TP = min(pred, true), FP = max(pred - true, 0), FN = max(true - pred, 0), summed over
   views; true counts are the view's non-crowd instances, predicted counts the segmenter's
@@ -46,7 +50,7 @@ def coco_eval(coco_gt: dict[str, Any], detections: list[dict[str, Any]]) -> dict
         gt.createIndex()
         if not detections:
             return {"ap50": 0.0, "ap": 0.0, "per_class": {names[c - 1]: 0.0 for c in sorted({a["category_id"] for a in coco_gt["annotations"] if not a.get("iscrowd")})}}
-        dt = gt.loadRes(detections)
+        dt = gt.loadRes([{k: d[k] for k in ("image_id", "category_id", "segmentation", "score")} for d in detections])  # loadRes writes into what it gets
         ev = COCOeval(gt, dt, iouType="segm")
         ev.evaluate()
         ev.accumulate()
@@ -59,6 +63,45 @@ def coco_eval(coco_gt: dict[str, Any], detections: list[dict[str, Any]]) -> dict
         if len(p):  # -1: no ground truth of this class
             per_class[names[cat - 1]] = float(p.mean())
     return {"ap50": max(0.0, float(ev.stats[1])), "ap": max(0.0, float(ev.stats[0])), "per_class": per_class}
+
+
+def class_agnostic(coco_gt: dict[str, Any], detections: list[dict[str, Any]]) -> tuple[dict[str, Any], list[dict[str, Any]]]:
+    """``coco_gt`` and ``detections`` with every category replaced by the first one."""
+    one = coco_gt["categories"][0]["id"]
+    gt = {**coco_gt, "annotations": [{**a, "category_id": one} for a in coco_gt["annotations"]]}
+    return gt, [{**d, "category_id": one} for d in detections]
+
+
+def confusion_table(coco_gt: dict[str, Any], detections: list[dict[str, Any]], iou: float = 0.5) -> dict[str, dict[str, int]]:
+    """Per view, detections in descending score order each take the unmatched non-crowd
+    true instance whose mask they overlap most, if by IoU >= ``iou``, whatever the two
+    classes; ``{true class: {class it was detected as, or "missed": count}}``."""
+    from pycocotools import mask as mask_util
+
+    names = class_names()
+    truths: dict[int, list[dict[str, Any]]] = {}
+    for a in coco_gt["annotations"]:
+        if not a.get("iscrowd"):
+            truths.setdefault(a["image_id"], []).append(a)
+    found: dict[int, list[dict[str, Any]]] = {}
+    for d in detections:
+        found.setdefault(d["image_id"], []).append(d)
+    table: dict[str, Counter] = {}
+    for image, gts in truths.items():
+        dts = sorted(found.get(image, []), key=lambda d: -d["score"])
+        taken = np.zeros(len(gts), bool)
+        if dts:
+            overlap = np.asarray(mask_util.iou([d["segmentation"] for d in dts], [g["segmentation"] for g in gts], [0] * len(gts)))
+            for k, d in enumerate(dts):
+                row = np.where(taken, -1.0, overlap[k])
+                j = int(np.argmax(row))
+                if row[j] >= iou:
+                    taken[j] = True
+                    table.setdefault(names[gts[j]["category_id"] - 1], Counter())[names[d["category_id"] - 1]] += 1
+        for g, hit in zip(gts, taken):
+            if not hit:
+                table.setdefault(names[g["category_id"] - 1], Counter())["missed"] += 1
+    return {k: dict(sorted(v.items())) for k, v in sorted(table.items())}
 
 
 def evaluate_segmenter(segmenter: Any, data: str | Path, max_images: int | None = None, progress: bool = False) -> dict[str, Any]:
@@ -111,6 +154,8 @@ def evaluate_segmenter(segmenter: Any, data: str | Path, max_images: int | None 
         "categories": coco["categories"],
     }
     result = coco_eval(gt, detections)
+    result["ap50_agnostic"] = coco_eval(*class_agnostic(gt, detections))["ap50"] if detections else 0.0
+    result["confusion"] = confusion_table(gt, detections)
     count = total(scores)
     describe = segmenter.describe() if hasattr(segmenter, "describe") else {}
     result.update(
