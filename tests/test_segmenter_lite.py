@@ -168,6 +168,22 @@ def test_output_contract_holds_for_the_lite_model(tmp_path):
     assert seg.describe()["architecture"] == "lite0-panoptic-v2" and "RGB-D" in seg.describe()["description"]
 
 
+def test_a_checkpoint_runs_at_another_input_size(tmp_path):
+    """``input_size`` resizes views to another network input; the outputs stay at the
+    views' size, and a size the encoder cannot take is refused clearly."""
+    seg = _segmenter(tmp_path)
+    obs = synthetic_observation(np.random.default_rng(1), objects=4, width=128, height=96, cameras=2)
+    big = UNetSegmenter(tmp_path / "lite.pt", input_size=(128, 96))
+    assert seg.describe()["input_size"] == [96, 64] and big.describe()["input_size"] == [128, 96]
+    a, b = seg.segment(obs), big.segment(obs)
+    assert all(x.masks.shape[1:] == y.masks.shape[1:] == (96, 128) for x, y in zip(a, b))
+    with torch.inference_mode():
+        x = torch.zeros(1, 4, 96, 128)
+        assert big.model(x)["semantic"].shape[-2:] == (48, 64)  # stride 2 of the new size
+    with pytest.raises(SmartxError, match="divisible by 32"):
+        UNetSegmenter(tmp_path / "lite.pt", input_size=(100, 64))
+
+
 def test_the_old_unet_format_still_loads(tmp_path):
     path = tmp_path / "old.pt"
     ckpt = make_checkpoint(PanopticUNet(ModelConfig(widths=(8, 16, 32), input_width=64, input_height=48)), {})

@@ -76,13 +76,22 @@ def train_seg_cmd(
     check_seed(seed)
     set_threads(threads, "--threads")
 
-    try:
-        w, h = (int(v) for v in input_size.lower().split("x"))
-    except ValueError:
-        raise SmartxError(f"--input-size must look like 384x288, got {input_size!r}") from None
+    w, h = _size(input_size)
     config = TrainConfig(epochs=epochs, minutes=minutes, batch_size=batch_size, lr=lr, seed=seed, device=device, input_width=w, input_height=h, val_images=val_images, encoder=encoder, depth=depth, init=init)
     path = train(data, out, val=val, config=config, resume=resume)
     typer.echo(f"model: {path}")
+
+
+def _size(text: str) -> tuple[int, int]:
+    from ..errors import SmartxError
+
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise SmartxError(f"--input-size must look like 384x288, got {text!r}") from None
+    if w < 32 or h < 32:
+        raise SmartxError(f"--input-size {text} is too small (at least 32x32)")
+    return w, h
 
 
 def eval_seg_cmd(
@@ -94,6 +103,7 @@ def eval_seg_cmd(
     max_images: Annotated[Optional[int], typer.Option(help="Score only the first N images.")] = None,
     threads: Annotated[Optional[int], typer.Option(help="torch CPU threads (unet); 1 is fastest on a busy machine.")] = None,
     json_out: Annotated[bool, typer.Option("--json", help="Print one JSON object instead of a table.")] = False,
+    input_size: Annotated[Optional[str], typer.Option(help="Network input WxH for the unet checkpoint [default: the size it was trained at].")] = None,
 ) -> None:
     """Mask AP50, AP@[.5:.95], per-class AP50 and per-view count F1 of a segmenter."""
     import json
@@ -104,11 +114,11 @@ def eval_seg_cmd(
 
     factory = load("segmenter", segmenter)
     if segmenter == "oracle":
-        if model is not None:
-            raise SmartxError("--model is for the unet segmenter, not the oracle")
+        if model is not None or input_size is not None:
+            raise SmartxError("--model and --input-size are for the unet segmenter, not the oracle")
         seg = factory(seed=seed)
     else:
-        seg = factory(checkpoint=model, device=device, threads=threads)
+        seg = factory(checkpoint=model, device=device, threads=threads, input_size=_size(input_size) if input_size else None)
     res = evaluate_segmenter(seg, data, max_images=max_images, progress=not json_out)
     if json_out:
         typer.echo(json.dumps(res, sort_keys=True))

@@ -21,7 +21,7 @@ with a light decoder (``lite0-panoptic-v2``, ``lite.py``).
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -391,10 +391,15 @@ class UNetSegmenter:
     name = "unet"
     uses_ground_truth = False
 
-    def __init__(self, checkpoint: str | Path, device: str = "cpu", score_threshold: float = SCORE_THRESHOLD):
+    def __init__(self, checkpoint: str | Path, device: str = "cpu", score_threshold: float = SCORE_THRESHOLD, input_size: tuple[int, int] | None = None):
+        """``input_size`` (width, height): resize views to this instead of the size the
+        checkpoint was trained at (the network is fully convolutional; thin objects gain
+        from a larger one, at a cost in time)."""
         if device.startswith("cuda") and not torch.cuda.is_available():
             raise SmartxError("--device cuda asked for, but torch sees no CUDA device")
         model, ckpt = load_model(checkpoint)
+        if input_size is not None:
+            model.config = replace(model.config, input_width=int(input_size[0]), input_height=int(input_size[1]))
         self.parameters = count_parameters(model)
         self._setup(fuse_for_inference(model), ckpt, str(checkpoint), device, score_threshold)
 
@@ -515,7 +520,12 @@ def set_threads(threads: int | None, what: str = "threads") -> None:
 
 
 def create(
-    checkpoint: str | Path | None = None, device: str = "cpu", score_threshold: float = SCORE_THRESHOLD, threads: int | None = None, **options: Any
+    checkpoint: str | Path | None = None,
+    device: str = "cpu",
+    score_threshold: float = SCORE_THRESHOLD,
+    threads: int | None = None,
+    input_size: tuple[int, int] | None = None,
+    **options: Any,
 ) -> UNetSegmenter:
     """Entry point ``smartx.segmenters: unet``; without a checkpoint, the shipped model.
 
@@ -523,9 +533,9 @@ def create(
     busy processes one thread is several times faster than two (no spinning at barriers).
     """
     if options:
-        raise SmartxError(f"unknown unet segmenter option(s): {', '.join(sorted(options))} (known: checkpoint, device, score_threshold, threads)")
+        raise SmartxError(f"unknown unet segmenter option(s): {', '.join(sorted(options))} (known: checkpoint, device, score_threshold, threads, input_size)")
     set_threads(threads)
-    return UNetSegmenter(checkpoint or default_checkpoint(), device=device, score_threshold=score_threshold)
+    return UNetSegmenter(checkpoint or default_checkpoint(), device=device, score_threshold=score_threshold, input_size=input_size)
 
 
 def benchmark(segmenter: UNetSegmenter, rgbs: list[np.ndarray], repeats: int = 3) -> dict[str, float]:
