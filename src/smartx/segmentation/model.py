@@ -33,7 +33,7 @@ from torch import nn
 from ..catalogue import NUM_CLASSES, class_names
 from ..errors import SmartxError
 from ..scene import Observation
-from .base import SCORE_THRESHOLD, Instances, mask_boxes, mask_nms
+from .base import SCORE_THRESHOLD, Instances, mask_boxes
 
 FORMAT_VERSION = 1
 ARCHITECTURES = {"unet": "unet-panoptic-v1", "lite0": "lite0-panoptic-v2"}  # encoder -> checkpoint name
@@ -87,7 +87,6 @@ class PostConfig:
     top_k: int = 60
     fg_threshold: float = 0.5  # pixel is foreground when P(background) < 0.5
     min_area: int = 6  # output pixels; smaller groups are noise
-    nms_iou: float = 0.5
     # score = peak * conf ("product") or its square root ("geometric"); conf is the
     # instance's top class probability among the foreground classes.
     score_mode: str = "geometric"
@@ -343,17 +342,10 @@ def instances_from_outputs(
     if post.score_mode == "geometric":
         scores = np.sqrt(scores)
     scores = scores.astype(np.float32)
-    keep = scores >= post.score_threshold
-    if not keep.any():
+    # No mask NMS: every pixel belongs to one instance of the id map, so masks never overlap.
+    kept_ids = np.nonzero(scores >= post.score_threshold)[0]
+    if len(kept_ids) == 0:
         return Instances.empty(H, W)
-    cand = np.nonzero(keep)[0]
-    small_masks = ids[None] == cand[:, None, None]
-    # NMS at network resolution: the same decision on a quarter of the pixels. The box
-    # column carries the candidate's index through mask_nms (boxes are not used there).
-    tags = np.zeros((len(cand), 4), np.int32)
-    tags[:, 0] = cand
-    low = Instances(small_masks, probs[cand], scores[cand], tags, np.zeros((len(cand), 1, 1), np.float32))
-    kept_ids = mask_nms(low, post.nms_iou).boxes[:, 0].astype(np.int64)
     import cv2
 
     big_ids = cv2.resize(ids, (W, H), interpolation=cv2.INTER_NEAREST)
