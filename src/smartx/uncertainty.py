@@ -220,7 +220,8 @@ def uncertainty_map(
         seg_raw += view_sum
         if mode == "mean":
             hits = np.bincount(cell, minlength=n_cells)
-            seg_scaled += np.divide(view_sum, hits, out=np.zeros(n_cells), where=hits > 0)
+            touched = np.flatnonzero(hits)  # a few percent of the grid: divide only there
+            seg_scaled[touched] += view_sum[touched] / hits[touched]
         elif mode == "footprint":
             zi = z[inside].astype(np.float64)
             area = zi * zi / (view.intrinsics.fx * view.intrinsics.fy * cell_area)
