@@ -57,18 +57,6 @@ def mask_boxes(masks: np.ndarray) -> np.ndarray:
     return boxes
 
 
-def mask_nms(inst: Instances, iou_threshold: float = 0.5) -> Instances:
-    """Greedy non-maximum suppression on mask IoU, highest score first."""
-    order = np.argsort(-inst.scores, kind="stable")
-    flat = inst.masks.reshape(len(inst), -1)
-    areas = flat.sum(1)
-    keep: list[int] = []
-    for i in order:
-        if all((flat[i] & flat[j]).sum() / max(1, areas[i] + areas[j] - (flat[i] & flat[j]).sum()) <= iou_threshold for j in keep):
-            keep.append(i)
-    return inst.select(np.array(sorted(keep), dtype=np.int64))
-
-
 class Segmenter(Protocol):
     """Turns each view of an observation into instances.
 

@@ -121,8 +121,8 @@ def fuse_lite(model: LitePanoptic) -> LitePanoptic:
     """For inference (same outputs): fold every BatchNorm into the convolution before it
     (the encoder's blocks call their norms by name, so each becomes an identity); let
     each convolution whose "same" padding is symmetric pad by itself instead of through
-    a separate zero-pad copy of its input; apply the blocks' ReLU6 in place. The last two
-    took a third of the forward time on a CPU."""
+    a separate zero-pad copy of its input; apply the blocks' ReLU6 in place (the last
+    two: about 6% less forward time on a CPU)."""
     from torch.nn.utils.fusion import fuse_conv_bn_eval
 
     model.eval()
