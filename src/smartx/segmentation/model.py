@@ -451,7 +451,7 @@ class UNetSegmenter:
         x = x.contiguous(memory_format=torch.channels_last)
         with torch.autocast(self.device.type, dtype=torch.bfloat16, enabled=self.autocast):
             out = self.model(x)
-        sem = torch.softmax(out["semantic"].float(), 1).cpu()
+        sem = torch.softmax(out["semantic"].float(), 1).contiguous().cpu()  # NCHW now: the numpy views below need no copy
         cen = torch.sigmoid(out["center"].float()).cpu()
         off = (out["offset"].float() * OFFSET_SCALE).cpu()
         return [instances_from_outputs(sem[i], cen[i], off[i], rgbs[i].shape[:2], self.post) for i in range(len(rgbs))]
