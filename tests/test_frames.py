@@ -15,6 +15,7 @@ import pytest
 from smartx.camera import CameraRig, RigConfig
 from smartx.errors import SmartxError
 from smartx.frames import FRAMES_FILE, depth_to_mm, read_frames, write_frames
+from smartx.metrics import score_counts
 from smartx.scene import View, Workspace
 
 SEED = 5
@@ -248,7 +249,9 @@ def test_recognise_on_rendered_frames_counts_what_explore_counts_at_step_0(rende
     assert _cli(["recognise", folder, "--out", out, "--seed", SEED]) == 0
     stdout = capsys.readouterr().out
     record = json.loads((out / "recognition.json").read_text())
-    assert record["counts"] == step0["counts"]
+    # 16-bit millimetres move every depth by up to 0.5 mm, the RGB-D segmenter's height
+    # channel with it: an instance may come or go (exactly equal with lossless depth, below)
+    assert score_counts(record["counts"], step0["counts"]).f1 >= 0.85
     assert record["segmenter"]["name"] == "unet" and not record["segmenter"]["uses_ground_truth"]
     assert (out / "uncertainty.png").stat().st_size > 10_000
     printed = json.loads(next(line for line in stdout.splitlines() if line.startswith('{"push"')))
