@@ -106,18 +106,26 @@ def project(points_world: np.ndarray, intr: Intrinsics, T_world_cam: np.ndarray)
     return np.stack([u, v], axis=1), z
 
 
+def pixels_to_world(u, v, z, intr: Intrinsics, T_world_cam: np.ndarray, axes: tuple[int, ...] = (0, 1, 2)) -> np.ndarray:
+    """World coordinates (..., len(axes)) float32 of pixels at columns ``u`` and rows ``v``
+    with depth ``z`` (arrays that broadcast together); NaN where ``z`` is not finite.
+
+    world = R (x_n z, y_n z, z) + t, one axis at a time: 3x faster than a (N, 3) @ R.T
+    product, and one formula for every caller, so their points agree to the bit."""
+    z = np.where(np.isfinite(z), z, np.float32(np.nan)).astype(np.float32)
+    xn = (np.asarray(u, np.float32) - np.float32(intr.cx)) / np.float32(intr.fx)
+    yn = (np.asarray(v, np.float32) - np.float32(intr.cy)) / np.float32(intr.fy)
+    T = np.asarray(T_world_cam, np.float32)
+    out = np.empty((*z.shape, len(axes)), np.float32)
+    for k, d in enumerate(axes):
+        out[..., k] = (T[d, 0] * xn + T[d, 1] * yn + T[d, 2]) * z + T[d, 3]
+    return out
+
+
 def unproject(depth: np.ndarray, intr: Intrinsics, T_world_cam: np.ndarray) -> np.ndarray:
     """World points (H, W, 3) of every pixel; NaN where depth is not finite."""
     h, w = depth.shape
-    z = np.where(np.isfinite(depth), depth, np.float32(np.nan)).astype(np.float32)
-    xn = ((np.arange(w, dtype=np.float32) - np.float32(intr.cx)) / np.float32(intr.fx))[None, :]
-    yn = ((np.arange(h, dtype=np.float32) - np.float32(intr.cy)) / np.float32(intr.fy))[:, None]
-    R, t = T_world_cam[:3, :3].astype(np.float32), T_world_cam[:3, 3].astype(np.float32)
-    out = np.empty((h, w, 3), np.float32)
-    for d in range(3):
-        # world = R (x_n z, y_n z, z) + t, one axis at a time: 3x faster than (H, W, 3) @ R.T
-        out[..., d] = (R[d, 0] * xn + R[d, 1] * yn + R[d, 2]) * z + t[d]
-    return out
+    return pixels_to_world(np.arange(w)[None, :], np.arange(h)[:, None], depth, intr, T_world_cam)
 
 
 def view_points(view: View) -> np.ndarray:

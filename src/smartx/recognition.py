@@ -44,6 +44,7 @@ import cv2
 import numpy as np
 from scipy.spatial import cKDTree
 
+from .camera import pixels_to_world
 from .catalogue import NUM_CLASSES, class_by_index
 from .errors import SmartxError
 from .scene import View, Workspace
@@ -269,19 +270,9 @@ def _closer_than(a: "_Part", b: "_Part", h: float, max_query: int | None) -> boo
 
 
 def lift_pixels(view: View, v: np.ndarray, u: np.ndarray, z: np.ndarray | None = None) -> np.ndarray:
-    """World points (N, 3) float32 of the pixels (rows v, columns u): camera.unproject's
-    arithmetic on a subset (NaN where depth is not finite), written out per axis because
-    a (N, 3) @ (3, 3) product is slower in numpy."""
-    intr = view.intrinsics
-    z = view.depth[v, u] if z is None else z
-    z = np.where(np.isfinite(z), z, np.float32(np.nan)).astype(np.float32)
-    xc = (u.astype(np.float32) - np.float32(intr.cx)) * (z / np.float32(intr.fx))
-    yc = (v.astype(np.float32) - np.float32(intr.cy)) * (z / np.float32(intr.fy))
-    T = view.T_world_cam.astype(np.float32)
-    out = np.empty((len(z), 3), np.float32)
-    for d in range(3):
-        out[:, d] = T[d, 0] * xc + T[d, 1] * yc + T[d, 2] * z + T[d, 3]
-    return out
+    """World points (N, 3) float32 of the pixels (rows v, columns u), the same as
+    ``camera.view_points`` gives for them (NaN where depth is not finite)."""
+    return pixels_to_world(u, v, view.depth[v, u] if z is None else z, view.intrinsics, view.T_world_cam)
 
 
 def lift_instances(

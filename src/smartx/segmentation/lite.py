@@ -23,7 +23,9 @@ import torch
 from torch import nn
 import torch.nn.functional as F
 
+from ..camera import pixels_to_world
 from ..errors import SmartxError
+from ..scene import Intrinsics
 
 LITE0 = "efficientnet-lite0"
 STRIDES = (2, 4, 8, 16, 32)
@@ -190,11 +192,7 @@ def height_channel(depth: np.ndarray, fx: float, fy: float, cx: float, cy: float
     """(H, W) float32: each pixel's height above the table (z = 0) in ``HEIGHT_SCALE``
     units, clipped to ``HEIGHT_RANGE``; 0 where the depth is missing."""
     h, w = depth.shape
-    v = np.arange(h, dtype=np.float32)[:, None]
-    u = np.arange(w, dtype=np.float32)[None, :]
-    z = np.where(np.isfinite(depth) & (depth > 0), depth, np.nan).astype(np.float32)
-    R, t = np.asarray(T_world_cam, np.float32)[:3, :3], np.asarray(T_world_cam, np.float32)[:3, 3]
-    # Only the world z of each point: row 2 of R times the camera-frame point, plus t_z.
-    height = ((u - cx) / fx * R[2, 0] + (v - cy) / fy * R[2, 1] + R[2, 2]) * z + t[2]
+    z = np.where(depth > 0, depth, np.nan)  # only the world z of each point
+    height = pixels_to_world(np.arange(w)[None, :], np.arange(h)[:, None], z, Intrinsics(w, h, fx, fy, cx, cy), T_world_cam, axes=(2,))[..., 0]
     height = np.nan_to_num(height / HEIGHT_SCALE, nan=0.0)
     return np.clip(height, *HEIGHT_RANGE).astype(np.float32)
