@@ -149,11 +149,10 @@ def test_a_weak_object_seen_by_one_view_is_not_counted_but_kept():
     f = box(0.0, 0.0, *SUGAR)
     g = box(0.3, 0.0, *SUGAR)
     parts = [part(f["top"], "sugar_box", 0, score=0.9), part(np.concatenate([f["top"], f["+y"]]), "sugar_box", 1, score=0.5), part(g["top"], "sugar_box", 0, 1, score=0.38)]
-    strict = RecognitionConfig(min_single_score=0.4)  # the default (0) counts every detection the segmenter kept
-    rec = merge(parts, strict)
+    rec = merge(parts, RecognitionConfig())  # the default: 0.4
     assert rec.counts == {"sugar_box": 1}
     assert [o.members for o in rec.unconfirmed] == [((0, 1),)]
-    assert merge(parts, V2).counts == {"sugar_box": 2}
+    assert merge(parts, RecognitionConfig(min_single_score=0.0)).counts == {"sugar_box": 2}  # 0 counts every detection
     assert merge(parts, PAPER).counts == {"sugar_box": 2} and merge(parts, PAPER).unconfirmed == ()
 
 

@@ -26,10 +26,13 @@ result is a count per class. Two fusion rules (``RecognitionConfig.fusion``):
   the paper rule's 205 duplicates were one object that two views labelled differently.
   Recalibrated on the same scenes for segmenter v2 (Lite0, RGB-D): its single-view
   detections above its own 0.35 threshold are real objects more often than duplicates
-  (32 found for 24 duplicates), so ``min_single_score`` is 0 (off); and the size guard
-  checks the shared view's pieces, not the whole union, which another view's bled mask
-  can make overrun the class: F1 81.9 -> 83.0 there (P 87.4 -> 85.4, R 77.0 -> 80.7);
-  the oracle's 95.9 -> 95.6 (P 95.3 -> 94.6).
+  (32 found for 24 duplicates), so ``min_single_score`` was set to 0 (off); and the size
+  guard checks the shared view's pieces, not the whole union, which another view's bled
+  mask can make overrun the class: F1 81.9 -> 83.0 there (P 87.4 -> 85.4, R 77.0 -> 80.7);
+  the oracle's 95.9 -> 95.6 (P 95.3 -> 94.6). For the third segmenter (448x352) a
+  one-at-a-time sweep of every v2 setting on those scenes moved only
+  ``min_single_score``: 0.4 gives F1 87.7 -> 88.3 (P 86.9 -> 89.1, R 88.6 -> 87.6;
+  duplicates 82 -> 62, missed 46 -> 54; 0.38-0.42 within 0.1), the oracle 95.6 -> 95.9.
 
 Only the segmenter's output and the depth images are used, never ``View.seg``.
 """
@@ -94,7 +97,7 @@ class RecognitionConfig:
     vote: str = "sum"  # v2's class vote: sum (score-weighted probabilities) | log (score-weighted log-probabilities)
     size_tolerance: float = 1.25  # v2: each sorted extent of a fused object may exceed its class's by this factor ...
     size_margin: float = 0.015  # ... plus this many metres (partial views, bled masks, tilted poses)
-    min_single_score: float = 0.0  # v2: an object seen by one view only counts from this score up (0.4 suited the old U-Net)
+    min_single_score: float = 0.4  # v2: an object seen by one view only counts from this score up
     cross_h: float = 0.08  # v2: metres; objects of different classes join only if both directed distances are below this
     overlap_h: float = 0.035  # v2: metres; same-class objects up to this Chamfer distance join if ...
     min_overlap: float = 0.15  # ... this fraction of the nearer one's points lies within ``contact`` of the other

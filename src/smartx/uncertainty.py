@@ -14,8 +14,7 @@ views gave it (eq. 4 unchanged), and the fused object's ``agreement`` says the s
 object. What the vote cannot show is an object that fusion did not count because a
 single view saw it, weakly (``Recognition.unconfirmed``): given the recognition, its
 cells get one more hypothesis in U_obj ("an object" against "nothing", which the other
-views said by not seeing it), so a push can settle it. (With the default
-``min_single_score`` of 0 every kept detection counts and there are none.)
+views said by not seeing it), so a push can settle it.
 
 Normalisation. Eq. 2 sums raw pixels, so U_seg grows with the square of the image
 resolution (a 2 mm cell holds about 1.9 pixels of a 640x480 overhead view at 0.5 m and
