@@ -82,6 +82,32 @@ def test_the_same_push_on_the_same_scene_gives_the_same_result(scene):
     assert results[0] == results[1]
 
 
+def test_a_clutter_simulates_alike_whatever_the_process_loaded_before(scene):
+    """Bullet keeps state in bodies and in its broadphase, and hands out freed ids last
+    first; ``load`` makes every body anew with the same ids, so one clutter and push end
+    the same in a fresh scene and after other clutters (every other load differed before)."""
+    spec = spec_of(
+        ObjectSpec("cracker_box", (0.0, 0.0, 0.036), (0.7071068, 0.0, 0.0, 0.7071068)),
+        ObjectSpec("tomato_soup_can", (0.06, 0.07, 0.051), (0.0, 0.0, 0.0, 1.0)),
+        ObjectSpec("foam_brick", (0.05, -0.1, 0.026), (0.0, 0.0, 0.0, 1.0)),
+    )
+    other = spec_of(*(resting(PROXY, n, x, y) for n, (x, y) in zip(["mug", "banana", "sugar_box", "bowl"], [(0.1, 0.1), (-0.1, 0.1), (0.0, 0.0), (0.2, -0.1)])))
+    push = Push(start=(0.017, -0.057), angle=3.212765766999291, distance=0.1)
+    with create_scene(BackendConfig(), PROXY) as fresh:
+        fresh.load(spec)
+        fresh.push(push)
+        expected = fresh.object_states()
+    ids = None
+    for before in (other, spec, spec):
+        scene.load(before)
+        scene.push(Push(start=(-0.2, 0.0), angle=0.0, distance=0.15))
+        scene.load(spec)
+        ids = ids or dict(scene._bodies)
+        assert dict(scene._bodies) == ids  # the same body ids every time
+        scene.push(push)
+        assert scene.object_states() == expected
+
+
 # --- the UR5 -----------------------------------------------------------------------
 
 

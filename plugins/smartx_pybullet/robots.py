@@ -52,15 +52,29 @@ class FloatingGripper:
         # Two closed fingers side by side, and a wrist column above them.
         halves = [[g / 2, g, f / 2], [g / 2, g, f / 2], [g, g, w / 2]]
         frames = [[-g / 2, 0, f / 2], [g / 2, 0, f / 2], [0, 0, f + w / 2]]
-        col = p.createCollisionShapeArray([p.GEOM_BOX] * 3, halfExtents=halves, collisionFramePositions=frames, physicsClientId=cid)
-        vis = p.createVisualShapeArray(
+        self._col = p.createCollisionShapeArray([p.GEOM_BOX] * 3, halfExtents=halves, collisionFramePositions=frames, physicsClientId=cid)
+        self._vis = p.createVisualShapeArray(
             [p.GEOM_BOX] * 3,
             halfExtents=halves,
             visualFramePositions=frames,
             rgbaColors=[[0.25, 0.25, 0.28, 1], [0.25, 0.25, 0.28, 1], [0.5, 0.5, 0.55, 1]],
             physicsClientId=cid,
         )
-        self.body = p.createMultiBody(GRIPPER_MASS, col, vis, basePosition=PARK, physicsClientId=cid)
+        self._build()
+
+    def renew(self) -> None:
+        """A new body and constraint in place of the old: Bullet carries state in them from
+        push to push (measured: the same clutter and push ending 0.05 mm apart depending on
+        how many episodes the process had run, alternating), so each episode gets a fresh
+        gripper, as the first one had."""
+        p = pybullet()
+        p.removeConstraint(self.constraint, physicsClientId=self.cid)
+        p.removeBody(self.body, physicsClientId=self.cid)
+        self._build()
+
+    def _build(self) -> None:
+        p, cid = pybullet(), self.cid
+        self.body = p.createMultiBody(GRIPPER_MASS, self._col, self._vis, basePosition=PARK, physicsClientId=cid)
         p.changeDynamics(self.body, -1, lateralFriction=0.5, restitution=0.0, physicsClientId=cid)
         self.constraint = p.createConstraint(self.body, -1, -1, -1, p.JOINT_FIXED, [0, 0, 0], [0, 0, 0], PARK, physicsClientId=cid)
         self.park()

@@ -20,7 +20,7 @@ from smartx.scene import BackendConfig, Lighting, Observation, ObjectState, Push
 from .assets import ShapeLibrary, object_dynamics, table_mesh
 from .client import connect, pybullet, quiet
 from .render import Renderer, close_renderer, open_renderer, render_view
-from .robots import WARM_STARTING, make_robot
+from .robots import PARK, WARM_STARTING, make_robot
 
 TABLE_THICKNESS = 0.05
 TABLE_RGBA = (0.78, 0.74, 0.66, 1.0)
@@ -54,6 +54,7 @@ class PyBulletScene:
             self._dynamics = object_dynamics()
             self._workspace: Workspace | None = None
             self._table = -1
+            self._table_shapes: dict[Workspace, tuple[int, int]] = {}
             self._walls: list[int] = []
             self._bodies: dict[int, int] = {}  # object id -> body uid
             self._classes: dict[int, str] = {}  # object id -> class name
@@ -62,6 +63,8 @@ class PyBulletScene:
             self._next_id = 0
             self.robot = make_robot(config, self.cid)
             self._build_table(Workspace())  # after the robot: it is mounted beside the table
+            p = self._p
+            self._high = max(p.getBodyUniqueId(i, physicsClientId=self.cid) for i in range(p.getNumBodies(physicsClientId=self.cid)))
         except BaseException:
             self.close()
             raise
@@ -79,17 +82,21 @@ class PyBulletScene:
             physicsClientId=self.cid,
         )
 
-    def _build_table(self, ws: Workspace) -> None:
-        if ws == self._workspace:
+    def _build_table(self, ws: Workspace, anew: bool = False) -> None:
+        if ws == self._workspace and not anew:
             return
         p = self._p
         if self._table >= 0:
             p.removeBody(self._table, physicsClientId=self.cid)
-        half = [ws.size_x / 2, ws.size_y / 2, TABLE_THICKNESS / 2]
-        col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=self.cid)
-        mesh = table_mesh(ws.size_x, ws.size_y, TABLE_THICKNESS)
-        vis = p.createVisualShape(p.GEOM_MESH, fileName=str(mesh), rgbaColor=TABLE_RGBA, visualFramePosition=[0, 0, TABLE_THICKNESS / 2], physicsClientId=self.cid)
+        if ws not in self._table_shapes:  # shapes outlive bodies: made once per table size
+            half = [ws.size_x / 2, ws.size_y / 2, TABLE_THICKNESS / 2]
+            col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=self.cid)
+            mesh = table_mesh(ws.size_x, ws.size_y, TABLE_THICKNESS)
+            vis = p.createVisualShape(p.GEOM_MESH, fileName=str(mesh), rgbaColor=TABLE_RGBA, visualFramePosition=[0, 0, TABLE_THICKNESS / 2], physicsClientId=self.cid)
+            self._table_shapes[ws] = (col, vis)
+        col, vis = self._table_shapes[ws]
         self._table = p.createMultiBody(0, col, vis, basePosition=[0, 0, -TABLE_THICKNESS / 2], physicsClientId=self.cid)
+        self._high = max(getattr(self, "_high", -1), self._table)
         p.changeDynamics(self._table, -1, lateralFriction=0.5, restitution=0.0, physicsClientId=self.cid)
         self._workspace = ws
         self.robot.table = self._table
@@ -103,10 +110,18 @@ class PyBulletScene:
     # --- objects ----------------------------------------------------------------
 
     def load(self, spec: SceneSpec) -> None:
+        """Every body anew: Bullet's broadphase and its bodies keep state from what the
+        client simulated before, so the same clutter loaded after another one simulated
+        differently from a fresh process (measured: one push ending 0.05 mm apart, every
+        other episode of an evaluate worker). Table, gripper and objects are made again,
+        with the same ids, so a load starts where a fresh client would."""
         self.remove_objects(list(self._bodies))
         self.set_walls(None)
-        self._build_table(spec.workspace)
+        self._build_table(spec.workspace, anew=True)
+        if hasattr(self.robot, "renew"):
+            self.robot.renew()
         self.robot.park()
+        self._lowest_ids_first()
         self._next_id = 0
         for o in spec.objects:
             self.add_object(o.class_name, o.position, o.quaternion)
@@ -124,12 +139,26 @@ class PyBulletScene:
             physicsClientId=self.cid,
         )
         p.changeDynamics(uid, -1, **self._dynamics, physicsClientId=self.cid)
+        self._high = max(self._high, uid)
         oid = self._next_id
         self._next_id += 1
         self._bodies[oid] = uid
         self._classes[oid] = class_name
         self._radius[oid] = max(class_by_name(class_name).extents) / 2
         return oid
+
+    def _lowest_ids_first(self) -> None:
+        """Bullet hands out the body id freed last first, and its solver visits bodies in id
+        order, so the same clutter loaded after another simulated differently: one push
+        ended millimetres apart depending on what the process had loaded before (an
+        evaluate worker's previous episode). Holding every free id and freeing them highest
+        first makes the ids handed out next the lowest free ones, in order, whatever came
+        before: a load gives the objects the same ids in every process."""
+        p, held = self._p, []
+        while not held or held[-1] <= self._high:  # until an id never used: every free one is held
+            held.append(p.createMultiBody(0, basePosition=PARK, physicsClientId=self.cid))
+        for uid in sorted(held, reverse=True):
+            p.removeBody(uid, physicsClientId=self.cid)
 
     def remove_objects(self, ids: list[int]) -> None:
         """Remove these objects; ids that are not in the scene are ignored."""
@@ -177,6 +206,7 @@ class PyBulletScene:
             col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=self.cid)
             vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=[0.6, 0.6, 0.65, 1], physicsClientId=self.cid)
             uid = p.createMultiBody(0, col, vis, basePosition=[px, py, height / 2], physicsClientId=self.cid)
+            self._high = max(self._high, uid)
             p.changeDynamics(uid, -1, lateralFriction=0.3, restitution=0.0, physicsClientId=self.cid)
             self._walls.append(uid)
 
