@@ -134,12 +134,13 @@ def test_a_strategy_as_policy_pushes_as_the_episode_does(env):
         if info["record"]["push"] is None:
             break
         pushes.append(info["record"]["push"])
-    # the first push is the episode's; later ones start from a state that a float32 action
-    # (1e-8 m off) let the physics reach slightly differently: within a few cells
+        # the env makes the push the strategy decided, up to the float32 action
+        decided = policy.last.push
+        assert np.allclose(info["record"]["push"]["start"], decided.start, atol=1e-5) and math.isclose(info["record"]["push"]["angle"], decided.angle, abs_tol=1e-5)
+    # The first push is the episode's. Later ones are not comparable: the float32 action
+    # is 1e-8 m off, and a clutter's pushes are chaotic (1e-8 m moves an object by mm).
     expected = [s["push"] for s in ep["steps"] if s["push"]]
     assert pushes[0] == expected[0] and counts[0] == ep["steps"][0]["counts"] and len(pushes) == len(expected)
-    for got, want in zip(pushes[1:], expected[1:]):
-        assert np.allclose(got["start"], want["start"], atol=0.01) and math.isclose(got["angle"], want["angle"], abs_tol=0.1)
 
 
 def replace_cfg(**kw) -> EpisodeConfig:
