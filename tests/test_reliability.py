@@ -49,6 +49,13 @@ def test_usage_errors_print_the_usage_and_exit_2(tmp_path, args, says):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["s.json"]  # nothing written
 
 
+def test_a_negative_stop_changes_is_a_one_line_error_naming_it(tmp_path):
+    scene = one_object_scene(tmp_path / "s.json")
+    res = smartx("explore", str(scene), "--stop-changes", "-1", "--out", str(tmp_path / "run"))
+    assert res.returncode == 2 and res.stderr.startswith("error: --stop-changes") and res.stderr.count("\n") == 1, res.stderr
+    assert not (tmp_path / "run").exists()
+
+
 def test_an_unreadable_scene_file_is_a_one_line_error(tmp_path):
     folder = tmp_path / "a_folder.json"
     folder.mkdir()

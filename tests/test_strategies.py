@@ -234,3 +234,34 @@ def test_baselines_without_budget_follow_the_threshold():
         assert s.decide(ctx(u * 0.4, h)).stop
         assert s.decide(ctx(None, h, step=19)).push is not None  # no map: only max_steps stops
         assert s.decide(ctx(None, h, step=20)).stop
+
+
+class _Counts:
+    """The part of a Recognition the stop rule reads."""
+
+    def __init__(self, counts):
+        self.counts = counts
+
+
+def test_counts_settled_stop_rule_stops_where_its_replay_says():
+    from smartx.anytime import count_changes, stop_step
+
+    u, h = designed_scene()
+    looks = [{"mug": 3}, {"mug": 2, "bowl": 1}, {"mug": 2, "bowl": 1}, {"mug": 2, "bowl": 2}, {"mug": 2, "bowl": 2}]
+    # objects changed per push: 2, 0, 1, 0; over the last two pushes: -, -, 2, 1, 1
+    expected = stop_step(count_changes(looks, 2), 2)
+    assert expected == 3
+    push = Push((0.0, 0.0), 0.0, 0.1)
+
+    def at(k, cfg):
+        c = replace(ctx(u, h, step=k, previous=[push] * k), recognition=_Counts(looks[k]), previous_counts=tuple(looks[:k]))
+        return SmartExplorer(cfg).decide(c)
+
+    rule = StrategyConfig(stop_changes=2)  # fewer than 2 objects changed over the last 2 pushes
+    assert [at(k, rule).stop for k in range(4)] == [False, False, False, True]
+    assert "counts settled: 1 objects changed over the last 2 pushes" in at(3, rule).reason
+    assert not at(3, StrategyConfig(stop_changes=0)).stop  # 0: off
+    assert StrategyConfig().stop_changes == 5 and at(3, StrategyConfig()).stop  # the default: fewer than 5
+    assert not at(3, StrategyConfig(stop_changes=2, budget=8)).stop  # a fixed budget ignores it
+    with pytest.raises(SmartxError, match="stop_changes"):
+        StrategyConfig(stop_changes=-1)

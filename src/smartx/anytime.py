@@ -113,11 +113,20 @@ def replay_stop_rules(records: list[dict], strategy: str = "smart", levels: tupl
     """F1 and mean pushes of ``strategy``'s recorded episodes had they stopped by each
     statistic at each threshold (thresholds: quantiles of the statistic's recorded values).
 
-    Only episodes whose own threshold never fired are replayed (they ended at the push
-    cap, a spent budget or an unreachable push, which a replayed rule meets as well), so
-    every rule sees whole trajectories. The thresholds come from the values themselves:
+    Only episodes whose own stop rules never fired are replayed (their threshold under
+    every step's peak, ``stop_changes`` 0: they ended at the push cap, a spent budget or
+    an unreachable push, which a replayed rule meets as well), so every rule sees whole
+    trajectories. The thresholds come from the values themselves:
     the rules are scored across their range, not tuned to these scenes."""
-    recs = [r for r in records if r["strategy"] == strategy and has_steps(r) and r.get("max_uncertainty") and r.get("config", {}).get("threshold", 0.0) < min(r["max_uncertainty"])]
+    recs = [
+        r
+        for r in records
+        if r["strategy"] == strategy
+        and has_steps(r)
+        and r.get("max_uncertainty")
+        and r.get("config", {}).get("threshold", 0.0) < min(r["max_uncertainty"])
+        and not r.get("config", {}).get("stop_changes", 0)  # the counts rule off: it did not cut the episode
+    ]
     points = []
     for name, read in STOP_STATISTICS.items():
         usable = [r for r in recs if read(r) is not None and len(read(r)) == len(r["step_counts"])]

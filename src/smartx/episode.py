@@ -25,6 +25,7 @@ class EpisodeConfig:
     threshold: float = 0.8  # on the window-mean uncertainty scale of uncertainty.py
     max_steps: int = 20
     budget: int | None = None  # fixed number of pushes (random baselines)
+    stop_changes: int = 5  # stop once fewer objects than this changed over the last 2 pushes (0: off; StrategyConfig)
     segmenter: str = "auto"  # auto: the shipped model with YCB objects, the oracle with proxies
     model: str | None = None  # checkpoint for the unet segmenter; None = the shipped one
     seed: int = 0
@@ -45,6 +46,8 @@ class EpisodeConfig:
             raise SmartxError(f"--max-steps must be in 0..200, got {self.max_steps}")
         if self.budget is not None and self.budget < 0:
             raise SmartxError(f"--budget must be non-negative, got {self.budget}")
+        if not 0 <= self.stop_changes <= 1000:
+            raise SmartxError(f"--stop-changes must be in 0..1000 (0: off), got {self.stop_changes}")
         from .recognition import FUSIONS
 
         if self.fusion not in FUSIONS:

@@ -8,7 +8,7 @@ from typing import Annotated, Optional
 import typer
 
 from .errors import SmartxError
-from .explore_cli import MaxSteps, MergeH, Model, Segmenter, episode_config
+from .explore_cli import MaxSteps, MergeH, Model, Segmenter, StopChanges, episode_config
 from .options import Backend, ImageSize, Objects, Renderer, Robot, RobotRoot, Tilt, YcbRoot
 
 
@@ -29,7 +29,7 @@ def _ints(text: str, option: str) -> tuple[int, ...]:
 def evaluate(
     scenes: Annotated[Optional[Path], typer.Option(help="Folder of scene files (searched recursively).")] = None,
     strategies: Annotated[str, typer.Option(help="Comma-separated strategies.")] = "none,random,sce-random,smart",
-    thresholds: Annotated[str, typer.Option(help="Comma-separated stop thresholds (one setting each); 0 never stops on uncertainty, so smart runs to --max-steps and the anytime curves cover every budget.")] = "0.6",
+    thresholds: Annotated[str, typer.Option(help="Comma-separated stop thresholds (one setting each); 0 never stops on uncertainty: with --stop-changes 0 smart runs to --max-steps and the anytime curves cover every budget.")] = "0.6",
     budgets: Annotated[Optional[str], typer.Option(help="Fixed push budgets for random/sce-random; default: smart's mean pushes at each threshold.")] = None,
     cameras: Annotated[str, typer.Option(help="Comma-separated camera counts (Table II ablation).")] = "5",
     workers: Annotated[int, typer.Option(help="Episodes in parallel (processes).")] = 1,
@@ -51,6 +51,7 @@ def evaluate(
     ycb_root: YcbRoot = None,
     objects: Objects = "ycb",
     merge_h: MergeH = None,
+    stop_changes: StopChanges = None,
     fusion: Annotated[str, typer.Option(help="Comma-separated recognition fusion rules run side by side: v2 (the default; geometry first, then a class vote) and/or paper (eq. 1). Settings of a rule other than v2 carry fusion=<rule>.")] = "v2",
 ) -> None:
     """Run every (scene, strategy, setting) episode and report the paper's tables and plots."""
@@ -87,7 +88,7 @@ def evaluate(
         if not fusions or any(f not in FUSIONS for f in fusions):
             raise SmartxError(f"--fusion must be a comma-separated list of {', '.join(FUSIONS)}, got {fusion!r}")
         plan = SweepPlan(tuple(s for s in strategies.split(",") if s), threshold_list, cams, _ints(budgets, "--budgets") if budgets else None, fusions)
-        base = episode_config("smart", threshold_list[0], max_steps, None, segmenter, model, seed, backend, robot, robot_root, renderer, 5, tilt, image_size, merge_h, pictures=False)
+        base = episode_config("smart", threshold_list[0], max_steps, None, segmenter, model, seed, backend, robot, robot_root, renderer, 5, tilt, image_size, merge_h, pictures=False, stop_changes=stop_changes)
         columns = (TextColumn("[bold]episodes"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[last]}"), TimeElapsedColumn(), TimeRemainingColumn())
         with Progress(*columns, console=console) as progress:
             task = progress.add_task("episodes", total=None, last="")

@@ -20,9 +20,13 @@ MergeH = Annotated[
     typer.Option("--merge-h", help="Merge threshold h of paper eq. 1: the mean nearest-neighbour (Chamfer) distance in metres under which two partitions (of one class, with --fusion paper) are one object."),
 ]
 Fusion = Annotated[str, typer.Option(help="How partitions become objects: v2 (geometry first, then a class vote; the default) or paper (eq. 1: same class and Chamfer < h).")]
+StopChanges = Annotated[
+    Optional[int],
+    typer.Option(help="Stop once fewer than this many objects changed in the recognised counts over the last 2 pushes (0: off; default: EpisodeConfig's)."),
+]
 
 
-def episode_config(strategy, threshold, max_steps, budget, segmenter, model, seed, backend, robot, robot_root, renderer, cameras, tilt, image_size, merge_h, pictures=True, fusion="v2"):
+def episode_config(strategy, threshold, max_steps, budget, segmenter, model, seed, backend, robot, robot_root, renderer, cameras, tilt, image_size, merge_h, pictures=True, fusion="v2", stop_changes=None):
     from .episode import EpisodeConfig
     from .plugins import available
 
@@ -54,6 +58,7 @@ def episode_config(strategy, threshold, max_steps, budget, segmenter, model, see
         merge_h=merge_h,
         pictures=pictures,
         fusion=fusion,
+        stop_changes=EpisodeConfig.stop_changes if stop_changes is None else stop_changes,
     )
 
 
@@ -113,6 +118,7 @@ def explore(
     objects: Objects = "ycb",
     merge_h: MergeH = None,
     fusion: Fusion = "v2",
+    stop_changes: StopChanges = None,
     pictures: Annotated[bool, typer.Option(help="Write one picture per step.")] = True,
 ) -> None:
     """Explore one clutter: observe, segment, recognise, push where uncertainty is highest, repeat."""
@@ -123,7 +129,7 @@ def explore(
     from .scene import SceneSpec
 
     spec = SceneSpec.load(scene_file)
-    cfg = episode_config(strategy, threshold, max_steps, budget, segmenter, model, seed, backend, robot, robot_root, renderer, cameras, tilt, image_size, merge_h, pictures, fusion)
+    cfg = episode_config(strategy, threshold, max_steps, budget, segmenter, model, seed, backend, robot, robot_root, renderer, cameras, tilt, image_size, merge_h, pictures, fusion, stop_changes)
     from .checks import check_cache, check_output_dir
 
     check_output_dir(out)

@@ -84,7 +84,7 @@ class Explorer:
         self.spec, self.config, self.out = spec, config, out
         self.catalogue = catalogue or resolve_catalogue()
         check_scene_objects(self.catalogue, spec.object_set, f"the scene (level {spec.level}, seed {spec.seed})")
-        self.strategy_config = StrategyConfig(threshold=config.threshold, max_steps=config.max_steps, budget=config.budget, eta=config.eta, seed=config.seed)
+        self.strategy_config = StrategyConfig(threshold=config.threshold, max_steps=config.max_steps, budget=config.budget, stop_changes=config.stop_changes, eta=config.eta, seed=config.seed)
         self.strategy = self._new_strategy()  # an unknown name fails before anything opens
         self.segmenter = segmenter or open_segmenter(config.segmenter, self.catalogue, model=config.model, seed=config.segmenter_seed)
         self.recognition_config = RecognitionConfig(fusion=config.fusion) if config.merge_h is None else RecognitionConfig(h=config.merge_h, fusion=config.fusion)
@@ -157,7 +157,8 @@ class Explorer:
             else:
                 chooser, tries = (self.strategy if push is DECIDE else push), None
             kwargs = {} if tries is None else {"tries": tries}
-            choice = choose_push(look, chooser, self.rng, tuple(self.pushes), execute=self._execute, timer=timer, **kwargs)
+            before = tuple(r.counts for r in self.records if r.push is not None)  # one look before each push made
+            choice = choose_push(look, chooser, self.rng, tuple(self.pushes), execute=self._execute, timer=timer, previous_counts=before, **kwargs)
             decision = choice.decision
             if tries == 1 and decision.push is None and choice.failures:  # a given push: say why it was refused
                 decision = replace(decision, reason=f"push given, refused: {choice.failures[0][1]}")

@@ -92,11 +92,13 @@ def choose_push(
     execute: Callable[[Push], str | None] | None = None,
     timer: Timer | None = None,
     tries: int = MAX_PUSH_RETRIES + 1,
+    previous_counts: tuple[dict[str, int], ...] = (),
 ) -> Choice:
     """Ask ``strategy`` for a push, shortened or refused where it would drive what the views
     show ahead of it over the table's edge (every strategy's push alike; never the ground
     truth). ``execute`` makes the push and returns None, or why it could not; a refused
-    push masks its start region and the strategy is asked again, at most ``tries`` times."""
+    push masks its start region and the strategy is asked again, at most ``tries`` times.
+    ``previous_counts``: the recognised counts before each previous push (the stop rule's)."""
     from .strategies.base import StepContext
 
     timer = timer or Timer()
@@ -117,6 +119,7 @@ def choose_push(
             previous_pushes=tuple(previous_pushes),
             rng=rng,
             blocked=blocked,
+            previous_counts=tuple(previous_counts),
         )
         with timer("decide"):
             decision = strategy.decide(ctx)

@@ -23,7 +23,15 @@ class StrategyConfig:
 
     threshold: float = 0.8  # stop when the peak gripper-window uncertainty falls below this (uncertainty.py: scale)
     max_steps: int = 20  # the paper's cap on exploration steps
-    budget: int | None = None  # push exactly this many times (ignoring threshold); None: threshold decides
+    budget: int | None = None  # push exactly this many times (ignoring both stop rules); None: they decide
+    # Stop once the recognised counts settle: fewer than ``stop_changes`` objects gained or
+    # lost, class by class, over the last ``stop_window`` pushes (0: off; one object
+    # relabelled counts 2). Recognition's own output, no ground truth; replayed on records
+    # as ``count-change-2`` (``anytime.count_changes``). Chosen on 43 calibration scenes
+    # (seeds 21-24, 31-34, 8 pushes): every threshold of it lay on or above the F1 of a
+    # fixed budget with the same mean pushes, and 5 gave 92.7 at 3.9 pushes against 91.7.
+    stop_changes: int = 5
+    stop_window: int = 2
     gripper_px: int = 12  # closed-gripper footprint: 12 cells = 2.4 cm at 2 mm
     window_m: float = 0.4  # side of the search square for start points
     eta: float = 0.5  # validity weight (eq. 8)
@@ -45,6 +53,8 @@ class StrategyConfig:
     def __post_init__(self) -> None:
         if self.max_steps < 0 or (self.budget is not None and self.budget < 0):
             raise SmartxError("max_steps and budget must be >= 0")
+        if self.stop_changes < 0 or self.stop_window < 1:
+            raise SmartxError("stop_changes must be >= 0 and stop_window >= 1")
         if self.gripper_px < 1 or self.window_m <= 0 or self.push_distance <= 0 or self.height_unit <= 0:
             raise SmartxError("gripper_px, window_m, push_distance and height_unit must be positive")
 
@@ -53,7 +63,8 @@ class StrategyConfig:
 class StepContext:
     """Everything known at one decision. ``step`` counts the pushes executed so far in the
     episode (retries after a failed push keep it); ``previous_pushes`` are those pushes,
-    oldest first; ``blocked`` marks the cells around the starts that failed this step."""
+    oldest first, and ``previous_counts`` the recognised counts of the looks before each;
+    ``blocked`` marks the cells around the starts that failed this step."""
 
     observation: Observation
     instances: tuple[Instances, ...]  # per view, as the segmenter returned them
@@ -66,6 +77,7 @@ class StepContext:
     previous_pushes: tuple[Push, ...]
     rng: np.random.Generator  # seeded once per episode: all randomness comes from here
     blocked: np.ndarray | None = None  # (rows, cols) bool: cells excluded after failed pushes
+    previous_counts: tuple[dict[str, int], ...] = ()  # recognition's counts before each previous push
 
     def free(self) -> np.ndarray:
         """Cells a push may start from."""
@@ -127,9 +139,9 @@ def check_strategy(name: str) -> None:
 
 
 def budget_stop(ctx: StepContext, config: StrategyConfig, peak: float | None = None) -> str | None:
-    """The shared stop rule: a fixed budget when one is set, else max_steps and the
-    uncertainty threshold (``peak``: the precomputed peak window mean). Returns the
-    reason to stop, or None to go on."""
+    """The shared stop rules: a fixed budget when one is set, else max_steps, the
+    uncertainty threshold (``peak``: the precomputed peak window mean) and settled counts
+    (``stop_changes``). Returns the reason to stop, or None to go on."""
     limit = config.max_steps if config.budget is None else min(config.budget, config.max_steps)
     if ctx.step >= limit:
         what = "budget" if config.budget is not None and config.budget <= config.max_steps else "max_steps"
@@ -139,6 +151,12 @@ def budget_stop(ctx: StepContext, config: StrategyConfig, peak: float | None = N
             peak = ctx.uncertainty.peak(config.gripper_px)
         if peak < config.threshold:
             return f"peak uncertainty {peak:.3f} < threshold {config.threshold}"
+    if config.budget is None and config.stop_changes > 0 and ctx.recognition is not None:
+        from ..anytime import count_changes
+
+        changed = count_changes([*ctx.previous_counts, ctx.recognition.counts], config.stop_window)[-1]
+        if changed < config.stop_changes:
+            return f"counts settled: {changed:.0f} objects changed over the last {config.stop_window} pushes (< {config.stop_changes})"
     return None
 
 
