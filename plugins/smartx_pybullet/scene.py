@@ -62,9 +62,9 @@ class PyBulletScene:
             self._frozen: set[int] = set()  # objects off the table, no longer simulated
             self._next_id = 0
             self.robot = make_robot(config, self.cid)
-            self._build_table(Workspace())  # after the robot: it is mounted beside the table
             p = self._p
-            self._high = max(p.getBodyUniqueId(i, physicsClientId=self.cid) for i in range(p.getNumBodies(physicsClientId=self.cid)))
+            self._high = max(p.getBodyUniqueId(i, physicsClientId=self.cid) for i in range(p.getNumBodies(physicsClientId=self.cid)))  # highest body id used
+            self._build_table(Workspace())  # after the robot: it is mounted beside the table
         except BaseException:
             self.close()
             raise
@@ -96,7 +96,7 @@ class PyBulletScene:
             self._table_shapes[ws] = (col, vis)
         col, vis = self._table_shapes[ws]
         self._table = p.createMultiBody(0, col, vis, basePosition=[0, 0, -TABLE_THICKNESS / 2], physicsClientId=self.cid)
-        self._high = max(getattr(self, "_high", -1), self._table)
+        self._high = max(self._high, self._table)
         p.changeDynamics(self._table, -1, lateralFriction=0.5, restitution=0.0, physicsClientId=self.cid)
         self._workspace = ws
         self.robot.table = self._table
@@ -149,11 +149,8 @@ class PyBulletScene:
 
     def _lowest_ids_first(self) -> None:
         """Bullet hands out the body id freed last first, and its solver visits bodies in id
-        order, so the same clutter loaded after another simulated differently: one push
-        ended millimetres apart depending on what the process had loaded before (an
-        evaluate worker's previous episode). Holding every free id and freeing them highest
-        first makes the ids handed out next the lowest free ones, in order, whatever came
-        before: a load gives the objects the same ids in every process."""
+        order. Holding every free id and freeing them highest first makes the ids handed out
+        next the lowest free ones, in order, whatever was loaded before."""
         p, held = self._p, []
         while not held or held[-1] <= self._high:  # until an id never used: every free one is held
             held.append(p.createMultiBody(0, basePosition=PARK, physicsClientId=self.cid))
