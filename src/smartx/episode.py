@@ -1,7 +1,7 @@
 """The exploration loop: observe -> segment -> recognise -> uncertainty -> decide -> push.
 
-An episode ends when the strategy stops (max uncertainty under the threshold, a spent
-budget, or the step cap); its result is the last step's counts. Everything an episode
+An episode ends when the strategy stops (max uncertainty under the threshold, settled
+counts, a spent budget, or the step cap); its result is the last step's counts. Everything an episode
 did is recorded: config, seeds, per-step counts, pushes, uncertainty maxima, timings.
 The step itself is ``explorer.Explorer``'s; this module holds the config and the loop.
 """
@@ -17,6 +17,7 @@ from typing import Any, Callable
 from .camera import RigConfig
 from .errors import SmartxError
 from .scene import BackendConfig, SceneSpec
+from .strategies.base import StrategyConfig
 
 
 @dataclass(frozen=True)
@@ -25,7 +26,7 @@ class EpisodeConfig:
     threshold: float = 0.8  # on the window-mean uncertainty scale of uncertainty.py
     max_steps: int = 20
     budget: int | None = None  # fixed number of pushes (random baselines)
-    stop_changes: int = 5  # stop once fewer objects than this changed over the last 2 pushes (0: off; StrategyConfig)
+    stop_changes: int = StrategyConfig.stop_changes  # stop once fewer objects than this changed over the last 2 pushes (0: off)
     segmenter: str = "auto"  # auto: the shipped model with YCB objects, the oracle with proxies
     model: str | None = None  # checkpoint for the unet segmenter; None = the shipped one
     seed: int = 0
