@@ -67,8 +67,8 @@ def test_depth_reaches_the_network(tmp_path):
     rgb = np.random.default_rng(0).integers(0, 255, (64, 96, 3), np.uint8)
     flat, raised = np.zeros((64, 96), np.float32), np.zeros((64, 96), np.float32)
     raised[10:40, 20:60] = 2.0
-    a = seg.model(normalise(torch.from_numpy(rgb).permute(2, 0, 1)[None], torch.from_numpy(flat)[None, None]))
-    b = seg.model(normalise(torch.from_numpy(rgb).permute(2, 0, 1)[None], torch.from_numpy(raised)[None, None]))
+    net = lambda height: seg.model(normalise(torch.from_numpy(rgb).permute(2, 0, 1)[None], torch.from_numpy(height)[None, None]).to(seg.input_dtype))
+    a, b = net(flat), net(raised)
     assert not torch.allclose(a["semantic"], b["semantic"])
     with pytest.raises(SmartxError, match="RGB-D model: every view needs its depth"):
         seg.predict([rgb])
@@ -95,6 +95,30 @@ def test_inference_fusion_gives_the_same_outputs():
     assert 0 < len(padded) <= 5  # only the stride-2 convolutions keep TensorFlow's one-sided padding
     for k in before:
         assert torch.allclose(before[k], after[k], atol=1e-4, rtol=1e-4), k
+
+
+@pytest.mark.parametrize("dtype", [torch.float32, torch.bfloat16])
+def test_pointwise_kernels_give_the_same_outputs(dtype):
+    """Each convolution with its ReLU/ReLU6 inside one oneDNN kernel computes what the
+    two ops did: bit for bit in bf16 (what autocast runs), to float rounding in fp32."""
+    from smartx.segmentation.lite import PointwiseConv, fuse_lite, pointwise_kernels
+
+    torch.manual_seed(4)
+    model = fuse_lite(build_model(LITE)).to(memory_format=torch.channels_last)
+    x = torch.randn(3, 4, LITE.input_height, LITE.input_width).contiguous(memory_format=torch.channels_last)
+    with torch.inference_mode():
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=dtype == torch.bfloat16):
+            before = model(x)
+        fast = pointwise_kernels(model, dtype)
+        after = fast(x.to(dtype))
+    assert sum(isinstance(m, PointwiseConv) for m in fast.modules()) == sum(isinstance(m, torch.nn.Conv2d) for m in build_model(LITE).modules())
+    assert not any(isinstance(m, (torch.nn.ReLU, torch.nn.ReLU6)) for m in fast.modules())
+    for k in before:
+        assert after[k].dtype == dtype
+        if dtype == torch.bfloat16:
+            assert torch.equal(before[k], after[k]), k
+        else:
+            assert torch.allclose(before[k], after[k], atol=1e-5, rtol=1e-4), k
 
 
 def test_imagenet_init_loads_the_packaged_weights_and_keeps_them():
@@ -178,7 +202,7 @@ def test_a_checkpoint_runs_at_another_input_size(tmp_path):
     a, b = seg.segment(obs), big.segment(obs)
     assert all(x.masks.shape[1:] == y.masks.shape[1:] == (96, 128) for x, y in zip(a, b))
     with torch.inference_mode():
-        x = torch.zeros(1, 4, 96, 128)
+        x = torch.zeros(1, 4, 96, 128, dtype=big.input_dtype)
         assert big.model(x)["semantic"].shape[-2:] == (48, 64)  # stride 2 of the new size
     with pytest.raises(SmartxError, match="divisible by 32"):
         UNetSegmenter(tmp_path / "lite.pt", input_size=(100, 64))

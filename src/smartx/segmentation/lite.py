@@ -140,6 +140,49 @@ def fuse_lite(model: LitePanoptic) -> LitePanoptic:
     return model
 
 
+class PointwiseConv(nn.Module):
+    """A convolution and the activation after it as one oneDNN kernel (CPU inference):
+    the activation is applied to the accumulator before the result is stored, so the
+    numbers are those of the two ops, without a second pass over the output (a ReLU6 over
+    a bf16 tensor costs half as much as the convolution before it on a 2-core CPU)."""
+
+    KINDS = {"none": [], "relu": [], "hardtanh": [0.0, 6.0]}  # hardtanh(0, 6) is ReLU6
+
+    def __init__(self, conv: nn.Conv2d, activation: str, dtype: torch.dtype) -> None:
+        super().__init__()
+        self.register_buffer("weight", conv.weight.detach().to(dtype).contiguous(memory_format=torch.channels_last))
+        self.register_buffer("bias", None if conv.bias is None else conv.bias.detach().to(dtype))
+        pad = getattr(conv, "static_padding", None)
+        self.pad = tuple(pad.padding) if isinstance(pad, nn.ZeroPad2d) else None  # TensorFlow's one-sided "same"
+        self.args = (list(conv.padding), list(conv.stride), list(conv.dilation), conv.groups)
+        self.activation, self.scalars = activation, self.KINDS[activation]
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        if self.pad is not None:  # padded as (N, H, W, C), its memory order: half the time of a channels_last pad
+            left, right, top, bottom = self.pad
+            x = F.pad(x.permute(0, 2, 3, 1), (0, 0, left, right, top, bottom)).permute(0, 3, 1, 2)
+        return torch.ops.mkldnn._convolution_pointwise(x, self.weight, self.bias, *self.args, self.activation, self.scalars, None)
+
+
+def pointwise_kernels(model: LitePanoptic, dtype: torch.dtype) -> LitePanoptic:
+    """A ``fuse_lite`` network (CPU, channels_last input of ``dtype``) with every
+    convolution and its ReLU/ReLU6 as one ``PointwiseConv``; the same outputs."""
+    model.stem, model.act = PointwiseConv(model.stem, "hardtanh", dtype), nn.Identity()
+    for block in model.blocks:
+        if block.has_se:
+            raise SmartxError("pointwise_kernels: an encoder block with squeeze-and-excitation is not EfficientNet-Lite")
+        if hasattr(block, "_expand_conv"):  # blocks of expand ratio 1 have none
+            block._expand_conv = PointwiseConv(block._expand_conv, "hardtanh", dtype)
+        block._depthwise_conv = PointwiseConv(block._depthwise_conv, "hardtanh", dtype)
+        block._project_conv = PointwiseConv(block._project_conv, "none", dtype)
+        block._swish = nn.Identity()  # applied inside the two convolutions above
+    for seq in (model.bottom, *model.ups):
+        seq[0], seq[2] = PointwiseConv(seq[0], "relu", dtype), nn.Identity()
+    for head in (model.sem_head, model.inst_head):
+        head[0], head[1], head[2] = PointwiseConv(head[0], "relu", dtype), nn.Identity(), PointwiseConv(head[2], "none", dtype)
+    return model
+
+
 def _self_padding(conv: nn.Conv2d) -> nn.Conv2d:
     """``conv`` (a static-"same"-padding convolution) as a plain one that pads itself,
     when its padding is the same on both sides of each axis; else ``conv`` as it is."""

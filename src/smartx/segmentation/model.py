@@ -393,7 +393,7 @@ class UNetSegmenter:
         if input_size is not None:
             model.config = replace(model.config, input_width=int(input_size[0]), input_height=int(input_size[1]))
         self.parameters = count_parameters(model)
-        self._setup(fuse_for_inference(model), ckpt, str(checkpoint), device, score_threshold)
+        self._setup(fuse_for_inference(model), ckpt, str(checkpoint), device, score_threshold, fused=True)
 
     @classmethod
     def from_model(cls, model: PanopticUNet, ckpt: dict[str, Any], device: str = "cpu", score_threshold: float = SCORE_THRESHOLD) -> "UNetSegmenter":
@@ -403,7 +403,7 @@ class UNetSegmenter:
         self._setup(model, ckpt, "(in memory)", device, score_threshold)  # unfused: training goes on with it
         return self
 
-    def _setup(self, model: PanopticUNet, ckpt: dict[str, Any], source: str, device: str, score_threshold: float) -> None:
+    def _setup(self, model: PanopticUNet, ckpt: dict[str, Any], source: str, device: str, score_threshold: float, fused: bool = False) -> None:
         self.checkpoint = source
         self.model, self.ckpt = model, ckpt
         self.device = torch.device(device)
@@ -412,6 +412,14 @@ class UNetSegmenter:
         self.post = PostConfig(score_threshold=float(score_threshold))
         # bf16 on a CPU with native bf16 (AVX512-BF16/AMX) halves the forward time.
         self.autocast = self.device.type == "cuda" or _cpu_has_bf16()
+        self.input_dtype = torch.float32
+        if fused and self.device.type == "cpu" and model.config.encoder == "lite0" and torch.backends.mkldnn.is_available():
+            from .lite import pointwise_kernels
+
+            # The same numbers as autocast (every convolution in bf16) with each activation
+            # inside its convolution's kernel: a third less forward time.
+            self.input_dtype = torch.bfloat16 if self.autocast else torch.float32
+            self.model, self.autocast = pointwise_kernels(self.model, self.input_dtype), False
 
     @property
     def input_size(self) -> tuple[int, int]:
@@ -448,7 +456,7 @@ class UNetSegmenter:
         if self.uses_depth:
             height = torch.from_numpy(np.stack([cv2.resize(z, (w, h), interpolation=cv2.INTER_AREA) for z in heights]))[:, None].to(self.device)
         x = normalise(torch.from_numpy(batch).permute(0, 3, 1, 2).to(self.device), height)
-        x = x.contiguous(memory_format=torch.channels_last)
+        x = x.to(self.input_dtype).contiguous(memory_format=torch.channels_last)
         with torch.autocast(self.device.type, dtype=torch.bfloat16, enabled=self.autocast):
             out = self.model(x)
         sem = torch.softmax(out["semantic"].float(), 1).contiguous().cpu()  # NCHW now: the numpy views below need no copy
