@@ -20,6 +20,8 @@ with a light decoder (``lite0-panoptic-v2``, ``lite.py``).
 
 from __future__ import annotations
 
+import copy
+
 import time
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -417,9 +419,17 @@ class UNetSegmenter:
             from .lite import pointwise_kernels
 
             # The same numbers as autocast (every convolution in bf16) with each activation
-            # inside its convolution's kernel: a third less forward time.
-            self.input_dtype = torch.bfloat16 if self.autocast else torch.float32
-            self.model, self.autocast = pointwise_kernels(self.model, self.input_dtype), False
+            # inside its convolution's kernel: a third less forward time. A oneDNN build
+            # without these kernels (another CPU architecture) keeps the plain network.
+            dtype = torch.bfloat16 if self.autocast else torch.float32
+            fast = pointwise_kernels(copy.deepcopy(self.model), dtype)
+            try:
+                with torch.inference_mode():
+                    fast(torch.zeros(1, model.config.in_channels, 64, 64, dtype=dtype).contiguous(memory_format=torch.channels_last))
+            except (RuntimeError, NotImplementedError):
+                pass
+            else:
+                self.model, self.autocast, self.input_dtype = fast, False, dtype
 
     @property
     def input_size(self) -> tuple[int, int]:
