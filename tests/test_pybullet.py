@@ -12,6 +12,7 @@ from smartx.scene import BackendConfig, Lighting, ObjectSpec, Push
 pytest.importorskip("pybullet")
 
 from smartx_pybullet import create_scene  # noqa: E402
+from smartx_pybullet.render import EGL_WARM_UP  # noqa: E402
 from test_backend_contract import PROXY, SMALL_RIG, pybullet_ur5_config, resting, spec_of  # noqa: E402
 
 
@@ -66,6 +67,43 @@ def test_a_second_open_scene_gets_a_working_renderer(scene):
         ua = np.nonzero(a.seg == 0)[1].mean()
         ub = np.nonzero(b.seg == 0)[1].mean()
         assert ub > ua + 30  # each scene shows its own box (0.2 m to the right: ~45 px)
+
+
+FIRST_IMAGES = """
+import sys, numpy as np
+import smartx_pybullet.render as render
+render.EGL_WARM_UP = int(sys.argv[1])
+from smartx_pybullet import create_scene
+from smartx.scene import BackendConfig
+from test_backend_contract import PROXY, SMALL_RIG, resting, spec_of
+with create_scene(BackendConfig(renderer="egl"), PROXY) as s:
+    s.load(spec_of(resting(PROXY, "cracker_box", 0.0, 0.0), resting(PROXY, "mug", 0.12, 0.05)))
+    a, b = s.observe(SMALL_RIG), s.observe(SMALL_RIG)
+    print(sum(int((x.rgb != y.rgb).any(axis=2).sum()) for x, y in zip(a.views, b.views)))
+"""
+
+
+def test_a_fresh_process_renders_its_first_observation_like_every_later_one():
+    """EGL's first two images after the plugin loads differ from later ones; the
+    renderer draws two throwaway images, so an episode sees the same first views whether
+    it is the first of its process or not. Run in fresh processes (the plugin loads once)."""
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    here = Path(__file__).parent
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(here), str(here.parent / "plugins"), os.environ.get("PYTHONPATH", "")])}
+
+    def differing_pixels(warm_up: int) -> int:
+        run = subprocess.run([sys.executable, "-c", FIRST_IMAGES, str(warm_up)], capture_output=True, text=True, env=env, timeout=120)
+        if run.returncode != 0 and "EGL" in run.stderr:
+            pytest.skip("pybullet's EGL renderer does not load here")
+        assert run.returncode == 0, run.stderr[-2000:]
+        return int(run.stdout.strip().splitlines()[-1])
+
+    assert differing_pixels(EGL_WARM_UP) == 0
+    assert differing_pixels(0) > 0  # the throwaway images are what makes them alike
 
 
 # --- pushing -----------------------------------------------------------------------
@@ -143,3 +181,4 @@ def test_parked_ur5_shows_in_no_pixel(ur5_scene, tilt):
                 assert np.array_equal(np.isfinite(a.depth), np.isfinite(b.depth)), a.name
                 fin = np.isfinite(a.depth)
                 assert np.abs(a.depth[fin] - b.depth[fin]).max() < 1e-4, a.name
+

@@ -28,6 +28,7 @@ RENDERERS = ("auto", "egl", "tiny")
 # images come out wrong from then on, even after the second closes (measured, pybullet
 # 3.2.7). So one scene per process holds EGL; "auto" gives the others TinyRenderer.
 _egl_holder: list[int] = []  # the client id that has the plugin loaded, if any
+EGL_WARM_UP = 2  # throwaway images after the plugin loads (see open_renderer)
 # OpenCV camera (x right, y down, z forward) -> OpenGL camera (x right, y up, z backward).
 CV_TO_GL = np.diag([1.0, -1.0, -1.0, 1.0])
 
@@ -49,6 +50,12 @@ def open_renderer(cid: int, requested: str) -> Renderer:
         plugin = _load_egl(cid)
         if plugin >= 0:
             _egl_holder.append(cid)
+            # The plugin's first two images after it loads come out different from every
+            # later one of the same scene (measured: 20,000 pixels of a 640x480 view, up to
+            # 112 levels), so a process's first observation differed from the same one
+            # later. Two throwaway images make every observation the same.
+            for _ in range(EGL_WARM_UP):
+                p.getCameraImage(8, 8, renderer=p.ER_BULLET_HARDWARE_OPENGL, physicsClientId=cid)
             return Renderer("egl", p.ER_BULLET_HARDWARE_OPENGL, plugin)
         if requested == "egl":
             raise SmartxError(
