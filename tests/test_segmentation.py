@@ -397,6 +397,47 @@ def test_wrong_labels_show_in_the_confusion_table_and_not_in_class_agnostic_ap(t
     assert sum(row.get("missed", 0) for row in res["confusion"].values()) >= res["images"]  # one dropped a view at least
 
 
+def test_depth_noise_reaches_the_segmenter_seeded_and_leaves_missing_depth_missing(tiny_data):
+    """``depth_noise_mm`` perturbs every view's finite depth by about that much, the same
+    for the same seed, and never fills in a pixel with no depth."""
+
+    class Recorder(GroundTruth):
+        def __init__(self):
+            self.depths = []
+
+        def segment(self, obs):
+            self.depths += [v.depth.copy() for v in obs.views]
+            return super().segment(obs)
+
+    clean, noisy, again = Recorder(), Recorder(), Recorder()
+    evaluate_segmenter(clean, tiny_data, max_images=2)
+    res = evaluate_segmenter(noisy, tiny_data, max_images=2, depth_noise_mm=2.0, noise_seed=1)
+    evaluate_segmenter(again, tiny_data, max_images=2, depth_noise_mm=2.0, noise_seed=1)
+    assert res["depth_noise_mm"] == 2.0 and res["ap50"] == pytest.approx(1.0)  # the masks do not read depth
+    for a, b, c in zip(clean.depths, noisy.depths, again.depths):
+        seen = np.isfinite(a)
+        assert seen.any() and np.array_equal(seen, np.isfinite(b))
+        assert np.std(b[seen] - a[seen]) == pytest.approx(0.002, rel=0.1)
+        assert np.array_equal(b, c)
+    with pytest.raises(SmartxError, match="--depth-noise-mm"):
+        evaluate_segmenter(clean, tiny_data, depth_noise_mm=-1.0)
+
+
+def test_height_noise_augmentation_changes_the_height_channel_only():
+    from smartx.segmentation.dataset import AugmentConfig, augment
+
+    rgb = np.random.default_rng(0).integers(0, 255, (48, 64, 3), np.uint8)
+    ids = np.zeros((48, 64), np.int64)
+    height = np.ones((48, 64), np.float32)
+    plain = augment(rgb, ids, np.random.default_rng(5), AugmentConfig(zoom=0.0), height)
+    noisy = augment(rgb, ids, np.random.default_rng(5), AugmentConfig(zoom=0.0, height_noise_mm=3.0), height)
+    assert np.array_equal(plain[0], noisy[0]) and np.array_equal(plain[1], noisy[1])
+    diff = noisy[2] - plain[2]
+    assert 0 < np.std(diff) < 0.03  # at most 3 mm: 0.03 height units of 0.1 m
+    with pytest.raises(SmartxError, match="needs --depth"):
+        TrainConfig(depth_noise_mm=1.0)
+
+
 def test_oracle_scores_below_perfect(tiny_data):
     res = evaluate_segmenter(OracleSegmenter(seed=0), tiny_data)
     assert 0.3 < res["ap50"] <= 1.0 and 0 <= res["ap"] <= res["ap50"] and res["uses_ground_truth"]

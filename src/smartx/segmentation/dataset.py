@@ -405,6 +405,7 @@ class AugmentConfig:
     saturation: float = 0.25
     hue_deg: float = 4.0  # small: bowl, mug and plate differ little in colour
     noise: float = 3.0  # max Gaussian pixel noise, 0..255 scale
+    height_noise_mm: float = 0.0  # max Gaussian noise on the height channel (a sensor's depth noise)
 
 
 def _sample_ids(ids: np.ndarray, h: int, w: int) -> np.ndarray:
@@ -507,7 +508,21 @@ def augment(
     if cfg.noise:
         rgb = rgb + rng.normal(0, rng.uniform(0, cfg.noise), rgb.shape)
     out = np.clip(rgb, 0, 255).astype(np.uint8), np.ascontiguousarray(ids)
+    if height is not None and cfg.height_noise_mm:
+        from .lite import HEIGHT_SCALE
+
+        sigma = rng.uniform(0, cfg.height_noise_mm) / 1000 / HEIGHT_SCALE  # mm -> height units
+        height = (height + rng.normal(0, sigma, height.shape)).astype(np.float32)
     return out if height is None else (*out, np.ascontiguousarray(height))
+
+
+def noisy_depth(depth: np.ndarray, sigma_m: float, rng: np.random.Generator) -> np.ndarray:
+    """``depth`` with Gaussian noise of ``sigma_m`` metres where it is finite (a depth
+    sensor's noise, constant over the range; real ones grow with distance)."""
+    out = depth.astype(np.float32, copy=True)
+    seen = np.isfinite(out)
+    out[seen] += rng.normal(0, sigma_m, int(seen.sum())).astype(np.float32)
+    return out
 
 
 def read_height(root: Path, image: dict[str, Any]) -> np.ndarray:

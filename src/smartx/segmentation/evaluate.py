@@ -20,14 +20,16 @@ import contextlib
 import io
 import time
 from collections import Counter
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from ..catalogue import class_names
+from ..errors import SmartxError
 from ..metrics import CountScore, score_counts, total
-from .dataset import load_coco, observations
+from .dataset import load_coco, noisy_depth, observations
 
 
 def _rle(mask: np.ndarray) -> dict[str, Any]:
@@ -104,12 +106,18 @@ def confusion_table(coco_gt: dict[str, Any], detections: list[dict[str, Any]], i
     return {k: dict(sorted(v.items())) for k, v in sorted(table.items())}
 
 
-def evaluate_segmenter(segmenter: Any, data: str | Path, max_images: int | None = None, progress: bool = False) -> dict[str, Any]:
+def evaluate_segmenter(
+    segmenter: Any, data: str | Path, max_images: int | None = None, progress: bool = False, depth_noise_mm: float = 0.0, noise_seed: int = 0
+) -> dict[str, Any]:
     """Run ``segmenter`` on every view of the dataset and score it (see module doc).
 
     Views are grouped by (scene, render) into Observations, so segmenters that look at
-    several views (the oracle) see what they would see in an episode.
+    several views (the oracle) see what they would see in an episode. ``depth_noise_mm``
+    adds Gaussian noise to every view's depth first (seeded by ``noise_seed`` and the
+    image id): how the model would fare on a real sensor's depth.
     """
+    if not depth_noise_mm >= 0:
+        raise SmartxError(f"--depth-noise-mm must be 0 or more, got {depth_noise_mm}")
     coco, _ = load_coco(data)
     names = class_names()
     detections: list[dict[str, Any]] = []
@@ -131,6 +139,11 @@ def evaluate_segmenter(segmenter: Any, data: str | Path, max_images: int | None 
         for images, obs in observations(data):
             if max_images is not None and len(used_images) >= max_images:
                 break
+            if depth_noise_mm:
+                obs = replace(obs, views=tuple(
+                    replace(v, depth=noisy_depth(v.depth, depth_noise_mm / 1000, np.random.default_rng([noise_seed, int(im["id"])])))
+                    for im, v in zip(images, obs.views)
+                ))
             t = time.perf_counter()
             per_view = segmenter.segment(obs)
             seconds += time.perf_counter() - t
@@ -171,6 +184,7 @@ def evaluate_segmenter(segmenter: Any, data: str | Path, max_images: int | None 
             "seconds_per_view": seconds / max(1, len(used_images)),
             "segmenter": describe.get("name", getattr(segmenter, "name", "?")),
             "uses_ground_truth": bool(getattr(segmenter, "uses_ground_truth", False)),
+            "depth_noise_mm": float(depth_noise_mm),
         }
     )
     return result

@@ -49,6 +49,7 @@ class TrainConfig:
     encoder: str = "unet"  # unet | lite0 (model.ARCHITECTURES)
     depth: bool = False  # RGB-D input (lite0 only)
     init: str = "random"  # random | imagenet (lite0 only: the packaged ImageNet weights)
+    depth_noise_mm: float = 0.0  # augmentation: max Gaussian noise on the height channel
     center_weight: float = 1.0
     offset_weight: float = 1.0
     val_every: int = 1  # epochs
@@ -64,6 +65,10 @@ class TrainConfig:
             raise SmartxError(f"--batch-size must be at least 1, got {self.batch_size}")
         if not self.lr > 0:
             raise SmartxError(f"--lr must be positive, got {self.lr}")
+        if not self.depth_noise_mm >= 0:
+            raise SmartxError(f"--depth-noise-mm must be 0 or more, got {self.depth_noise_mm}")
+        if self.depth_noise_mm and not self.depth:
+            raise SmartxError("--depth-noise-mm needs --depth (the noise goes on the height channel)")
         if self.init not in ("random", "imagenet"):
             raise SmartxError(f"--init must be random or imagenet, got {self.init!r}")
         if self.init == "imagenet" and self.encoder != "lite0":
@@ -189,7 +194,7 @@ def train(
 
         weights = imagenet_weights_path()
     target = TargetConfig(config.input_width, config.input_height, stride=config.stem)
-    train_set = SegDataset(data, target, AugmentConfig(), seed=config.seed, progress=progress, depth=config.depth)
+    train_set = SegDataset(data, target, AugmentConfig(height_noise_mm=config.depth_noise_mm), seed=config.seed, progress=progress, depth=config.depth)
     if len(train_set) < config.batch_size:
         raise SmartxError(f"{data} has {len(train_set)} images, fewer than one batch of {config.batch_size}")
     device = torch.device(config.device)
