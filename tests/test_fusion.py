@@ -156,6 +156,31 @@ def test_a_weak_object_seen_by_one_view_is_not_counted_but_kept():
     assert merge(parts, PAPER).counts == {"sugar_box": 2} and merge(parts, PAPER).unconfirmed == ()
 
 
+def test_one_view_object_where_another_view_looked_and_found_nothing_is_not_counted():
+    """A confident detection that only one view made counts when the other views could
+    not see that spot (something in front of it), not when one had a clear line to it and
+    found nothing there to join it (the duplicate or phantom of one view)."""
+    from smartx.camera import CameraRig, RigConfig
+    from smartx.scene import View
+
+    rig = CameraRig.build(RigConfig(cameras=2, width=160, height=120))
+    parts = [part(box(0.0, 0.0, *SUGAR)["top"], "sugar_box", 0, score=0.9)]
+
+    def views(depth_of_view_1: float) -> list[View]:
+        out = []
+        for k, cam in enumerate(rig.cameras):
+            depth = np.full((120, 160), 10.0 if k == 0 else depth_of_view_1, np.float32)
+            out.append(View(cam.name, np.zeros((120, 160, 3), np.uint8), depth, np.full((120, 160), -1, np.int32), cam.intrinsics, cam.T_world_cam))
+        return out
+
+    open_, hidden = views(10.0), views(0.1)  # view 1 sees the table far behind it / an occluder 10 cm away
+    assert merge(parts, V2, views=open_).counts == {} and len(merge(parts, V2, views=open_).unconfirmed) == 1
+    assert merge(parts, V2, views=hidden).counts == {"sugar_box": 1}
+    assert merge(parts, V2).counts == {"sugar_box": 1}  # without the views there is nothing to check
+    assert merge(parts, RecognitionConfig(seen_elsewhere=1.0), views=open_).counts == {"sugar_box": 1}  # 1: off
+    assert merge(parts, PAPER, views=open_).counts == {"sugar_box": 1}
+
+
 def test_different_classes_next_to_each_other_stay_apart():
     # A pudding box against the sugar box's side: close, but neither explains the other.
     s = box(0.0, 0.0, *SUGAR)

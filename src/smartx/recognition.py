@@ -33,6 +33,11 @@ result is a count per class. Two fusion rules (``RecognitionConfig.fusion``):
   one-at-a-time sweep of every v2 setting on those scenes moved only
   ``min_single_score``: 0.4 gives F1 87.7 -> 88.3 (P 86.9 -> 89.1, R 88.6 -> 87.6;
   duplicates 82 -> 62, missed 46 -> 54; 0.38-0.42 within 0.1), the oracle 95.6 -> 95.9.
+  A single view's object above that score is not counted either when another view had a
+  clear line to most of its points (``seen_elsewhere`` 0.7: that view's depth there
+  reaches the point) and found nothing there to join it; one hidden from the other
+  views still counts. On the same scenes with the 448x352 segmenter: F1 88.3 -> 88.8
+  (duplicates 61 -> 45, missed 54 -> 59; 0.6-0.8 with score cuts 0.3-0.4 all 88.5-88.9).
 
 Only the segmenter's output and the depth images are used, never ``View.seg``.
 """
@@ -102,6 +107,8 @@ class RecognitionConfig:
     overlap_h: float = 0.035  # v2: metres; same-class objects up to this Chamfer distance join if ...
     min_overlap: float = 0.15  # ... this fraction of the nearer one's points lies within ``contact`` of the other
     contact: float = 0.01  # metres
+    seen_elsewhere: float = 0.7  # v2: ... nor when this fraction of its points lay open to another view's camera (1: off)
+    visibility_tol: float = 0.01  # metres: a point is open to a view whose depth there reaches this close to it
 
     HELP: ClassVar[dict[str, str]] = {
         "h": MERGE_H_HELP,
@@ -126,6 +133,8 @@ class RecognitionConfig:
             raise SmartxError(f"unknown class vote {self.vote!r}; use one of {', '.join(VOTES)}")
         if not (self.size_tolerance >= 1 and self.size_margin >= 0):
             raise SmartxError("size_tolerance must be >= 1 and size_margin >= 0")
+        if not (0 < self.seen_elsewhere <= 1 and self.visibility_tol >= 0):
+            raise SmartxError("seen_elsewhere must be in (0, 1] and visibility_tol >= 0")
 
 
 @dataclass(frozen=True, eq=False)
@@ -579,8 +588,38 @@ def _merge_v2(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[li
     return objs, rounds
 
 
-def merge(partitions: Sequence[Partition], config: RecognitionConfig = RecognitionConfig(), dropped: int = 0) -> Recognition:
-    """Objects and counts per class from partitions (``config.fusion``: v2 or paper eq. 1)."""
+def open_to(points: np.ndarray, view: View, tol: float) -> tuple[int, int]:
+    """(points inside ``view``'s image, points of them its camera had a clear line to):
+    its depth there reaches at least to the point (less ``tol``), so nothing hid it. A
+    pixel without depth (a sensor's hole) says nothing either way: not open."""
+    from .camera import project
+
+    uv, z = project(points.astype(np.float64), view.intrinsics, view.T_world_cam)
+    h, w = view.depth.shape
+    with np.errstate(invalid="ignore"):
+        u, v = np.round(uv[:, 0]), np.round(uv[:, 1])
+        inside = (z > 0) & (u >= 0) & (u < w) & (v >= 0) & (v < h)
+    d = view.depth[v[inside].astype(np.int64), u[inside].astype(np.int64)]
+    return int(inside.sum()), int((np.isfinite(d) & (d >= z[inside] - tol)).sum())
+
+
+def seen_elsewhere(obj: "RecognisedObject", views: Sequence[View], config: RecognitionConfig) -> bool:
+    """Whether another view than the one that saw ``obj`` had a clear line to at least
+    ``seen_elsewhere`` of its points (and 5 of them in its image): that view should have
+    found it there, so one view's detection alone is not enough."""
+    own = {v for v, _ in obj.members}
+    for k, view in enumerate(views):
+        if k not in own:
+            inside, open_ = open_to(obj.points, view, config.visibility_tol)
+            if inside >= 5 and open_ >= config.seen_elsewhere * inside:
+                return True
+    return False
+
+
+def merge(partitions: Sequence[Partition], config: RecognitionConfig = RecognitionConfig(), dropped: int = 0, views: Sequence[View] | None = None) -> Recognition:
+    """Objects and counts per class from partitions (``config.fusion``: v2 or paper eq. 1);
+    with the ``views`` they came from, v2 also checks a single view's object against the
+    others (``seen_elsewhere``)."""
     if config.fusion == "paper":
         objs, rounds = _merge(partitions, config)
     else:
@@ -591,8 +630,11 @@ def merge(partitions: Sequence[Partition], config: RecognitionConfig = Recogniti
         dist = _vote(o.vec, o.logv, config.vote if config.fusion == "v2" else "sum")
         index = 1 + int(np.argmax(dist[1:]))
         r = RecognisedObject(class_by_index(index).name, o.points, o.score, tuple(o.members), index, dist, tuple(o.labels))
-        # One view's weak detection is not enough evidence that an object is there (v2).
-        weak = config.fusion == "v2" and r.views == 1 and o.score < config.min_single_score
+        # One view's weak detection is not enough evidence that an object is there, nor a
+        # confident one where another view looked and found nothing to join it (v2).
+        weak = config.fusion == "v2" and r.views == 1 and (
+            o.score < config.min_single_score or (views is not None and config.seen_elsewhere < 1 and seen_elsewhere(r, views, config))
+        )
         (unconfirmed if weak else recognised).append(r)
     recognised.sort(key=lambda r: (r.class_name, r.members))
     unconfirmed.sort(key=lambda r: (r.class_name, r.members))
@@ -631,4 +673,4 @@ def recognise(
     """Objects and counts per class from every view's instances (``points``: precomputed
     ``camera.view_points`` of each view, if the caller has them anyway)."""
     parts, dropped = lift(views, instances_per_view, config, workspace, points)
-    return merge(parts, config, dropped)
+    return merge(parts, config, dropped, views)
