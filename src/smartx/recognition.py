@@ -603,7 +603,7 @@ def open_to(points: np.ndarray, view: View, tol: float) -> tuple[int, int]:
     return int(inside.sum()), int((np.isfinite(d) & (d >= z[inside] - tol)).sum())
 
 
-def seen_elsewhere(obj: "RecognisedObject", views: Sequence[View], config: RecognitionConfig) -> bool:
+def _seen_by_another_view(obj: "RecognisedObject", views: Sequence[View], config: RecognitionConfig) -> bool:
     """Whether another view than the one that saw ``obj`` had a clear line to at least
     ``seen_elsewhere`` of its points (and 5 of them in its image): that view should have
     found it there, so one view's detection alone is not enough."""
@@ -633,7 +633,7 @@ def merge(partitions: Sequence[Partition], config: RecognitionConfig = Recogniti
         # One view's weak detection is not enough evidence that an object is there, nor a
         # confident one where another view looked and found nothing to join it (v2).
         weak = config.fusion == "v2" and r.views == 1 and (
-            o.score < config.min_single_score or (views is not None and config.seen_elsewhere < 1 and seen_elsewhere(r, views, config))
+            o.score < config.min_single_score or (views is not None and config.seen_elsewhere < 1 and _seen_by_another_view(r, views, config))
         )
         (unconfirmed if weak else recognised).append(r)
     recognised.sort(key=lambda r: (r.class_name, r.members))

@@ -21,7 +21,6 @@ with a light decoder (``lite0-panoptic-v2``, ``lite.py``).
 from __future__ import annotations
 
 import copy
-
 import time
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -395,7 +394,7 @@ class UNetSegmenter:
         if input_size is not None:
             model.config = replace(model.config, input_width=int(input_size[0]), input_height=int(input_size[1]))
         self.parameters = count_parameters(model)
-        self._setup(fuse_for_inference(model), ckpt, str(checkpoint), device, score_threshold, fused=True)
+        self._setup(fuse_for_inference(model), ckpt, str(checkpoint), device, score_threshold, for_inference=True)
 
     @classmethod
     def from_model(cls, model: PanopticUNet, ckpt: dict[str, Any], device: str = "cpu", score_threshold: float = SCORE_THRESHOLD) -> "UNetSegmenter":
@@ -405,7 +404,7 @@ class UNetSegmenter:
         self._setup(model, ckpt, "(in memory)", device, score_threshold)  # unfused: training goes on with it
         return self
 
-    def _setup(self, model: PanopticUNet, ckpt: dict[str, Any], source: str, device: str, score_threshold: float, fused: bool = False) -> None:
+    def _setup(self, model: PanopticUNet, ckpt: dict[str, Any], source: str, device: str, score_threshold: float, for_inference: bool = False) -> None:
         self.checkpoint = source
         self.model, self.ckpt = model, ckpt
         self.device = torch.device(device)
@@ -415,7 +414,7 @@ class UNetSegmenter:
         # bf16 on a CPU with native bf16 (AVX512-BF16/AMX) halves the forward time.
         self.autocast = self.device.type == "cuda" or _cpu_has_bf16()
         self.input_dtype = torch.float32
-        if fused and self.device.type == "cpu" and model.config.encoder == "lite0" and torch.backends.mkldnn.is_available():
+        if for_inference and self.device.type == "cpu" and model.config.encoder == "lite0" and torch.backends.mkldnn.is_available():
             from .lite import pointwise_kernels
 
             # The same numbers as autocast (every convolution in bf16) with each activation
