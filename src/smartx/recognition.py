@@ -52,7 +52,7 @@ import cv2
 import numpy as np
 from scipy.spatial import cKDTree
 
-from .camera import pixels_to_world
+from .camera import pixels_to_world, project
 from .catalogue import NUM_CLASSES, class_by_index
 from .errors import SmartxError
 from .scene import View, Workspace
@@ -588,12 +588,10 @@ def _merge_v2(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[li
     return objs, rounds
 
 
-def open_to(points: np.ndarray, view: View, tol: float) -> tuple[int, int]:
+def _open_to(points: np.ndarray, view: View, tol: float) -> tuple[int, int]:
     """(points inside ``view``'s image, points of them its camera had a clear line to):
     its depth there reaches at least to the point (less ``tol``), so nothing hid it. A
     pixel without depth (a sensor's hole) says nothing either way: not open."""
-    from .camera import project
-
     uv, z = project(points.astype(np.float64), view.intrinsics, view.T_world_cam)
     h, w = view.depth.shape
     with np.errstate(invalid="ignore"):
@@ -610,7 +608,7 @@ def _seen_by_another_view(obj: "RecognisedObject", views: Sequence[View], config
     own = {v for v, _ in obj.members}
     for k, view in enumerate(views):
         if k not in own:
-            inside, open_ = open_to(obj.points, view, config.visibility_tol)
+            inside, open_ = _open_to(obj.points, view, config.visibility_tol)
             if inside >= 5 and open_ >= config.seen_elsewhere * inside:
                 return True
     return False
