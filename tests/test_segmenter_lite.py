@@ -25,7 +25,7 @@ from smartx.segmentation.model import (
     read_checkpoint,
     save_checkpoint,
 )
-from smartx.segmentation.train import TrainConfig, train
+from smartx.segmentation.train import TrainConfig, class_weights, train
 
 torch.set_num_threads(1)
 
@@ -173,8 +173,38 @@ def test_a_few_rgbd_training_steps_reduce_the_loss_and_resume(tiny_data, tmp_pat
     assert ckpt["architecture"] == "lite0-panoptic-v2" and ckpt["hyper_params"]["depth"] is True
     with pytest.raises(SmartxError, match="pass the same --encoder and --depth"):
         train(tiny_data, tmp_path / "run", config=TrainConfig(epochs=5, batch_size=4, input_width=96, input_height=64), resume=True, progress=False)
-    train(tiny_data, tmp_path / "run", config=TrainConfig(**{**cfg.__dict__, "epochs": 5}), resume=True, progress=False)
+    # A next round may change the loss: class balancing on resume is logged with its weights.
+    train(tiny_data, tmp_path / "run", config=TrainConfig(**{**cfg.__dict__, "epochs": 5, "class_balance": 0.5}), resume=True, progress=False)
     assert read_checkpoint(tmp_path / "run" / "checkpoint.pt")["metadata"]["epochs"] == 5
+    rows = [json.loads(line) for line in (tmp_path / "run" / "log.jsonl").read_text().splitlines()]
+    balanced = [r for r in rows if r["kind"] == "class_weights"]
+    assert len(balanced) == 1 and balanced[0]["step"] > 0 and len(balanced[0]["weights"]) == 28
+
+
+def test_class_weights_favour_rare_classes_within_the_cap():
+    counts = np.array([10**6, 400, 100, 25, 1, 0, 10**5], np.int64)  # background, five classes, one absent
+    w = class_weights(counts, power=0.5)
+    assert w[0] == 1.0 and w[5] == 1.0  # background and the absent class untouched
+    assert w[3] == pytest.approx(2.0) and w[2] == pytest.approx(1.0)  # median 100: (100/25)^0.5
+    assert w[4] == pytest.approx(3.0) and w[6] == pytest.approx(1 / 3)  # capped both ways
+    assert (class_weights(counts, power=0.0) == 1).all()
+    with pytest.raises(SmartxError, match="--class-balance"):
+        TrainConfig(class_balance=2.0)
+
+
+def test_class_weights_scale_each_pixels_semantic_loss():
+    from smartx.segmentation.train import losses
+
+    torch.manual_seed(0)
+    semantic = torch.tensor([[[0, 1], [2, 255]]])
+    batch = {"semantic": semantic, "weight": torch.tensor([[[1.0, 1.0], [1.0, 0.0]]]), "center": torch.zeros(1, 1, 2, 2), "center_weight": torch.ones(1, 1, 2, 2),
+             "offset": torch.zeros(1, 2, 2, 2), "offset_weight": torch.ones(1, 1, 2, 2)}
+    out = {"semantic": torch.randn(1, 3, 2, 2), "center": torch.zeros(1, 1, 2, 2), "offset": torch.zeros(1, 2, 2, 2)}
+    ce = torch.nn.functional.cross_entropy(out["semantic"], semantic, ignore_index=255, reduction="none")[0]
+    plain = losses(out, batch, TrainConfig())["semantic"]
+    weighted = losses(out, batch, TrainConfig(), torch.tensor([1.0, 1.0, 3.0]))["semantic"]
+    assert plain == pytest.approx(float(ce[0, 0] + ce[0, 1] + ce[1, 0]) / 3, rel=1e-5)
+    assert weighted == pytest.approx(float(ce[0, 0] + ce[0, 1] + 3 * ce[1, 0]) / 5, rel=1e-5)
 
 
 def test_output_contract_holds_for_the_lite_model(tmp_path):

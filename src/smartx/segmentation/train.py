@@ -50,6 +50,7 @@ class TrainConfig:
     depth: bool = False  # RGB-D input (lite0 only)
     init: str = "random"  # random | imagenet (lite0 only: the packaged ImageNet weights)
     depth_noise_mm: float = 0.0  # augmentation: max Gaussian noise on the height channel
+    class_balance: float = 0.0  # power of the class weights (class_weights); 0 is off
     center_weight: float = 1.0
     offset_weight: float = 1.0
     val_every: int = 1  # epochs
@@ -67,6 +68,8 @@ class TrainConfig:
             raise SmartxError(f"--lr must be positive, got {self.lr}")
         if not self.depth_noise_mm >= 0:
             raise SmartxError(f"--depth-noise-mm must be 0 or more, got {self.depth_noise_mm}")
+        if not 0 <= self.class_balance <= 1:
+            raise SmartxError(f"--class-balance must be in [0, 1], got {self.class_balance}")
         if self.depth_noise_mm and not self.depth:
             raise SmartxError("--depth-noise-mm needs --depth (the noise goes on the height channel)")
         if self.init not in ("random", "imagenet"):
@@ -88,14 +91,30 @@ def schedule(progress: float, lr: float, warmup: float) -> float:
     return lr * (0.02 + 0.98 * 0.5 * (1 + math.cos(math.pi * t)))
 
 
-def losses(out: dict[str, Any], batch: dict[str, Any], config: TrainConfig) -> dict[str, Any]:
-    """Weighted CE (semantic), focal loss (centre heatmap), L1 (offsets); in fp32 whatever autocast did."""
+def class_weights(pixel_counts: np.ndarray, power: float, cap: float = 3.0) -> np.ndarray:
+    """Median-frequency balancing (SegNet) softened by ``power`` and capped at ``cap``x either
+    way: the spoon, spatula and marker cover few pixels and are what the model misses most.
+    Index 0 (background) and classes absent from the data keep weight 1."""
+    weights = np.ones(len(pixel_counts), np.float32)
+    fg = pixel_counts[1:].astype(np.float64)
+    present = fg > 0
+    if power > 0 and present.any():
+        ratio = np.median(fg[present]) / np.where(present, fg, 1.0)
+        weights[1:] = np.where(present, np.clip(ratio**power, 1 / cap, cap), 1.0)
+    return weights
+
+
+def losses(out: dict[str, Any], batch: dict[str, Any], config: TrainConfig, semantic_weights: Any = None) -> dict[str, Any]:
+    """Weighted CE (semantic), focal loss (centre heatmap), L1 (offsets); in fp32 whatever autocast did.
+    ``semantic_weights`` (classes + 1,) scales each pixel's CE by its class (class_weights)."""
     import torch.nn.functional as F
 
     from .dataset import IGNORE
 
     ce = F.cross_entropy(out["semantic"].float(), batch["semantic"], ignore_index=IGNORE, reduction="none")
     w = batch["weight"]
+    if semantic_weights is not None:  # IGNORE pixels already weigh 0; clamp only keeps the index valid
+        w = w * semantic_weights[batch["semantic"].clamp(max=len(semantic_weights) - 1)]
     sem = (ce * w).sum() / w.sum().clamp(min=1)
     center = center_focal_loss(out["center"].float(), batch["center"], batch["center_weight"])
     ow = batch["offset_weight"]
@@ -205,6 +224,9 @@ def train(
     model = model.to(memory_format=torch.channels_last)
     opt = torch.optim.AdamW(model.parameters(), lr=config.lr, weight_decay=config.weight_decay)
     use_bf16 = device.type == "cuda" or _native_bf16()
+    semantic_weights = None
+    if config.class_balance:
+        semantic_weights = torch.from_numpy(class_weights(train_set.class_pixel_counts(), config.class_balance)).to(device)
 
     state = {"epoch": 0, "step": 0, "batch": 0, "elapsed": 0.0, "best_ap50": -1.0}  # batch: done in this epoch
     if resume:
@@ -265,6 +287,8 @@ def train(
         finally:
             model.train()
 
+    if semantic_weights is not None:  # the log says which loss each step ran under
+        log({"kind": "class_weights", "step": state["step"], "power": config.class_balance, "weights": [round(float(v), 3) for v in semantic_weights]})
     bar = None
     if progress:
         from .dataset import _progress
@@ -291,7 +315,7 @@ def train(
                 x = normalise(batch["image"], batch.get("height")).contiguous(memory_format=torch.channels_last)
                 with torch.autocast(device.type, dtype=torch.bfloat16, enabled=use_bf16):
                     outputs = model(x)
-                parts = losses(outputs, batch, config)
+                parts = losses(outputs, batch, config, semantic_weights)
                 opt.zero_grad(set_to_none=True)
                 parts["loss"].backward()
                 torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
