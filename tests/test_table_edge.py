@@ -50,6 +50,40 @@ def test_the_snowplough_front_closes_gaps_it_reaches_and_stops_at_the_others():
     assert predicted_front(0.29, occupied) == pytest.approx(0.32)  # and then the one further on
 
 
+def test_what_the_gripper_sets_moving_slides_on_and_reaches_further():
+    occupied = np.array([[0.05, 0.01], [0.20, 0.03]])  # 1 cm of object 5 cm ahead, another 2 cm at 20 cm
+    assert predicted_front(0.1, occupied) == pytest.approx(0.11)  # the far one out of reach
+    assert predicted_front(0.1, occupied, slide=0.05) == pytest.approx(0.16)
+    assert predicted_front(0.15, occupied, slide=0.05) == pytest.approx(0.23)  # carried into the far one
+    assert predicted_front(0.04, occupied, slide=0.05) == 0.0  # the gripper itself must touch something
+
+
+def test_ground_no_view_saw_counts_as_occupied():
+    # An object 6 cm long whose far end no view saw, 14 cm from the +y edge: its unseen end
+    # may reach the edge, so a push that reaches it stops short (Table I hard 8's cracker box).
+    hm = box_map((-0.03, 0.30, 0.03, 0.36))
+    seen = np.ones(GRID.shape, bool)
+    seen[: _cell(0.0, 0.36)[0], :] = False  # nothing beyond y = 0.36 was seen
+    push = Push((0.0, 0.20), math.pi / 2, 0.1)
+    assert edge_safe_push(push, hm, GRID, WS).push is push
+    check = edge_safe_push(push, hm, GRID, WS, seen=seen)
+    assert check.push is None or check.push.distance < 0.1
+    # far from what nobody saw it changes nothing
+    assert edge_safe_push(Push((0.0, -0.2), -math.pi / 2, 0.1), hm, GRID, WS, seen=seen).push.distance == 0.1
+
+
+def test_coverage_fills_the_gaps_between_pixels_not_the_table_beyond_the_views():
+    from smartx.camera import height_and_coverage, height_map
+    from smartx.segmentation.dataset import synthetic_observation
+
+    obs = synthetic_observation(np.random.default_rng(0), objects=3, cameras=1)
+    hm, seen = height_and_coverage(obs.views, GRID)
+    assert seen.shape == GRID.shape and 0.05 < seen.mean() < 0.95
+    r, c, _ = GRID.cells(np.array([[0.0, 0.0], [0.74, 0.49]]))
+    assert seen[r[0], c[0]] and not seen[r[1], c[1]]  # under the camera; the table's far corner
+    assert np.array_equal(hm, height_map(obs.views, GRID))
+
+
 def test_a_push_in_the_open_or_away_from_the_edge_is_left_as_it_is():
     hm = box_map((-0.05, -0.05, 0.05, 0.05))
     for push in (Push((-0.1, 0.0), 0.0, 0.1), Push((0.0, 0.35), -math.pi / 2, 0.2)):

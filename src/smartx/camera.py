@@ -166,13 +166,32 @@ class TopDownGrid:
 def height_map(views: tuple[View, ...] | list[View], grid: TopDownGrid = TopDownGrid(), points: list[np.ndarray] | None = None) -> np.ndarray:
     """Highest observed surface per cell (metres above the table), 0 where unseen
     (``points``: the views' ``view_points``, if the caller has them already)."""
+    return _scatter(views, grid, points)[0]
+
+
+def height_and_coverage(
+    views: tuple[View, ...] | list[View], grid: TopDownGrid = TopDownGrid(), points: list[np.ndarray] | None = None, fill: int = 2
+) -> tuple[np.ndarray, np.ndarray]:
+    """``height_map`` and the cells some view saw: a cell counts as seen when a pixel's
+    point landed within ``fill`` cells of it, which closes the gaps between a far view's
+    pixels (about 5 mm apart at the table's edge) but not the shadow behind an object."""
+    from scipy.ndimage import maximum_filter
+
+    hm, hit = _scatter(views, grid, points)
+    return hm, maximum_filter(hit, size=2 * fill + 1, mode="constant", cval=False)
+
+
+def _scatter(views, grid: TopDownGrid, points) -> tuple[np.ndarray, np.ndarray]:
     rows, cols = grid.shape
     hm = np.zeros(rows * cols, dtype=np.float32)
+    hit = np.zeros(rows * cols, dtype=bool)
     for k, view in enumerate(views):
         pts = (view_points(view) if points is None else points[k]).reshape(-1, 3)
         row, col, inside = grid.cells(pts[:, :2])
         z = pts[:, 2]
         keep = inside & np.isfinite(z)
+        flat = row[keep] * cols + col[keep]
         # ufunc.at on one flat index takes numpy's fast path: 6x a (row, col) pair
-        np.maximum.at(hm, row[keep] * cols + col[keep], np.clip(z[keep], 0, None).astype(np.float32))
-    return hm.reshape(rows, cols)
+        np.maximum.at(hm, flat, np.clip(z[keep], 0, None).astype(np.float32))
+        hit[flat] = True
+    return hm.reshape(rows, cols), hit.reshape(rows, cols)

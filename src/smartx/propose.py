@@ -16,7 +16,7 @@ from typing import Any, Callable
 
 import numpy as np
 
-from .camera import TopDownGrid, height_map, view_points
+from .camera import TopDownGrid, height_and_coverage, height_map, view_points
 from .pushing import edge_safe_push
 from .scene import Observation, Push, Workspace
 from .timer import Timer
@@ -103,7 +103,7 @@ def choose_push(
 
     timer = timer or Timer()
     blocked = np.zeros(p.grid.shape, bool)
-    edge_map = None  # every view's height map: the overhead alone misses the table's edges
+    edge_map = seen = None  # every view's height map: the overhead alone misses the table's edges
     failures: list[tuple[Push, str]] = []
     decision = None
     for _ in range(tries):
@@ -126,8 +126,8 @@ def choose_push(
         if decision.push is None:
             break
         if edge_map is None:
-            edge_map = height_map(p.observation.views, p.grid, list(p.points))
-        edge = edge_safe_push(decision.push, edge_map, p.grid, p.workspace)
+            edge_map, seen = height_and_coverage(p.observation.views, p.grid, list(p.points))
+        edge = edge_safe_push(decision.push, edge_map, p.grid, p.workspace, seen=seen)
         if edge.push is not None and edge.push is not decision.push:
             decision = replace(decision, push=edge.push, reason=f"{decision.reason}; {edge.reason}")
         failure = edge.reason if edge.push is None else None

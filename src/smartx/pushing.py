@@ -86,12 +86,16 @@ class EdgeRule:
     corridor: float = 0.06  # m: width of the strip ahead of the push whose occupied cells count
     occupied_height: float = 0.01  # m: cells higher than this hold objects (the baselines' rule)
     min_distance: float = 0.02  # m: a push shortened below this is refused
+    # m what the gripper sets moving may travel beyond it: boxes slide on, cans and balls
+    # roll (a cracker box 10 cm beyond a 10 cm push's chain went over in Table I hard 8)
+    slide: float = 0.05
 
 
-def push_front(push: Push, height_map: np.ndarray, grid: "TopDownGrid", rule: EdgeRule, reach: float) -> np.ndarray:
+def push_front(push: Push, height_map: np.ndarray, grid: "TopDownGrid", rule: EdgeRule, reach: float, seen: np.ndarray | None = None) -> np.ndarray:
     """The occupied stations of the corridor ahead of the push, every grid cell up to
     ``reach`` from its start: an (n, 2) array of (station, occupied length from the
-    start up to it), both in metres along the push."""
+    start up to it), both in metres along the push. With ``seen`` (cells some view
+    observed), a cell no view saw counts as occupied: an object may lie there."""
     res = grid.resolution
     n = max(1, int(reach / res))
     s = (np.arange(n) + 0.5) * res
@@ -104,23 +108,26 @@ def push_front(push: Push, height_map: np.ndarray, grid: "TopDownGrid", rule: Ed
     rows, cols, inside = grid.cells(np.stack([px.ravel(), py.ravel()], axis=1))
     high = np.zeros(rows.shape, bool)
     high[inside] = height_map[rows[inside], cols[inside]] > rule.occupied_height
+    if seen is not None:
+        high[inside] |= ~seen[rows[inside], cols[inside]]
     occupied = high.reshape(n, -1).any(axis=1)
     cumulative = np.cumsum(occupied) * res
     return np.stack([s[occupied], cumulative[occupied]], axis=1)
 
 
-def predicted_front(distance: float, occupied: np.ndarray) -> float:
+def predicted_front(distance: float, occupied: np.ndarray, slide: float = 0.0) -> float:
     """Where the farthest pushed object ends up after a push of ``distance``, in the push's
     1-D snowplough picture: the gripper gathers what it meets into a solid block in front
-    of it and that block pushes what it reaches; nothing slides aside. The block's front
-    is ``distance`` plus the occupied length up to the farthest object it reaches; 0
-    when it reaches none (the gripper alone drops nothing off the table).
+    of it and that block, carried ``slide`` beyond the gripper, pushes what it reaches;
+    nothing moves aside. The block's front is ``distance + slide`` plus the occupied
+    length up to the farthest object it reaches; 0 when the gripper reaches none (alone
+    it drops nothing off the table).
     ``occupied``: rows of (station, occupied length from the start up to it)."""
     front, reached = distance, False
     for station, length in occupied:
         if station > front:  # a gap the block does not close: nothing beyond moves
             break
-        front, reached = max(front, distance + length), True
+        front, reached = max(front, distance + slide + length), True
     return front if reached else 0.0
 
 
@@ -141,23 +148,26 @@ class EdgeCheck:
     reason: str  # "" when the push was left as it was
 
 
-def edge_safe_push(push: Push, height_map: np.ndarray, grid: "TopDownGrid", workspace: Workspace, rule: EdgeRule = EdgeRule()) -> EdgeCheck:
+def edge_safe_push(
+    push: Push, height_map: np.ndarray, grid: "TopDownGrid", workspace: Workspace, rule: EdgeRule = EdgeRule(), seen: np.ndarray | None = None
+) -> EdgeCheck:
     """``push`` as far as it can go without driving what lies ahead of it over the edge:
     unchanged, shortened, or refused when less than ``rule.min_distance`` would be left.
-    The same for every strategy; reads the observed height map and the workspace only."""
+    The same for every strategy; reads the observed height map, the cells the views saw
+    (``seen``: ground nobody saw may hold the end of an object) and the workspace only."""
     limit = edge_distance(push.start, push.direction, workspace) - rule.margin
-    occupied = push_front(push, height_map, grid, rule, max(0.0, limit) + push.distance)
-    if predicted_front(push.distance, occupied) <= limit:
+    occupied = push_front(push, height_map, grid, rule, max(0.0, limit) + push.distance, seen)
+    if predicted_front(push.distance, occupied, rule.slide) <= limit:
         return EdgeCheck(push, "")
     # The front grows with the distance: the longest safe push on a grid-cell ladder.
     step = grid.resolution
     best = 0.0
     d = step
-    while d < push.distance and predicted_front(d, occupied) <= limit:
+    while d < push.distance and predicted_front(d, occupied, rule.slide) <= limit:
         best = d
         d += step
     if best < rule.min_distance:
-        return EdgeCheck(None, f"would push objects over the table's edge (predicted front {predicted_front(push.distance, occupied):.3f} m ahead, edge {limit + rule.margin:.3f} m)")
+        return EdgeCheck(None, f"would push objects over the table's edge (predicted front {predicted_front(push.distance, occupied, rule.slide):.3f} m ahead, edge {limit + rule.margin:.3f} m)")
     return EdgeCheck(replace(push, distance=round(best, 4)), f"shortened from {push.distance:.3f} m to {best:.3f} m: objects ahead near the table's edge")
 
 
