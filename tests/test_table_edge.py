@@ -115,6 +115,18 @@ def test_a_push_with_nothing_safe_left_is_refused_and_the_rule_reads_the_workspa
     assert edge_safe_push(push, hm, GRID, Workspace(0.5, 0.5)).push.distance <= 0.05  # stops short of the object
 
 
+def test_a_pile_pushed_along_a_near_edge_may_turn_over_it():
+    # Objects 13 cm from the +y edge, pushed along it (-x, Table I's edge/ch 2 mustard bottle):
+    # straight on the edge is 0.6 m away, turned 45 degrees towards +y it is 0.18 m.
+    hm = box_map((-0.2, 0.30, -0.01, 0.37))
+    push = Push((0.0, 0.34), math.pi, 0.1)
+    assert edge_safe_push(push, hm, GRID, WS, EdgeRule(spread=0.0)).push is push
+    check = edge_safe_push(push, hm, GRID, WS)
+    assert check.push is None and "within 45 degrees" in check.reason
+    # the same pile in the middle of the table is pushed as asked
+    assert edge_safe_push(Push((0.0, 0.04), math.pi, 0.1), box_map((-0.2, 0.0, -0.01, 0.07)), GRID, WS).push.distance == 0.1
+
+
 def test_objects_beside_the_corridor_do_not_count():
     hm = box_map((-0.03, 0.36, 0.03, 0.45))
     push = Push((0.1, 0.30), math.pi / 2, 0.19)  # 7 cm to the side of the object

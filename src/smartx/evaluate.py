@@ -19,6 +19,7 @@ from typing import Any, Callable, Iterable
 
 from . import __version__
 from .episode import EpisodeConfig, episode_seed
+from .host import host
 from .errors import SmartxError
 from .results import SweepLock, append_record, heal_tail, of_config, read_records
 
@@ -79,12 +80,13 @@ def setting_label(threshold: float | None, cameras: int, budget: int | None = No
 
 def config_fingerprint(config: EpisodeConfig, object_set: str, model_sha: str | None) -> str:
     """What must agree for records to share a table: all but strategy and its setting
-    (the base seed too: two seeds' episodes of one scene are not one sample)."""
+    (the base seed too: two seeds' episodes of one scene are not one sample), and the
+    kind of machine (``host``: a sweep resumed on another kind would mix its numbers)."""
     d = config.to_dict()
     for k in ("strategy", "threshold", "budget", "pictures", "model", "fusion"):
         d.pop(k)
     d["rig"].pop("cameras")
-    d.update(object_set=object_set, model_sha=model_sha, smartx_version=__version__)
+    d.update(object_set=object_set, model_sha=model_sha, smartx_version=__version__, host=host())
     return _digest(d)
 
 
@@ -171,6 +173,7 @@ def run_job(job: Job) -> dict[str, Any]:
         "segmenter": episode["segmenter"],
         "model_sha256": file_sha(episode["segmenter"].get("checkpoint")),
         "smartx_version": __version__,
+        "host": host(),
     }
 
 
@@ -426,12 +429,12 @@ def run_sweep(
         others = sum(r.get("fingerprint") != fingerprint for r in records)
         if others and not allow_mixed:
             raise SmartxError(
-                f"{results} holds {others} records of another config (another seed, step cap, segmenter, backend... or an older smartx); "
+                f"{results} holds {others} records of another config (another seed, step cap, segmenter, backend, kind of machine... or an older smartx); "
                 "use another --out, or --allow-mixed to add this config's records beside them (a report covers one config)"
             )
         if heal_tail(results):  # a writer killed mid-line: the next record must not join its fragment
             records = read_records(results)
-        meta = {"fingerprint": fingerprint, "config": base.to_dict(), "plan": asdict(plan), "object_set": cat.object_set, "model": model, "smartx_version": __version__}
+        meta = {"fingerprint": fingerprint, "config": base.to_dict(), "plan": asdict(plan), "object_set": cat.object_set, "model": model, "smartx_version": __version__, "host": host()}
         write_atomic(out / "sweep.json", json.dumps(meta, indent=1, default=str) + "\n")
 
         done = {r["key"] for r in records if r["status"] == "ok"}  # failed ones run again

@@ -89,6 +89,9 @@ class EdgeRule:
     # m what the gripper sets moving may travel beyond it: boxes slide on, cans and balls
     # roll (a cracker box 10 cm beyond a 10 cm push's chain went over in Table I hard 8)
     slide: float = 0.05
+    # degrees: what is pushed may be turned this far to either side of the push (a tilted
+    # contact, a body pivoting on another); a pile pushed along an edge went over it
+    spread: float = 45.0
 
 
 def push_front(push: Push, height_map: np.ndarray, grid: "TopDownGrid", rule: EdgeRule, reach: float, seen: np.ndarray | None = None) -> np.ndarray:
@@ -142,6 +145,16 @@ def edge_distance(start: tuple[float, float], direction: tuple[float, float], wo
     return max(0.0, t)
 
 
+def _fan(direction: tuple[float, float], spread_deg: float) -> tuple[tuple[float, float], ...]:
+    """The push's direction and the two turned ``spread_deg`` to either side of it."""
+    dx, dy = direction
+    out = [(dx, dy)]
+    if spread_deg > 0:
+        c, s = math.cos(math.radians(spread_deg)), math.sin(math.radians(spread_deg))
+        out += [(c * dx - s * dy, s * dx + c * dy), (c * dx + s * dy, -s * dx + c * dy)]
+    return tuple(out)
+
+
 @dataclass(frozen=True)
 class EdgeCheck:
     push: Push | None  # the push to execute (perhaps shortened), None: refused
@@ -151,11 +164,11 @@ class EdgeCheck:
 def edge_safe_push(
     push: Push, height_map: np.ndarray, grid: "TopDownGrid", workspace: Workspace, rule: EdgeRule = EdgeRule(), seen: np.ndarray | None = None
 ) -> EdgeCheck:
-    """``push`` as far as it can go without driving what lies ahead of it over the edge:
-    unchanged, shortened, or refused when less than ``rule.min_distance`` would be left.
+    """``push`` as far as it can go without driving what lies ahead of it over the edge,
+    straight on or turned up to ``rule.spread`` to either side: unchanged, shortened, or refused when less than ``rule.min_distance`` would be left.
     The same for every strategy; reads the observed height map, the cells the views saw
     (``seen``: ground nobody saw may hold the end of an object) and the workspace only."""
-    limit = edge_distance(push.start, push.direction, workspace) - rule.margin
+    limit = min(edge_distance(push.start, d, workspace) for d in _fan(push.direction, rule.spread)) - rule.margin
     occupied = push_front(push, height_map, grid, rule, max(0.0, limit) + push.distance, seen)
     if predicted_front(push.distance, occupied, rule.slide) <= limit:
         return EdgeCheck(push, "")
@@ -167,7 +180,7 @@ def edge_safe_push(
         best = d
         d += step
     if best < rule.min_distance:
-        return EdgeCheck(None, f"would push objects over the table's edge (predicted front {predicted_front(push.distance, occupied, rule.slide):.3f} m ahead, edge {limit + rule.margin:.3f} m)")
+        return EdgeCheck(None, f"would push objects over the table's edge (predicted front {predicted_front(push.distance, occupied, rule.slide):.3f} m ahead, edge {limit + rule.margin:.3f} m within {rule.spread:.0f} degrees of the push)")
     return EdgeCheck(replace(push, distance=round(best, 4)), f"shortened from {push.distance:.3f} m to {best:.3f} m: objects ahead near the table's edge")
 
 

@@ -123,6 +123,9 @@ def eval_seg_cmd(
     else:
         seg = factory(checkpoint=model, device=device, threads=threads, input_size=_size(input_size) if input_size else None)
     res = evaluate_segmenter(seg, data, max_images=max_images, progress=not json_out, depth_noise_mm=depth_noise_mm, noise_seed=seed)
+    from ..host import host
+
+    res["host"] = host()  # the same views give other detections in bf16 and fp32
     if json_out:
         typer.echo(json.dumps(res, sort_keys=True))
         return

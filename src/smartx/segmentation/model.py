@@ -506,11 +506,9 @@ def view_height(view) -> np.ndarray:
 
 
 def _cpu_has_bf16() -> bool:
-    try:
-        flags = Path("/proc/cpuinfo").read_text()
-    except OSError:
-        return False
-    return "avx512_bf16" in flags or "amx_bf16" in flags
+    from ..host import bf16
+
+    return bf16()
 
 
 def default_checkpoint() -> Path:

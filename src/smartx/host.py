@@ -1,0 +1,57 @@
+"""The machine a number was measured on.
+
+Piles, renders and episodes are reproducible for a seed on one kind of machine. Across
+kinds they need not be: the segmenter runs in bf16 where the CPU has native bf16
+(AVX512-BF16 or AMX) and in fp32 elsewhere, which moves a detection here and there and,
+through the pushes that follow, whole episodes. Records and benchmarks carry ``host()``
+so numbers from two kinds of machine are never mixed in one table unnoticed.
+``SMARTX_BF16=1`` (or ``0``) forces the choice: a CPU without native bf16 then emulates
+it, slowly, and gives a bf16 machine's numbers.
+"""
+
+from __future__ import annotations
+
+import functools
+import os
+import platform
+from pathlib import Path
+
+from .errors import SmartxError
+
+
+@functools.cache
+def cpu_flags() -> frozenset[str]:
+    try:
+        text = Path("/proc/cpuinfo").read_text()
+    except OSError:
+        return frozenset()
+    for line in text.splitlines():
+        if line.startswith("flags"):
+            return frozenset(line.split(":", 1)[1].split())
+    return frozenset()
+
+
+def bf16() -> bool:
+    """Whether the segmenter computes in bf16 on the CPU."""
+    forced = os.environ.get("SMARTX_BF16", "").strip()
+    if forced:
+        if forced not in ("0", "1"):
+            raise SmartxError(f"SMARTX_BF16 must be 0 or 1, got {forced!r}")
+        return forced == "1"
+    return bool({"avx512_bf16", "amx_bf16"} & cpu_flags())
+
+
+@functools.cache
+def cpu_name() -> str:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def host() -> dict[str, object]:
+    """What identifies the kind of machine: architecture, CPU model, the segmenter's precision."""
+    return {"machine": platform.machine(), "cpu": cpu_name(), "bf16": bf16()}

@@ -1,0 +1,30 @@
+"""The kind of machine travels with every number: records, sweep fingerprints, benchmarks."""
+
+from __future__ import annotations
+
+import pytest
+
+from smartx import evaluate, host
+from smartx.episode import EpisodeConfig
+from smartx.errors import SmartxError
+
+
+def test_smartx_bf16_forces_the_segmenter_precision(monkeypatch):
+    monkeypatch.setenv("SMARTX_BF16", "1")
+    assert host.bf16() is True and host.host()["bf16"] is True
+    monkeypatch.setenv("SMARTX_BF16", "0")
+    assert host.bf16() is False
+    from smartx.segmentation.model import _cpu_has_bf16
+
+    assert _cpu_has_bf16() is False  # the segmenter asks the same place
+    monkeypatch.setenv("SMARTX_BF16", "yes")
+    with pytest.raises(SmartxError, match="SMARTX_BF16 must be 0 or 1"):
+        host.bf16()
+
+
+def test_a_sweep_on_another_kind_of_machine_has_another_fingerprint(monkeypatch):
+    config = EpisodeConfig()
+    here = evaluate.config_fingerprint(config, "ycb", "abc")
+    assert evaluate.config_fingerprint(config, "ycb", "abc") == here
+    monkeypatch.setattr(evaluate, "host", lambda: {"machine": "x86_64", "cpu": "Another CPU", "bf16": not host.bf16()})
+    assert evaluate.config_fingerprint(config, "ycb", "abc") != here
