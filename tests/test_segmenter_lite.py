@@ -110,7 +110,12 @@ def test_pointwise_kernels_give_the_same_outputs(dtype):
         with torch.autocast("cpu", dtype=torch.bfloat16, enabled=dtype == torch.bfloat16):
             before = model(x)
         fast = pointwise_kernels(model, dtype)
-        after = fast(x.to(dtype))
+        try:
+            after = fast(x.to(dtype))
+        except RuntimeError as e:  # UNetSegmenter falls back to the plain network there
+            if dtype == torch.bfloat16 and "bf16 path needs" in str(e):
+                pytest.skip(f"this CPU's oneDNN has no bf16 pointwise convolution ({e})")
+            raise
     assert sum(isinstance(m, PointwiseConv) for m in fast.modules()) == sum(isinstance(m, torch.nn.Conv2d) for m in build_model(LITE).modules())
     assert not any(isinstance(m, (torch.nn.ReLU, torch.nn.ReLU6)) for m in fast.modules())
     for k in before:

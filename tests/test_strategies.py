@@ -257,11 +257,12 @@ def test_counts_settled_stop_rule_stops_where_its_replay_says():
         c = replace(ctx(u, h, step=k, previous=[push] * k), recognition=_Counts(looks[k]), previous_counts=tuple(looks[:k]))
         return SmartExplorer(cfg).decide(c)
 
-    rule = StrategyConfig(stop_changes=2)  # fewer than 2 objects changed over the last 2 pushes
+    rule = StrategyConfig(stop_changes=2, stop_window=2)  # fewer than 2 objects changed over the last 2 pushes
     assert [at(k, rule).stop for k in range(4)] == [False, False, False, True]
     assert "counts settled: 1 objects changed over the last 2 pushes" in at(3, rule).reason
     assert not at(3, StrategyConfig(stop_changes=0)).stop  # 0: off
-    assert StrategyConfig().stop_changes == 5 and at(3, StrategyConfig()).stop  # the default: fewer than 5
-    assert not at(3, StrategyConfig(stop_changes=2, budget=8)).stop  # a fixed budget ignores it
+    assert (StrategyConfig().stop_changes, StrategyConfig().stop_window) == (7, 3)  # the default: fewer than 7 over 3
+    assert at(3, StrategyConfig()).stop and not at(2, StrategyConfig()).stop  # 3 changed over pushes 1-3; no window yet at 2
+    assert not at(3, StrategyConfig(stop_changes=2, stop_window=2, budget=8)).stop  # a fixed budget ignores it
     with pytest.raises(SmartxError, match="stop_changes"):
         StrategyConfig(stop_changes=-1)

@@ -26,7 +26,7 @@ class EpisodeConfig:
     threshold: float = 0.8  # on the window-mean uncertainty scale of uncertainty.py
     max_steps: int = 20
     budget: int | None = None  # fixed number of pushes (random baselines)
-    stop_changes: int = StrategyConfig.stop_changes  # stop once fewer objects than this changed over the last 2 pushes (0: off)
+    stop_changes: int = StrategyConfig.stop_changes  # stop once fewer objects than this changed over the last StrategyConfig.stop_window pushes (0: off)
     segmenter: str = "auto"  # auto: the shipped model with YCB objects, the oracle with proxies
     model: str | None = None  # checkpoint for the unet segmenter; None = the shipped one
     seed: int = 0

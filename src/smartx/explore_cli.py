@@ -8,6 +8,7 @@ from typing import Annotated, Optional
 import typer
 
 from .errors import SmartxError
+from .strategies.base import StrategyConfig
 from .options import Backend, Cameras, ImageSize, Objects, Renderer, Robot, RobotRoot, Tilt, YcbRoot, backend_config, rig_config
 
 Strategy = Annotated[str, typer.Option(help="Push strategy (entry point group smartx.strategies): smart, smart-paper, none, random, sce-random; or a gym policy, policy:MODULE:FUNCTION.")]
@@ -22,7 +23,7 @@ MergeH = Annotated[
 Fusion = Annotated[str, typer.Option(help="How partitions become objects: v2 (geometry first, then a class vote; the default) or paper (eq. 1: same class and Chamfer < h).")]
 StopChanges = Annotated[
     Optional[int],
-    typer.Option(help="Stop once fewer than this many objects changed in the recognised counts over the last 2 pushes (0: off; default: EpisodeConfig's)."),
+    typer.Option(help=f"Stop once fewer than this many objects changed in the recognised counts over the last {StrategyConfig.stop_window} pushes (0: off; default: {StrategyConfig.stop_changes})."),
 ]
 
 
