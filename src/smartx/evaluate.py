@@ -19,8 +19,8 @@ from typing import Any, Callable, Iterable
 
 from . import __version__
 from .episode import EpisodeConfig, episode_seed
-from .host import host
 from .errors import SmartxError
+from .host import host
 from .results import SweepLock, append_record, heal_tail, of_config, read_records
 
 BUDGETED = ("random", "sce-random")

@@ -8,8 +8,8 @@ from typing import Annotated, Optional
 import typer
 
 from .errors import SmartxError
-from .strategies.base import StrategyConfig
 from .options import Backend, Cameras, ImageSize, Objects, Renderer, Robot, RobotRoot, Tilt, YcbRoot, backend_config, rig_config
+from .strategies.base import StrategyConfig
 
 Strategy = Annotated[str, typer.Option(help="Push strategy (entry point group smartx.strategies): smart, smart-paper, none, random, sce-random; or a gym policy, policy:MODULE:FUNCTION.")]
 Threshold = Annotated[float, typer.Option(help="Stop when the maximum recognition uncertainty falls below this (0: only --max-steps stops).")]

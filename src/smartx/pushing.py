@@ -165,9 +165,10 @@ def edge_safe_push(
     push: Push, height_map: np.ndarray, grid: "TopDownGrid", workspace: Workspace, rule: EdgeRule = EdgeRule(), seen: np.ndarray | None = None
 ) -> EdgeCheck:
     """``push`` as far as it can go without driving what lies ahead of it over the edge,
-    straight on or turned up to ``rule.spread`` to either side: unchanged, shortened, or refused when less than ``rule.min_distance`` would be left.
-    The same for every strategy; reads the observed height map, the cells the views saw
-    (``seen``: ground nobody saw may hold the end of an object) and the workspace only."""
+    straight on or turned up to ``rule.spread`` to either side: unchanged, shortened, or
+    refused when less than ``rule.min_distance`` would be left. The same for every
+    strategy; reads the observed height map, the cells the views saw (``seen``: ground
+    nobody saw may hold the end of an object) and the workspace only."""
     limit = min(edge_distance(push.start, d, workspace) for d in _fan(push.direction, rule.spread)) - rule.margin
     occupied = push_front(push, height_map, grid, rule, max(0.0, limit) + push.distance, seen)
     if predicted_front(push.distance, occupied, rule.slide) <= limit:
