@@ -100,3 +100,20 @@ def test_ray_executor_gives_the_same_records_as_local(tmp_path):
         ray.shutdown()
     strip = lambda recs: sorted((r["key"], r["tp"], r["fp"], r["fn"], r["motions"], r["seed"]) for r in recs)
     assert strip(local) == strip(remote)
+
+
+def test_records_name_the_machine_and_another_machine_does_not_resume_into_them(tmp_path, monkeypatch):
+    import json
+
+    from smartx import evaluate
+    from smartx.errors import SmartxError
+    from smartx.host import host
+
+    scenes = _scenes(tmp_path / "scenes")
+    plan = SweepPlan(strategies=("none",))
+    records = run_sweep(scenes, tmp_path / "out", plan, BASE, None, objects="proxy")
+    assert all(r["host"] == host() for r in records)
+    assert json.loads((tmp_path / "out" / "sweep.json").read_text())["host"] == host()
+    monkeypatch.setattr(evaluate, "host", lambda: {**host(), "cpu": "another CPU"})
+    with pytest.raises(SmartxError, match="kind of machine"):
+        run_sweep(scenes, tmp_path / "out", plan, BASE, None, objects="proxy")
