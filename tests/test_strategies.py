@@ -266,3 +266,11 @@ def test_counts_settled_stop_rule_stops_where_its_replay_says():
     assert not at(3, StrategyConfig(stop_changes=2, stop_window=2, budget=8)).stop  # a fixed budget ignores it
     with pytest.raises(SmartxError, match="stop_changes"):
         StrategyConfig(stop_changes=-1)
+
+
+def test_the_stop_changes_help_states_the_defaults():
+    # explore_cli writes StrategyConfig's numbers out (importing it would slow `smartx --help`)
+    from smartx.explore_cli import StopChanges
+
+    text = StopChanges.__metadata__[0].help
+    assert f"over the last {StrategyConfig.stop_window} pushes" in text and f"default: {StrategyConfig.stop_changes})" in text

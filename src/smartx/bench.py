@@ -150,10 +150,9 @@ def _fmt(value: float, unit: str) -> str:
 def print_table(rows: list[BenchRow], console) -> None:
     from rich.table import Table
 
-    from .host import host
+    from .host import describe, host
 
-    machine = host()
-    table = Table(title=f"smartx bench (medians, seconds) on {machine['cpu']}, {'bf16' if machine['bf16'] else 'fp32'} segmenter")
+    table = Table(title=f"smartx bench (medians, seconds) on {describe(host())}")
     for col in ("what", "backend", "median", "target", "", "runs"):
         table.add_column(col)
     for r in rows:

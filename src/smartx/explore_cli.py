@@ -9,7 +9,6 @@ import typer
 
 from .errors import SmartxError
 from .options import Backend, Cameras, ImageSize, Objects, Renderer, Robot, RobotRoot, Tilt, YcbRoot, backend_config, rig_config
-from .strategies.base import StrategyConfig
 
 Strategy = Annotated[str, typer.Option(help="Push strategy (entry point group smartx.strategies): smart, smart-paper, none, random, sce-random; or a gym policy, policy:MODULE:FUNCTION.")]
 Threshold = Annotated[float, typer.Option(help="Stop when the maximum recognition uncertainty falls below this (0: only --max-steps stops).")]
@@ -23,7 +22,8 @@ MergeH = Annotated[
 Fusion = Annotated[str, typer.Option(help="How partitions become objects: v2 (geometry first, then a class vote; the default) or paper (eq. 1: same class and Chamfer < h).")]
 StopChanges = Annotated[
     Optional[int],
-    typer.Option(help=f"Stop once fewer than this many objects changed in the recognised counts over the last {StrategyConfig.stop_window} pushes (0: off; default: {StrategyConfig.stop_changes})."),
+    # the numbers are StrategyConfig's (stop_window, stop_changes), written out: importing it costs `smartx --help` 0.18 s
+    typer.Option(help="Stop once fewer than this many objects changed in the recognised counts over the last 3 pushes (0: off; default: 7)."),
 ]
 
 

@@ -20,15 +20,23 @@ from .errors import SmartxError
 
 
 @functools.cache
-def cpu_flags() -> frozenset[str]:
+def _cpuinfo() -> str:
     try:
-        text = Path("/proc/cpuinfo").read_text()
+        return Path("/proc/cpuinfo").read_text()
     except OSError:
-        return frozenset()
-    for line in text.splitlines():
-        if line.startswith("flags"):
-            return frozenset(line.split(":", 1)[1].split())
-    return frozenset()
+        return ""
+
+
+def _field(name: str) -> str:
+    """The first value of ``name`` in /proc/cpuinfo ("" where there is none)."""
+    for line in _cpuinfo().splitlines():
+        if line.startswith(name):
+            return line.split(":", 1)[1].strip()
+    return ""
+
+
+def cpu_flags() -> frozenset[str]:
+    return frozenset(_field("flags").split())
 
 
 def bf16() -> bool:
@@ -41,17 +49,15 @@ def bf16() -> bool:
     return bool({"avx512_bf16", "amx_bf16"} & cpu_flags())
 
 
-@functools.cache
 def cpu_name() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or platform.machine()
+    return _field("model name") or platform.processor() or platform.machine()
 
 
 def host() -> dict[str, object]:
     """What identifies the kind of machine: architecture, CPU model, the segmenter's precision."""
     return {"machine": platform.machine(), "cpu": cpu_name(), "bf16": bf16()}
+
+
+def describe(machine: dict) -> str:
+    """One line for a ``host()`` record, this machine's or one read back from a file."""
+    return f"{machine.get('cpu', '?')}, {'bf16' if machine.get('bf16') else 'fp32'} segmenter"

@@ -240,8 +240,9 @@ def _md_table(rows: list[SummaryRow], title: str) -> list[str]:
 
 
 def summary_md(rows: list[SummaryRow], comps: list[dict], meta: dict, curves: list[AnytimePoint] = (), anytime_comps: list[dict] = (), errors: list[BreakdownRow] = ()) -> str:
-    machine = meta.get("host") or {}
-    on = f", measured on {machine.get('cpu', '?')} ({'bf16' if machine.get('bf16') else 'fp32'} segmenter)" if machine else ""
+    from .host import describe
+
+    on = f", measured on {describe(meta['host'])}" if meta.get("host") else ""
     lines = ["# smartx evaluation", "", f"config fingerprint `{meta.get('fingerprint', '?')}`, object set {meta.get('object_set', '?')}, smartx {meta.get('smartx_version', '?')}{on}", ""]
     cam_rows = [r for r in rows if "cameras=" in r.setting or (r.setting != "-" and r.strategy == "smart")]
     for level, title in (("random clutters", "Table I: random clutters (easy, normal, hard)"), ("challenging", "Table III: challenging clutters"), ("all", "All scenes")):
