@@ -75,8 +75,9 @@ def test_depth_reaches_the_network(tmp_path):
 
 
 def test_inference_fusion_gives_the_same_outputs():
-    """Folded BatchNorms, convolutions that pad themselves and in-place ReLU6 change the
-    time a forward takes, not what it computes."""
+    """Folded BatchNorms, convolutions that pad themselves (the one-sided stride-2 ones
+    with a widened kernel) and in-place ReLU6 change the time a forward takes, not what
+    it computes."""
     from smartx.segmentation.lite import fuse_lite
 
     torch.manual_seed(3)
@@ -91,8 +92,9 @@ def test_inference_fusion_gives_the_same_outputs():
         before = model(x)
         fused = fuse_lite(model)
         after = fused(x)
-    padded = [m for m in fused.modules() if type(m).__name__ == "ZeroPad2d"]
-    assert 0 < len(padded) <= 5  # only the stride-2 convolutions keep TensorFlow's one-sided padding
+    assert not [m for m in fused.modules() if type(m).__name__ == "ZeroPad2d"]
+    widened = [m for m in fused.modules() if isinstance(m, torch.nn.Conv2d) and m.kernel_size in ((4, 4), (6, 6))]
+    assert len(widened) == 5  # the stem and the four stride-2 depthwise convolutions
     for k in before:
         assert torch.allclose(before[k], after[k], atol=1e-4, rtol=1e-4), k
 
