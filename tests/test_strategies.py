@@ -12,7 +12,7 @@ from smartx.errors import SmartxError
 from smartx.scene import Observation, Push, Workspace
 from smartx.strategies import Decision, StepContext, StrategyConfig, create_strategy
 from smartx.strategies.baselines import NoPush, RandomPush, SceRandomPush
-from smartx.strategies.smart import SmartExplorer, SmartExplorerPaper, validity
+from smartx.strategies.smart import SmartExplorer, SmartExplorerMemory, SmartExplorerPaper, SmartExplorerStack, validity
 from smartx.uncertainty import UncertaintyMap
 
 GRID = TopDownGrid()
@@ -206,7 +206,8 @@ def test_sce_random_starts_at_lowest_occupied_reach_varied_by_seed():
 
 def test_no_push_and_the_registry():
     assert NoPush().decide(ctx(height=table_with_objects())).stop
-    for name, cls in [("none", NoPush), ("random", RandomPush), ("sce-random", SceRandomPush), ("smart", SmartExplorer), ("smart-paper", SmartExplorerPaper)]:
+    for name, cls in [("none", NoPush), ("random", RandomPush), ("sce-random", SceRandomPush), ("smart", SmartExplorer), ("smart-paper", SmartExplorerPaper),
+                      ("smart-stack", SmartExplorerStack), ("smart-memory", SmartExplorerMemory)]:
         s = create_strategy(name, StrategyConfig(threshold=0.4))
         assert isinstance(s, cls) and s.name == name and s.config.threshold == 0.4
     with pytest.raises(SmartxError, match="unknown strategy"):
@@ -274,3 +275,83 @@ def test_the_stop_changes_help_states_the_defaults():
 
     text = StopChanges.__metadata__[0].help
     assert f"over the last {StrategyConfig.stop_window} pushes" in text and f"default: {StrategyConfig.stop_changes})" in text
+
+
+def two_peaks():
+    """Two uncertain objects: the one at (200, 200) a little more uncertain than (400, 500)."""
+    u = np.zeros(GRID.shape, np.float32)
+    u[194:206, 194:206] = 2.0
+    u[394:406, 494:506] = 1.8
+    return u
+
+
+MEMORY = StrategyConfig(futile_drop=0.25, futile_radius_m=0.06, futile_weight=0.3)
+
+
+def test_a_push_that_left_its_target_as_uncertain_turns_smart_elsewhere():
+    smart = SmartExplorer(MEMORY)
+    first = smart.decide(ctx(two_peaks()))
+    assert first.target_cell == (200, 200)
+    # the push was made and the object there is as uncertain as before: futile
+    second = smart.decide(ctx(two_peaks(), step=1, previous=[first.push]))
+    assert second.target_cell == (400, 500) and smart.memory.futile == [(200, 200)]
+    assert "1 futile regions down-weighted" in second.reason
+    assert second.avoided == ((200, 200, 30),)  # drawn in the step picture: 6 cm at 2 mm cells
+    # the paper's rule (no memory) pushes the same object again
+    plain = SmartExplorer(StrategyConfig())
+    again = plain.decide(ctx(two_peaks(), step=1, previous=[plain.decide(ctx(two_peaks())).push]))
+    assert again.target_cell == (200, 200)
+
+
+def test_a_push_that_helped_is_not_remembered_and_other_pushes_are_not_judged():
+    smart = SmartExplorer(MEMORY)
+    first = smart.decide(ctx(two_peaks()))
+    better = two_peaks()
+    better[194:206, 194:206] = 1.2  # fell by 40 %, more than futile_drop
+    better[394:406, 494:506] = 1.0
+    assert smart.decide(ctx(better, step=1, previous=[first.push])).target_cell == (200, 200)
+    assert smart.memory.futile == []
+    # a push that is not the one smart asked for (a given push) teaches nothing
+    smart = SmartExplorer(MEMORY)
+    smart.decide(ctx(two_peaks()))
+    given = Push(start=(0.1, 0.1), angle=0.0, distance=0.1)
+    assert smart.decide(ctx(two_peaks(), step=1, previous=[given])).target_cell == (200, 200)
+    # a shortened push (the edge rule keeps start and direction) is still ours
+    smart = SmartExplorer(MEMORY)
+    first = smart.decide(ctx(two_peaks()))
+    short = replace(first.push, distance=0.04)
+    assert smart.decide(ctx(two_peaks(), step=1, previous=[short])).target_cell == (400, 500)
+
+
+def test_memory_starts_empty_in_each_episode():
+    smart = SmartExplorer(MEMORY)
+    first = smart.decide(ctx(two_peaks()))
+    smart.decide(ctx(two_peaks(), step=1, previous=[first.push]))
+    assert smart.memory.futile
+    assert smart.decide(ctx(two_peaks())).target_cell == (200, 200)  # step 0 again: a new episode
+    assert smart.memory.futile == []
+    with pytest.raises(SmartxError, match="futile"):
+        StrategyConfig(futile_drop=1.5)
+
+
+def test_stack_gain_turns_smart_towards_the_pile():
+    u = two_peaks()  # (200, 200) a little more uncertain, on the table
+    h = np.zeros(GRID.shape, np.float32)
+    h[380:420, 480:520] = 0.12  # (400, 500) on top of a pile
+    assert SmartExplorer(StrategyConfig()).decide(ctx(u, h)).target_cell == (200, 200)
+    d = SmartExplorer(StrategyConfig(stack_gain=1.0)).decide(ctx(u, h))
+    assert d.target_cell == (400, 500)
+
+
+def test_the_candidate_rules_have_names_and_the_paper_rule_has_neither():
+    u = two_peaks()
+    h = np.zeros(GRID.shape, np.float32)
+    h[380:420, 480:520] = 0.12
+    stack = create_strategy("smart-stack")
+    assert stack.config.stack_gain == 1.0 and stack.decide(ctx(u, h)).target_cell == (400, 500)
+    assert create_strategy("smart-stack", StrategyConfig(stack_gain=2.0)).config.stack_gain == 2.0  # a config's own gain wins
+    memory = create_strategy("smart-memory")
+    first = memory.decide(ctx(u))
+    assert memory.decide(ctx(u, step=1, previous=[first.push])).target_cell == (400, 500)
+    paper = create_strategy("smart-paper", StrategyConfig(stack_gain=1.0, futile_drop=0.25))
+    assert paper.config.stack_gain == 0.0 and paper.config.futile_drop == 0.0

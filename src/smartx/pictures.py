@@ -57,6 +57,8 @@ def step_picture(path: Path, obs: Observation, unc, grid: TopDownGrid, decision,
         r0, c0, r1, c1 = window
         for p in (panel2, panel3):
             cv2.rectangle(p, (int(c0), int(r0)), (int(c1), int(r1)), (80, 200, 255), 2)
+    for r, c, radius in getattr(decision, "avoided", ()):  # where smart's memory says pushing did not help
+        cv2.circle(panel2, (int(c), int(r)), int(radius), (150, 150, 150), 2)
     push = decision.push
     if push is not None:
         (r, c, _), (r2, c2, _) = grid.cells(np.array([push.start])), grid.cells(np.array([push.end]))

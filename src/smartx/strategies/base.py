@@ -48,6 +48,18 @@ class StrategyConfig:
     # 0.1 m push ends short of the region it was aimed at. False: the paper's rule.
     reach_target: bool = True
     double_within: float = 0.05  # consecutive starts closer than this push twice as far
+    # Smart's memory of pushes that did not help: after a push, when the highest
+    # gripper-window uncertainty within ``futile_radius_m`` of its target fell by less than
+    # ``futile_drop`` (a fraction), that region's informativeness is multiplied by
+    # ``futile_weight`` for the rest of the episode (0: no memory, the paper's rule).
+    futile_drop: float = 0.0
+    futile_radius_m: float = 0.06
+    futile_weight: float = 0.3
+    # Smart's pull towards piles: informativeness times 1 + stack_gain x (the highest
+    # surface under the gripper window / stack_height, at most 1). Tall is where objects
+    # lie on others and a push can uncover one (0: off, the paper's rule).
+    stack_gain: float = 0.0
+    stack_height: float = 0.1
     occupied_height: float = 0.01  # baselines: cells higher than this hold objects
     tie_tolerance: float = 0.002  # sce-random: validity within this (metres) of the best counts as a tie
     seed: int = 0  # documents the episode seed; the generator itself arrives in StepContext.rng
@@ -57,6 +69,10 @@ class StrategyConfig:
             raise SmartxError("max_steps and budget must be >= 0")
         if self.stop_changes < 0 or self.stop_window < 1:
             raise SmartxError("stop_changes must be >= 0 and stop_window >= 1")
+        if not (0.0 <= self.futile_drop <= 1.0 and 0.0 <= self.futile_weight <= 1.0 and self.futile_radius_m > 0):
+            raise SmartxError("futile_drop and futile_weight must lie in [0, 1] and futile_radius_m be positive")
+        if self.stack_gain < 0 or self.stack_height <= 0:
+            raise SmartxError("stack_gain must be >= 0 and stack_height positive")
         if self.gripper_px < 1 or self.window_m <= 0 or self.push_distance <= 0 or self.height_unit <= 0:
             raise SmartxError("gripper_px, window_m, push_distance and height_unit must be positive")
 
@@ -101,6 +117,7 @@ class Decision:
     target_cell: tuple[int, int] | None = None
     peak_uncertainty: float | None = None  # the value the stop rule compared
     scores: dict[str, float] = field(default_factory=dict)  # informativeness, validity, ... at the start
+    avoided: tuple[tuple[int, int, int], ...] = ()  # (row, col, radius) in cells: regions down-weighted (smart's memory)
 
     @property
     def stop(self) -> bool:

@@ -31,12 +31,54 @@ def push_distance(ctx: StepContext, config: StrategyConfig, start: tuple[float, 
     return config.push_distance
 
 
+class PushMemory:
+    """Where pushing did not help, in one episode (``StrategyConfig.futile_*``): the
+    target of each push smart made, judged at the next look. A region whose uncertainty
+    stays after a push is mostly an object the segmenter cannot name however it lies;
+    pushing it again changes nothing while stacks elsewhere stay unopened."""
+
+    def __init__(self, config: StrategyConfig) -> None:
+        self.config = config
+        self.asked: dict[int, tuple[object, tuple[int, int], float]] = {}  # step -> (push, target, informativeness there)
+        self.futile: list[tuple[int, int]] = []
+
+    def weights(self, ctx: StepContext, informativeness: np.ndarray) -> np.ndarray | None:
+        """Judge the push made since the last look (when it was ours), then the weight of
+        every cell: ``futile_weight`` per futile region it lies in. None: no memory."""
+        cfg = self.config
+        if cfg.futile_drop <= 0:
+            return None
+        if ctx.step == 0 and not ctx.previous_pushes:  # a new episode: nothing learnt yet
+            self.asked, self.futile = {}, []
+        radius = cfg.futile_radius_m / ctx.grid.resolution
+        rows, cols = informativeness.shape
+        r, c = np.ogrid[:rows, :cols]
+        asked = self.asked.pop(ctx.step - 1, None)
+        made = ctx.previous_pushes[-1] if ctx.previous_pushes else None
+        # ours if it started where we asked, in our direction (the edge rule may shorten it)
+        if asked is not None and made is not None and (made.start, made.angle) == (asked[0].start, asked[0].angle):
+            _, (tr, tc), before = asked
+            near = (r - tr) ** 2 + (c - tc) ** 2 <= radius * radius
+            if float(informativeness[near].max()) >= (1.0 - cfg.futile_drop) * before:
+                self.futile.append((tr, tc))
+        if not self.futile:
+            return None
+        w = np.ones((rows, cols), np.float32)
+        for tr, tc in self.futile:
+            w[(r - tr) ** 2 + (c - tc) ** 2 <= radius * radius] *= np.float32(cfg.futile_weight)
+        return w
+
+    def ask(self, step: int, push, target: tuple[int, int], informativeness: float) -> None:
+        self.asked = {step: (push, target, informativeness)}  # a retry at the same step replaces it
+
+
 class SmartExplorer:
     name = "smart"
     needs_uncertainty = True
 
     def __init__(self, config: StrategyConfig = StrategyConfig()) -> None:
         self.config = config
+        self.memory = PushMemory(config)
 
     def decide(self, ctx: StepContext) -> Decision:
         cfg = self.config
@@ -46,9 +88,17 @@ class SmartExplorer:
         g = cfg.gripper_px
         informativeness = box_mean(u, g)  # eq. 6 at every cell of the grid
         peak = float(informativeness.max()) if u.size else 0.0
+        weights = self.memory.weights(ctx, informativeness)
         stop = budget_stop(ctx, cfg, peak)
         if stop is not None:
             return Decision(None, stop, peak_uncertainty=peak)
+        raw = informativeness
+        if cfg.stack_gain > 0:
+            tall = np.minimum(-validity(ctx.height_map, g, cfg.stack_height), 1.0)
+            weights = (1.0 + np.float32(cfg.stack_gain) * tall) * (1.0 if weights is None else weights)
+        if weights is not None:  # the search square and the target follow the weighted map
+            u = u * weights
+            informativeness = box_mean(u, g)
 
         # Direction target: the gripper-size square of highest mean uncertainty.
         target = np.unravel_index(int(np.argmax(informativeness)), informativeness.shape)
@@ -85,7 +135,11 @@ class SmartExplorer:
         xy = ctx.grid.cell_centre(*start)
         distance = push_distance(ctx, cfg, xy)
         push = cell_push(ctx, start, angle, distance)
+        self.memory.ask(ctx.step, push, target, float(raw[target]))
+        if self.memory.futile:
+            note += f" ({len(self.memory.futile)} futile regions down-weighted)"
         i = float(informativeness[start])
+        radius = round(cfg.futile_radius_m / ctx.grid.resolution)
         return Decision(
             push,
             f"start I={i:.3f} V={v * cfg.height_unit:.3f} m, {how}, distance {distance:.2f} m{note}",
@@ -94,6 +148,7 @@ class SmartExplorer:
             target_cell=target,
             peak_uncertainty=peak,
             scores={"informativeness": i, "validity": v, "max_height_m": -v * cfg.height_unit, "score": i + cfg.eta * v},
+            avoided=tuple((r, c, radius) for r, c in self.memory.futile),
         )
 
     def _reach(self, ctx: StepContext, target: tuple[int, int], g: int) -> tuple[np.ndarray, tuple[int, int, int, int]]:
@@ -127,10 +182,33 @@ class SmartExplorer:
 
 
 class SmartExplorerPaper(SmartExplorer):
-    """The paper's start rule taken literally: argmax of I + eta V over the whole search
-    square, even where a constant-distance push ends short of the target."""
+    """The paper's rule taken literally: argmax of I + eta V over the whole search square,
+    even where a constant-distance push ends short of the target; no memory of futile
+    pushes, no pull towards piles."""
 
     name = "smart-paper"
 
     def __init__(self, config: StrategyConfig = StrategyConfig()) -> None:
-        super().__init__(replace(config, reach_target=False))
+        super().__init__(replace(config, reach_target=False, futile_drop=0.0, stack_gain=0.0))
+
+
+class SmartExplorerStack(SmartExplorer):
+    """Smart pulled towards piles: informativeness times 1 + gain x the surface height
+    under the gripper window (``StrategyConfig.stack_gain``; 1.0 unless the config sets
+    one). A candidate rule of issue #13, not the default: see the README's numbers."""
+
+    name = "smart-stack"
+
+    def __init__(self, config: StrategyConfig = StrategyConfig()) -> None:
+        super().__init__(replace(config, stack_gain=config.stack_gain or 1.0))
+
+
+class SmartExplorerMemory(SmartExplorer):
+    """Smart that remembers pushes which did not help (``StrategyConfig.futile_*``;
+    unless the config sets them: a region is futile when its uncertainty fell by less
+    than a quarter, and weighs 0.3 afterwards). A candidate rule, not the default."""
+
+    name = "smart-memory"
+
+    def __init__(self, config: StrategyConfig = StrategyConfig()) -> None:
+        super().__init__(replace(config, futile_drop=config.futile_drop or 0.25))
