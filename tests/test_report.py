@@ -113,6 +113,24 @@ def test_anytime_comparison_cuts_both_strategies_at_each_budget(tmp_path):
     assert (tmp_path / "anytime_random_clutters.png").stat().st_size > 1000
 
 
+def test_a_variant_of_smart_is_compared_with_smart_at_every_budget(tmp_path):
+    from smartx.report import anytime_comparisons
+
+    variant = [
+        stepped("a", "smart-stack", "t=0.5", [{"mug": 1}, {"mug": 1}, {"mug": 2, "bowl": 1}], TRUTH),
+        stepped("b", "smart-stack", "t=0.5", [{"bowl": 1}, {"bowl": 1, "mug": 2}], TRUTH),
+    ]
+    comps = {(c["b"], c["budget"]): c for c in anytime_comparisons(STEPPED + variant) if c["a"] == "smart-stack" and c["level"] == "all"}
+    f1 = lambda tp, fp, fn: 2 * tp / (2 * tp + fp + fn)
+    # k=1: the variant TP 4 FP 0 FN 2 (a mug 1; b bowl 1, mug 2) against smart TP 4 FP 0 FN 2 -> 0
+    assert comps[("smart", 1)]["f1_diff"] == pytest.approx(0.0)
+    # k=2: the variant's a finds everything (TP 3), smart's a stays at TP 2; b the same (TP 3 vs 2)
+    assert comps[("smart", 2)]["f1_diff"] == pytest.approx(f1(6, 0, 0) - f1(4, 0, 2))
+    assert ("smart", 3) not in comps  # neither made a third push
+    write_report(STEPPED + variant, tmp_path, {"fingerprint": "x"})
+    assert "| smart-stack (t=0.5) | smart (t=0.5) | 2 |" in (tmp_path / "summary.md").read_text()
+
+
 def test_stop_rules_replayed_stop_at_the_first_step_under_the_threshold():
     from smartx.anytime import replay_stop_rules, stop_step
 

@@ -16,8 +16,16 @@ from .metrics import CountScore
 from .scenes import write_atomic
 
 LEVEL_ORDER = ["easy", "normal", "hard", "challenging"]
-STRATEGY_ORDER = ["none", "random", "sce-random", "smart-paper", "smart"]
-NAMES = {"none": "Baseline", "random": "Random", "sce-random": "SCE+Random", "smart-paper": "Smart Explorer (paper's starts)", "smart": "Smart Explorer"}
+STRATEGY_ORDER = ["none", "random", "sce-random", "smart-paper", "smart", "smart-stack", "smart-memory"]
+NAMES = {
+    "none": "Baseline",
+    "random": "Random",
+    "sce-random": "SCE+Random",
+    "smart-paper": "Smart Explorer (paper's starts)",
+    "smart": "Smart Explorer",
+    "smart-stack": "Smart Explorer (pull to piles)",
+    "smart-memory": "Smart Explorer (futile-push memory)",
+}
 
 
 @dataclass(frozen=True)
@@ -126,7 +134,8 @@ def comparisons(records: list[dict]) -> list[dict]:
 def anytime_comparisons(records: list[dict]) -> list[dict]:
     """Every uncertainty-driven strategy (smart, smart-paper, ...) against every
     fixed-budget run (setting ``budget=N``), both cut after k = 1..N pushes: equal effort
-    at every k, from the same episodes."""
+    at every k, from the same episodes; and every other driven strategy against smart of
+    the same setting, k = 1 to the most pushes either made (a variant against its base)."""
     with_steps = [r for r in records if has_steps(r) and r["strategy"] != "none"]
     fixed = sorted({(r["strategy"], r["setting"]) for r in with_steps if r["setting"].startswith("budget=")})
     driven = sorted({(r["strategy"], r["setting"]) for r in with_steps if not r["setting"].startswith("budget=")}, key=lambda kv: (_order(kv[0], STRATEGY_ORDER[::-1]), kv[1]))
@@ -137,6 +146,12 @@ def anytime_comparisons(records: list[dict]) -> list[dict]:
                 budget = int(other_setting.split(",")[0].split("=")[1])
                 for k in range(1, budget + 1):
                     res = paired_bootstrap(records, a, other, s, other_setting, level=level, at=k)
+                    if res:
+                        out.append(res)
+            if a != "smart" and ("smart", s) in driven:
+                most = max(len(r["step_counts"]) - 1 for r in with_steps if r["strategy"] in (a, "smart") and r["setting"] == s)
+                for k in range(1, most + 1):
+                    res = paired_bootstrap(records, a, "smart", s, s, level=level, at=k)
                     if res:
                         out.append(res)
     return out
@@ -278,7 +293,7 @@ def _anytime_md(curves: list[AnytimePoint], comps: list[dict]) -> list[str]:
         lines.append(f"| {level} | {NAMES.get(strategy, strategy)} | {setting} | " + " | ".join(cells) + " |")
     lines.append("")
     if comps:
-        lines += ["A strategy minus a fixed-budget baseline, both cut after at most k pushes (paired bootstrap, 95% interval):", "", "| level | method | vs | k | F1 diff (points) | 95% CI | scenes |", "|---|---|---|---|---|---|---|"]
+        lines += ["A strategy minus a fixed-budget baseline (or a variant of smart minus smart), both cut after at most k pushes (paired bootstrap, 95% interval):", "", "| level | method | vs | k | F1 diff (points) | 95% CI | scenes |", "|---|---|---|---|---|---|---|"]
         for c in comps:
             lines.append(f"| {c['level']} | {c['a']} ({c['setting']}) | {c['b']} ({c['b_setting']}) | {c['budget']} | {100 * c['f1_diff']:+.2f} | [{100 * c['ci95'][0]:+.2f}, {100 * c['ci95'][1]:+.2f}] | {c['scenes']} |")
         lines.append("")
