@@ -113,6 +113,19 @@ def test_anytime_comparison_cuts_both_strategies_at_each_budget(tmp_path):
     assert (tmp_path / "anytime_random_clutters.png").stat().st_size > 1000
 
 
+def test_fusion_v2_is_compared_with_its_paper_twin_on_the_same_scenes(tmp_path):
+    from smartx.report import comparisons
+
+    paper = [rec("a", "easy", "none", "fusion=paper", 6, 6, 4, 0), rec("b", "hard", "none", "fusion=paper", 10, 9, 10, 0)]
+    comps = [c for c in comparisons(RECORDS + paper) if c["b_setting"] == "fusion=paper" and c["level"] == "all"]
+    assert len(comps) == 1 and (comps[0]["a"], comps[0]["setting"]) == ("none", "-")
+    f1 = lambda tp, fp, fn: 2 * tp / (2 * tp + fp + fn)
+    # v2 (the records' "-"): TP 16 FP 9 FN 14; paper: TP 16 FP 15 FN 14
+    assert comps[0]["f1_diff"] == pytest.approx(f1(16, 9, 14) - f1(16, 15, 14))
+    write_report(RECORDS + paper, tmp_path, {"fingerprint": "x"})
+    assert "| all | none (-) | none (fusion=paper) |" in (tmp_path / "summary.md").read_text()
+
+
 def test_a_variant_of_smart_is_compared_with_smart_at_every_budget(tmp_path):
     from smartx.report import anytime_comparisons
 

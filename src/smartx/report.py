@@ -128,6 +128,23 @@ def comparisons(records: list[dict]) -> list[dict]:
                 res = paired_bootstrap(records, "smart", other, s, other_setting, level=level)
                 if res:
                     out.append(res)
+        out += _fusion_comparisons(records, level)
+    return out
+
+
+def _fusion_comparisons(records: list[dict], level: str | None) -> list[dict]:
+    """Each strategy and setting under fusion v2 against its twin under the paper's
+    rule (``evaluate --fusion paper,v2``), on the same scenes."""
+    pairs = sorted({(r["strategy"], r["setting"]) for r in records})
+    out = []
+    for strategy, s in pairs:
+        if "fusion=" in s:
+            continue
+        twin = "fusion=paper" if s == "-" else f"{s},fusion=paper"
+        if (strategy, twin) in pairs:
+            res = paired_bootstrap(records, strategy, strategy, s, twin, level=level)
+            if res:
+                out.append(res)
     return out
 
 
@@ -271,9 +288,9 @@ def summary_md(rows: list[SummaryRow], comps: list[dict], meta: dict, curves: li
     if errors:
         lines += _breakdown_md(errors)
     if comps:
-        lines += ["### Paired bootstrap (scenes resampled, 2000 draws): F1 difference, 95% interval", "", "| level | smart setting | vs | F1 diff (points) | 95% CI | scenes |", "|---|---|---|---|---|---|"]
+        lines += ["### Paired bootstrap (scenes resampled, 2000 draws): F1 difference, 95% interval", "", "| level | method (setting) | vs | F1 diff (points) | 95% CI | scenes |", "|---|---|---|---|---|---|"]
         for c in comps:
-            lines.append(f"| {c['level']} | {c['setting']} | {c['b']} ({c['b_setting']}) | {100 * c['f1_diff']:+.2f} | [{100 * c['ci95'][0]:+.2f}, {100 * c['ci95'][1]:+.2f}] | {c['scenes']} |")
+            lines.append(f"| {c['level']} | {c['a']} ({c['setting']}) | {c['b']} ({c['b_setting']}) | {100 * c['f1_diff']:+.2f} | [{100 * c['ci95'][0]:+.2f}, {100 * c['ci95'][1]:+.2f}] | {c['scenes']} |")
         lines.append("")
     if curves:
         lines += _anytime_md(curves, anytime_comps)
