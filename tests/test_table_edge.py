@@ -44,24 +44,40 @@ def test_edge_distance_along_each_axis_and_a_diagonal():
 
 
 def test_the_snowplough_front_closes_gaps_it_reaches_and_stops_at_the_others():
-    occupied = np.array([[0.05, 0.01], [0.06, 0.02], [0.30, 0.03]])  # 2 cm of object 5 cm ahead, 1 cm at 30 cm
+    occupied = np.array([[0.05, 0.01, 0.04], [0.06, 0.02, 0.04], [0.30, 0.03, 0.04]])  # 2 cm of object 5 cm ahead, 1 cm at 30 cm
     assert predicted_front(0.03, occupied) == 0.0  # stops short of the object: nothing moves
     assert predicted_front(0.1, occupied) == pytest.approx(0.12)  # gathers it in front of the gripper
     assert predicted_front(0.29, occupied) == pytest.approx(0.32)  # and then the one further on
 
 
 def test_what_the_gripper_sets_moving_slides_on_and_reaches_further():
-    occupied = np.array([[0.05, 0.01], [0.20, 0.03]])  # 1 cm of object 5 cm ahead, another 2 cm at 20 cm
+    occupied = np.array([[0.05, 0.01, 0.03], [0.20, 0.02, 0.03], [0.21, 0.03, 0.12]])  # 1 cm of object 5 cm ahead, another 2 cm at 20 cm, 12 cm tall
     assert predicted_front(0.1, occupied) == pytest.approx(0.11)  # the far one out of reach
     assert predicted_front(0.1, occupied, slide=0.05) == pytest.approx(0.16)
     assert predicted_front(0.15, occupied, slide=0.05) == pytest.approx(0.23)  # carried into the far one
     assert predicted_front(0.04, occupied, slide=0.05) == 0.0  # the gripper itself must touch something
+    # what stands tall at the block's front may topple off it by its height; low fronts slide
+    assert predicted_front(0.1, occupied, slide=0.05, topple=1.0) == pytest.approx(0.16)
+    assert predicted_front(0.15, occupied, slide=0.05, topple=1.0) == pytest.approx(0.23 + 0.12)
+    assert predicted_front(0.15, occupied, slide=0.05, topple=1.0, window=0.0) == pytest.approx(0.23 + 0.12)
+    assert predicted_front(0.15, occupied, slide=0.05, topple=1.0, tall=0.15) == pytest.approx(0.23)
+
+
+def test_a_pile_with_a_tall_object_near_the_edge_is_pushed_less_far():
+    # Table I hard 8: a cracker box lying on a pile 14 cm up, its far side 23 cm from the
+    # -y edge, fell off the pile and over the edge after a 5 cm push into the pile.
+    low, high = box_map((-0.03, -0.30, 0.03, -0.15), height=0.03), box_map((-0.03, -0.30, 0.03, -0.15), height=0.16)
+    push = Push((0.0, -0.10), -math.pi / 2, 0.1)
+    assert edge_safe_push(push, low, GRID, WS).push is push
+    assert edge_safe_push(push, high, GRID, WS, EdgeRule(topple=0.0)).push is push
+    check = edge_safe_push(push, high, GRID, WS)
+    assert check.push is None or check.push.distance < 0.1
 
 
 def test_ground_no_view_saw_counts_as_occupied():
     # An object 6 cm long whose far end no view saw, 14 cm from the +y edge: its unseen end
     # may reach the edge, so a push that reaches it stops short (Table I hard 8's cracker box).
-    hm = box_map((-0.03, 0.30, 0.03, 0.36))
+    hm = box_map((-0.03, 0.30, 0.03, 0.36), height=0.02)
     seen = np.ones(GRID.shape, bool)
     seen[: _cell(0.0, 0.36)[0], :] = False  # nothing beyond y = 0.36 was seen
     push = Push((0.0, 0.20), math.pi / 2, 0.1)

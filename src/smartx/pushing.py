@@ -92,13 +92,22 @@ class EdgeRule:
     # degrees: what is pushed may be turned this far to either side of the push (a tilted
     # contact, a body pivoting on another); a pile pushed along an edge went over it
     spread: float = 45.0
+    # times the highest surface at the front of what the push reaches (its last
+    # ``topple_window``) where that is above ``topple_height``: what stands tall or lies on
+    # a pile there may topple or slide off it that much further (a cracker box lying on a
+    # pile, its top 17 cm up and 23 cm from the edge, fell off and over the edge after a
+    # 5 cm push; Table I hard 8). Lower fronts are objects lying on the table: ``slide``.
+    topple: float = 1.0
+    topple_window: float = 0.05
+    topple_height: float = 0.1
 
 
 def push_front(push: Push, height_map: np.ndarray, grid: "TopDownGrid", rule: EdgeRule, reach: float, seen: np.ndarray | None = None) -> np.ndarray:
     """The occupied stations of the corridor ahead of the push, every grid cell up to
-    ``reach`` from its start: an (n, 2) array of (station, occupied length from the
-    start up to it), both in metres along the push. With ``seen`` (cells some view
-    observed), a cell no view saw counts as occupied: an object may lie there."""
+    ``reach`` from its start: an (n, 3) array of (station, occupied length from the
+    start up to it, the highest surface across the corridor there), in metres along the
+    push and above the table. With ``seen`` (cells some view observed), a cell no view
+    saw counts as occupied: an object may lie there."""
     res = grid.resolution
     n = max(1, int(reach / res))
     s = (np.arange(n) + 0.5) * res
@@ -109,29 +118,37 @@ def push_front(push: Push, height_map: np.ndarray, grid: "TopDownGrid", rule: Ed
     px = x0 + s[:, None] * dx - offsets[None, :] * dy
     py = y0 + s[:, None] * dy + offsets[None, :] * dx
     rows, cols, inside = grid.cells(np.stack([px.ravel(), py.ravel()], axis=1))
-    high = np.zeros(rows.shape, bool)
-    high[inside] = height_map[rows[inside], cols[inside]] > rule.occupied_height
+    heights = np.zeros(rows.shape, np.float64)
+    heights[inside] = height_map[rows[inside], cols[inside]]
+    high = heights > rule.occupied_height
     if seen is not None:
         high[inside] |= ~seen[rows[inside], cols[inside]]
     occupied = high.reshape(n, -1).any(axis=1)
     cumulative = np.cumsum(occupied) * res
-    return np.stack([s[occupied], cumulative[occupied]], axis=1)
+    top = heights.reshape(n, -1).max(axis=1)
+    return np.stack([s[occupied], cumulative[occupied], top[occupied]], axis=1)
 
 
-def predicted_front(distance: float, occupied: np.ndarray, slide: float = 0.0) -> float:
+def predicted_front(distance: float, occupied: np.ndarray, slide: float = 0.0, topple: float = 0.0, window: float = 0.05, tall: float = 0.1) -> float:
     """Where the farthest pushed object ends up after a push of ``distance``, in the push's
     1-D snowplough picture: the gripper gathers what it meets into a solid block in front
     of it and that block, carried ``slide`` beyond the gripper, pushes what it reaches;
     nothing moves aside. The block's front is ``distance + slide`` plus the occupied
-    length up to the farthest object it reaches; 0 when the gripper reaches none (alone
-    it drops nothing off the table).
-    ``occupied``: rows of (station, occupied length from the start up to it)."""
-    front, reached = distance, False
-    for station, length in occupied:
+    length up to the farthest object it reaches, plus ``topple`` times the highest
+    surface within ``window`` of that object's far side when it is above ``tall`` (what
+    falls off the front lands further on; what falls inside the block lands on it); 0
+    when the gripper reaches none (alone it drops nothing off the table).
+    ``occupied``: rows of (station, occupied length from the start up to it, height)."""
+    front, reached = distance, 0
+    for station, length, _ in occupied:
         if station > front:  # a gap the block does not close: nothing beyond moves
             break
-        front, reached = max(front, distance + slide + length), True
-    return front if reached else 0.0
+        front, reached = max(front, distance + slide + length), reached + 1
+    if not reached:
+        return 0.0
+    block = occupied[:reached]
+    top = float(block[block[:, 0] >= block[-1, 0] - window, 2].max())
+    return front + (topple * top if top > tall else 0.0)
 
 
 def edge_distance(start: tuple[float, float], direction: tuple[float, float], workspace: Workspace) -> float:
@@ -171,17 +188,17 @@ def edge_safe_push(
     nobody saw may hold the end of an object) and the workspace only."""
     limit = min(edge_distance(push.start, d, workspace) for d in _fan(push.direction, rule.spread)) - rule.margin
     occupied = push_front(push, height_map, grid, rule, max(0.0, limit) + push.distance, seen)
-    if predicted_front(push.distance, occupied, rule.slide) <= limit:
+    if predicted_front(push.distance, occupied, rule.slide, rule.topple, rule.topple_window, rule.topple_height) <= limit:
         return EdgeCheck(push, "")
     # The front grows with the distance: the longest safe push on a grid-cell ladder.
     step = grid.resolution
     best = 0.0
     d = step
-    while d < push.distance and predicted_front(d, occupied, rule.slide) <= limit:
+    while d < push.distance and predicted_front(d, occupied, rule.slide, rule.topple, rule.topple_window, rule.topple_height) <= limit:
         best = d
         d += step
     if best < rule.min_distance:
-        return EdgeCheck(None, f"would push objects over the table's edge (predicted front {predicted_front(push.distance, occupied, rule.slide):.3f} m ahead, edge {limit + rule.margin:.3f} m within {rule.spread:.0f} degrees of the push)")
+        return EdgeCheck(None, f"would push objects over the table's edge (predicted front {predicted_front(push.distance, occupied, rule.slide, rule.topple, rule.topple_window, rule.topple_height):.3f} m ahead, edge {limit + rule.margin:.3f} m within {rule.spread:.0f} degrees of the push)")
     return EdgeCheck(replace(push, distance=round(best, 4)), f"shortened from {push.distance:.3f} m to {best:.3f} m: objects ahead near the table's edge")
 
 
