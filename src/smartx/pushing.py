@@ -188,17 +188,21 @@ def edge_safe_push(
     nobody saw may hold the end of an object) and the workspace only."""
     limit = min(edge_distance(push.start, d, workspace) for d in _fan(push.direction, rule.spread)) - rule.margin
     occupied = push_front(push, height_map, grid, rule, max(0.0, limit) + push.distance, seen)
-    if predicted_front(push.distance, occupied, rule.slide, rule.topple, rule.topple_window, rule.topple_height) <= limit:
+
+    def front(distance: float) -> float:
+        return predicted_front(distance, occupied, rule.slide, rule.topple, rule.topple_window, rule.topple_height)
+
+    if front(push.distance) <= limit:
         return EdgeCheck(push, "")
     # The front grows with the distance: the longest safe push on a grid-cell ladder.
     step = grid.resolution
     best = 0.0
     d = step
-    while d < push.distance and predicted_front(d, occupied, rule.slide, rule.topple, rule.topple_window, rule.topple_height) <= limit:
+    while d < push.distance and front(d) <= limit:
         best = d
         d += step
     if best < rule.min_distance:
-        return EdgeCheck(None, f"would push objects over the table's edge (predicted front {predicted_front(push.distance, occupied, rule.slide, rule.topple, rule.topple_window, rule.topple_height):.3f} m ahead, edge {limit + rule.margin:.3f} m within {rule.spread:.0f} degrees of the push)")
+        return EdgeCheck(None, f"would push objects over the table's edge (predicted front {front(push.distance):.3f} m ahead, edge {limit + rule.margin:.3f} m within {rule.spread:.0f} degrees of the push)")
     return EdgeCheck(replace(push, distance=round(best, 4)), f"shortened from {push.distance:.3f} m to {best:.3f} m: objects ahead near the table's edge")
 
 
