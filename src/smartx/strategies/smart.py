@@ -39,8 +39,11 @@ class PushMemory:
 
     def __init__(self, config: StrategyConfig) -> None:
         self.config = config
-        self.asked: dict[int, tuple[object, tuple[int, int], float]] = {}  # step -> (push, target, informativeness there)
+        self.asked: tuple[int, object, tuple[int, int], float] | None = None  # (step, push, target, informativeness there)
         self.futile: list[tuple[int, int]] = []
+
+    def _radius(self, grid) -> float:
+        return self.config.futile_radius_m / grid.resolution
 
     def weights(self, ctx: StepContext, informativeness: np.ndarray) -> np.ndarray | None:
         """Judge the push made since the last look (when it was ours), then the weight of
@@ -49,27 +52,36 @@ class PushMemory:
         if cfg.futile_drop <= 0:
             return None
         if ctx.step == 0 and not ctx.previous_pushes:  # a new episode: nothing learnt yet
-            self.asked, self.futile = {}, []
-        radius = cfg.futile_radius_m / ctx.grid.resolution
+            self.asked, self.futile = None, []
         rows, cols = informativeness.shape
         r, c = np.ogrid[:rows, :cols]
-        asked = self.asked.pop(ctx.step - 1, None)
+        radius = self._radius(ctx.grid)
+
+        def disc(centre: tuple[int, int]) -> np.ndarray:
+            return (r - centre[0]) ** 2 + (c - centre[1]) ** 2 <= radius * radius
+
+        asked, self.asked = self.asked, None
         made = ctx.previous_pushes[-1] if ctx.previous_pushes else None
-        # ours if it started where we asked, in our direction (the edge rule may shorten it)
-        if asked is not None and made is not None and (made.start, made.angle) == (asked[0].start, asked[0].angle):
-            _, (tr, tc), before = asked
-            near = (r - tr) ** 2 + (c - tc) ** 2 <= radius * radius
-            if float(informativeness[near].max()) >= (1.0 - cfg.futile_drop) * before:
-                self.futile.append((tr, tc))
+        # ours if asked at the previous look and it started where we asked, in our
+        # direction (the edge rule may shorten it)
+        if asked is not None and made is not None and asked[0] == ctx.step - 1 and (made.start, made.angle) == (asked[1].start, asked[1].angle):
+            _, _, target, before = asked
+            if float(informativeness[disc(target)].max()) >= (1.0 - cfg.futile_drop) * before:
+                self.futile.append(target)
         if not self.futile:
             return None
         w = np.ones((rows, cols), np.float32)
-        for tr, tc in self.futile:
-            w[(r - tr) ** 2 + (c - tc) ** 2 <= radius * radius] *= np.float32(cfg.futile_weight)
+        for target in self.futile:
+            w[disc(target)] *= np.float32(cfg.futile_weight)
         return w
 
     def ask(self, step: int, push, target: tuple[int, int], informativeness: float) -> None:
-        self.asked = {step: (push, target, informativeness)}  # a retry at the same step replaces it
+        self.asked = (step, push, target, informativeness)  # a retry at the same step replaces it
+
+    def avoided(self, grid) -> tuple[tuple[int, int, int], ...]:
+        """The futile regions as (row, col, radius) in cells, for ``Decision.avoided``."""
+        radius = round(self._radius(grid))
+        return tuple((r, c, radius) for r, c in self.futile)
 
 
 class SmartExplorer:
@@ -139,7 +151,6 @@ class SmartExplorer:
         if self.memory.futile:
             note += f" ({len(self.memory.futile)} futile regions down-weighted)"
         i = float(informativeness[start])
-        radius = round(cfg.futile_radius_m / ctx.grid.resolution)
         return Decision(
             push,
             f"start I={i:.3f} V={v * cfg.height_unit:.3f} m, {how}, distance {distance:.2f} m{note}",
@@ -148,7 +159,7 @@ class SmartExplorer:
             target_cell=target,
             peak_uncertainty=peak,
             scores={"informativeness": i, "validity": v, "max_height_m": -v * cfg.height_unit, "score": i + cfg.eta * v},
-            avoided=tuple((r, c, radius) for r, c in self.memory.futile),
+            avoided=self.memory.avoided(ctx.grid),
         )
 
     def _reach(self, ctx: StepContext, target: tuple[int, int], g: int) -> tuple[np.ndarray, tuple[int, int, int, int]]:
