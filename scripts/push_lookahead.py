@@ -1,0 +1,186 @@
+"""How much could a better choice of push gain, and can the perception tell which push?
+
+A diagnostic for issue #13 (pybullet only): along smart's path through each scene, at each
+of the first ``--depth`` looks, the simulator's state is saved and several candidate
+pushes are each made from it (smart's, smart-stack's, sce-random's and ``--random``
+random ones, edge-safe as every strategy's), looked at and scored; then the state is
+restored and smart's push followed. Ground truth is used for SCORING ONLY. ``report``
+compares the errors left (FP + FN) after smart's push, the random candidates' mean, the
+best candidate (a one-step oracle), and candidates picked by quantities of the
+perception before the push: the mean uncertainty over the push's corridor
+(``strategies.sweep``) and a leave-one-scene-out ridge regression on 12 such quantities.
+
+    python scripts/push_lookahead.py collect --out look cal/*/*.json   # 43 scenes: ~30 min on 2 processes
+    python scripts/push_lookahead.py report look
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+
+FEATURES = ["u_mean", "u_max", "useg_mean", "uobj_mean", "h_max", "h_std", "occupied", "objects", "one_view_objects", "min_agreement", "distance", "u_sum"]
+
+
+def collect(out: Path, files: list[str], depth: int, n_random: int) -> None:
+    import pybullet as pb
+
+    from smartx.episode import EpisodeConfig
+    from smartx.explorer import Explorer
+    from smartx.metrics import score_counts
+    from smartx.propose import choose_push, perceive
+    from smartx.scene import SceneSpec
+    from smartx.strategies.base import create_strategy
+
+    out.mkdir(parents=True, exist_ok=True)
+    for f in files:
+        tag = f"{Path(f).parent.name}_{Path(f).stem}"
+        if (out / f"{tag}.json").exists():  # resumable: a scene is written once, whole
+            continue
+        spec = SceneSpec.load(f)
+        ex = Explorer(spec, EpisodeConfig(strategy="smart", pictures=False, seed=0, budget=8))
+        look = ex.reset()
+        sc, gt, conf = ex.scene, ex.ground_truth, ex.strategy_config
+        named = {n: create_strategy(n, conf) for n in ("smart", "smart-stack", "sce-random")}
+        rand = create_strategy("random", conf)
+        states, done = [], []
+        for d in range(depth):
+            before = score_counts(look.counts, gt)
+            saved = pb.saveState(physicsClientId=sc.cid)
+            cands = [(n, choose_push(look, s, np.random.default_rng(1000 + d), tuple(done)).decision.push) for n, s in named.items()]
+            cands += [(f"random{i}", choose_push(look, rand, np.random.default_rng(d * 100 + i), tuple(done)).decision.push) for i in range(n_random)]
+            results, follow = [], None
+            for name, push in cands:
+                if push is None:
+                    results.append({"name": name, "push": None})
+                    continue
+                pb.restoreState(saved, physicsClientId=sc.cid)
+                if not sc.push(push).executed:
+                    results.append({"name": name, "push": None})
+                    continue
+                after = perceive(sc.observe(ex.rig), spec.workspace, ex.segmenter, ex.recognition_config, ex.uncertainty_config, ex.grid)
+                s = score_counts(after.counts, gt)
+                results.append({"name": name, "push": {"start": list(push.start), "angle": push.angle, "distance": push.distance, "height": push.height}, "tp": s.tp, "fp": s.fp, "fn": s.fn})
+                if name == "smart":
+                    follow = (after, pb.saveState(physicsClientId=sc.cid), push)
+            grid = ex.grid
+            objmap = np.zeros(grid.shape, np.int16)
+            objects = []
+            for k, o in enumerate(look.recognition.objects):
+                r, c, inside = grid.cells(o.points[:, :2])
+                objmap[r[inside], c[inside]] = k + 1
+                objects.append({"class": o.class_name, "views": o.views, "agreement": float(o.agreement), "score": float(o.score)})
+            u = look.uncertainty
+            np.savez_compressed(out / f"{tag}_d{d}.npz", total=u.total, seg=u.seg, obj=u.obj, height=look.height_map, objmap=objmap)
+            states.append({"depth": d, "tp": before.tp, "fp": before.fp, "fn": before.fn, "cands": results, "objects": objects})
+            print(tag, d, [(r["name"], r.get("fp", 0) + r.get("fn", 0)) for r in results], flush=True)
+            if follow is None:
+                break
+            look, state, push = follow
+            pb.restoreState(state, physicsClientId=sc.cid)
+            done.append(push)
+        ex.close()
+        tmp = out / f"{tag}.json.tmp"
+        tmp.write_text(json.dumps({"scene": f, "gt": gt, "states": states}))
+        tmp.replace(out / f"{tag}.json")
+
+
+def _features(z, push: dict, objects: list[dict], grid) -> np.ndarray:
+    from smartx.strategies.sweep import corridor_offsets
+
+    t, n = corridor_offsets(grid, push["distance"], 0.025, 0.05)
+    a = push["angle"]
+    x = push["start"][0] + t * math.cos(a) - n * math.sin(a)
+    y = push["start"][1] + t * math.sin(a) + n * math.cos(a)
+    r, c, inside = grid.cells(np.stack([x, y], axis=1))
+    cells = np.unique(r[inside] * grid.shape[1] + c[inside])
+    u, h = z["total"].ravel()[cells], z["height"].ravel()[cells]
+    ids = np.unique(z["objmap"].ravel()[cells])
+    objs = [objects[i - 1] for i in ids if i > 0]
+    return np.array([
+        u.mean(), u.max(), z["seg"].ravel()[cells].mean(), z["obj"].ravel()[cells].mean(), h.max(), h.std(), (h > 0.01).mean(),
+        len(objs), sum(o["views"] <= 1 for o in objs), min([o["agreement"] for o in objs], default=1.0), push["distance"],
+        u.sum() * grid.resolution**2 * 1e3,
+    ])
+
+
+def report(folder: Path) -> None:
+    from smartx.camera import TopDownGrid
+    from smartx.strategies.sweep import corridor_means, corridor_offsets
+
+    grid = TopDownGrid()
+    rows = []  # per state: (scene, depth, errors before, [(name, errors after, features, corridor mean)])
+    for f in sorted(folder.glob("*.json")):
+        data = json.loads(f.read_text())
+        for s in data["states"]:
+            cands = [c for c in s["cands"] if c.get("tp") is not None]
+            if len(cands) < 2:
+                continue
+            z = np.load(folder / f"{f.stem}_d{s['depth']}.npz")
+            starts = np.array([c["push"]["start"] for c in cands])
+            angles = np.array([c["push"]["angle"] for c in cands])
+            corridor = corridor_means(z["total"], grid, starts, angles, corridor_offsets(grid, 0.1, 0.025, 0.05))
+            rows.append((f.stem, s["depth"], s["fp"] + s["fn"], [(c["name"], c["fp"] + c["fn"], _features(z, c["push"], s["objects"], grid), m) for c, m in zip(cands, corridor)]))
+    if not rows:
+        raise SystemExit(f"{folder}: no states with two or more scored candidates")
+
+    def pick(score, among=lambda name: True) -> float:
+        out = []
+        for row in rows:
+            c = [(x, score(row, x)) for x in row[3] if among(x[0])]
+            out.append(max(c, key=lambda t: t[1])[0][1])
+        return float(np.mean(out))
+
+    is_random = lambda name: name.startswith("random")  # noqa: E731
+    random_mean = np.mean([np.mean([x[1] for x in r[3] if is_random(x[0])]) for r in rows])
+    smart = [next(x[1] for x in r[3] if x[0] == "smart") for r in rows if any(x[0] == "smart" for x in r[3])]
+    print(f"{len(rows)} looks of {len({r[0] for r in rows})} scenes, {sum(len(r[3]) for r in rows)} candidate pushes; errors (FP + FN) per look")
+    print(f"  before the push                       {np.mean([r[2] for r in rows]):.2f}")
+    print(f"  after smart's push                    {np.mean(smart):.2f}")
+    print(f"  after a random push (mean)            {random_mean:.2f}")
+    print(f"  after the best candidate (oracle)     {pick(lambda r, x: -x[1]):.2f}")
+    print(f"  after the best random one (oracle)    {pick(lambda r, x: -x[1], is_random):.2f}")
+    print(f"  highest corridor mean U, all          {pick(lambda r, x: x[3]):.2f}")
+    print(f"  highest corridor mean U, randoms only {pick(lambda r, x: x[3], is_random):.2f}")
+    # ridge on within-look deviations (a ranking), fitted without the held-out scene
+    X = np.concatenate([np.array([x[2] for x in r[3]]) - np.mean([x[2] for x in r[3]], axis=0) for r in rows])
+    y = np.concatenate([np.array([x[1] for x in r[3]], float) - np.mean([x[1] for x in r[3]]) for r in rows])
+    scene = np.concatenate([[r[0]] * len(r[3]) for r in rows])
+    scale = X.std(axis=0) + 1e-9
+    print("  correlation of each quantity with the errors left (within a look): " + ", ".join(f"{n} {np.corrcoef(X[:, j], y)[0, 1]:+.2f}" for j, n in enumerate(FEATURES)))
+    pred = np.zeros(len(y))
+    for s in sorted(set(scene)):
+        train = scene != s
+        A = X[train] / scale
+        w = np.linalg.solve(A.T @ A + 10.0 * np.eye(A.shape[1]), A.T @ y[train])
+        pred[~train] = (X[~train] / scale) @ w
+    i = 0
+    for r in rows:
+        r[3][:] = [(*x, p) for x, p in zip(r[3], pred[i : i + len(r[3])])]
+        i += len(r[3])
+    print(f"  ridge on {len(FEATURES)} quantities, leave one scene out {pick(lambda r, x: -x[4]):.2f}")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="command", required=True)
+    c = sub.add_parser("collect")
+    c.add_argument("--out", type=Path, required=True)
+    c.add_argument("--depth", type=int, default=3)
+    c.add_argument("--random", type=int, default=6)
+    c.add_argument("scenes", nargs="+")
+    r = sub.add_parser("report")
+    r.add_argument("folder", type=Path)
+    a = ap.parse_args()
+    if a.command == "collect":
+        collect(a.out, a.scenes, a.depth, a.random)
+    else:
+        report(a.folder)
+
+
+if __name__ == "__main__":
+    main()
