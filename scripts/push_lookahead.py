@@ -7,8 +7,8 @@ random ones, edge-safe as every strategy's), looked at and scored; then the stat
 restored and smart's push followed. Ground truth is used for SCORING ONLY. ``report``
 compares the errors left (FP + FN) after smart's push, the random candidates' mean, the
 best candidate (a one-step oracle), and candidates picked by quantities of the
-perception before the push: the mean uncertainty over the push's corridor
-(``strategies.sweep``) and a leave-one-scene-out ridge regression on 12 such quantities.
+perception before the push: the mean uncertainty over the push's corridor and a
+leave-one-scene-out ridge regression on 12 such quantities.
 
     python scripts/push_lookahead.py collect --out look cal/*/*.json   # 43 scenes: ~30 min on 2 processes
     python scripts/push_lookahead.py report look
@@ -22,6 +22,28 @@ import math
 from pathlib import Path
 
 import numpy as np
+
+def corridor_offsets(grid, distance: float, half_width: float = 0.025, ahead: float = 0.05, behind: float = 0.01) -> tuple[np.ndarray, np.ndarray]:
+    """Sample points of a push's corridor in its own frame (metres, along and across): the
+    gripper's path from ``behind`` the start to ``ahead`` beyond the end, 2 x ``half_width`` wide."""
+    t = np.arange(-behind, distance + ahead + 1e-9, grid.resolution, dtype=np.float32)
+    n = np.arange(-half_width, half_width + 1e-9, grid.resolution, dtype=np.float32)
+    tt, nn = np.meshgrid(t, n, indexing="ij")
+    return tt.ravel(), nn.ravel()
+
+
+def corridor_means(values: np.ndarray, grid, starts: np.ndarray, angles: np.ndarray, offsets) -> np.ndarray:
+    """Mean of ``values`` (rows, cols) over each push's corridor, cells off the grid 0;
+    ``starts`` (N, 2) world xy, ``angles`` (N,) radians from +x towards +y."""
+    t, n = offsets
+    cos, sin = np.cos(angles)[:, None], np.sin(angles)[:, None]
+    x = starts[:, :1] + t[None] * cos - n[None] * sin
+    y = starts[:, 1:] + t[None] * sin + n[None] * cos
+    rows, cols, inside = grid.cells(np.stack([x.ravel(), y.ravel()], axis=1))
+    v = np.zeros(rows.shape, np.float32)
+    v[inside] = values[rows[inside], cols[inside]]
+    return v.reshape(len(angles), -1).mean(axis=1)
+
 
 FEATURES = ["u_mean", "u_max", "useg_mean", "uobj_mean", "h_max", "h_std", "occupied", "objects", "one_view_objects", "min_agreement", "distance", "u_sum"]
 
@@ -90,8 +112,6 @@ def collect(out: Path, files: list[str], depth: int, n_random: int) -> None:
 
 
 def _features(z, push: dict, objects: list[dict], grid) -> np.ndarray:
-    from smartx.strategies.sweep import corridor_offsets
-
     t, n = corridor_offsets(grid, push["distance"], 0.025, 0.05)
     a = push["angle"]
     x = push["start"][0] + t * math.cos(a) - n * math.sin(a)
@@ -110,7 +130,6 @@ def _features(z, push: dict, objects: list[dict], grid) -> np.ndarray:
 
 def report(folder: Path) -> None:
     from smartx.camera import TopDownGrid
-    from smartx.strategies.sweep import corridor_means, corridor_offsets
 
     grid = TopDownGrid()
     rows = []  # per state: (scene, depth, errors before, [(name, errors after, features, corridor mean)])

@@ -356,38 +356,3 @@ def test_the_candidate_rules_have_names_and_the_paper_rule_has_neither():
     paper = create_strategy("smart-paper", StrategyConfig(stack_gain=1.0, futile_drop=0.25))
     assert paper.config.stack_gain == 0.0 and paper.config.futile_drop == 0.0
 
-
-def test_corridor_mean_follows_the_push_direction():
-    from smartx.strategies.sweep import corridor_means, corridor_offsets
-
-    u = np.zeros(GRID.shape, np.float32)
-    r, c = GRID.cells(np.array([[0.0, 0.0]]))[:2]
-    u[r[0] - 5 : r[0] + 5, c[0] : c[0] + 60] = 1.0  # a 2 cm band from (0, 0) towards +x
-    offsets = corridor_offsets(GRID, 0.1, 0.01, 0.0)
-    along, across, away = corridor_means(u, GRID, np.zeros((3, 2)), np.array([0.0, math.pi / 2, math.pi]), offsets)
-    assert along > 0.8 and across < 0.3 and away < 0.2  # the push along the band sweeps it
-    assert corridor_means(u, GRID, np.array([[5.0, 5.0]]), np.array([0.0]), offsets)[0] == 0.0  # off the grid counts 0
-
-
-def test_smart_sweep_picks_the_push_through_the_uncertain_strip_seeded():
-    h = np.zeros(GRID.shape, np.float32)
-    h[150:350, 250:450] = 0.05  # one occupied square, 40 cm a side
-    u = np.zeros(GRID.shape, np.float32)
-    u[238:262, 250:450] = 2.0  # an uncertain strip across it, along x, as wide as a corridor
-    s = create_strategy("smart-sweep", StrategyConfig(sweep_candidates=256))
-    d = s.decide(ctx(u, h, seed=3))
-    assert d.push is not None and d.scores["corridor_mean"] > 1.2
-    assert abs(math.sin(d.push.angle)) < 0.5  # along the strip, not across it
-    r, c = d.start_cell
-    assert 150 <= r < 350 and 250 <= c < 450  # on the occupied cells
-    assert s.decide(ctx(u, h, seed=3)).push == d.push  # seeded by the episode's generator
-    # the best of many beats a random push on the same cells
-    rand = [RandomPush(StrategyConfig()).decide(ctx(u, h, seed=k)).push for k in range(16)]
-    from smartx.strategies.sweep import corridor_means, corridor_offsets
-
-    offsets = corridor_offsets(GRID, 0.1, 0.025, 0.05)
-    means = corridor_means(u, GRID, np.array([p.start for p in rand]), np.array([p.angle for p in rand]), offsets)
-    assert d.scores["corridor_mean"] > np.median(means)
-    assert create_strategy("smart-sweep", StrategyConfig(budget=0)).decide(ctx(u, h)).push is None  # the shared stop rules
-    with pytest.raises(SmartxError, match="sweep_candidates"):
-        StrategyConfig(sweep_candidates=0)

@@ -10,7 +10,7 @@ import typer
 from .errors import SmartxError
 from .options import Backend, Cameras, ImageSize, Objects, Renderer, Robot, RobotRoot, Tilt, YcbRoot, backend_config, rig_config
 
-Strategy = Annotated[str, typer.Option(help="Push strategy (entry point group smartx.strategies): smart, smart-paper, smart-stack, smart-memory, smart-sweep, none, random, sce-random; or a gym policy, policy:MODULE:FUNCTION.")]
+Strategy = Annotated[str, typer.Option(help="Push strategy (entry point group smartx.strategies): smart, smart-paper, smart-stack, smart-memory, none, random, sce-random; or a gym policy, policy:MODULE:FUNCTION.")]
 Threshold = Annotated[float, typer.Option(help="Stop when the maximum recognition uncertainty falls below this (0: only --max-steps stops).")]
 MaxSteps = Annotated[int, typer.Option(help="At most this many pushes (paper: 20).")]
 Segmenter = Annotated[str, typer.Option(help="auto (shipped model with YCB objects, oracle with proxies), unet, or oracle (ground truth + noise: an upper bound, not a result).")]

@@ -16,7 +16,7 @@ OUT_PICTURE = "uncertainty.png"
 def recognise_frames_cmd(
     frames_dir: Annotated[Path, typer.Argument(help="A frames folder: frames.json, RGB and depth per view (smartx render writes one; README, 'Recognising recorded frames').")],
     out: Annotated[Path, typer.Option(help=f"Folder for {OUT_JSON} (counts, next push) and {OUT_PICTURE}.")] = Path("runs/recognise"),
-    strategy: Annotated[str, typer.Option(help="Push strategy (entry point group smartx.strategies): smart, smart-paper, smart-stack, smart-memory, smart-sweep, sce-random, random, none.")] = "smart",
+    strategy: Annotated[str, typer.Option(help="Push strategy (entry point group smartx.strategies): smart, smart-paper, smart-stack, smart-memory, sce-random, random, none.")] = "smart",
     threshold: Annotated[float, typer.Option(help="Propose no push when the peak uncertainty is below this (0: always propose one).")] = 0.0,
     segmenter: Annotated[str, typer.Option(help="auto (the shipped model) or unet; the oracle needs a simulator's ground truth, which frames do not have.")] = "auto",
     model: Annotated[Optional[Path], typer.Option(help="Segmenter checkpoint for --segmenter unet [default: the shipped one].")] = None,

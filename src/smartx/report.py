@@ -16,7 +16,7 @@ from .metrics import CountScore
 from .scenes import write_atomic
 
 LEVEL_ORDER = ["easy", "normal", "hard", "challenging"]
-STRATEGY_ORDER = ["none", "random", "sce-random", "smart-paper", "smart", "smart-stack", "smart-memory", "smart-sweep"]
+STRATEGY_ORDER = ["none", "random", "sce-random", "smart-paper", "smart", "smart-stack", "smart-memory"]
 NAMES = {
     "none": "Baseline",
     "random": "Random",
@@ -25,7 +25,6 @@ NAMES = {
     "smart": "Smart Explorer",
     "smart-stack": "Smart Explorer (pull to piles)",
     "smart-memory": "Smart Explorer (futile-push memory)",
-    "smart-sweep": "Smart Explorer (swept-path uncertainty)",
 }
 
 

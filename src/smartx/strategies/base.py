@@ -61,12 +61,6 @@ class StrategyConfig:
     stack_gain: float = 0.0
     stack_height: float = 0.1
     occupied_height: float = 0.01  # baselines: cells higher than this hold objects
-    # smart-sweep: of this many random pushes on occupied cells, the one whose corridor (the
-    # gripper's path to ``sweep_ahead`` beyond its end, 2 x ``sweep_half_width`` wide) holds
-    # the highest mean uncertainty
-    sweep_candidates: int = 32
-    sweep_half_width: float = 0.025
-    sweep_ahead: float = 0.05
     tie_tolerance: float = 0.002  # sce-random: validity within this (metres) of the best counts as a tie
     seed: int = 0  # documents the episode seed; the generator itself arrives in StepContext.rng
 
@@ -79,8 +73,6 @@ class StrategyConfig:
             raise SmartxError("futile_drop and futile_weight must lie in [0, 1] and futile_radius_m be positive")
         if self.stack_gain < 0 or self.stack_height <= 0:
             raise SmartxError("stack_gain must be >= 0 and stack_height positive")
-        if self.sweep_candidates < 1 or self.sweep_half_width <= 0 or self.sweep_ahead < 0:
-            raise SmartxError("sweep_candidates must be >= 1, sweep_half_width positive and sweep_ahead >= 0")
         if self.gripper_px < 1 or self.window_m <= 0 or self.push_distance <= 0 or self.height_unit <= 0:
             raise SmartxError("gripper_px, window_m, push_distance and height_unit must be positive")
 
