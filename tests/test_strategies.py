@@ -355,4 +355,3 @@ def test_the_candidate_rules_have_names_and_the_paper_rule_has_neither():
     assert memory.decide(ctx(u, step=1, previous=[first.push])).target_cell == (400, 500)
     paper = create_strategy("smart-paper", StrategyConfig(stack_gain=1.0, futile_drop=0.25))
     assert paper.config.stack_gain == 0.0 and paper.config.futile_drop == 0.0
-
