@@ -10,7 +10,7 @@ best candidate (a one-step oracle), and candidates picked by quantities of the
 perception before the push: the mean uncertainty over the push's corridor and a
 leave-one-scene-out ridge regression on 12 such quantities.
 
-    python scripts/push_lookahead.py collect --out look cal/*/*.json   # 43 scenes: ~30 min on 2 processes
+    python scripts/push_lookahead.py collect --out look cal/*/*.json   # 43 scenes: 18 min as two processes (the list split in two)
     python scripts/push_lookahead.py report look
 """
 
