@@ -8,7 +8,9 @@ restored and smart's push followed. Ground truth is used for SCORING ONLY. ``rep
 compares the errors left (FP + FN) after smart's push, the random candidates' mean, the
 best candidate (a one-step oracle), and candidates picked by quantities of the
 perception before the push: the mean uncertainty over the push's corridor and a
-leave-one-scene-out ridge regression on 12 such quantities.
+leave-one-scene-out ridge regression on 12 such quantities. (``restoreState`` restores
+poses and speeds, not the dynamics pybullet changes to freeze a body that fell off the
+table; the edge rule makes that rare.)
 
     python scripts/push_lookahead.py collect --out look cal/*/*.json   # 43 scenes: 18 min as two processes (the list split in two)
     python scripts/push_lookahead.py report look
@@ -22,6 +24,7 @@ import math
 from pathlib import Path
 
 import numpy as np
+
 
 def corridor_offsets(grid, distance: float, half_width: float = 0.025, ahead: float = 0.05, behind: float = 0.01) -> tuple[np.ndarray, np.ndarray]:
     """Sample points of a push's corridor in its own frame (metres, along and across): the
