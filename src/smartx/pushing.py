@@ -129,7 +129,7 @@ def push_front(push: Push, height_map: np.ndarray, grid: "TopDownGrid", rule: Ed
     return np.stack([s[occupied], cumulative[occupied], top[occupied]], axis=1)
 
 
-def predicted_front(distance: float, occupied: np.ndarray, slide: float = 0.0, topple: float = 0.0, window: float = 0.05, tall: float = 0.1) -> float:
+def predicted_front(distance: float, occupied: np.ndarray, slide: float = 0.0, topple: float = 0.0, window: float = EdgeRule.topple_window, tall: float = EdgeRule.topple_height) -> float:
     """Where the farthest pushed object ends up after a push of ``distance``, in the push's
     1-D snowplough picture: the gripper gathers what it meets into a solid block in front
     of it and that block, carried ``slide`` beyond the gripper, pushes what it reaches;
