@@ -12,6 +12,7 @@ from typing import Callable
 
 from .camera import CameraRig, RigConfig
 from .catalogue import resolve_catalogue
+from .errors import SmartxError
 from .scene import BackendConfig, Push, open_scene
 from .scenes import generate_scene
 
@@ -97,19 +98,29 @@ def push_rows(scene, specs, robot: str, backend: str) -> list[BenchRow]:
     ]
 
 
+BENCH_SCENE_SEEDS = (2024, 2025, 2026)
+
+
 def step_rows(backend: str, repeats: int, ycb_root: Path | None, segmenter: str = "auto", model: Path | None = None, objects: str = "ycb") -> list[BenchRow]:
     """Per-stage medians of exploration steps on a hard scene (smart strategy, 5 views)."""
     from .episode import EpisodeConfig, run_episode
     from .segmentation.registry import open_segmenter
 
     cat = resolve_catalogue(ycb_root, objects)
-    with open_scene(backend, BackendConfig(), cat) as scene:
-        spec = generate_scene(scene, "hard", 2024, object_set=cat.object_set)
     seg = open_segmenter(segmenter, cat, model=model)
-    # A threshold no map reaches: every episode runs the full number of steps.
-    cfg = EpisodeConfig(strategy="smart", threshold=1e-6, max_steps=max(2, repeats), backend=backend, pictures=False)
-    episode = run_episode(spec, cfg, catalogue=cat, segmenter=seg)
-    steps = episode["steps"][:-1]  # the last step decides to stop and pushes nothing
+    # A threshold no map reaches and no stop rule: every episode runs the full number of steps.
+    cfg = EpisodeConfig(strategy="smart", threshold=1e-6, stop_changes=0, max_steps=max(2, repeats), backend=backend, pictures=False)
+    steps: list = []
+    # Smart may find no executable push on a scene (every candidate refused): take the next one.
+    for seed in BENCH_SCENE_SEEDS:
+        with open_scene(backend, BackendConfig(), cat) as scene:
+            spec = generate_scene(scene, "hard", seed, object_set=cat.object_set)
+        episode = run_episode(spec, cfg, catalogue=cat, segmenter=seg)
+        steps = [s for s in episode["steps"] if s.get("push")]  # the step that stops pushes nothing
+        if steps:
+            break
+    if not steps:
+        raise SmartxError(f"bench: smart found no executable push on the hard scenes of seeds {', '.join(map(str, BENCH_SCENE_SEEDS))}")
     name = seg.describe()["name"]
     views = cfg.rig.cameras
     rows = []
