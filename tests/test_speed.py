@@ -138,3 +138,31 @@ def test_bench_compare_bad_ref_is_one_error_line_and_exit_2(tmp_path):
     r = subprocess.run([sys.executable, "-m", "smartx.cli", "bench", "--compare", str(tmp_path / "missing")], capture_output=True, text=True)
     assert r.returncode == 2
     assert r.stderr.strip().startswith("error:") and len(r.stderr.strip().splitlines()) == 1
+
+
+def test_bench_steps_take_the_next_scene_when_smart_cannot_push(monkeypatch):
+    """A scene where every push is refused must not end bench in a traceback."""
+    import smartx.bench as bench
+    import smartx.episode as episode
+    import smartx.segmentation.registry as registry
+
+    seeds = []
+    monkeypatch.setattr(bench, "generate_scene", lambda scene, level, seed, object_set=None: seeds.append(seed) or seed)
+
+    class FakeSegmenter:
+        def describe(self):
+            return {"name": "fake"}
+
+    monkeypatch.setattr(registry, "open_segmenter", lambda *a, **k: FakeSegmenter())
+    timings = {"render": 0.3, "segment": 0.5, "lift_merge": 0.1, "uncertainty": 0.1, "decide": 0.01, "push_settle": 0.4}
+    pushes = {2024: None, 2025: {"start": [0, 0]}}
+    monkeypatch.setattr(episode, "run_episode", lambda spec, cfg, **k: {"steps": [{"push": pushes.get(spec), "timings": timings}]})
+    rows = bench.step_rows("pybullet", 2, None, objects="proxy")
+    assert seeds == [2024, 2025]
+    assert {r.what: r.median_s for r in rows}["step: push + settle"] == 0.4
+
+    pushes[2025] = None
+    seeds.clear()
+    with pytest.raises(SmartxError, match="no executable push"):
+        bench.step_rows("pybullet", 2, None, objects="proxy")
+    assert seeds == [2024, 2025, 2026]
