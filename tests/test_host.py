@@ -28,3 +28,18 @@ def test_a_sweep_on_another_kind_of_machine_has_another_fingerprint(monkeypatch)
     assert evaluate.config_fingerprint(config, "ycb", "abc") == here
     monkeypatch.setattr(evaluate, "host", lambda: {"machine": "x86_64", "cpu": "Another CPU", "bf16": not host.bf16()})
     assert evaluate.config_fingerprint(config, "ycb", "abc") != here
+
+
+def test_the_segmenter_keeps_numpys_blas_to_one_thread():
+    """OpenBLAS threads spinning after a grouping's matrix product slowed the next forward
+    about twofold on 2 cores; the segmenter limits the pool when it is made."""
+    from threadpoolctl import threadpool_info, threadpool_limits
+
+    from smartx.segmentation.model import create
+
+    def blas_threads() -> set[int]:
+        return {i["num_threads"] for i in threadpool_info() if i["user_api"] == "blas"}
+
+    with threadpool_limits(limits=2, user_api="blas"):  # restored on the way out
+        create()
+        assert blas_threads() == {1}

@@ -10,6 +10,7 @@ from smartx.recognition import (
     Partition,
     RecognitionConfig,
     chamfer,
+    column_bounds,
     lift,
     merge,
     recognise,
@@ -130,6 +131,23 @@ def test_voxel_downsample_means_per_voxel():
     assert len(out) == 2
     assert np.allclose(sorted(out[:, 0]), [0.002, 0.011], atol=1e-6)
     assert voxel_downsample(np.zeros((0, 3), np.float32), 0.005).shape == (0, 3)
+
+
+def test_voxel_downsample_gives_each_voxels_mean_on_dense_and_sparse_bins():
+    rng = np.random.default_rng(3)
+    compact = rng.uniform(0.0, 0.05, (2000, 3)).astype(np.float32)  # a partition's size: dense bins
+    apart = np.concatenate([compact[:60], compact[:60] + np.float32(5.0)])  # 1e9 bins: the sorting path
+    for pts in (compact, apart):
+        keys = np.floor(pts / 0.005).astype(np.int64)
+        voxels, inverse = np.unique(keys, axis=0, return_inverse=True)  # rows in lexicographic order
+        means = np.stack([pts[inverse.ravel() == k].astype(np.float64).mean(axis=0) for k in range(len(voxels))])
+        assert np.allclose(voxel_downsample(pts, 0.005), means, atol=1e-7)
+
+
+def test_column_bounds_are_the_per_axis_min_and_max():
+    pts = np.random.default_rng(4).normal(size=(500, 3)).astype(np.float32)
+    lo, hi = column_bounds(pts)
+    assert np.array_equal(lo, pts.min(axis=0)) and np.array_equal(hi, pts.max(axis=0)) and lo.dtype == np.float32
 
 
 def test_config_rejects_nonsense():

@@ -49,6 +49,18 @@ def bf16() -> bool:
     return bool({"avx512_bf16", "amx_bf16"} & cpu_flags())
 
 
+def one_blas_thread() -> None:
+    """Keep numpy's BLAS pool to one thread for the rest of the process. OpenBLAS's
+    threads spin for a while after each call, and on a small CPU they take the cores from
+    the next torch forward: on 2 cores a 448x352 forward right after the grouping's small
+    matrix product took 82 ms instead of 37. Nothing smartx gives BLAS is big enough to
+    gain from a second thread. (Environment variables would come too late: numpy is
+    loaded before any of our code runs.)"""
+    from threadpoolctl import threadpool_limits
+
+    threadpool_limits(limits=1, user_api="blas")
+
+
 def cpu_name() -> str:
     return _field("model name") or platform.processor() or platform.machine()
 

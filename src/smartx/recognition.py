@@ -205,7 +205,7 @@ class _Part:
     _tree: cKDTree | None = field(default=None, init=False)
 
     def __post_init__(self) -> None:
-        self.lo, self.hi = self.points.min(axis=0), self.points.max(axis=0)
+        self.lo, self.hi = column_bounds(self.points)
 
     @property
     def tree(self) -> cKDTree:
@@ -214,26 +214,33 @@ class _Part:
         return self._tree
 
 
+def column_bounds(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``points.min(axis=0), points.max(axis=0)`` of an (N, D) array, one column at a time:
+    numpy reduces over a length-3 inner axis about ten times slower than along a column."""
+    cols = [points[:, d] for d in range(points.shape[1])]
+    return np.array([c.min() for c in cols]), np.array([c.max() for c in cols])
+
+
 def voxel_downsample(points: np.ndarray, voxel: float) -> np.ndarray:
     """One point per occupied voxel: the mean of the points in it (float32)."""
     if len(points) == 0:
         return np.zeros((0, 3), np.float32)
     keys = np.floor(points / voxel).astype(np.int64)
-    keys -= keys.min(axis=0)
-    span = keys.max(axis=0) + 1
+    lo, hi = column_bounds(keys)
+    keys -= lo
+    span = hi - lo + 1
     flat = (keys[:, 0] * span[1] + keys[:, 1]) * span[2] + keys[:, 2]
     n_bins = int(span.prod())
     if n_bins <= 4 * len(points) + 65536:
-        # Dense bins beat sorting by far for compact partitions (the usual case).
+        # Dense bins beat sorting by far for compact partitions (the usual case); summing
+        # straight into them needs no voxel index per point.
         counts = np.bincount(flat, minlength=n_bins)
         occupied = np.flatnonzero(counts)
-        inverse = np.searchsorted(occupied, flat)
         counts = counts[occupied]
+        out = np.stack([np.bincount(flat, weights=points[:, d], minlength=n_bins)[occupied] for d in range(3)], axis=1)
     else:
         _, inverse, counts = np.unique(flat, return_inverse=True, return_counts=True)
-    out = np.empty((len(counts), 3), np.float64)
-    for d in range(3):
-        out[:, d] = np.bincount(inverse, weights=points[:, d], minlength=len(counts))
+        out = np.stack([np.bincount(inverse, weights=points[:, d], minlength=len(counts)) for d in range(3)], axis=1)
     return (out / counts[:, None]).astype(np.float32)
 
 
@@ -323,8 +330,9 @@ def lift_instances(
         mv, mu = np.nonzero(mask)
         mv += y0
         mu += x0
-        # flat indices and per-column tests: a (row, col) gather and a 2-D all(axis=1) cost several times more
-        p = lift_pixels(view, mv, mu) if points is None else points.reshape(-1, 3)[mv * w + mu]
+        # flat indices, np.take/np.compress and per-column tests: a (row, col) gather, fancy
+        # or boolean indexing and a 2-D all(axis=1) each cost several times more
+        p = lift_pixels(view, mv, mu) if points is None else np.take(points.reshape(-1, 3), mv * w + mu, axis=0)
         x, y, z = p[:, 0], p[:, 1], p[:, 2]
         keep = (
             np.isfinite(x) & np.isfinite(y) & np.isfinite(z)
@@ -332,7 +340,7 @@ def lift_instances(
             & (np.abs(x) <= workspace.size_x / 2)
             & (np.abs(y) <= workspace.size_y / 2)
         )
-        p = voxel_downsample(p[keep], config.voxel)
+        p = voxel_downsample(np.compress(keep, p, axis=0), config.voxel)
         if len(p) < config.min_points:
             dropped += 1
             continue

@@ -206,15 +206,16 @@ def uncertainty_map(
             continue  # contributes zeros on every scale
         cls = pixel_classes(inst, shape)
         # Only pixels with depth inside some box or mask carry anything: lift just those
-        # (flat pixel indices: gathering with them is several times faster than (row, col)).
+        # (flat pixel indices and np.take/np.compress: several times faster than (row, col),
+        # fancy or boolean indexing).
         idx = np.flatnonzero(((u > 0) | (cls > 0)) & np.isfinite(view.depth))
         if len(idx) == 0:
             continue
-        z = view.depth.ravel()[idx].astype(np.float32)
-        p = lift_pixels(view, *np.divmod(idx, shape[1]), z) if points is None else points[k].reshape(-1, 3)[idx]
+        z = np.take(view.depth, idx).astype(np.float32)
+        p = lift_pixels(view, *np.divmod(idx, shape[1]), z) if points is None else np.take(points[k].reshape(-1, 3), idx, axis=0)
         r, c, inside = grid.cells(p[:, :2])
-        cell = (r * cols + c)[inside]
-        ua = u.ravel()[idx][inside].astype(np.float64)
+        cell = np.compress(inside, r * cols + c)
+        ua = np.compress(inside, np.take(u, idx)).astype(np.float64)
         view_sum = np.bincount(cell, weights=ua, minlength=n_cells)
         seg_raw += view_sum
         if mode == "mean":
@@ -222,10 +223,10 @@ def uncertainty_map(
             touched = np.flatnonzero(hits)  # a few percent of the grid: divide only there
             seg_scaled[touched] += view_sum[touched] / hits[touched]
         elif mode == "footprint":
-            zi = z[inside].astype(np.float64)
+            zi = np.compress(inside, z).astype(np.float64)
             area = zi * zi / (view.intrinsics.fx * view.intrinsics.fy * cell_area)
             seg_scaled += np.bincount(cell, weights=ua * area, minlength=n_cells)
-        ca = cls.ravel()[idx][inside]
+        ca = np.compress(inside, np.take(cls, idx))
         fg = ca > 0
         cell_class.append((cell[fg], ca[fg]))
 

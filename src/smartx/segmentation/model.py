@@ -405,6 +405,9 @@ class UNetSegmenter:
         return self
 
     def _setup(self, model: PanopticUNet, ckpt: dict[str, Any], source: str, device: str, score_threshold: float, for_inference: bool = False) -> None:
+        from ..host import one_blas_thread
+
+        one_blas_thread()  # its spinning pool would slow every forward after a grouping
         self.checkpoint = source
         self.model, self.ckpt = model, ckpt
         self.device = torch.device(device)

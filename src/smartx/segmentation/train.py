@@ -205,6 +205,9 @@ def train(
     if val is not None:
         load_coco(val)  # fail now, not after the first epoch
 
+    from ..host import one_blas_thread
+
+    one_blas_thread()  # numpy work between steps would leave BLAS threads spinning beside torch's
     torch.manual_seed(config.seed)
     model_config = config.model_config()  # bad encoder/depth combinations fail before loading data
     weights = None
