@@ -11,7 +11,7 @@ import pytest
 from smartx.camera import TopDownGrid
 from smartx.catalogue import Catalogue
 from smartx.episode import EpisodeConfig, run_episode
-from smartx.pushing import EdgeCheck, EdgeRule, edge_distance, edge_safe_push, predicted_front, push_front, remove_fallen
+from smartx.pushing import EdgeCheck, EdgeRule, edge_distance, edge_safe_push, predicted_front, push_front, remove_fallen, turned_edge_safe_push
 from smartx.scene import ObjectSpec, Push, SceneSpec, Workspace, open_scene
 from smartx.strategies.base import Decision, StrategyConfig
 
@@ -119,6 +119,25 @@ def test_a_push_that_would_drive_an_object_over_the_edge_is_shortened_to_keep_it
     assert (check.push.start, check.push.angle) == (push.start, push.angle)
 
 
+def test_a_refused_push_is_turned_about_its_start_by_the_smallest_turn_the_edge_allows():
+    # A long pile running from the start to 8 cm from the +y edge: straight on, the push
+    # would drive its far end over; turned a quarter, it pushes across the pile instead.
+    hm = box_map((-0.05, 0.0, 0.05, 0.42))
+    push = Push((0.0, 0.05), math.pi / 2, 0.1)
+    assert edge_safe_push(push, hm, GRID, WS).push is None
+    check = turned_edge_safe_push(push, hm, GRID, WS)
+    assert check.push is not None and check.push.start == push.start and check.push.height == push.height
+    turn = math.degrees(math.remainder(check.push.angle - push.angle, 2 * math.pi))
+    assert turn == pytest.approx(round(turn)) and round(turn) % 30 == 0 and 0 < abs(turn) <= 180 and "turned" in check.reason
+    assert edge_safe_push(check.push, hm, GRID, WS).push is not None  # what it returns, the plain rule allows
+    for smaller in range(30, round(abs(turn)), 30):  # and no smaller turn to either side was allowed
+        for sign in (1, -1):
+            assert edge_safe_push(Push(push.start, push.angle + math.radians(sign * smaller), 0.1), hm, GRID, WS).push is None
+    assert turned_edge_safe_push(push, hm, GRID, WS, EdgeRule(turn_step=0)).push is None  # 0: refused as before
+    free = Push((-0.1, -0.2), 0.0, 0.1)  # a push the edge allows is never turned
+    assert turned_edge_safe_push(free, hm, GRID, WS).push is free
+
+
 def test_a_push_with_nothing_safe_left_is_refused_and_the_rule_reads_the_workspace():
     hm = box_map((-0.03, 0.31, 0.03, 0.44))  # already at the margin
     check = edge_safe_push(Push((0.0, 0.29), math.pi / 2, 0.1), hm, GRID, WS)
@@ -199,7 +218,7 @@ def _episode():
 def test_without_the_edge_rule_a_lost_object_is_counted_and_scored_as_a_miss(edge_pusher, monkeypatch):
     import smartx.propose
 
-    monkeypatch.setattr(smartx.propose, "edge_safe_push", lambda push, *a, **k: EdgeCheck(push, ""))
+    monkeypatch.setattr(smartx.propose, "turned_edge_safe_push", lambda push, *a, **k: EdgeCheck(push, ""))
     ep = _episode()
     assert ep["pushes"] == 1 and ep["objects_lost"] == 1
     assert ep["lost_objects"][0]["class"] == "foam_brick" and ep["lost_objects"][0]["step"] == 0

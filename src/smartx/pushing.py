@@ -100,6 +100,11 @@ class EdgeRule:
     topple: float = 1.0
     topple_window: float = 0.05
     topple_height: float = 0.1
+    # degrees: a push refused straight on is turned about its start by multiples of this,
+    # nearest first, up to 180 (0: refuse it). In a big pile every push into it predicts
+    # the far side over the edge, and smart, whose retries all aim at one target, stopped
+    # early there; from the same start a turned push still stirs what it aimed at.
+    turn_step: float = 30.0
 
 
 def push_front(push: Push, height_map: np.ndarray, grid: "TopDownGrid", rule: EdgeRule, reach: float, seen: np.ndarray | None = None) -> np.ndarray:
@@ -204,6 +209,28 @@ def edge_safe_push(
     if best < rule.min_distance:
         return EdgeCheck(None, f"would push objects over the table's edge (predicted front {front(push.distance):.3f} m ahead, edge {limit + rule.margin:.3f} m within {rule.spread:.0f} degrees of the push)")
     return EdgeCheck(replace(push, distance=round(best, 4)), f"shortened from {push.distance:.3f} m to {best:.3f} m: objects ahead near the table's edge")
+
+
+def turned_edge_safe_push(
+    push: Push, height_map: np.ndarray, grid: "TopDownGrid", workspace: Workspace, rule: EdgeRule = EdgeRule(), seen: np.ndarray | None = None
+) -> EdgeCheck:
+    """``edge_safe_push``; where it refuses ``push``, the same push turned about its start
+    by the smallest multiple of ``rule.turn_step`` (to the left first) that stays on the
+    table and that the edge allows, perhaps shortened; refused if no turn is allowed."""
+    check = edge_safe_push(push, height_map, grid, workspace, rule, seen)
+    if check.push is not None or rule.turn_step <= 0:
+        return check
+    steps = int(180 // rule.turn_step)
+    for k in range(1, steps + 1):
+        for sign in (1, -1) if k * rule.turn_step < 180 else (1,):
+            turn = sign * k * rule.turn_step
+            turned = replace(push, angle=math.remainder(push.angle + math.radians(turn), 2 * math.pi))
+            if check_push(turned, workspace):
+                continue
+            c = edge_safe_push(turned, height_map, grid, workspace, rule, seen)
+            if c.push is not None:
+                return EdgeCheck(c.push, f"turned {turn:+.0f} degrees, {check.reason}" + (f"; {c.reason}" if c.reason else ""))
+    return check
 
 
 # --- what fell ---------------------------------------------------------------------------
