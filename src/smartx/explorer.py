@@ -23,6 +23,7 @@ from . import __version__
 from .camera import CameraRig, TopDownGrid
 from .errors import SmartxError
 from .propose import Perception, choose_push, perceive
+from .pushing import EdgeRule
 from .scene import Push, SceneSpec, ground_truth_counts, open_scene
 from .timer import Timer
 
@@ -152,11 +153,11 @@ class Explorer:
             choice = None
             decision = Decision(None, "stop asked for", peak_uncertainty=peak)
         else:
-            if isinstance(push, Push):
+            if isinstance(push, Push):  # made as given or refused, never turned
                 chooser, tries = _Given(Decision(push, "push given", peak_uncertainty=peak)), 1
             else:
                 chooser, tries = (self.strategy if push is DECIDE else push), None
-            kwargs = {} if tries is None else {"tries": tries}
+            kwargs = {} if tries is None else {"tries": tries, "edge_rule": EdgeRule(turn_step=0.0)}
             before = tuple(r.counts for r in self.records if r.push is not None)  # one look before each push made
             choice = choose_push(look, chooser, self.rng, tuple(self.pushes), execute=self._execute, timer=timer, previous_counts=before, **kwargs)
             decision = choice.decision

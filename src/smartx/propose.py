@@ -17,7 +17,7 @@ from typing import Any, Callable
 import numpy as np
 
 from .camera import TopDownGrid, height_and_coverage, height_map, view_points
-from .pushing import turned_edge_safe_push
+from .pushing import EdgeRule, turned_edge_safe_push
 from .scene import Observation, Push, Workspace
 from .timer import Timer
 
@@ -93,12 +93,15 @@ def choose_push(
     timer: Timer | None = None,
     tries: int = MAX_PUSH_RETRIES + 1,
     previous_counts: tuple[dict[str, int], ...] = (),
+    edge_rule: EdgeRule = EdgeRule(),
 ) -> Choice:
     """Ask ``strategy`` for a push, shortened, turned about its start or refused where it
     would drive what the views show ahead of it over the table's edge (every strategy's
-    push alike; never the ground truth). ``execute`` makes the push and returns None, or why it could not; a refused
-    push masks its start region and the strategy is asked again, at most ``tries`` times.
-    ``previous_counts``: the recognised counts before each previous push (the stop rule's)."""
+    push alike; never the ground truth). ``execute`` makes the push and returns None, or
+    why it could not; a refused push masks its start region and the strategy is asked
+    again, at most ``tries`` times.
+    ``previous_counts``: the recognised counts before each previous push (the stop rule's);
+    ``edge_rule``: a push someone gave (the env's action) is not turned (``turn_step`` 0)."""
     from .strategies.base import StepContext
 
     timer = timer or Timer()
@@ -127,7 +130,7 @@ def choose_push(
             break
         if edge_map is None:
             edge_map, seen = height_and_coverage(p.observation.views, p.grid, list(p.points))
-        edge = turned_edge_safe_push(decision.push, edge_map, p.grid, p.workspace, seen=seen)
+        edge = turned_edge_safe_push(decision.push, edge_map, p.grid, p.workspace, edge_rule, seen)
         if edge.push is not None and edge.push is not decision.push:
             decision = replace(decision, push=edge.push, reason=f"{decision.reason}; {edge.reason}")
         failure = edge.reason if edge.push is None else None

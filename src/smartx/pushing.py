@@ -229,7 +229,7 @@ def turned_edge_safe_push(
                 continue
             c = edge_safe_push(turned, height_map, grid, workspace, rule, seen)
             if c.push is not None:
-                return EdgeCheck(c.push, f"turned {turn:+.0f} degrees, {check.reason}" + (f"; {c.reason}" if c.reason else ""))
+                return EdgeCheck(c.push, f"turned {turn:+.0f} degrees: straight on it {check.reason}" + (f"; {c.reason}" if c.reason else ""))
     return check
 
 
