@@ -142,6 +142,36 @@ def test_dataset_samples_have_training_shapes(tiny_data):
     assert out["semantic"].shape == (2, NUM_CLASSES + 1, 24, 32) and out["offset"].shape == (2, 2, 24, 32)
 
 
+def test_crops_are_seeded_windows_of_the_full_sample(tiny_data):
+    full = SegDataset(tiny_data, TargetConfig(64, 48, stride=2))
+    crop = SegDataset(tiny_data, TargetConfig(64, 48, stride=2), crop=(32, 16))
+    a, b = crop[0], crop[0]
+    assert a["image"].shape == (3, 16, 32) and a["semantic"].shape == (8, 16) and a["offset"].shape == (2, 8, 16)
+    assert torch.equal(a["image"], b["image"])  # the window is seeded by (seed, epoch, sample)
+    image = full[0]["image"]
+    windows = [(y, x) for y in range(48 - 16 + 1) for x in range(64 - 32 + 1) if torch.equal(image[:, y : y + 16, x : x + 32], a["image"])]
+    assert windows, "a crop is a window of the view at network resolution"
+    first = [crop[i]["image"] for i in range(4)]
+    crop.set_epoch(1)  # a new epoch, new windows
+    assert any(not torch.equal(crop[i]["image"], first[i]) for i in range(4))
+    with pytest.raises(SmartxError, match="--crop 96x16 must fit inside"):
+        SegDataset(tiny_data, TargetConfig(64, 48, stride=2), crop=(96, 16))
+    with pytest.raises(SmartxError, match="--crop 72x30 must fit inside --input-size 64x48"):
+        TrainConfig(widths=TINY.widths, input_width=64, input_height=48, crop=(72, 30))
+    with pytest.raises(SmartxError, match="--crop: input size 36x32 must be divisible by 8"):
+        TrainConfig(widths=TINY.widths, input_width=64, input_height=48, crop=(36, 32))
+
+
+def test_training_on_crops_runs_and_validates_on_whole_views(tiny_data, tmp_path):
+    cfg = TrainConfig(epochs=2, batch_size=4, widths=TINY.widths, input_width=64, input_height=48, log_every=1, crop=(32, 32))
+    path = train(tiny_data, tmp_path / "run", val=tiny_data, config=cfg, progress=False)
+    ckpt = read_checkpoint(path)
+    assert tuple(ckpt["metadata"]["config"]["crop"]) == (32, 32)
+    assert tuple(ckpt["input_size"]) == (64, 48)  # the network runs on whole views
+    rows = [json.loads(l) for l in (tmp_path / "run" / "log.jsonl").read_text().splitlines()]
+    assert [r["epoch"] for r in rows if r["kind"] == "epoch" and "val_ap50" in r] == [1, 2]
+
+
 # ---------------------------------------------------------------- model and post-processing
 
 

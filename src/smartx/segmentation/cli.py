@@ -67,6 +67,7 @@ def train_seg_cmd(
     depth: Annotated[bool, typer.Option("--depth/--no-depth", help="Height above the table as a 4th input channel (lite0).")] = False,
     depth_noise_mm: Annotated[float, typer.Option(help="Augmentation: Gaussian noise of up to this many mm on the height channel (--depth).")] = 0.0,
     class_balance: Annotated[float, typer.Option(help="Weigh each class's pixels by (median class frequency / its frequency) to this power, capped at 3x; 0 is off.")] = 0.0,
+    crop: Annotated[Optional[str], typer.Option(help="Train on random WxH windows of the --input-size views: more steps a minute at the same pixel scale (validation sees whole views).")] = None,
 ) -> None:
     """Train the instance segmenter (U-Net from scratch, or EfficientNet-Lite0 from ImageNet weights)."""
     from ..checks import check_output_dir, check_seed
@@ -79,20 +80,21 @@ def train_seg_cmd(
     set_threads(threads, "--threads")
 
     w, h = _size(input_size)
-    config = TrainConfig(epochs=epochs, minutes=minutes, batch_size=batch_size, lr=lr, seed=seed, device=device, input_width=w, input_height=h, val_images=val_images, encoder=encoder, depth=depth, init=init, depth_noise_mm=depth_noise_mm, class_balance=class_balance)
+    window = None if crop is None else _size(crop, "--crop")
+    config = TrainConfig(epochs=epochs, minutes=minutes, batch_size=batch_size, lr=lr, seed=seed, device=device, input_width=w, input_height=h, val_images=val_images, encoder=encoder, depth=depth, init=init, depth_noise_mm=depth_noise_mm, class_balance=class_balance, crop=window)
     path = train(data, out, val=val, config=config, resume=resume)
     typer.echo(f"model: {path}")
 
 
-def _size(text: str) -> tuple[int, int]:
+def _size(text: str, option: str = "--input-size") -> tuple[int, int]:
     from ..errors import SmartxError
 
     try:
         w, h = (int(v) for v in text.lower().split("x"))
     except ValueError:
-        raise SmartxError(f"--input-size must look like 384x288, got {text!r}") from None
+        raise SmartxError(f"{option} must look like 384x288, got {text!r}") from None
     if w < 32 or h < 32:
-        raise SmartxError(f"--input-size {text} is too small (at least 32x32)")
+        raise SmartxError(f"{option} {text} is too small (at least 32x32)")
     return w, h
 
 

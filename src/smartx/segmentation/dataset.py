@@ -556,7 +556,10 @@ class SegDataset:
         seed: int = 0,
         progress: bool = False,
         depth: bool = False,
+        crop: tuple[int, int] | None = None,
     ):
+        """``crop`` (width, height): each sample is a random window of that size of its
+        (augmented) view at network resolution: cheaper steps at the same pixel scale."""
         import cv2
 
         folders = list(data) if isinstance(data, (list, tuple)) else [data]
@@ -569,6 +572,9 @@ class SegDataset:
         self.seed = seed
         self.epoch = 0
         w, h = target.input_width, target.input_height
+        if crop is not None and not (0 < crop[0] <= w and 0 < crop[1] <= h):
+            raise SmartxError(f"--crop {crop[0]}x{crop[1]} must fit inside the input size {w}x{h}")
+        self.crop = crop
         self.images = [im for coco, _ in loaded for im in coco["images"]]
         self.rgb = np.zeros((len(self.images), h, w, 3), np.uint8)
         self.ids = np.zeros((len(self.images), h, w), np.int16)
@@ -614,12 +620,17 @@ class SegDataset:
 
         rgb, ids = self.rgb[i], self.ids[i].astype(np.int64)
         height = None if self.height is None else self.height[i].astype(np.float32)
+        rng = np.random.default_rng(np.random.SeedSequence([self.seed, self.epoch, i]))
         if self.augment_config is not None:
-            rng = np.random.default_rng(np.random.SeedSequence([self.seed, self.epoch, i]))
             if height is None:
                 rgb, ids = augment(rgb, ids, rng, self.augment_config)
             else:
                 rgb, ids, height = augment(rgb, ids, rng, self.augment_config, height)
+        if self.crop is not None:
+            (cw, ch), (h, w) = self.crop, ids.shape
+            x0, y0 = int(rng.integers(0, w - cw + 1)), int(rng.integers(0, h - ch + 1))
+            rgb, ids = rgb[y0 : y0 + ch, x0 : x0 + cw], ids[y0 : y0 + ch, x0 : x0 + cw]
+            height = None if height is None else height[y0 : y0 + ch, x0 : x0 + cw]
         s = self.target.stride
         ids = _sample_ids(ids, ids.shape[0] // s, ids.shape[1] // s) if s > 1 else ids
         t = make_targets(ids, self.classes[i], self.crowd[i], self.target)

@@ -51,6 +51,7 @@ class TrainConfig:
     init: str = "random"  # random | imagenet (lite0 only: the packaged ImageNet weights)
     depth_noise_mm: float = 0.0  # augmentation: max Gaussian noise on the height channel
     class_balance: float = 0.0  # power of the class weights (class_weights); 0 is off
+    crop: tuple[int, int] | None = None  # (width, height): train on random windows of the input-size views
     center_weight: float = 1.0
     offset_weight: float = 1.0
     val_every: int = 1  # epochs
@@ -76,6 +77,16 @@ class TrainConfig:
             raise SmartxError(f"--init must be random or imagenet, got {self.init!r}")
         if self.init == "imagenet" and self.encoder != "lite0":
             raise SmartxError("--init imagenet needs --encoder lite0 (ImageNet weights exist for that encoder only)")
+        if self.crop is not None:
+            from dataclasses import replace
+
+            cw, ch = self.crop
+            if not (0 < cw <= self.input_width and 0 < ch <= self.input_height):
+                raise SmartxError(f"--crop {cw}x{ch} must fit inside --input-size {self.input_width}x{self.input_height}")
+            try:  # the network's own size rule (divisible by its total stride)
+                replace(self.model_config(), input_width=cw, input_height=ch)
+            except SmartxError as e:
+                raise SmartxError(f"--crop: {e}") from None
 
     def model_config(self):
         from .model import ModelConfig
@@ -216,7 +227,7 @@ def train(
 
         weights = imagenet_weights_path()
     target = TargetConfig(config.input_width, config.input_height, stride=config.stem)
-    train_set = SegDataset(data, target, AugmentConfig(height_noise_mm=config.depth_noise_mm), seed=config.seed, progress=progress, depth=config.depth)
+    train_set = SegDataset(data, target, AugmentConfig(height_noise_mm=config.depth_noise_mm), seed=config.seed, progress=progress, depth=config.depth, crop=config.crop)
     if len(train_set) < config.batch_size:
         raise SmartxError(f"{data} has {len(train_set)} images, fewer than one batch of {config.batch_size}")
     device = torch.device(config.device)
