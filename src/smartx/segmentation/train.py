@@ -19,7 +19,7 @@ import json
 import math
 import platform
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -78,8 +78,6 @@ class TrainConfig:
         if self.init == "imagenet" and self.encoder != "lite0":
             raise SmartxError("--init imagenet needs --encoder lite0 (ImageNet weights exist for that encoder only)")
         if self.crop is not None:
-            from dataclasses import replace
-
             cw, ch = self.crop
             if not (0 < cw <= self.input_width and 0 < ch <= self.input_height):
                 raise SmartxError(f"--crop {cw}x{ch} must fit inside --input-size {self.input_width}x{self.input_height}")
