@@ -36,3 +36,10 @@ def test_render_writes_pictures_a_person_can_check(tmp_path):
     assert names == sorted([f"{v}_{k}.png" for v in ("overhead", "side1", "side2") for k in ("rgb", "depth", "ids", "depth_mm")] + ["heightmap.png", "overview.png", "frames.json"])
     ids = cv2.imread(str(tmp_path / "views" / "overhead_ids.png"))
     assert ids.reshape(-1, 3).max(axis=0).sum() > 0  # the mug shows in the instance image
+
+
+def test_eval_seg_refuses_a_bad_class_penalty(tmp_path):
+    for args, says in ((("--class-penalty", "-1"), "--class-penalty must be 0 or more"), (("--segmenter", "oracle", "--class-penalty", "10"), "--class-penalty are for the unet")):
+        res = smartx("eval-seg", "--data", str(tmp_path), *args)
+        lines = res.stderr.strip().splitlines()
+        assert res.returncode == 2 and len(lines) == 1 and says in lines[0], res.stderr

@@ -220,6 +220,34 @@ def test_score_threshold_drops_weak_centres():
     assert instances_from_outputs(sem, center, off, (48, 64)).labels.tolist() == [4]
 
 
+def test_class_penalty_keeps_a_thin_object_beside_a_big_one():
+    """A thin class-9 strip whose offsets point at the big class-4 object beside it (the
+    blur a stride-2 offset head gives a few-pixel-wide object) keeps its own centre once a
+    vote to a centre of a class the pixel doubts counts farther; class-agnostic grouping
+    (0) gives the strip to its neighbour."""
+    h, w = 48, 64
+    sem = torch.full((NUM_CLASSES + 1, h, w), 0.001)
+    sem[0] = 1.0
+    sem[:, 10:30, 5:25] = 0.001
+    sem[4, 10:30, 5:25] = 1.0
+    sem[:, 10:30, 25:28] = 0.001
+    sem[9, 10:30, 25:28] = 1.0  # the strip, touching the box's right side
+    sem = sem / sem.sum(0, keepdim=True)
+    center = torch.zeros(1, h, w)
+    center[0, 20, 15] = 0.9
+    center[0, 20, 26] = 0.6
+    yy, xx = torch.meshgrid(torch.arange(h).float(), torch.arange(w).float(), indexing="ij")
+    off = torch.stack([15 - xx, 20 - yy])  # every vote lands on the box's centre
+    blind = instances_from_outputs(sem, center, off, (h, w), PostConfig(class_penalty=0.0))
+    assert blind.labels.tolist() == [4]  # the strip's centre got no pixels
+    inst = instances_from_outputs(sem, center, off, (h, w), PostConfig())
+    assert sorted(inst.labels.tolist()) == [4, 9]
+    strip = inst.masks[inst.labels.tolist().index(9)]
+    assert strip.sum() == 20 * 3 and strip[10:30, 25:28].all()
+    with pytest.raises(SmartxError, match="class_penalty"):
+        PostConfig(class_penalty=-1.0)
+
+
 def _checkpoint(tmp_path: Path, **changes) -> Path:
     ckpt = make_checkpoint(PanopticUNet(TINY), {"test": True})
     ckpt.update(changes)

@@ -109,6 +109,7 @@ def eval_seg_cmd(
     json_out: Annotated[bool, typer.Option("--json", help="Print one JSON object instead of a table.")] = False,
     input_size: Annotated[Optional[str], typer.Option(help="Network input WxH for the unet checkpoint [default: the size it was trained at].")] = None,
     depth_noise_mm: Annotated[float, typer.Option(help="Gaussian noise (mm) added to every view's depth first, seeded by --seed: robustness to a real sensor.")] = 0.0,
+    class_penalty: Annotated[Optional[float], typer.Option(help="Grouping: squared output pixels a vote to a centre of a class the pixel doubts counts farther (unet; 0: class-agnostic) [default: 144].")] = None,
 ) -> None:
     """Mask AP50, AP@[.5:.95], per-class AP50 and per-view count F1 of a segmenter."""
     import json
@@ -117,13 +118,15 @@ def eval_seg_cmd(
     from ..plugins import load
     from .evaluate import evaluate_segmenter
 
+    if class_penalty is not None and not class_penalty >= 0:
+        raise SmartxError(f"--class-penalty must be 0 or more, got {class_penalty}")
     factory = load("segmenter", segmenter)
     if segmenter == "oracle":
-        if model is not None or input_size is not None:
-            raise SmartxError("--model and --input-size are for the unet segmenter, not the oracle")
+        if model is not None or input_size is not None or class_penalty is not None:
+            raise SmartxError("--model, --input-size and --class-penalty are for the unet segmenter, not the oracle")
         seg = factory(seed=seed)
     else:
-        seg = factory(checkpoint=model, device=device, threads=threads, input_size=_size(input_size) if input_size else None)
+        seg = factory(checkpoint=model, device=device, threads=threads, input_size=_size(input_size) if input_size else None, class_penalty=class_penalty)
     res = evaluate_segmenter(seg, data, max_images=max_images, progress=not json_out, depth_noise_mm=depth_noise_mm, noise_seed=seed)
     from ..host import host
 

@@ -92,10 +92,17 @@ class PostConfig:
     # instance's top class probability among the foreground classes.
     score_mode: str = "geometric"
     max_vote_distance: float | None = 12.0  # output pixels; votes landing farther from every centre stay unassigned
+    # Squared output pixels added to a pixel's vote distance to a centre, times (1 - the
+    # pixel's probability of that centre's class): a thin object's pixels beside a big
+    # one keep to their own centre where the offsets blur across the edge. 0: the votes
+    # alone (class-agnostic, as before 2026-12-21). Chosen on val_c and val_d (MODEL_CARD.md).
+    class_penalty: float = 144.0
 
     def __post_init__(self) -> None:
         if self.score_mode not in ("product", "geometric"):
             raise SmartxError(f"score_mode must be product or geometric, got {self.score_mode!r}")
+        if not self.class_penalty >= 0:
+            raise SmartxError(f"class_penalty must be 0 or more, got {self.class_penalty}")
 
 
 def _block(cin: int, cout: int) -> nn.Sequential:
@@ -308,17 +315,23 @@ def group_instances(
     py, px = np.nonzero(fg)
     vy = py + off[1, py, px]
     vx = px + off[0, py, px]
-    # Each foreground pixel joins the centre its offset vote lands closest to.
+    pixel_probs = sem[:, py, px]  # (C, pixels)
+    # Each foreground pixel joins the centre its offset vote lands closest to, a centre of
+    # a class the pixel doubts being farther by up to class_penalty (squared pixels).
     d2 = (vy[:, None] - ys[None].astype(np.float32)) ** 2 + (vx[:, None] - xs[None].astype(np.float32)) ** 2
-    owner = np.argmin(d2, axis=1)
+    cost = d2
+    if post.class_penalty:
+        centre_class = sem[1:, ys, xs].argmax(0) + 1  # the semantic head's class at each peak
+        cost = d2 + np.float32(post.class_penalty) * (1.0 - pixel_probs[centre_class].T)
+    owner = np.argmin(cost, axis=1)
     if post.max_vote_distance is not None:
         near = d2[np.arange(len(owner)), owner] <= post.max_vote_distance**2
-        py, px, owner = py[near], px[near], owner[near]
+        py, px, owner, pixel_probs = py[near], px[near], owner[near], pixel_probs[:, near]
     n = len(values)
     counts = np.bincount(owner, minlength=n)
     onehot = np.zeros((len(owner), n), np.float32)
     onehot[np.arange(len(owner)), owner] = 1.0
-    sums = onehot.T @ sem[:, py, px].T  # (n, C) summed class probabilities
+    sums = onehot.T @ pixel_probs.T  # (n, C) summed class probabilities
     keep = counts >= post.min_area
     remap = np.full(n, -1, np.int32)
     remap[keep] = np.arange(int(keep.sum()), dtype=np.int32)
@@ -384,7 +397,7 @@ class UNetSegmenter:
     name = "unet"
     uses_ground_truth = False
 
-    def __init__(self, checkpoint: str | Path, device: str = "cpu", score_threshold: float = SCORE_THRESHOLD, input_size: tuple[int, int] | None = None):
+    def __init__(self, checkpoint: str | Path, device: str = "cpu", score_threshold: float = SCORE_THRESHOLD, input_size: tuple[int, int] | None = None, class_penalty: float | None = None):
         """``input_size`` (width, height): resize views to this instead of the size the
         checkpoint was trained at (the network is fully convolutional; thin objects gain
         from a larger one, at a cost in time)."""
@@ -395,6 +408,8 @@ class UNetSegmenter:
             model.config = replace(model.config, input_width=int(input_size[0]), input_height=int(input_size[1]))
         self.parameters = count_parameters(model)
         self._setup(fuse_for_inference(model), ckpt, str(checkpoint), device, score_threshold, for_inference=True)
+        if class_penalty is not None:
+            self.post = replace(self.post, class_penalty=float(class_penalty))
 
     @classmethod
     def from_model(cls, model: PanopticUNet, ckpt: dict[str, Any], device: str = "cpu", score_threshold: float = SCORE_THRESHOLD) -> "UNetSegmenter":
@@ -495,6 +510,7 @@ class UNetSegmenter:
             "input_size": list(self.input_size),
             "parameters": self.parameters,
             "score_threshold": self.post.score_threshold,
+            "class_penalty": self.post.class_penalty,
             "device": str(self.device),
             "trained": {k: meta[k] for k in ("epochs", "train_seconds", "seed", "train_data") if k in meta},
         }
@@ -535,6 +551,7 @@ def create(
     score_threshold: float = SCORE_THRESHOLD,
     threads: int | None = None,
     input_size: tuple[int, int] | None = None,
+    class_penalty: float | None = None,
     **options: Any,
 ) -> UNetSegmenter:
     """Entry point ``smartx.segmenters: unet``; without a checkpoint, the shipped model.
@@ -543,9 +560,9 @@ def create(
     busy processes one thread is several times faster than two (no spinning at barriers).
     """
     if options:
-        raise SmartxError(f"unknown unet segmenter option(s): {', '.join(sorted(options))} (known: checkpoint, device, score_threshold, threads, input_size)")
+        raise SmartxError(f"unknown unet segmenter option(s): {', '.join(sorted(options))} (known: checkpoint, device, score_threshold, threads, input_size, class_penalty)")
     set_threads(threads)
-    return UNetSegmenter(checkpoint or default_checkpoint(), device=device, score_threshold=score_threshold, input_size=input_size)
+    return UNetSegmenter(checkpoint or default_checkpoint(), device=device, score_threshold=score_threshold, input_size=input_size, class_penalty=class_penalty)
 
 
 def benchmark(segmenter: UNetSegmenter, rgbs: list[np.ndarray], repeats: int = 3) -> dict[str, float]:
