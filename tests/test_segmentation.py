@@ -175,16 +175,20 @@ def test_training_on_crops_runs_and_validates_on_whole_views(tiny_data, tmp_path
 # ---------------------------------------------------------------- model and post-processing
 
 
+def _semantic(h: int, w: int, regions) -> torch.Tensor:
+    """Class probabilities: background everywhere but ``regions`` (class, rows, columns)."""
+    sem = torch.full((NUM_CLASSES + 1, h, w), 0.001)
+    sem[0] = 1.0
+    for c, rows, cols in regions:
+        sem[:, rows, cols] = 0.001
+        sem[c, rows, cols] = 1.0
+    return sem / sem.sum(0, keepdim=True)
+
+
 def _blob_outputs():
     """Network outputs for two objects: class 4 on the left, class 9 on the right."""
     h, w = 48, 64
-    sem = torch.full((NUM_CLASSES + 1, h, w), 0.001)
-    sem[0] = 1.0
-    sem[:, 10:30, 5:25] = 0.001
-    sem[4, 10:30, 5:25] = 1.0
-    sem[:, 15:40, 35:60] = 0.001
-    sem[9, 15:40, 35:60] = 1.0
-    sem = sem / sem.sum(0, keepdim=True)
+    sem = _semantic(h, w, [(4, slice(10, 30), slice(5, 25)), (9, slice(15, 40), slice(35, 60))])
     center = torch.zeros(1, h, w)
     center[0, 20, 15] = 0.9
     center[0, 27, 47] = 0.8
@@ -226,13 +230,7 @@ def test_class_penalty_keeps_a_thin_object_beside_a_big_one():
     vote to a centre of a class the pixel doubts counts farther; class-agnostic grouping
     (0) gives the strip to its neighbour."""
     h, w = 48, 64
-    sem = torch.full((NUM_CLASSES + 1, h, w), 0.001)
-    sem[0] = 1.0
-    sem[:, 10:30, 5:25] = 0.001
-    sem[4, 10:30, 5:25] = 1.0
-    sem[:, 10:30, 25:28] = 0.001
-    sem[9, 10:30, 25:28] = 1.0  # the strip, touching the box's right side
-    sem = sem / sem.sum(0, keepdim=True)
+    sem = _semantic(h, w, [(4, slice(10, 30), slice(5, 25)), (9, slice(10, 30), slice(25, 28))])  # the strip touches the box's right side
     center = torch.zeros(1, h, w)
     center[0, 20, 15] = 0.9
     center[0, 20, 26] = 0.6
