@@ -407,19 +407,20 @@ class UNetSegmenter:
         if input_size is not None:
             model.config = replace(model.config, input_width=int(input_size[0]), input_height=int(input_size[1]))
         self.parameters = count_parameters(model)
-        self._setup(fuse_for_inference(model), ckpt, str(checkpoint), device, score_threshold, for_inference=True)
+        post = PostConfig(score_threshold=float(score_threshold))
         if class_penalty is not None:
-            self.post = replace(self.post, class_penalty=float(class_penalty))
+            post = replace(post, class_penalty=float(class_penalty))
+        self._setup(fuse_for_inference(model), ckpt, str(checkpoint), device, post, for_inference=True)
 
     @classmethod
     def from_model(cls, model: PanopticUNet, ckpt: dict[str, Any], device: str = "cpu", score_threshold: float = SCORE_THRESHOLD) -> "UNetSegmenter":
         """Wrap a network in memory (validation during training) without a file."""
         self = cls.__new__(cls)
         self.parameters = count_parameters(model)
-        self._setup(model, ckpt, "(in memory)", device, score_threshold)  # unfused: training goes on with it
+        self._setup(model, ckpt, "(in memory)", device, PostConfig(score_threshold=float(score_threshold)))  # unfused: training goes on with it
         return self
 
-    def _setup(self, model: PanopticUNet, ckpt: dict[str, Any], source: str, device: str, score_threshold: float, for_inference: bool = False) -> None:
+    def _setup(self, model: PanopticUNet, ckpt: dict[str, Any], source: str, device: str, post: PostConfig, for_inference: bool = False) -> None:
         from ..host import one_blas_thread
 
         one_blas_thread()  # its spinning pool would slow every forward after a grouping
@@ -428,7 +429,7 @@ class UNetSegmenter:
         self.device = torch.device(device)
         self.model.to(self.device).eval()
         self.model.to(memory_format=torch.channels_last)
-        self.post = PostConfig(score_threshold=float(score_threshold))
+        self.post = post
         # bf16 on a CPU with native bf16 (AVX512-BF16/AMX) halves the forward time.
         self.autocast = self.device.type == "cuda" or _cpu_has_bf16()
         self.input_dtype = torch.float32
