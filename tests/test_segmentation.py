@@ -133,6 +133,21 @@ def test_targets_point_every_pixel_at_its_centre():
     assert np.allclose(cx, round(xx.mean())) and np.allclose(cy, round(yy.mean()))
 
 
+def test_offset_balance_gives_a_thin_object_more_say_per_pixel():
+    ids = np.full((100, 100), -1, np.int64)
+    ids[2:32, 2:32] = 0  # 900 pixels
+    ids[50:52, 5:45] = 1  # a 2 x 40 sliver: 80 pixels
+    classes, crowd = np.array([3, 7]), np.array([False, False])
+    plain = make_targets(ids, classes, crowd, TargetConfig(100, 100, stride=1))["offset_weight"][0]
+    assert set(np.unique(plain[ids >= 0])) == {1.0}  # per pixel: the big one has 11 times the say
+    for power in (0.5, 1.0):
+        w = make_targets(ids, classes, crowd, TargetConfig(100, 100, stride=1, offset_balance=power))["offset_weight"][0]
+        assert w[ids < 0].max() == 0.0
+        # (small_area 0.004 x 10,000 pixels / the instance's area) ** power, within 1/4..4
+        assert np.allclose(w[ids == 1], (40 / 80) ** power) and np.allclose(w[ids == 0], max(0.25, (40 / 900) ** power))
+        assert w[ids == 0].sum() / w[ids == 1].sum() < 0.6 * 900 / 80
+
+
 def test_dataset_samples_have_training_shapes(tiny_data):
     ds = SegDataset(tiny_data, TargetConfig(64, 48, stride=2))
     s = ds[0]

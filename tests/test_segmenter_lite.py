@@ -197,6 +197,8 @@ def test_class_weights_favour_rare_classes_within_the_cap():
     assert (class_weights(counts, power=0.0) == 1).all()
     with pytest.raises(SmartxError, match="--class-balance"):
         TrainConfig(class_balance=2.0)
+    with pytest.raises(SmartxError, match="--offset-balance"):
+        TrainConfig(offset_balance=-0.5)
 
 
 def test_class_weights_scale_each_pixels_semantic_loss():

@@ -67,6 +67,7 @@ def train_seg_cmd(
     depth: Annotated[bool, typer.Option("--depth/--no-depth", help="Height above the table as a 4th input channel (lite0).")] = False,
     depth_noise_mm: Annotated[float, typer.Option(help="Augmentation: Gaussian noise of up to this many mm on the height channel (--depth).")] = 0.0,
     class_balance: Annotated[float, typer.Option(help="Weigh each class's pixels by (median class frequency / its frequency) to this power, capped at 3x; 0 is off.")] = 0.0,
+    offset_balance: Annotated[float, typer.Option(help="Weigh each pixel's offset loss by (a small object's area / its object's area) to this power, within 1/4..4x: thin and small objects count more; 0 is off (per pixel).")] = 0.0,
     crop: Annotated[Optional[str], typer.Option(help="Train on random WxH windows of the --input-size views: more steps a minute at the same pixel scale (validation sees whole views).")] = None,
 ) -> None:
     """Train the instance segmenter (U-Net from scratch, or EfficientNet-Lite0 from ImageNet weights)."""
@@ -81,7 +82,7 @@ def train_seg_cmd(
 
     w, h = _size(input_size)
     window = None if crop is None else _size(crop, "--crop")
-    config = TrainConfig(epochs=epochs, minutes=minutes, batch_size=batch_size, lr=lr, seed=seed, device=device, input_width=w, input_height=h, val_images=val_images, encoder=encoder, depth=depth, init=init, depth_noise_mm=depth_noise_mm, class_balance=class_balance, crop=window)
+    config = TrainConfig(epochs=epochs, minutes=minutes, batch_size=batch_size, lr=lr, seed=seed, device=device, input_width=w, input_height=h, val_images=val_images, encoder=encoder, depth=depth, init=init, depth_noise_mm=depth_noise_mm, class_balance=class_balance, offset_balance=offset_balance, crop=window)
     path = train(data, out, val=val, config=config, resume=resume)
     typer.echo(f"model: {path}")
 

@@ -51,6 +51,7 @@ class TrainConfig:
     init: str = "random"  # random | imagenet (lite0 only: the packaged ImageNet weights)
     depth_noise_mm: float = 0.0  # augmentation: max Gaussian noise on the height channel
     class_balance: float = 0.0  # power of the class weights (class_weights); 0 is off
+    offset_balance: float = 0.0  # power of the per-instance offset weights (TargetConfig.offset_balance); 0 is off
     crop: tuple[int, int] | None = None  # (width, height): train on random windows of the input-size views
     center_weight: float = 1.0
     offset_weight: float = 1.0
@@ -71,6 +72,8 @@ class TrainConfig:
             raise SmartxError(f"--depth-noise-mm must be 0 or more, got {self.depth_noise_mm}")
         if not 0 <= self.class_balance <= 1:
             raise SmartxError(f"--class-balance must be in [0, 1], got {self.class_balance}")
+        if not 0 <= self.offset_balance <= 1:
+            raise SmartxError(f"--offset-balance must be in [0, 1], got {self.offset_balance}")
         if self.depth_noise_mm and not self.depth:
             raise SmartxError("--depth-noise-mm needs --depth (the noise goes on the height channel)")
         if self.init not in ("random", "imagenet"):
@@ -224,7 +227,7 @@ def train(
         from .lite import imagenet_weights_path
 
         weights = imagenet_weights_path()
-    target = TargetConfig(config.input_width, config.input_height, stride=config.stem)
+    target = TargetConfig(config.input_width, config.input_height, stride=config.stem, offset_balance=config.offset_balance)
     train_set = SegDataset(data, target, AugmentConfig(height_noise_mm=config.depth_noise_mm), seed=config.seed, progress=progress, depth=config.depth, crop=config.crop)
     if len(train_set) < config.batch_size:
         raise SmartxError(f"{data} has {len(train_set)} images, fewer than one batch of {config.batch_size}")
