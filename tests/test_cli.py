@@ -43,3 +43,18 @@ def test_eval_seg_refuses_a_bad_class_penalty(tmp_path):
         res = smartx("eval-seg", "--data", str(tmp_path), *args)
         lines = res.stderr.strip().splitlines()
         assert res.returncode == 2 and len(lines) == 1 and says in lines[0], res.stderr
+
+
+def test_explore_evaluate_and_train_seg_refuse_bad_new_options(tmp_path):
+    spec = SceneSpec(objects=(ObjectSpec("mug", (0.0, 0.0, 0.041), (0.0, 0.0, 0.0, 1.0)),))
+    (tmp_path / "s.json").write_text(spec.to_json())
+    cases = (
+        (("explore", str(tmp_path / "s.json"), "--combine", "max", "--out", str(tmp_path / "ep")), "unknown --combine 'max'"),
+        (("evaluate", "--scenes", str(tmp_path), "--combine", "mean", "--out", str(tmp_path / "res")), "unknown --combine 'mean'"),
+        (("train-seg", "--data", str(tmp_path), "--out", str(tmp_path / "run"), "--offset-balance", "2"), "--offset-balance must be in [0, 1]"),
+    )
+    for args, says in cases:
+        res = smartx(*args)
+        lines = res.stderr.strip().splitlines()
+        assert res.returncode == 2 and len(lines) == 1 and says in lines[0], res.stderr
+    assert not (tmp_path / "ep").exists() and not (tmp_path / "res").exists() and not (tmp_path / "run").exists()

@@ -86,7 +86,8 @@ STOP_STATISTICS = {
     "total": lambda r: r.get("step_uncertainty", {}).get("uncertainty_total"),
     "mean-occupied": lambda r: r.get("step_uncertainty", {}).get("uncertainty_mean_occupied"),
     # the counts settled: fewer than t objects changed over the last k pushes
-    **{f"count-change-{k}": (lambda r, k=k: count_changes(r["step_counts"], k)) for k in (1, 2, 3)},
+    # (on each look's own counts, as the live rule: records before looks were combined have only step_counts)
+    **{f"count-change-{k}": (lambda r, k=k: count_changes(r.get("step_look_counts", r["step_counts"]), k)) for k in (1, 2, 3)},
 }
 
 

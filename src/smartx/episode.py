@@ -1,7 +1,8 @@
 """The exploration loop: observe -> segment -> recognise -> uncertainty -> decide -> push.
 
 An episode ends when the strategy stops (max uncertainty under the threshold, settled
-counts, a spent budget, or the step cap); its result is the last step's counts. Everything an episode
+counts, a spent budget, or the step cap); its result is the last step's counts, which
+combine every look so far (``looks.combine_counts``). Everything an episode
 did is recorded: config, seeds, per-step counts, pushes, uncertainty maxima, timings.
 The step itself is ``explorer.Explorer``'s; this module holds the config and the loop.
 """
@@ -35,6 +36,7 @@ class EpisodeConfig:
     rig: RigConfig = RigConfig()
     merge_h: float | None = None  # None = recognition's default
     fusion: str = "v2"  # how partitions become objects: v2 | paper (recognition.FUSIONS)
+    combine: str = "median"  # the answer after each look from the looks so far: median | last (looks.COMBINES)
     noise_seed: int | None = None  # the segmenter's seed (oracle noise); None: ``seed``. Sweeps give every episode the user's seed
     lam: float = 0.1  # disagreement weight (paper eq. 5)
     eta: float = 0.5  # validity weight (paper eq. 8)
@@ -53,6 +55,10 @@ class EpisodeConfig:
 
         if self.fusion not in FUSIONS:
             raise SmartxError(f"unknown --fusion {self.fusion!r}; use one of {', '.join(FUSIONS)}")
+        from .looks import COMBINES
+
+        if self.combine not in COMBINES:
+            raise SmartxError(f"unknown --combine {self.combine!r}; use one of {', '.join(COMBINES)}")
 
     @property
     def segmenter_seed(self) -> int:

@@ -158,7 +158,8 @@ def run_job(job: Job) -> dict[str, Any]:
         "objects_lost": episode["objects_lost"],  # pushed off the table: misses in fn
         "max_uncertainty": [st["max_uncertainty"] for st in episode["steps"]],
         # what each step counted and what was there: any prefix of the episode can be scored
-        "step_counts": [st["counts"] for st in episode["steps"]],
+        "step_counts": [st["counts"] for st in episode["steps"]],  # the answer after each look (looks combined)
+        "step_look_counts": [st["look_counts"] for st in episode["steps"]],  # each look alone: the counts stop rule's
         "step_truth": [st["ground_truth"] for st in episode["steps"]],
         # scoring only: the kinds of error (breakdown.KINDS) at the end and at every step
         "breakdown": episode["breakdown"],

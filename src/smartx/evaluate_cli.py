@@ -8,7 +8,7 @@ from typing import Annotated, Optional
 import typer
 
 from .errors import SmartxError
-from .explore_cli import MaxSteps, MergeH, Model, Segmenter, StopChanges, episode_config
+from .explore_cli import Combine, MaxSteps, MergeH, Model, Segmenter, StopChanges, episode_config
 from .options import Backend, ImageSize, Objects, Renderer, Robot, RobotRoot, Tilt, YcbRoot
 
 
@@ -52,6 +52,7 @@ def evaluate(
     objects: Objects = "ycb",
     merge_h: MergeH = None,
     stop_changes: StopChanges = None,
+    combine: Combine = "median",
     fusion: Annotated[str, typer.Option(help="Comma-separated recognition fusion rules run side by side: v2 (the default; geometry first, then a class vote) and/or paper (eq. 1). Settings of a rule other than v2 carry fusion=<rule>.")] = "v2",
 ) -> None:
     """Run every (scene, strategy, setting) episode and report the paper's tables and plots."""
@@ -88,7 +89,7 @@ def evaluate(
         if not fusions or any(f not in FUSIONS for f in fusions):
             raise SmartxError(f"--fusion must be a comma-separated list of {', '.join(FUSIONS)}, got {fusion!r}")
         plan = SweepPlan(tuple(s for s in strategies.split(",") if s), threshold_list, cams, _ints(budgets, "--budgets") if budgets else None, fusions)
-        base = episode_config("smart", threshold_list[0], max_steps, None, segmenter, model, seed, backend, robot, robot_root, renderer, 5, tilt, image_size, merge_h, pictures=False, stop_changes=stop_changes)
+        base = episode_config("smart", threshold_list[0], max_steps, None, segmenter, model, seed, backend, robot, robot_root, renderer, 5, tilt, image_size, merge_h, pictures=False, stop_changes=stop_changes, combine=combine)
         columns = (TextColumn("[bold]episodes"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[last]}"), TimeElapsedColumn(), TimeRemainingColumn())
         with Progress(*columns, console=console) as progress:
             task = progress.add_task("episodes", total=None, last="")

@@ -20,6 +20,10 @@ MergeH = Annotated[
     typer.Option("--merge-h", help="Merge threshold h of paper eq. 1: the mean nearest-neighbour (Chamfer) distance in metres under which two partitions (of one class, with --fusion paper) are one object."),
 ]
 Fusion = Annotated[str, typer.Option(help="How partitions become objects: v2 (geometry first, then a class vote; the default) or paper (eq. 1: same class and Chamfer < h).")]
+Combine = Annotated[
+    str,
+    typer.Option(help="The answer after each look: median (each class's lower median count over every look so far; the default) or last (the last look alone, as the paper)."),
+]
 StopChanges = Annotated[
     Optional[int],
     # the numbers are StrategyConfig's (stop_window, stop_changes), written out: importing it costs `smartx --help` 0.18 s
@@ -27,7 +31,7 @@ StopChanges = Annotated[
 ]
 
 
-def episode_config(strategy, threshold, max_steps, budget, segmenter, model, seed, backend, robot, robot_root, renderer, cameras, tilt, image_size, merge_h, pictures=True, fusion="v2", stop_changes=None):
+def episode_config(strategy, threshold, max_steps, budget, segmenter, model, seed, backend, robot, robot_root, renderer, cameras, tilt, image_size, merge_h, pictures=True, fusion="v2", stop_changes=None, combine="median"):
     from .episode import EpisodeConfig
     from .plugins import available
 
@@ -59,6 +63,7 @@ def episode_config(strategy, threshold, max_steps, budget, segmenter, model, see
         merge_h=merge_h,
         pictures=pictures,
         fusion=fusion,
+        combine=combine,
         stop_changes=EpisodeConfig.stop_changes if stop_changes is None else stop_changes,
     )
 
@@ -74,7 +79,10 @@ def show_episode(episode: dict, console) -> None:
         p, t = pred.get(name, 0), truth.get(name, 0)
         table.add_row(name, str(p), str(t), "" if p == t else ("over" if p > t else "under"))
     s = episode["score"]
-    table.caption = f"P {100 * s['precision']:.1f}  R {100 * s['recall']:.1f}  F1 {100 * s['f1']:.1f}   (TP {s['tp']}, FP {s['fp']}, FN {s['fn']})"
+    looks = 1 + sum(st.get("push") is not None for st in episode["steps"][:-1])
+    combine = episode.get("config", {}).get("combine", "last")
+    how = f"each class's lower median over {looks} looks" if combine == "median" and looks > 1 else "the last look"
+    table.caption = f"P {100 * s['precision']:.1f}  R {100 * s['recall']:.1f}  F1 {100 * s['f1']:.1f}   (TP {s['tp']}, FP {s['fp']}, FN {s['fn']}); predicted: {how}"
     console.print(table)
     if episode.get("breakdown"):
         show_breakdown(episode, console)
@@ -88,7 +96,7 @@ def show_breakdown(episode: dict, console) -> None:
 
     b = episode["breakdown"]
     fusion = episode.get("config", {}).get("fusion", "?")
-    table = Table(title=f"errors by kind, last step (fusion {fusion}; ground truth, scoring only)")
+    table = Table(title=f"errors by kind, last look (fusion {fusion}; ground truth, scoring only)")
     for kind in KINDS:
         table.add_column(kind.replace("_", " "), justify="right")
     table.add_row(*(str(b.get(kind, 0)) for kind in KINDS))
@@ -119,6 +127,7 @@ def explore(
     objects: Objects = "ycb",
     merge_h: MergeH = None,
     fusion: Fusion = "v2",
+    combine: Combine = "median",
     stop_changes: StopChanges = None,
     pictures: Annotated[bool, typer.Option(help="Write one picture per step.")] = True,
 ) -> None:
@@ -130,7 +139,7 @@ def explore(
     from .scene import SceneSpec
 
     spec = SceneSpec.load(scene_file)
-    cfg = episode_config(strategy, threshold, max_steps, budget, segmenter, model, seed, backend, robot, robot_root, renderer, cameras, tilt, image_size, merge_h, pictures, fusion, stop_changes)
+    cfg = episode_config(strategy, threshold, max_steps, budget, segmenter, model, seed, backend, robot, robot_root, renderer, cameras, tilt, image_size, merge_h, pictures, fusion, stop_changes, combine)
     from .checks import check_cache, check_output_dir
 
     check_output_dir(out)

@@ -22,6 +22,7 @@ import numpy as np
 from . import __version__
 from .camera import CameraRig, TopDownGrid
 from .errors import SmartxError
+from .looks import combine_counts
 from .propose import Perception, choose_push, perceive
 from .pushing import EdgeRule
 from .scene import Push, SceneSpec, ground_truth_counts, open_scene
@@ -45,7 +46,8 @@ class StepRecord:
     """One step as ``episode.json`` records it: what was recognised before the push, the push."""
 
     step: int  # pushes executed before this step
-    counts: dict[str, int]
+    counts: dict[str, int]  # the episode's answer after this look: every look so far, combined (config.combine)
+    look_counts: dict[str, int]  # what this look alone recognised
     objects_recognised: int
     ground_truth: dict[str, int]  # SCORING ONLY: the clutter the episode started with
     objects_lost: int  # objects off the table when this step looked
@@ -158,7 +160,7 @@ class Explorer:
             else:
                 chooser, tries = (self.strategy if push is DECIDE else push), None
             kwargs = {} if tries is None else {"tries": tries, "edge_rule": EdgeRule(turn_step=0.0)}
-            before = tuple(r.counts for r in self.records if r.push is not None)  # one look before each push made
+            before = tuple(r.look_counts for r in self.records if r.push is not None)  # one look before each push made
             choice = choose_push(look, chooser, self.rng, tuple(self.pushes), execute=self._execute, timer=timer, previous_counts=before, **kwargs)
             decision = choice.decision
             if tries == 1 and decision.push is None and choice.failures:  # a given push: say why it was refused
@@ -169,7 +171,8 @@ class Explorer:
         step = len(self.pushes) - (executed is not None)
         record = StepRecord(
             step=step,
-            counts=look.counts,
+            counts=combine_counts(self._looks(look.counts), self.config.combine),
+            look_counts=look.counts,
             objects_recognised=int(sum(look.recognition.counts.values())),
             ground_truth=self.ground_truth,
             objects_lost=lost_before,
@@ -201,6 +204,14 @@ class Explorer:
             self._timer = Timer(*STAGES)  # the same state; a further step times itself afresh
         return record
 
+    def _looks(self, current: dict[str, int]) -> list[dict[str, int]]:
+        """The counts of every distinct look so far, this one last: a state looked at twice
+        (a step that made no push, then another) counts once."""
+        fresh = [r.look_counts for i, r in enumerate(self.records) if i == 0 or self.records[i - 1].push is not None]
+        if self.records and self.records[-1].push is None:
+            fresh.pop()  # the state did not change since: ``current`` is that look again
+        return [*fresh, current]
+
     def _execute(self, push: Push) -> str | None:
         from .pushing import remove_fallen
 
@@ -215,7 +226,8 @@ class Explorer:
         return None
 
     def episode(self) -> dict[str, Any]:
-        """The episode record (``episode.json``): its result is the last step's counts."""
+        """The episode record (``episode.json``): its result is the last step's counts
+        (every look, combined by ``config.combine``)."""
         from .metrics import score_counts
 
         if not self.records:

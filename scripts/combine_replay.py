@@ -1,0 +1,113 @@
+"""Score rules that combine an episode's looks into its answer, replayed from evaluation records.
+
+Records keep what each look recognised (``step_look_counts``; records made before looks were
+combined have it as ``step_counts``), so every rule is scored on the same looks, scene by scene,
+without simulating again. Prints F1 (%) after k pushes per strategy and rule, its mean over
+k = 1..K, smart - random per k, and each rule - the first one named, per strategy (paired
+bootstrap over scenes, 95 %). Ground truth is used
+for scoring only. ``median`` and ``last`` are ``smartx.looks``'s; the others are the candidates
+it was chosen from (README, "One answer from every look").
+
+    python scripts/combine_replay.py results/cal8/results.jsonl --pushes 8
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from collections import Counter
+
+import numpy as np
+from smartx.looks import combine_counts
+from smartx.metrics import score_counts
+
+
+def _per_class(looks, reduce):
+    out = {}
+    for name in sorted(set().union(*looks)):
+        n = reduce([look.get(name, 0) for look in looks])
+        if n > 0:
+            out[name] = int(n)
+    return out
+
+
+def _mode_latest(values):
+    freq = Counter(values)
+    top = max(freq.values())
+    return next(v for v in reversed(values) if freq[v] == top)
+
+
+RULES = {
+    "last": lambda looks: combine_counts(looks, "last"),
+    "median": lambda looks: combine_counts(looks, "median"),  # the lower median: smartx's default
+    "upper-median": lambda looks: _per_class(looks, lambda v: sorted(v)[len(v) // 2]),
+    "mean": lambda looks: _per_class(looks, lambda v: np.floor(np.mean(v) + 0.5)),
+    "mode": lambda looks: _per_class(looks, _mode_latest),  # ties to the latest look
+}
+
+
+def looks_of(record: dict) -> list[dict]:
+    return record.get("step_look_counts") or record["step_counts"]
+
+
+def _diff(a: dict, b: dict, k: int, idx, f1) -> str:
+    common = sorted(set(a) & set(b))
+    A, B = np.stack([a[s] for s in common]), np.stack([b[s] for s in common])
+    d = f1(A[idx, k].sum(1)) - f1(B[idx, k].sum(1))
+    lo, hi = np.percentile(d, [2.5, 97.5])
+    return f"{f1(A[:, k].sum(0)) - f1(B[:, k].sum(0)):+.1f} [{lo:+.1f}, {hi:+.1f}]"
+
+
+def table(records: list[dict], rules: list[str], pushes: int, seed: int = 0) -> str:
+    scores = {}  # (strategy, rule) -> {scene: (k+1, 3) tp fp fn}
+    for r in records:
+        looks, truth = looks_of(r), r["ground_truth"]
+        for rule in rules:
+            rows = []
+            for k in range(pushes + 1):
+                s = score_counts(RULES[rule](looks[: min(k, len(looks) - 1) + 1]), truth)
+                rows.append((s.tp, s.fp, s.fn))
+            scores.setdefault((r["strategy"], rule), {})[r["scene_sha256"]] = np.array(rows, float)
+
+    def f1(m):
+        return 200 * m[..., 0] / np.maximum(2 * m[..., 0] + m[..., 1] + m[..., 2], 1e-9)
+
+    rng = np.random.default_rng(seed)
+    strategies = sorted({s for s, _ in scores})
+    lines = ["| rule | strategy | " + " | ".join(str(k) for k in range(pushes + 1)) + " | mean 1-%d |" % pushes, "|---" * (pushes + 4) + "|"]
+    for rule in rules:
+        for strategy in strategies:
+            m = np.stack(list(scores[(strategy, rule)].values())).sum(0)
+            curve = f1(m)
+            lines.append(f"| {rule} | {strategy} | " + " | ".join(f"{v:.1f}" for v in curve) + f" | {curve[1:].mean():.2f} |")
+        scenes = len(scores[(strategies[0], rule)])
+        idx = rng.integers(0, scenes, (2000, scenes))
+        if {"smart", "random"} <= set(strategies):
+            cells = [_diff(scores[("smart", rule)], scores[("random", rule)], k, idx, f1) for k in range(1, pushes + 1)]
+            lines.append(f"| {rule} | smart - random | | " + " | ".join(cells) + " | |")
+        if rule != rules[0]:
+            for strategy in strategies:
+                cells = [_diff(scores[(strategy, rule)], scores[(strategy, rules[0])], k, idx, f1) for k in range(1, pushes + 1)]
+                lines.append(f"| {rule} - {rules[0]} | {strategy} | | " + " | ".join(cells) + " | |")
+    return "\n".join(lines)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("results", help="an evaluate run's results.jsonl (episodes with steps)")
+    ap.add_argument("--pushes", type=int, default=8, help="score after 0..this many pushes")
+    ap.add_argument("--rules", default=",".join(RULES), help=f"comma-separated, of {', '.join(RULES)}")
+    args = ap.parse_args()
+    rules = [r for r in args.rules.split(",") if r]
+    unknown = [r for r in rules if r not in RULES]
+    if unknown:
+        raise SystemExit(f"error: --rules: unknown {', '.join(unknown)}; use {', '.join(RULES)}")
+    records = [json.loads(line) for line in open(args.results)]
+    records = [r for r in records if r.get("status") == "ok" and r.get("step_counts")]
+    if not records:
+        raise SystemExit(f"error: {args.results} holds no episode with steps")
+    print(table(records, rules, args.pushes))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,32 @@
+"""An episode's answer from all its looks, not only the last.
+
+Pushing changes how the clutter lies, not what it holds (the edge rule keeps every object
+on the table), so every look is a fresh, noisy count of the same objects: a duplicate or
+a miss in one look is often gone in the next and back in another. Each class's count over
+the looks so far, reduced by its lower median, keeps what most looks agree on; on the 43
+calibration scenes (8 pushes, smart and random) it scored 0.5 F1 points above the last
+look alone, averaged over 1-8 pushes (README, "One answer from every look").
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+COMBINES = ("median", "last")  # median: the lower median of each class's counts over the looks; last: the last look's
+
+
+def combine_counts(looks: Sequence[Mapping[str, int]], rule: str = "median") -> dict[str, int]:
+    """The counts ``rule`` makes of ``looks`` (oldest first): recognition's output only."""
+    if rule not in COMBINES:
+        raise ValueError(f"unknown combine rule {rule!r}; use one of {', '.join(COMBINES)}")
+    if not looks:
+        return {}
+    if rule == "last":
+        return dict(looks[-1])
+    combined = {}
+    for name in sorted(set().union(*looks)):
+        ranked = sorted(look.get(name, 0) for look in looks)
+        n = ranked[(len(ranked) - 1) // 2]  # the lower median: of two looks, the smaller count
+        if n > 0:
+            combined[name] = n
+    return combined
