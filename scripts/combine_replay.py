@@ -9,6 +9,7 @@ for scoring only. ``median`` and ``last`` are ``smartx.looks``'s; the others are
 it was chosen from (README, "One answer from every look").
 
     python scripts/combine_replay.py results/cal8/results.jsonl --pushes 8
+    python scripts/combine_replay.py results/cal8/results.jsonl --rules last,median --stop median   # and the stop rule
 """
 
 from __future__ import annotations
@@ -92,11 +93,43 @@ def table(records: list[dict], rules: list[str], pushes: int, seed: int = 0) -> 
     return "\n".join(lines)
 
 
+def stop_table(records: list[dict], rule: str, window: int, thresholds: list[float]) -> str:
+    """smart's counts stop rule replayed (fewer than t objects changed over ``window`` pushes),
+    watching each look's counts or the combined ones, scored by ``rule``'s answer, against
+    the fixed-budget curve of the same episodes (interpolated at the rule's mean pushes)."""
+    from smartx.anytime import count_changes, stop_step
+    from smartx.metrics import total
+
+    smart = [r for r in records if r["strategy"] == "smart"]
+    if not smart:
+        return "(no smart episodes)"
+    answers = [[RULES[rule](looks_of(r)[: k + 1]) for k in range(len(looks_of(r)))] for r in smart]
+
+    def f1(steps):
+        return 100 * total(score_counts(answers[i][k], smart[i]["ground_truth"]) for i, k in enumerate(steps)).f1
+
+    longest = max(len(a) for a in answers) - 1
+    fixed = [f1([min(k, len(a) - 1) for a in answers]) for k in range(longest + 1)]
+    lines = [f"fixed budget ({rule}): " + " ".join(f"{v:.1f}" for v in fixed)]
+    for watched, series in (("each look's counts", [looks_of(r) for r in smart]), ("the combined counts", answers)):
+        cells = []
+        for t in thresholds:
+            steps = [stop_step(count_changes(c, window), t) for c in series]
+            mean = float(np.mean(steps))
+            lo = int(mean)
+            curve = fixed[lo] + (fixed[min(lo + 1, longest)] - fixed[lo]) * (mean - lo)
+            cells.append(f"t={t:g}: {mean:.2f} pushes, F1 {f1(steps):.1f} ({f1(steps) - curve:+.1f})")
+        lines.append(f"stop on {watched}, window {window}: " + "; ".join(cells))
+    return "\n".join(lines)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("results", help="an evaluate run's results.jsonl (episodes with steps)")
     ap.add_argument("--pushes", type=int, default=8, help="score after 0..this many pushes")
     ap.add_argument("--rules", default=",".join(RULES), help=f"comma-separated, of {', '.join(RULES)}")
+    ap.add_argument("--stop", metavar="RULE", help="also replay smart's counts stop rule, scored by this combine rule")
+    ap.add_argument("--window", type=int, default=3, help="the stop rule's window, pushes (smartx's default 3)")
     args = ap.parse_args()
     rules = [r for r in args.rules.split(",") if r]
     unknown = [r for r in rules if r not in RULES]
@@ -107,6 +140,10 @@ def main() -> None:
     if not records:
         raise SystemExit(f"error: {args.results} holds no episode with steps")
     print(table(records, rules, args.pushes))
+    if args.stop:
+        if args.stop not in RULES:
+            raise SystemExit(f"error: --stop: unknown rule {args.stop}; use {', '.join(RULES)}")
+        print(stop_table(records, args.stop, args.window, [1, 2, 3, 4, 5, 6, 7, 8, 10]))
 
 
 if __name__ == "__main__":

@@ -1,0 +1,68 @@
+"""Where a segmenter's offset votes land, per class: a diagnostic for thin objects (issue #11).
+
+For every instance of a dataset (ground truth, for scoring only), at the network's output
+(stride 2): the share of its pixels whose vote (pixel + predicted offset) lands within
+``--radius`` output pixels of its true centre of mass, and the centre heatmap there.
+Classes are listed worst first. The grouping gives a pixel to the centre its vote is
+nearest, so an object whose votes scatter is cut into pieces or lost to a neighbour.
+
+    python scripts/offset_votes.py --model assets/models/segmenter.pt --data val_c
+"""
+
+from __future__ import annotations
+
+import argparse
+from collections import defaultdict
+
+import numpy as np
+import torch
+
+
+def nearest_resample(ids: np.ndarray, h: int, w: int) -> np.ndarray:
+    rows = np.minimum(((np.arange(h) + 0.5) * ids.shape[0] / h).astype(int), ids.shape[0] - 1)
+    cols = np.minimum(((np.arange(w) + 0.5) * ids.shape[1] / w).astype(int), ids.shape[1] - 1)
+    return ids[rows][:, cols]
+
+
+def main() -> None:
+    from smartx.catalogue import class_names
+    from smartx.segmentation.dataset import SegDataset, TargetConfig
+    from smartx.segmentation.model import OFFSET_SCALE, load_model, normalise
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--model", required=True, help="a segmenter checkpoint")
+    ap.add_argument("--data", required=True, help="a make-dataset folder")
+    ap.add_argument("--radius", type=float, default=6.0, help="output pixels (6 at stride 2 is 12 input pixels)")
+    ap.add_argument("--threads", type=int, default=1)
+    args = ap.parse_args()
+    torch.set_num_threads(args.threads)
+    model, _ = load_model(args.model)
+    model.eval()
+    c = model.config
+    ds = SegDataset(args.data, TargetConfig(c.input_width, c.input_height, stride=2), depth=c.depth)
+    names = ["background", *class_names()]
+    seen = defaultdict(lambda: np.zeros(4))  # instances, share of votes near, centre heatmap, area
+    with torch.inference_mode():
+        for i in range(len(ds)):
+            sample = ds[i]
+            height = sample.get("height")
+            out = model(normalise(sample["image"][None], None if height is None else height[None]))
+            offset = out["offset"][0].numpy() * OFFSET_SCALE
+            centre = torch.sigmoid(out["center"][0, 0]).numpy()
+            h, w = offset.shape[1:]
+            ids = nearest_resample(ds.ids[i], h, w)
+            yy, xx = np.mgrid[0:h, 0:w]
+            for k, cls in enumerate(ds.classes[i]):
+                m = ids == k
+                if ds.crowd[i][k] or m.sum() < 5:
+                    continue
+                cx, cy = xx[m].mean(), yy[m].mean()
+                near = np.hypot(xx[m] + offset[0][m] - cx, yy[m] + offset[1][m] - cy) < args.radius
+                seen[int(cls)] += (1, near.mean(), centre[int(round(cy)), int(round(cx))], m.sum())
+    print(f"{'class':22s} {'objects':>7s} {'votes near':>10s} {'centre':>7s} {'area px':>8s}")
+    for cls, (n, near, cen, area) in sorted(seen.items(), key=lambda t: t[1][1] / t[1][0]):
+        print(f"{names[cls]:22s} {int(n):7d} {near / n:10.2f} {cen / n:7.2f} {area / n:8.0f}")
+
+
+if __name__ == "__main__":
+    main()
