@@ -44,6 +44,9 @@ RULES = {
     "upper-median": lambda looks: _per_class(looks, lambda v: sorted(v)[len(v) // 2]),
     "mean": lambda looks: _per_class(looks, lambda v: np.floor(np.mean(v) + 0.5)),
     "mode": lambda looks: _per_class(looks, _mode_latest),  # ties to the latest look
+    # the median over recent looks only: for strategies whose looks keep improving
+    **{f"median-last{w}": (lambda w: lambda looks: combine_counts(looks[-w:], "median"))(w) for w in (3, 5, 7, 9)},
+    "median-later-half": lambda looks: combine_counts(looks[len(looks) // 2 :], "median"),
 }
 
 
