@@ -6,13 +6,12 @@ from __future__ import annotations
 from types import SimpleNamespace
 
 import pytest
-from smartx.camera import RigConfig
 from smartx.catalogue import resolve_catalogue
 from smartx.episode import EpisodeConfig, run_episode
 from smartx.errors import SmartxError
 from smartx.explorer import Explorer
 from smartx.looks import combine_counts
-from smartx.scene import ObjectSpec, SceneSpec
+from test_explorer import RIG, SPEC  # three proxy objects, two small views
 
 
 def test_a_class_counts_what_most_looks_agree_on():
@@ -41,18 +40,10 @@ def test_a_state_looked_at_twice_counts_once():
 
 
 def test_episode_counts_combine_the_looks_and_last_keeps_the_paper_rule():
-    spec = SceneSpec(
-        objects=(
-            ObjectSpec("cracker_box", (0.0, 0.0, 0.036), (0.7071068, 0.0, 0.0, 0.7071068)),
-            ObjectSpec("tomato_soup_can", (0.06, 0.07, 0.051), (0.0, 0.0, 0.0, 1.0)),
-            ObjectSpec("foam_brick", (0.05, -0.1, 0.026), (0.0, 0.0, 0.0, 1.0)),
-        ),
-        level="custom",
-    )
     proxies = resolve_catalogue(None, "proxy")
-    base = {"strategy": "random", "budget": 3, "threshold": 0.0, "max_steps": 3, "segmenter": "oracle", "seed": 4, "pictures": False, "rig": RigConfig(cameras=2, width=160, height=120)}
-    median = run_episode(spec, EpisodeConfig(**base), catalogue=proxies)
-    last = run_episode(spec, EpisodeConfig(**base, combine="last"), catalogue=proxies)
+    base = {"strategy": "random", "budget": 3, "threshold": 0.0, "max_steps": 3, "segmenter": "oracle", "seed": 4, "pictures": False, "rig": RIG}
+    median = run_episode(SPEC, EpisodeConfig(**base), catalogue=proxies)
+    last = run_episode(SPEC, EpisodeConfig(**base, combine="last"), catalogue=proxies)
     steps = median["steps"]
     assert len(steps) == 4 and all(s["push"] is not None for s in steps[:-1])
     assert [s["look_counts"] for s in steps] == [s["look_counts"] for s in last["steps"]]  # the rule changes no look
