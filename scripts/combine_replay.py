@@ -19,17 +19,9 @@ import json
 from collections import Counter
 
 import numpy as np
-from smartx.looks import combine_counts
+from smartx.anytime import look_counts
+from smartx.looks import combine_counts, per_class
 from smartx.metrics import score_counts
-
-
-def _per_class(looks, reduce):
-    out = {}
-    for name in sorted(set().union(*looks)):
-        n = reduce([look.get(name, 0) for look in looks])
-        if n > 0:
-            out[name] = int(n)
-    return out
 
 
 def _mode_latest(values):
@@ -41,17 +33,13 @@ def _mode_latest(values):
 RULES = {
     "last": lambda looks: combine_counts(looks, "last"),
     "median": lambda looks: combine_counts(looks, "median"),  # the lower median: smartx's default
-    "upper-median": lambda looks: _per_class(looks, lambda v: sorted(v)[len(v) // 2]),
-    "mean": lambda looks: _per_class(looks, lambda v: np.floor(np.mean(v) + 0.5)),
-    "mode": lambda looks: _per_class(looks, _mode_latest),  # ties to the latest look
+    "upper-median": lambda looks: per_class(looks, lambda v: sorted(v)[len(v) // 2]),
+    "mean": lambda looks: per_class(looks, lambda v: np.floor(np.mean(v) + 0.5)),
+    "mode": lambda looks: per_class(looks, _mode_latest),  # ties to the latest look
     # the median over recent looks only: for strategies whose looks keep improving
     **{f"median-last{w}": (lambda w: lambda looks: combine_counts(looks[-w:], "median"))(w) for w in (3, 5, 7, 9)},
     "median-later-half": lambda looks: combine_counts(looks[len(looks) // 2 :], "median"),
 }
-
-
-def looks_of(record: dict) -> list[dict]:
-    return record.get("step_look_counts") or record["step_counts"]
 
 
 def _diff(a: dict, b: dict, k: int, idx, f1) -> str:
@@ -65,7 +53,7 @@ def _diff(a: dict, b: dict, k: int, idx, f1) -> str:
 def table(records: list[dict], rules: list[str], pushes: int, seed: int = 0) -> str:
     scores = {}  # (strategy, rule) -> {scene: (k+1, 3) tp fp fn}
     for r in records:
-        looks, truth = looks_of(r), r["ground_truth"]
+        looks, truth = look_counts(r), r["ground_truth"]
         for rule in rules:
             rows = []
             for k in range(pushes + 1):
@@ -106,7 +94,7 @@ def stop_table(records: list[dict], rule: str, window: int, thresholds: list[flo
     smart = [r for r in records if r["strategy"] == "smart"]
     if not smart:
         return "(no smart episodes)"
-    answers = [[RULES[rule](looks_of(r)[: k + 1]) for k in range(len(looks_of(r)))] for r in smart]
+    answers = [[RULES[rule](look_counts(r)[: k + 1]) for k in range(len(look_counts(r)))] for r in smart]
 
     def f1(steps):
         return 100 * total(score_counts(answers[i][k], smart[i]["ground_truth"]) for i, k in enumerate(steps)).f1
@@ -114,7 +102,7 @@ def stop_table(records: list[dict], rule: str, window: int, thresholds: list[flo
     longest = max(len(a) for a in answers) - 1
     fixed = [f1([min(k, len(a) - 1) for a in answers]) for k in range(longest + 1)]
     lines = [f"fixed budget ({rule}): " + " ".join(f"{v:.1f}" for v in fixed)]
-    for watched, series in (("each look's counts", [looks_of(r) for r in smart]), ("the combined counts", answers)):
+    for watched, series in (("each look's counts", [look_counts(r) for r in smart]), ("the combined counts", answers)):
         cells = []
         for t in thresholds:
             steps = [stop_step(count_changes(c, window), t) for c in series]

@@ -18,15 +18,9 @@ import numpy as np
 import torch
 
 
-def nearest_resample(ids: np.ndarray, h: int, w: int) -> np.ndarray:
-    rows = np.minimum(((np.arange(h) + 0.5) * ids.shape[0] / h).astype(int), ids.shape[0] - 1)
-    cols = np.minimum(((np.arange(w) + 0.5) * ids.shape[1] / w).astype(int), ids.shape[1] - 1)
-    return ids[rows][:, cols]
-
-
 def main() -> None:
     from smartx.catalogue import class_names
-    from smartx.segmentation.dataset import SegDataset, TargetConfig
+    from smartx.segmentation.dataset import SegDataset, TargetConfig, _sample_ids
     from smartx.segmentation.model import OFFSET_SCALE, load_model, normalise
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -50,7 +44,7 @@ def main() -> None:
             offset = out["offset"][0].numpy() * OFFSET_SCALE
             centre = torch.sigmoid(out["center"][0, 0]).numpy()
             h, w = offset.shape[1:]
-            ids = nearest_resample(ds.ids[i], h, w)
+            ids = _sample_ids(ds.ids[i], h, w)  # as the training targets are made
             yy, xx = np.mgrid[0:h, 0:w]
             for k, cls in enumerate(ds.classes[i]):
                 m = ids == k

@@ -21,6 +21,12 @@ def has_steps(record: dict) -> bool:
     return record.get("status") == "ok" and bool(record.get("step_counts")) and len(record["step_counts"]) == len(record.get("step_truth", ()))
 
 
+def look_counts(record: dict) -> list[dict[str, int]]:
+    """Each look's own counts (``step_look_counts``); records made before looks were
+    combined have only ``step_counts``, which were those."""
+    return record.get("step_look_counts") or record["step_counts"]
+
+
 def prefix_score(record: dict, pushes: int) -> CountScore:
     """The record's score after at most ``pushes`` pushes (step ``pushes``, or its last)."""
     i = min(pushes, len(record["step_counts"]) - 1)
@@ -86,8 +92,8 @@ STOP_STATISTICS = {
     "total": lambda r: r.get("step_uncertainty", {}).get("uncertainty_total"),
     "mean-occupied": lambda r: r.get("step_uncertainty", {}).get("uncertainty_mean_occupied"),
     # the counts settled: fewer than t objects changed over the last k pushes
-    # (on each look's own counts, as the live rule: records before looks were combined have only step_counts)
-    **{f"count-change-{k}": (lambda r, k=k: count_changes(r.get("step_look_counts", r["step_counts"]), k)) for k in (1, 2, 3)},
+    # (on each look's own counts, as the live rule)
+    **{f"count-change-{k}": (lambda r, k=k: count_changes(look_counts(r), k)) for k in (1, 2, 3)},
 }
 
 

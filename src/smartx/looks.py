@@ -10,7 +10,7 @@ look alone, averaged over 1-8 pushes (README, "One answer from every look").
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 
 COMBINES = ("median", "last")  # median: the lower median of each class's counts over the looks; last: the last look's
 
@@ -23,10 +23,20 @@ def combine_counts(looks: Sequence[Mapping[str, int]], rule: str = "median") -> 
         return {}
     if rule == "last":
         return dict(looks[-1])
+    return per_class(looks, lower_median)
+
+
+def lower_median(values: Sequence[int]) -> int:
+    """Of two looks, the smaller count."""
+    return sorted(values)[(len(values) - 1) // 2]
+
+
+def per_class(looks: Sequence[Mapping[str, int]], reduce: Callable[[list[int]], int]) -> dict[str, int]:
+    """Each class's counts over ``looks`` (0 where a look has none) reduced to one; classes
+    that reduce to 0 are left out, as recognition leaves them out of a look's counts."""
     combined = {}
     for name in sorted(set().union(*looks)):
-        ranked = sorted(look.get(name, 0) for look in looks)
-        n = ranked[(len(ranked) - 1) // 2]  # the lower median: of two looks, the smaller count
+        n = int(reduce([look.get(name, 0) for look in looks]))
         if n > 0:
             combined[name] = n
     return combined
