@@ -564,3 +564,24 @@ def test_make_dataset_is_deterministic_and_resumes(tmp_path):
     assert set(manifest["scenes"]) == {"0", "1"} and manifest["config"]["seed"] == 7
     with pytest.raises(SmartxError, match="other settings"):
         make_dataset(a, scenes=2, **{**kw, "seed": 8})
+
+
+def test_missed_objects_tells_each_fate_apart():
+    """scripts/missed_objects.py: the fate of a spoon under instances found, split,
+    merged into a bigger one, labelled otherwise, or not seen at all."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("missed_objects", Path(__file__).parents[1] / "scripts" / "missed_objects.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    truth = np.zeros((20, 40), bool)
+    truth[5:10, 5:35] = True  # a thin 5x30 object
+    left, right, big = (np.zeros_like(truth) for _ in range(3))
+    left[5:10, 5:19], right[5:10, 19:33], big[0:20, 0:40] = True, True, True
+    score = np.array([0.9, 0.9])
+    assert mod.fate(truth, "spoon", truth[None], ["spoon"], score[:1], 0.5) == "found"
+    assert mod.fate(truth, "spoon", truth[None], ["spoon"], np.array([0.1]), 0.5) == "low score"
+    assert mod.fate(truth, "spoon", truth[None], ["fork"], score[:1], 0.5) == "wrong class"
+    assert mod.fate(truth, "spoon", np.stack([left, right]), ["spoon", "spoon"], score, 0.5) == "split"
+    assert mod.fate(truth, "spoon", big[None], ["bowl"], score[:1], 0.5) == "merged"
+    assert mod.fate(truth, "spoon", np.zeros((0, 20, 40), bool), [], score[:0], 0.5) == "background"

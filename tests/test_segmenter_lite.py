@@ -231,6 +231,21 @@ def test_output_contract_holds_for_the_lite_model(tmp_path):
     assert seg.describe()["architecture"] == "lite0-panoptic-v2" and "RGB-D" in seg.describe()["description"]
 
 
+def test_one_view_at_a_time_computes_what_the_batch_does(tmp_path):
+    """``predict`` runs a CPU's views through the network one by one (faster: one view's
+    activations stay in the caches); the outputs are the whole batch's, bit for bit."""
+    torch.manual_seed(5)
+    seg = _segmenter(tmp_path)
+    if seg.input_dtype != torch.float32:
+        pytest.skip("bit-identity was measured for the fp32 kernels; this CPU runs bf16 ones")
+    x = torch.randn(3, 4, LITE.input_height, LITE.input_width).contiguous(memory_format=torch.channels_last)
+    with torch.inference_mode():
+        whole = seg.model(x)
+        alone = [seg.model(v) for v in x.split(1)]
+    for k in whole:
+        assert torch.equal(whole[k], torch.cat([a[k] for a in alone])), k
+
+
 def test_a_checkpoint_runs_at_another_input_size(tmp_path):
     """``input_size`` resizes views to another network input; the outputs stay at the
     views' size, and a size the encoder cannot take is refused clearly."""

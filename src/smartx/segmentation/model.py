@@ -485,12 +485,19 @@ class UNetSegmenter:
             height = torch.from_numpy(np.stack([cv2.resize(z, (w, h), interpolation=cv2.INTER_AREA) for z in heights]))[:, None].to(self.device)
         x = normalise(torch.from_numpy(batch).permute(0, 3, 1, 2).to(self.device), height)
         x = x.to(self.input_dtype).contiguous(memory_format=torch.channels_last)
-        with torch.autocast(self.device.type, dtype=torch.bfloat16, enabled=self.autocast):
-            out = self.model(x)
-        sem = torch.softmax(out["semantic"].float(), 1).contiguous().cpu()  # NCHW now: the numpy views below need no copy
-        cen = torch.sigmoid(out["center"].float()).cpu()
-        off = (out["offset"].float() * OFFSET_SCALE).cpu()
-        return [instances_from_outputs(sem[i], cen[i], off[i], rgbs[i].shape[:2], self.post) for i in range(len(rgbs))]
+        # On a CPU one view at a time: one view's activations stay in the caches, five
+        # views' spill out of them. The same outputs to the bit, and faster (MODEL_CARD.md).
+        batches = x.split(1) if self.device.type == "cpu" else (x,)
+        instances: list[Instances] = []
+        for batch in batches:
+            with torch.autocast(self.device.type, dtype=torch.bfloat16, enabled=self.autocast):
+                out = self.model(batch)
+            sem = torch.softmax(out["semantic"].float(), 1).contiguous().cpu()  # NCHW now: the numpy views below need no copy
+            cen = torch.sigmoid(out["center"].float()).cpu()
+            off = (out["offset"].float() * OFFSET_SCALE).cpu()
+            for i in range(len(batch)):
+                instances.append(instances_from_outputs(sem[i], cen[i], off[i], rgbs[len(instances)].shape[:2], self.post))
+        return instances
 
     def segment(self, observation: Observation) -> list[Instances]:
         views = observation.views
