@@ -148,6 +148,29 @@ def test_offset_balance_gives_a_thin_object_more_say_per_pixel():
         assert w[ids == 0].sum() / w[ids == 1].sum() < 0.6 * 900 / 80
 
 
+def test_inside_centres_move_a_spoons_centre_into_its_bowl():
+    """``centre="inside"``: a spoon's centre of mass lies on its handle; its centre moves
+    to the deepest pixel, the bowl's middle, and every offset points there. A box keeps
+    its centre of mass within a pixel. ``train-seg --centre`` refuses other words."""
+    ids = np.full((40, 60), -1, np.int64)
+    yy, xx = np.mgrid[0:40, 0:60]
+    ids[(yy - 20) ** 2 + (xx - 45) ** 2 <= 36] = 0  # the bowl: radius 6 around (45, 20)
+    ids[19:22, 5:40] = 0  # the handle
+    ids[2:12, 2:14] = 1  # a box
+    classes, crowd = np.array([3, 7]), np.array([False, False])
+    peaks = {c: {tuple(p) for p in np.argwhere(make_targets(ids, classes, crowd, TargetConfig(60, 40, stride=1, centre=c))["center"][0] == 1.0)} for c in ("mass", "inside")}
+    assert (20, 34) in peaks["mass"] and (20, 45) in peaks["inside"]  # (row, column)
+    box = lambda c: next(p for p in peaks[c] if p[0] < 15)
+    assert max(abs(a - b) for a, b in zip(box("mass"), box("inside"))) <= 1
+    t = make_targets(ids, classes, crowd, TargetConfig(60, 40, stride=1, centre="inside"))
+    ys, xs = np.nonzero(ids == 0)
+    assert np.allclose(xs + t["offset"][0][ys, xs] * OFFSET_SCALE, 45) and np.allclose(ys + t["offset"][1][ys, xs] * OFFSET_SCALE, 20)
+    from smartx.segmentation.train import TrainConfig
+
+    with pytest.raises(SmartxError, match="--centre must be mass or inside"):
+        TrainConfig(centre="middle")
+
+
 def test_dataset_samples_have_training_shapes(tiny_data):
     ds = SegDataset(tiny_data, TargetConfig(64, 48, stride=2))
     s = ds[0]

@@ -396,6 +396,35 @@ class TargetConfig:
     # within 1/4..4x: 0 is per pixel (a plate's 3,000 pixels outvote a spoon's 100); thin,
     # long objects are where the offsets fail (a spoon's votes miss its centre 3 times in 5).
     offset_balance: float = 0.0
+    # Where an instance's centre is: "mass", its centre of mass; "inside", its pixel deepest
+    # inside it (farthest from another id), less INSIDE_PULL per pixel from the centre of
+    # mass. A spoon's centre of mass lies on its thin neck, where the heatmap seldom peaks.
+    centre: str = "mass"
+
+
+CENTRES = ("mass", "inside")
+INSIDE_PULL = 0.1  # a pixel 10 px farther from the centre of mass wins only if 1 px deeper
+
+
+def inside_centres(ids: np.ndarray, cx: np.ndarray, cy: np.ndarray, pull: float = INSIDE_PULL) -> tuple[np.ndarray, np.ndarray]:
+    """Each instance's pixel deepest inside it (the Euclidean distance to the nearest pixel
+    of another id or outside the image) less ``pull`` times its distance from (cx, cy), its
+    centre of mass. A convex object keeps (about) its centre of mass; a spoon's moves from
+    the neck into the bowl. ``ids`` (h, w), -1 none; returns whole-pixel (x, y) per instance."""
+    import cv2
+
+    pad = np.pad(ids, 1, constant_values=-2)
+    inner = pad[1:-1, 1:-1]
+    edge = (pad[:-2, 1:-1] != inner) | (pad[2:, 1:-1] != inner) | (pad[1:-1, :-2] != inner) | (pad[1:-1, 2:] != inner)
+    depth = cv2.distanceTransform((~edge).astype(np.uint8), cv2.DIST_L2, cv2.DIST_MASK_PRECISE)
+    ys, xs = np.nonzero(ids >= 0)
+    k = ids[ys, xs]
+    score = depth[ys, xs] - pull * np.hypot(xs - cx[k], ys - cy[k])
+    order = np.lexsort((-score, k))  # by instance, the best pixel first
+    first = order[np.r_[True, k[order][1:] != k[order][:-1]]] if len(order) else order
+    x, y = cx.copy(), cy.copy()
+    x[k[first]], y[k[first]] = xs[first], ys[first]
+    return x, y
 
 
 @dataclass(frozen=True)
@@ -424,7 +453,8 @@ def make_targets(ids: np.ndarray, classes: np.ndarray, crowd: np.ndarray, cfg: T
     """Semantic labels, per-pixel loss weights, centre heatmap and offsets from an id map.
 
     ``ids`` (h, w) int: instance index or -1; ``classes`` (n,) 1..27; ``crowd`` (n,) bool.
-    Offsets are (dx, dy) to the instance's centre of mass (rounded to a pixel) divided by OFFSET_SCALE.
+    Offsets are (dx, dy) to the instance's centre (``cfg.centre``: of mass, or deep inside
+    it; rounded to a pixel) divided by OFFSET_SCALE.
     """
     from .model import OFFSET_SCALE
 
@@ -446,6 +476,8 @@ def make_targets(ids: np.ndarray, classes: np.ndarray, crowd: np.ndarray, cfg: T
     if n:
         weight[fg & small[safe]] = 4.0  # small objects: what gets missed first
         weight[semantic == IGNORE] = 0.0
+    if n and cfg.centre == "inside":
+        cx, cy = inside_centres(ids, cx, cy)
     # Centres sit on whole pixels so each heatmap peak is exactly 1 (the focal loss's positive).
     if n:
         cx = np.clip(np.round(cx), 0, w - 1)

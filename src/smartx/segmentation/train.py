@@ -53,6 +53,7 @@ class TrainConfig:
     class_balance: float = 0.0  # power of the class weights (class_weights); 0 is off
     offset_balance: float = 0.0  # power of the per-instance offset weights (TargetConfig.offset_balance); 0 is off
     crop: tuple[int, int] | None = None  # (width, height): train on random windows of the input-size views
+    centre: str = "mass"  # where an instance's centre is (TargetConfig.centre): mass | inside
     center_weight: float = 1.0
     offset_weight: float = 1.0
     val_every: int = 1  # epochs
@@ -74,6 +75,10 @@ class TrainConfig:
             raise SmartxError(f"--class-balance must be in [0, 1], got {self.class_balance}")
         if not 0 <= self.offset_balance <= 1:
             raise SmartxError(f"--offset-balance must be in [0, 1], got {self.offset_balance}")
+        from .dataset import CENTRES
+
+        if self.centre not in CENTRES:
+            raise SmartxError(f"--centre must be {' or '.join(CENTRES)}, got {self.centre!r}")
         if self.depth_noise_mm and not self.depth:
             raise SmartxError("--depth-noise-mm needs --depth (the noise goes on the height channel)")
         if self.init not in ("random", "imagenet"):
@@ -227,7 +232,7 @@ def train(
         from .lite import imagenet_weights_path
 
         weights = imagenet_weights_path()
-    target = TargetConfig(config.input_width, config.input_height, stride=config.stem, offset_balance=config.offset_balance)
+    target = TargetConfig(config.input_width, config.input_height, stride=config.stem, offset_balance=config.offset_balance, centre=config.centre)
     train_set = SegDataset(data, target, AugmentConfig(height_noise_mm=config.depth_noise_mm), seed=config.seed, progress=progress, depth=config.depth, crop=config.crop)
     if len(train_set) < config.batch_size:
         raise SmartxError(f"{data} has {len(train_set)} images, fewer than one batch of {config.batch_size}")
