@@ -487,16 +487,16 @@ class UNetSegmenter:
         x = x.to(self.input_dtype).contiguous(memory_format=torch.channels_last)
         # On a CPU one view at a time: one view's activations stay in the caches, five
         # views' spill out of them. The same outputs to the bit, and faster (MODEL_CARD.md).
-        batches = x.split(1) if self.device.type == "cpu" else (x,)
         instances: list[Instances] = []
-        for batch in batches:
+        start = 0
+        for batch in x.split(1) if self.device.type == "cpu" else (x,):
             with torch.autocast(self.device.type, dtype=torch.bfloat16, enabled=self.autocast):
                 out = self.model(batch)
             sem = torch.softmax(out["semantic"].float(), 1).contiguous().cpu()  # NCHW now: the numpy views below need no copy
             cen = torch.sigmoid(out["center"].float()).cpu()
             off = (out["offset"].float() * OFFSET_SCALE).cpu()
-            for i in range(len(batch)):
-                instances.append(instances_from_outputs(sem[i], cen[i], off[i], rgbs[len(instances)].shape[:2], self.post))
+            instances += [instances_from_outputs(sem[i], cen[i], off[i], rgbs[start + i].shape[:2], self.post) for i in range(len(batch))]
+            start += len(batch)
         return instances
 
     def segment(self, observation: Observation) -> list[Instances]:
