@@ -40,6 +40,13 @@ def test_a_scene_file_loads_back_to_the_same_state(proxy_scene, tmp_path):
     assert err < 1e-4
 
 
+def test_a_generated_spec_is_the_one_its_file_reloads(proxy_scene):
+    # The demo explores the spec it generated on its first run and the reloaded file after:
+    # the two must be equal to the bit, or the two runs are different episodes.
+    spec = generate_scene(proxy_scene, "hard", 3)
+    assert SceneSpec.from_json(spec.to_json()).objects == spec.objects
+
+
 def test_piles_are_dense_and_stay_on_the_table(proxy_scene):
     spec = generate_scene(proxy_scene, "hard", 4)
     xy = np.array([o.position[:2] for o in spec.objects])

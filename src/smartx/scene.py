@@ -367,7 +367,9 @@ def ground_truth_counts(scene: Scene, workspace: Workspace | None = None) -> dic
 def spec_from_states(states: tuple[ObjectState, ...], base: SceneSpec) -> SceneSpec:
     from dataclasses import replace
 
-    objs = tuple(ObjectSpec(s.class_name, s.position, s.quaternion) for s in states)
+    # Rounded as files hold them, so a spec explored at once is the one its file reloads:
+    # the simulation amplifies a difference of 1e-8 m into another episode.
+    objs = tuple(ObjectSpec(s.class_name, tuple(_rounded(s.position)), tuple(_rounded(s.quaternion))) for s in states)
     return replace(base, objects=objs)
 
 
