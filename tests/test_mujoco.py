@@ -179,6 +179,23 @@ def test_blocked_descent_pushes_from_on_top(scene):
     assert z > 0.05  # still on the table, not driven through it
 
 
+def test_a_descent_beside_a_light_object_does_not_press_it_into_the_table():
+    """MuJoCo's contacts are soft in proportion to mass: the welded column landing on a
+    pear's flank pressed it 2 cm into the table and, moving on, shot it 0.2-1.2 m away
+    (off the table from 3 cm). The descent now stops once the fingers bear down on it."""
+    with create_scene(BackendConfig(), resolve_catalogue(None)) as s:  # the embedded subset's pear
+        for offset in (0.02, 0.03):
+            s.load(spec_of(ObjectSpec("pear", (0.0, 0.0, 0.04), (0, 0, 0, 1)), object_set="ycb"))
+            s.settle()
+            rest = positions(s)[0]
+            heights, step = [], s.step
+            s.step = lambda n: (step(n), heights.append(positions(s)[0][2]))
+            assert s.push(Push(start=(offset, 0.0), angle=0.0, distance=0.1)).executed  # away from the pear
+            del s.step
+            assert min(heights) > rest[2] - 0.005
+            assert np.linalg.norm(positions(s)[0] - rest) < 0.03
+
+
 @pytest.mark.slow
 def test_ycb_scene_generation_settles(ycb_scene):
     from smartx.scenes import generate_scene

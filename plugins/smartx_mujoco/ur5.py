@@ -215,6 +215,9 @@ class UR5:
     def park(self) -> None:
         self._set_q(PARK_Q)
 
+    def pressing(self) -> bool:
+        return False  # torque-limited servos: resting on an object, the arm lags behind its target
+
     def touching_objects(self, geom_to_object: np.ndarray) -> bool:
         """Whether any robot geom is in contact with an object (after a teleport)."""
         m, d = self.model, self.data

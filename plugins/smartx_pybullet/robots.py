@@ -108,6 +108,9 @@ class FloatingGripper:
     def tip(self) -> np.ndarray:
         return np.array(pybullet().getBasePositionAndOrientation(self.body, physicsClientId=self.cid)[0])
 
+    def pressing(self) -> bool:
+        return False  # force-limited (GRIPPER_FORCE): resting on an object, it lags behind its target
+
 
 # --- UR5 + Robotiq 2F-85 --------------------------------------------------------------
 
@@ -237,6 +240,9 @@ class UR5:
     def tip(self) -> np.ndarray:
         pos, R = self._ee()
         return pos + self.tool_length * R[:, 0]
+
+    def pressing(self) -> bool:
+        return False  # force-limited joint motors (ARM_FORCES): the lag test finds what it rests on
 
     def _ik(self, tip: np.ndarray, yaw: float) -> list[float]:
         return self._ik_flange(tip + [0, 0, self.tool_length], yaw)

@@ -35,6 +35,11 @@ class Tool(Protocol):
 
     def tip(self) -> np.ndarray: ...
 
+    def pressing(self) -> bool:
+        """Whether the fingertips bear down on an object harder than a touch. A
+        force-limited tool lags behind its target instead (the descent's lag test)."""
+        ...
+
 
 def run_push(tool: Tool, push: Push, approach: float, dt: float, step: Callable[[], None]) -> None:
     """Descend at the start, push along a straight line, lift: every step simulated."""
@@ -55,7 +60,7 @@ def _descend(tool: Tool, xy, z0: float, z1: float, dt: float, yaw: float, step) 
         tool.command(np.array([xy[0], xy[1], target]), yaw)
         step()
         actual = float(tool.tip()[2])
-        if actual - target > BLOCKED:  # resting on an object: push from where it stands
+        if actual - target > BLOCKED or tool.pressing():  # resting on an object: push from where it stands
             tool.command(np.array([xy[0], xy[1], actual]), yaw)
             return actual
     for _ in range(CATCH_UP_STEPS):
