@@ -179,11 +179,14 @@ def test_blocked_descent_pushes_from_on_top(scene):
     assert z > 0.05  # still on the table, not driven through it
 
 
-def test_a_descent_beside_a_light_object_does_not_press_it_into_the_table():
+@pytest.mark.parametrize("robot", ["gripper", "ur5"])
+def test_a_descent_beside_a_light_object_does_not_press_it_into_the_table(robot):
     """MuJoCo's contacts are soft in proportion to mass: the welded column landing on a
     pear's flank pressed it 2 cm into the table and, moving on, shot it 0.2-1.2 m away
-    (off the table from 3 cm). The descent now stops once the fingers bear down on it."""
-    with create_scene(BackendConfig(), resolve_catalogue(None)) as s:  # the embedded subset's pear
+    (off the table from 3 cm); the UR5 pressed it 1-1.5 cm. The descent now stops once
+    the tool bears down on it."""
+    config = BackendConfig() if robot == "gripper" else mujoco_ur5_config()
+    with create_scene(config, resolve_catalogue(None)) as s:  # the embedded subset's pear
         for offset in (0.02, 0.03):
             s.load(spec_of(ObjectSpec("pear", (0.0, 0.0, 0.04), (0, 0, 0, 1)), object_set="ycb"))
             s.settle()

@@ -5,12 +5,8 @@ gripper footprint), 6 cm of fingers under a 14 cm wrist. It is not the mocap bod
 but a free body welded to it: a blocked push bends the soft weld instead of driving
 through objects with unbounded force.
 
-MuJoCo's contacts are soft in proportion to a body's mass, so the weld, which holds the
-0.5 kg column, can press a light object deep into the table without lagging behind its
-target: a pear under a descending column sank 2 cm, and when the column moved on it
-shot out at 2.5 m/s and off the table. So the descent stops as soon as the fingertips
-bear down on an object with more than ``PRESS_FORCE`` (``pressing``), where pybullet's
-force-limited column would rest on it.
+The weld does not yield to a light object under the column: the descent stops on it by
+``pressing`` (``contact.py``).
 """
 
 from __future__ import annotations
@@ -20,12 +16,13 @@ import math
 import mujoco
 import numpy as np
 
+from . import contact
+
 HALF_FOOTPRINT = 0.012
 HEIGHT = 0.20  # fingers and wrist: taller than anything it pushes into
 MASS = 0.5
 PARK = (0.0, 0.0, 1.6)  # above every camera: out of all views (the cameras look down)
 RGBA = (0.25, 0.25, 0.28, 1.0)
-PRESS_FORCE = 2.0  # N, upwards on the fingers from objects: resting on one, not touching it
 
 
 def add_gripper(spec: mujoco.MjSpec) -> None:
@@ -62,8 +59,8 @@ class Gripper:
 
     def __init__(self, model: mujoco.MjModel, data: mujoco.MjData, geom_to_object: np.ndarray) -> None:
         self.model, self.data = model, data
-        self._geom = model.geom("gripper_fingers").id
-        self._is_object = geom_to_object >= 0
+        self._fingers = np.arange(model.ngeom) == model.geom("gripper_fingers").id
+        self._objects = geom_to_object >= 0
         self._mocap = model.body_mocapid[model.body("gripper_target").id]
         joint = model.joint("gripper_free")
         self._qpos = model.jnt_qposadr[joint.id]
@@ -89,15 +86,7 @@ class Gripper:
         self.teleport(np.array(PARK), 0.0)
 
     def pressing(self) -> bool:
-        """The vertical part of the normal forces between the fingers and objects, in the
-        last step, above PRESS_FORCE."""
-        d, force, up = self.data, np.zeros(6), 0.0
-        for i in range(d.ncon):
-            g1, g2 = d.contact.geom[i]
-            if (g1 == self._geom and self._is_object[g2]) or (g2 == self._geom and self._is_object[g1]):
-                mujoco.mj_contactForce(self.model, d, i, force)
-                up += abs(force[0] * d.contact.frame[i][2])  # normal force times the normal's z
-        return up > PRESS_FORCE
+        return contact.pressing(self.model, self.data, self._fingers, self._objects)
 
     def mount(self, workspace) -> None:
         pass  # floating: nothing to mount

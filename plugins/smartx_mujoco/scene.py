@@ -122,7 +122,7 @@ class MujocoScene:
         self._geom_to_object = geom_to_object
         self._dofs = np.concatenate([np.arange(a, a + 6) for a in self._dadr.values()]) if self._dadr else np.zeros(0, int)
         self._zadr = np.array([a + 2 for a in self._qadr.values()], dtype=int)
-        self._tool = Gripper(m, self.data, geom_to_object) if self._robot is None else self._robot.bind(m, self.data, self.config.time_step)
+        self._tool = Gripper(m, self.data, geom_to_object) if self._robot is None else self._robot.bind(m, self.data, self.config.time_step, geom_to_object)
 
     # --- Scene protocol ----------------------------------------------------------
 

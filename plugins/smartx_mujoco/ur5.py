@@ -20,6 +20,8 @@ from smartx.errors import SmartxError
 from smartx.motion import LIFT
 from smartx.scene import Push, Workspace
 
+from . import contact
+
 # Mounted under the table, 10 cm in from its -y edge and 35 cm below its top: parked
 # hanging straight down, the arm is hidden by the table from every camera above it (side
 # tilts of 30 and 60 degrees, with dataset jitter: checked in tests/test_mujoco.py).
@@ -94,10 +96,12 @@ class UR5:
             ex = spec.add_exclude()
             ex.bodyname1, ex.bodyname2 = "world", PREFIX + link
 
-    def bind(self, model: mujoco.MjModel, data: mujoco.MjData, control_dt: float) -> "UR5":
+    def bind(self, model: mujoco.MjModel, data: mujoco.MjData, control_dt: float, geom_to_object: np.ndarray) -> "UR5":
         """Addresses in a freshly compiled model; parks the arm if it was just built.
-        ``control_dt`` is the time between two ``command`` calls."""
+        ``control_dt`` is the time between two ``command`` calls; ``geom_to_object`` maps
+        geoms to object ids (-1: not an object)."""
         self.model, self.data, self._dt = model, data, control_dt
+        self._objects = geom_to_object >= 0
         joints = [model.joint(PREFIX + j) for j in ARM_JOINTS]
         self._qadr = np.array([model.jnt_qposadr[j.id] for j in joints])
         self._dadr = np.array([model.jnt_dofadr[j.id] for j in joints])
@@ -216,7 +220,7 @@ class UR5:
         self._set_q(PARK_Q)
 
     def pressing(self) -> bool:
-        return False  # torque-limited servos: resting on an object, the arm lags behind its target
+        return contact.pressing(self.model, self.data, self.geoms, self._objects)
 
     def touching_objects(self, geom_to_object: np.ndarray) -> bool:
         """Whether any robot geom is in contact with an object (after a teleport)."""
