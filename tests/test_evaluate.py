@@ -117,3 +117,29 @@ def test_records_name_the_machine_and_another_machine_does_not_resume_into_them(
     monkeypatch.setattr(evaluate, "host", lambda: {**host(), "cpu": "another CPU"})
     with pytest.raises(SmartxError, match="kind of machine"):
         run_sweep(scenes, tmp_path / "out", plan, BASE, None, objects="proxy")
+
+
+def test_compare_runs_pairs_two_runs_scene_by_scene(tmp_path, capsys, monkeypatch):
+    """scripts/compare_runs.py: run B's F1 minus run A's, per strategy, paired by scene."""
+    import json
+    import sys
+    from pathlib import Path
+
+    def write(name, fns):
+        recs = [
+            {"key": f"{i}", "strategy": "random", "setting": "budget=8", "status": "ok", "scene_sha256": f"s{i}", "level": "hard", "tp": 9, "fp": 0, "fn": fn}
+            for i, fn in enumerate(fns)
+        ]
+        path = tmp_path / f"{name}.jsonl"
+        path.write_text("".join(json.dumps(r) + "\n" for r in recs))
+        return str(path)
+
+    a, b = write("a", [1, 1, 1]), write("b", [0, 0, 1])  # B finds two more objects
+    spec = importlib.util.spec_from_file_location("compare_runs", Path(__file__).parents[1] / "scripts" / "compare_runs.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    monkeypatch.setattr(sys, "argv", ["compare_runs.py", a, b])
+    mod.main()
+    out = capsys.readouterr().out
+    # summed counts: A 27 TP, 3 FN -> F1 54/57; B 27 TP, 1 FN -> 54/55
+    assert "random budget=8, whole episodes: B - A +3.4 F1 points" in out and "over 3 scenes" in out
