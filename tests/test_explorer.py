@@ -75,7 +75,7 @@ def test_a_given_push_is_shortened_or_refused_at_the_edge_and_recorded(proxies):
         ex.reset()
         refused = ex.step(Push((0.0, 0.42), math.pi / 2, 0.3))  # would end 0.22 m off the table
         assert refused.push is None and refused.step == 0 and "outside" in refused.reason
-        assert refused.failed_pushes == [{"push": {"start": [0.0, 0.42], "angle": 1.5708, "distance": 0.3, "end": [0.0, 0.72]}, "reason": refused.failed_pushes[0]["reason"]}]
+        assert refused.failed_pushes == [{"push": {"start": [0.0, 0.42], "angle": math.pi / 2, "distance": 0.3, "height": 0.015, "end": [0.0, 0.72]}, "reason": refused.failed_pushes[0]["reason"]}]
         assert not ex.pushes  # nothing moved: the same state, looked at once
         shortened = ex.step(Push((0.0, 0.0), math.pi / 2, 0.6))  # drives the box towards the +y edge
         assert shortened.push is not None and shortened.push["distance"] < 0.6 and "shortened" in shortened.reason
@@ -100,7 +100,29 @@ def test_the_episode_step_is_propose(proxies):
         record = ex.step()
     p = propose(look.observation, SPEC.workspace, ex.segmenter, create_strategy("smart", StrategyConfig(threshold=0.0, max_steps=1, seed=4)), seed=4)
     assert p.counts == record.counts
-    assert [round(v, 5) for v in p.push.start] == record.push["start"] and round(p.push.angle, 5) == record.push["angle"]
+    assert list(p.push.start) == record.push["start"] and p.push.angle == record.push["angle"]
+
+
+def test_the_recorded_pushes_replay_the_episode(proxies):
+    """episode.json's pushes are the executed ones to the bit: made again on the scene
+    file, with fallen bodies removed after each as the episode does, they leave every
+    object where the episode left it (rounded to 1e-5, a push sends the clutter elsewhere)."""
+    from smartx.pushing import remove_fallen
+    from smartx.scene import open_scene
+
+    with Explorer(SPEC, _cfg(strategy="random", budget=3, max_steps=3), catalogue=proxies) as ex:
+        ex.reset()
+        while not ex.records or ex.records[-1].push is not None:
+            ex.step()
+        pushes = [r.push for r in ex.records if r.push is not None]
+        live = ex.scene.object_states()
+    assert len(pushes) == 3
+    with open_scene("pybullet", _cfg().backend_config, proxies) as scene:
+        scene.load(SPEC)
+        for p in pushes:
+            assert scene.push(Push(tuple(p["start"]), p["angle"], p["distance"], p["height"])).executed
+            remove_fallen(scene, SPEC.workspace)
+        assert scene.object_states() == live
 
 
 def test_explorer_refuses_use_before_reset(proxies):

@@ -277,8 +277,8 @@ def test_frames_in_metres_give_explores_push_exactly(rendered, tmp_path):
     (folder / FRAMES_FILE).write_text(json.dumps(doc))
     p = _propose(read_frames(folder), rendered["segmenter"])
     assert p.counts == step0["counts"]
-    assert [round(v, 5) for v in p.push.start] == step0["push"]["start"]
-    assert round(p.push.angle, 5) == step0["push"]["angle"]
+    assert list(p.push.start) == step0["push"]["start"]
+    assert p.push.angle == step0["push"]["angle"]
     assert p.decision.peak_uncertainty == pytest.approx(step0["max_uncertainty"], abs=1e-6)
     # the whole map, not only its peak: its integral and its highest cell
     assert float(p.uncertainty.total.sum() * p.grid.resolution**2) == pytest.approx(step0["uncertainty_total"], rel=1e-9)

@@ -281,4 +281,6 @@ class _Given:
 
 
 def _push_dict(push: Push) -> dict[str, Any]:
-    return {"start": [round(v, 5) for v in push.start], "angle": round(push.angle, 5), "distance": round(push.distance, 5), "end": [round(v, 5) for v in push.end]}
+    """The push as executed, to the last bit: ``Push(start, angle, distance, height)`` from
+    these numbers replays the episode (rounded, a push sends the clutter elsewhere)."""
+    return {"start": [float(v) for v in push.start], "angle": float(push.angle), "distance": float(push.distance), "height": float(push.height), "end": [round(v, 5) for v in push.end]}
