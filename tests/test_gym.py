@@ -140,7 +140,12 @@ def test_a_strategy_as_policy_pushes_as_the_episode_does(env):
     # The first push is the episode's. Later ones are not comparable: the float32 action
     # is 1e-8 m off, and a clutter's pushes are chaotic (1e-8 m moves an object by mm).
     expected = [s["push"] for s in ep["steps"] if s["push"]]
-    assert pushes[0] == expected[0] and counts[0] == ep["steps"][0]["counts"] and len(pushes) == len(expected)
+    assert same_push(pushes[0], expected[0]) and counts[0] == ep["steps"][0]["counts"] and len(pushes) == len(expected)
+
+
+def same_push(a: dict, b: dict) -> bool:
+    """Recorded pushes equal up to a float32 action (records hold the executed push exactly)."""
+    return all(np.allclose(a[k], b[k], atol=1e-6) for k in ("start", "angle", "distance", "height", "end"))
 
 
 def replace_cfg(**kw) -> EpisodeConfig:
@@ -161,7 +166,7 @@ def test_a_policy_runs_as_a_strategy_in_episodes(monkeypatch):
         m.setattr(base, "create_strategy", lambda name, config: wrapped)
         via = run_episode(SPEC, replace_cfg(max_steps=1), catalogue=cat)
     direct = run_episode(SPEC, replace_cfg(max_steps=1), catalogue=cat)
-    assert via["steps"][0]["push"] == direct["steps"][0]["push"] and via["pushes"] == 1
+    assert same_push(via["steps"][0]["push"], direct["steps"][0]["push"]) and via["pushes"] == 1
 
 
 def test_a_policy_that_does_not_load_is_one_line(tmp_path):
