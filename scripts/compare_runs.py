@@ -17,10 +17,10 @@ from smartx.report import paired_bootstrap
 from smartx.results import one_per_key, read_records
 
 
-def tagged(path: str, tag: str) -> list[dict]:
-    """A run's records with each strategy renamed ``<strategy>@<tag>``, so two runs can be
-    paired by ``paired_bootstrap`` like two strategies of one run."""
-    return [{**r, "strategy": f"{r['strategy']}@{tag}"} for r in one_per_key(read_records(Path(path)))]
+def tagged(records: list[dict], tag: str) -> list[dict]:
+    """Records with each strategy renamed ``<strategy>@<tag>``, so two runs can be paired
+    by ``paired_bootstrap`` like two strategies of one run."""
+    return [{**r, "strategy": f"{r['strategy']}@{tag}"} for r in records]
 
 
 def main() -> None:
@@ -29,14 +29,15 @@ def main() -> None:
     ap.add_argument("b", help="run B's results.jsonl (after)")
     ap.add_argument("--budgets", default="", help="comma-separated push budgets to cut both at (default: the whole episodes)")
     args = ap.parse_args()
-    a, b = tagged(args.a, "A"), tagged(args.b, "B")
+    a, b = (one_per_key(read_records(Path(p))) for p in (args.a, args.b))
     budgets = [int(k) for k in args.budgets.split(",") if k] or [None]
-    pairs = sorted({(r["strategy"][:-2], r["setting"]) for r in a} & {(r["strategy"][:-2], r["setting"]) for r in b})
+    pairs = sorted({(r["strategy"], r["setting"]) for r in a} & {(r["strategy"], r["setting"]) for r in b})
     if not pairs:
         raise SystemExit("error: the two runs share no strategy and setting")
+    both = tagged(a, "A") + tagged(b, "B")
     for strategy, setting in pairs:
         for k in budgets:
-            res = paired_bootstrap(a + b, f"{strategy}@B", f"{strategy}@A", setting, at=k)
+            res = paired_bootstrap(both, f"{strategy}@B", f"{strategy}@A", setting, at=k)
             when = "whole episodes" if k is None else f"after {k} pushes"
             if res is None:
                 print(f"{strategy} {setting}, {when}: fewer than 2 scenes in both runs")

@@ -487,17 +487,15 @@ class UNetSegmenter:
         x = x.to(self.input_dtype).contiguous(memory_format=torch.channels_last)
         # On a CPU one view at a time: one view's activations stay in the caches, five
         # views' spill out of them. The same outputs to the bit, and faster (MODEL_CARD.md).
-        instances: list[Instances] = []
-        start = 0
+        outputs = []  # (semantic, centre, offset) of each view
         for batch in x.split(1) if self.device.type == "cpu" else (x,):
             with torch.autocast(self.device.type, dtype=torch.bfloat16, enabled=self.autocast):
                 out = self.model(batch)
             sem = torch.softmax(out["semantic"].float(), 1).contiguous().cpu()  # NCHW now: the numpy views below need no copy
             cen = torch.sigmoid(out["center"].float()).cpu()
             off = (out["offset"].float() * OFFSET_SCALE).cpu()
-            instances += [instances_from_outputs(sem[i], cen[i], off[i], rgbs[start + i].shape[:2], self.post) for i in range(len(batch))]
-            start += len(batch)
-        return instances
+            outputs += zip(sem, cen, off)
+        return [instances_from_outputs(sem, cen, off, rgb.shape[:2], self.post) for (sem, cen, off), rgb in zip(outputs, rgbs)]
 
     def segment(self, observation: Observation) -> list[Instances]:
         views = observation.views
