@@ -52,6 +52,7 @@ def test_explore_evaluate_and_train_seg_refuse_bad_new_options(tmp_path):
         (("explore", str(tmp_path / "s.json"), "--combine", "max", "--out", str(tmp_path / "ep")), "unknown --combine 'max'"),
         (("evaluate", "--scenes", str(tmp_path), "--combine", "mean", "--out", str(tmp_path / "res")), "unknown --combine 'mean'"),
         (("train-seg", "--data", str(tmp_path), "--out", str(tmp_path / "run"), "--offset-balance", "2"), "--offset-balance must be in [0, 1]"),
+        (("train-seg", "--data", str(tmp_path), "--data", f"{tmp_path}/../{tmp_path.name}", "--out", str(tmp_path / "run")), "the same folder as --data"),
     )
     for args, says in cases:
         res = smartx(*args)
