@@ -85,3 +85,31 @@ def test_resume_keeps_scenes_already_written(proxy_scene, tmp_path):
     seen = []
     generate_scenes(proxy_scene, tmp_path, "easy", 2, seed=1, on_scene=lambda i, spec: seen.append(spec is None))
     assert seen == [True, False] and first[0].stat().st_mtime_ns == stamp
+
+
+def test_favoured_classes_enter_clutters_more_often_and_default_draws_are_unchanged():
+    from smartx.catalogue import classes
+    from smartx.errors import SmartxError
+    from smartx.scenes import GeneratorSettings, _settings_dict, draw_classes
+
+    def spoons(favour):
+        rng = np.random.default_rng(3)
+        return sum(c.name == "spoon" for _ in range(400) for c in draw_classes(rng, 15, 0.6, favour))
+
+    assert spoons((("spoon", 4.0),)) > 2 * spoons(()) > 0
+    # without favour, the very draws (and generator record) of every scene set made before it existed
+    rng, old = np.random.default_rng(9), np.random.default_rng(9)
+    pool = old.choice(27, size=9, replace=False)
+    assert [c.name for c in draw_classes(rng, 15, 0.6)] == [classes()[int(i)].name for i in old.choice(pool, size=15, replace=True)]
+    assert "favour" not in _settings_dict(GeneratorSettings())
+    with pytest.raises(SmartxError, match="--favour: unknown class 'spork'"):
+        GeneratorSettings(favour=(("spork", 4.0),))
+    with pytest.raises(SmartxError, match="--favour-weight must be positive"):
+        GeneratorSettings(favour=(("spoon", 0.0),))
+
+
+def test_a_favoured_dataset_records_it_and_a_plain_one_does_not(tmp_path):
+    from smartx.segmentation.dataset import DatasetConfig
+
+    assert "favour" not in DatasetConfig(scenes=1, seed=0).identity()
+    assert DatasetConfig(scenes=1, seed=0, favour=(("spoon", 4.0),)).identity()["favour"] == {"spoon": 4.0}

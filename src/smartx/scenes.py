@@ -39,6 +39,17 @@ class GeneratorSettings:
     steps_per_drop: int = 120  # 0.5 s at 240 Hz: the object lands before the next one
     class_pool: float = 0.6  # classes are drawn from ceil(0.6 n) of the 27, with repetition
     workspace: Workspace = Workspace()
+    # (class, weight) pairs: those classes enter a clutter's pool that much more often
+    # (training data for rare, hard classes); empty for every scene set of the README.
+    favour: tuple[tuple[str, float], ...] = ()
+
+    def __post_init__(self) -> None:
+        names = {c.name for c in classes()}
+        for name, weight in self.favour:
+            if name not in names:
+                raise SmartxError(f"--favour: unknown class {name!r}")
+            if not weight > 0:
+                raise SmartxError(f"--favour-weight must be positive, got {weight}")
 
 
 def scene_seed(seed: int, index: int) -> int:
@@ -57,8 +68,14 @@ def yaw_quaternion(yaw: float) -> tuple[float, float, float, float]:
     return (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
 
 
-def draw_classes(rng: np.random.Generator, n: int, pool_fraction: float) -> list[ObjectClass]:
-    pool = rng.choice(len(classes()), size=max(2, math.ceil(pool_fraction * n)), replace=False)
+def draw_classes(rng: np.random.Generator, n: int, pool_fraction: float, favour: tuple[tuple[str, float], ...] = ()) -> list[ObjectClass]:
+    size = max(2, math.ceil(pool_fraction * n))
+    if favour:
+        weight = dict(favour)
+        p = np.array([weight.get(c.name, 1.0) for c in classes()])
+        pool = rng.choice(len(classes()), size=size, replace=False, p=p / p.sum())
+    else:  # the draws every scene set so far was made with
+        pool = rng.choice(len(classes()), size=size, replace=False)
     return [classes()[int(i)] for i in rng.choice(pool, size=n, replace=True)]
 
 
@@ -97,7 +114,7 @@ def generate_scene(scene: Scene, level: str, seed: int, settings: GeneratorSetti
         generator=_settings_dict(settings),
     )
     scene.load(base)
-    drawn = draw_classes(rng, n, settings.class_pool)
+    drawn = draw_classes(rng, n, settings.class_pool, settings.favour)
     if level == "challenging":
         _build_challenging(scene, rng, drawn, settings)
     else:
@@ -161,7 +178,10 @@ def _clear_radius(scene: Scene, cls: ObjectClass, angle: float, r: float, step: 
 
 
 def _settings_dict(settings: GeneratorSettings) -> dict:
-    return {k: v for k, v in asdict(settings).items() if k != "workspace"}
+    d = {k: v for k, v in asdict(settings).items() if k not in ("workspace", "favour")}
+    if settings.favour:  # absent otherwise: scene files stay byte-identical to before
+        d["favour"] = dict(settings.favour)
+    return d
 
 
 def write_atomic(path: Path, text: str) -> None:

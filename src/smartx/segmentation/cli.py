@@ -30,6 +30,8 @@ def make_dataset_cmd(
     image_size: ImageSize = "640x480",
     ycb_root: YcbRoot = None,
     objects: Objects = "ycb",
+    favour: Annotated[str, typer.Option(help="Comma-separated classes drawn into clutters more often (training data for rare ones), e.g. spoon,large_marker.")] = "",
+    favour_weight: Annotated[float, typer.Option(help="How much more often a --favour class enters a clutter's pool of classes.")] = 4.0,
 ) -> None:
     """Render simulated clutters to PNG + a COCO instance JSON (resumable: done scenes are kept)."""
     from ..checks import check_cache, check_output_dir, check_seed
@@ -44,6 +46,7 @@ def make_dataset_cmd(
         out, scenes, seed, tuple(x.strip() for x in levels.split(",") if x.strip()), backend=backend, ycb_root=ycb_root, objects=objects,
         renderer=renderer, cameras=rig.cameras, width=rig.width, height=rig.height, tilt_deg=rig.tilt_deg,
         renders_per_scene=renders_per_scene, min_area=min_area,
+        favour=tuple((name.strip(), favour_weight) for name in favour.split(",") if name.strip()),
     )
     typer.echo(f"wrote {path}")
 

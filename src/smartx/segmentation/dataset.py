@@ -54,6 +54,7 @@ class DatasetConfig:
     renders_per_scene: int = 1  # independent rig jitter + lighting draws of each settled clutter
     min_area: int = 150  # pixels at width x height; smaller instances become iscrowd=1
     batch: int = 5  # scenes between atomic JSON writes
+    favour: tuple[tuple[str, float], ...] = ()  # GeneratorSettings.favour: rare classes drawn more often
 
     def __post_init__(self) -> None:
         if self.scenes < 1:
@@ -69,6 +70,10 @@ class DatasetConfig:
         d.pop("scenes")
         d.pop("batch")
         d["levels"] = list(self.levels)
+        if self.favour:  # absent otherwise, so folders made before it resume
+            d["favour"] = {name: w for name, w in self.favour}
+        else:
+            d.pop("favour")
         return d
 
 
@@ -203,6 +208,7 @@ def make_dataset(
     renders_per_scene: int = 1,
     min_area: int = 150,
     progress: bool = True,
+    favour: tuple[tuple[str, float], ...] = (),
 ) -> Path:
     """Generate (or resume) a dataset of ``scenes`` clutters; returns the COCO JSON path.
 
@@ -214,7 +220,7 @@ def make_dataset(
     from ..camera import CameraRig, RigConfig
     from ..catalogue import resolve_catalogue
     from ..scene import BackendConfig, open_scene
-    from ..scenes import LEVELS, generate_scene, scene_seed, write_atomic
+    from ..scenes import LEVELS, GeneratorSettings, generate_scene, scene_seed, write_atomic
 
     levels = tuple(levels)
     for lv in levels:
@@ -224,7 +230,9 @@ def make_dataset(
     config = DatasetConfig(
         scenes=scenes, seed=seed, levels=levels, backend=backend, object_set=catalogue.object_set, renderer=renderer,
         cameras=cameras, width=width, height=height, tilt_deg=tilt_deg, renders_per_scene=renders_per_scene, min_area=min_area,
+        favour=tuple(favour),
     )
+    settings = GeneratorSettings(favour=config.favour)  # checks the class names before any file is written
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     writer = CocoWriter(out)
@@ -260,7 +268,7 @@ def make_dataset(
             for n, i in enumerate(todo):
                 level = levels[i % len(levels)]
                 s = scene_seed(seed, i)
-                spec = generate_scene(scene, level, s, object_set=catalogue.object_set)
+                spec = generate_scene(scene, level, s, settings, object_set=catalogue.object_set)
                 write_atomic(out / "scenes" / f"s{i:05d}.json", spec.to_json())
                 rng = np.random.default_rng(np.random.SeedSequence([seed, i, 0x5E6]))
                 for r in range(renders_per_scene):
