@@ -108,7 +108,7 @@ def test_favoured_classes_enter_clutters_more_often_and_default_draws_are_unchan
         GeneratorSettings(favour=(("spoon", 0.0),))
 
 
-def test_a_favoured_dataset_records_it_and_a_plain_one_does_not(tmp_path):
+def test_a_favoured_dataset_records_it_and_a_plain_one_does_not():
     from smartx.segmentation.dataset import DatasetConfig
 
     assert "favour" not in DatasetConfig(scenes=1, seed=0).identity()

@@ -44,7 +44,7 @@ class GeneratorSettings:
     favour: tuple[tuple[str, float], ...] = ()
 
     def __post_init__(self) -> None:
-        names = {c.name for c in classes()}
+        names = {c.name for c in classes()} if self.favour else set()
         for name, weight in self.favour:
             if name not in names:
                 raise SmartxError(f"--favour: unknown class {name!r}")
