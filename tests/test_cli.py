@@ -53,9 +53,11 @@ def test_explore_evaluate_and_train_seg_refuse_bad_new_options(tmp_path):
         (("evaluate", "--scenes", str(tmp_path), "--combine", "mean", "--out", str(tmp_path / "res")), "unknown --combine 'mean'"),
         (("train-seg", "--data", str(tmp_path), "--out", str(tmp_path / "run"), "--offset-balance", "2"), "--offset-balance must be in [0, 1]"),
         (("train-seg", "--data", str(tmp_path), "--data", f"{tmp_path}/../{tmp_path.name}", "--out", str(tmp_path / "run")), "the same folder as --data"),
+        (("make-dataset", "--out", str(tmp_path / "ds"), "--favour-weight", "3"), "--favour-weight needs --favour"),
+        (("make-dataset", "--out", str(tmp_path / "ds"), "--favour", "spoon,spork"), "--favour: unknown class 'spork'"),
     )
     for args, says in cases:
         res = smartx(*args)
         lines = res.stderr.strip().splitlines()
         assert res.returncode == 2 and len(lines) == 1 and says in lines[0], res.stderr
-    assert not (tmp_path / "ep").exists() and not (tmp_path / "res").exists() and not (tmp_path / "run").exists()
+    assert not any((tmp_path / d).exists() for d in ("ep", "res", "run", "ds"))

@@ -31,22 +31,26 @@ def make_dataset_cmd(
     ycb_root: YcbRoot = None,
     objects: Objects = "ycb",
     favour: Annotated[str, typer.Option(help="Comma-separated classes drawn into clutters more often (training data for rare ones), e.g. spoon,large_marker.")] = "",
-    favour_weight: Annotated[float, typer.Option(help="How much more often a --favour class enters a clutter's pool of classes.")] = 4.0,
+    favour_weight: Annotated[Optional[float], typer.Option(help="How much more often a --favour class enters a clutter's pool of classes [default: 4].")] = None,
 ) -> None:
     """Render simulated clutters to PNG + a COCO instance JSON (resumable: done scenes are kept)."""
     from ..checks import check_cache, check_output_dir, check_seed
+    from ..errors import SmartxError
     from ..options import rig_config
     from .dataset import make_dataset
 
     check_output_dir(out)
     check_seed(seed)
     check_cache()
+    favoured = [name.strip() for name in favour.split(",") if name.strip()]
+    if favour_weight is not None and not favoured:
+        raise SmartxError("--favour-weight needs --favour (the classes it weighs)")
     rig = rig_config(cameras, tilt, image_size)
     path = make_dataset(
         out, scenes, seed, tuple(x.strip() for x in levels.split(",") if x.strip()), backend=backend, ycb_root=ycb_root, objects=objects,
         renderer=renderer, cameras=rig.cameras, width=rig.width, height=rig.height, tilt_deg=rig.tilt_deg,
         renders_per_scene=renders_per_scene, min_area=min_area,
-        favour=tuple((name.strip(), favour_weight) for name in favour.split(",") if name.strip()),
+        favour=tuple((name, 4.0 if favour_weight is None else favour_weight) for name in favoured),
     )
     typer.echo(f"wrote {path}")
 
