@@ -613,6 +613,11 @@ class SegDataset:
         folders = list(data) if isinstance(data, (list, tuple)) else [data]
         if not folders:
             raise SmartxError("no training data given")
+        seen: dict[Path, str | Path] = {}
+        for d in folders:  # a folder given twice would be trained on twice as often as the others
+            if (key := Path(d).resolve()) in seen:
+                raise SmartxError(f"--data {d}: the same folder as --data {seen[key]}; each dataset counts once")
+            seen[key] = d
         loaded = [load_coco(d) for d in folders]  # validate every folder before the slow part
         self.paths = [annotations_path(d) for d in folders]
         self.target = target

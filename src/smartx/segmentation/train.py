@@ -195,16 +195,6 @@ def _plot(log_path: Path, png: Path) -> None:
     tmp.replace(png)
 
 
-def _check_folders(data: str | Path | list[str | Path]) -> None:
-    """A folder given twice would train on its views twice as often as on the others'."""
-    seen: dict[Path, str | Path] = {}
-    for d in data if isinstance(data, (list, tuple)) else [data]:
-        key = Path(d).resolve()
-        if key in seen:
-            raise SmartxError(f"--data {d}: the same folder as --data {seen[key]}; each dataset counts once")
-        seen[key] = d
-
-
 def train(
     data: str | Path | list[str | Path],
     out: str | Path,
@@ -229,7 +219,6 @@ def train(
         raise SmartxError(f"{ckpt_path} exists; pass --resume to continue it or choose another --out")
     if resume and not ckpt_path.exists():
         raise SmartxError(f"--resume: no {ckpt_path} to continue")
-    _check_folders(data)
     if val is not None:
         load_coco(val)  # fail now, not after the first epoch
 
