@@ -30,6 +30,7 @@ from smartx.segmentation.train import TrainConfig, class_weights, train
 torch.set_num_threads(1)
 
 LITE = ModelConfig(input_width=96, input_height=64, encoder="lite0", depth=True)
+LIGHT = ModelConfig(input_width=96, input_height=64, encoder="lite0", depth=True, head="light")
 
 
 @pytest.fixture(scope="module")
@@ -74,14 +75,15 @@ def test_depth_reaches_the_network(tmp_path):
         seg.predict([rgb])
 
 
-def test_inference_fusion_gives_the_same_outputs():
+@pytest.mark.parametrize("config", [LITE, LIGHT], ids=["full", "light"])
+def test_inference_fusion_gives_the_same_outputs(config):
     """Folded BatchNorms, convolutions that pad themselves (the one-sided stride-2 ones
     with a widened kernel) and in-place ReLU6 change the time a forward takes, not what
     it computes."""
     from smartx.segmentation.lite import fuse_lite
 
     torch.manual_seed(3)
-    model = build_model(LITE)
+    model = build_model(config)
     for m in model.modules():  # statistics a trained network would have, not 0 and 1
         if isinstance(m, torch.nn.BatchNorm2d):
             m.running_mean.uniform_(-0.5, 0.5)
@@ -92,21 +94,22 @@ def test_inference_fusion_gives_the_same_outputs():
         before = model(x)
         fused = fuse_lite(model)
         after = fused(x)
-    assert not [m for m in fused.modules() if type(m).__name__ == "ZeroPad2d"]
+    assert not [m for m in fused.modules() if type(m).__name__ in ("ZeroPad2d", "BatchNorm2d")]
     widened = [m for m in fused.modules() if isinstance(m, torch.nn.Conv2d) and m.kernel_size in ((4, 4), (6, 6))]
     assert len(widened) == 5  # the stem and the four stride-2 depthwise convolutions
     for k in before:
         assert torch.allclose(before[k], after[k], atol=1e-4, rtol=1e-4), k
 
 
+@pytest.mark.parametrize("config", [LITE, LIGHT], ids=["full", "light"])
 @pytest.mark.parametrize("dtype", [torch.float32, torch.bfloat16])
-def test_pointwise_kernels_give_the_same_outputs(dtype):
+def test_pointwise_kernels_give_the_same_outputs(dtype, config):
     """Each convolution with its ReLU/ReLU6 inside one oneDNN kernel computes what the
     two ops did: bit for bit in bf16 (what autocast runs), to float rounding in fp32."""
     from smartx.segmentation.lite import PointwiseConv, fuse_lite, pointwise_kernels
 
     torch.manual_seed(4)
-    model = fuse_lite(build_model(LITE)).to(memory_format=torch.channels_last)
+    model = fuse_lite(build_model(config)).to(memory_format=torch.channels_last)
     x = torch.randn(3, 4, LITE.input_height, LITE.input_width).contiguous(memory_format=torch.channels_last)
     with torch.inference_mode():
         with torch.autocast("cpu", dtype=torch.bfloat16, enabled=dtype == torch.bfloat16):
@@ -118,7 +121,7 @@ def test_pointwise_kernels_give_the_same_outputs(dtype):
             if dtype == torch.bfloat16 and "bf16 path needs" in str(e):
                 pytest.skip(f"this CPU's oneDNN has no bf16 pointwise convolution ({e})")
             raise
-    assert sum(isinstance(m, PointwiseConv) for m in fast.modules()) == sum(isinstance(m, torch.nn.Conv2d) for m in build_model(LITE).modules())
+    assert sum(isinstance(m, PointwiseConv) for m in fast.modules()) == sum(isinstance(m, torch.nn.Conv2d) for m in build_model(config).modules())
     assert not any(isinstance(m, (torch.nn.ReLU, torch.nn.ReLU6)) for m in fast.modules())
     for k in before:
         assert after[k].dtype == dtype
@@ -161,6 +164,14 @@ def test_bad_encoder_options_are_refused():
         ModelConfig(encoder="resnet")
     with pytest.raises(SmartxError, match="depth input is built for --encoder lite0"):
         ModelConfig(depth=True)
+    with pytest.raises(SmartxError, match="--head light is built for --encoder lite0"):
+        ModelConfig(head="light")
+    with pytest.raises(SmartxError, match="--head must be one of full, light"):
+        ModelConfig(encoder="lite0", head="tiny")
+    with pytest.raises(SmartxError, match="--teacher needs --encoder lite0"):
+        TrainConfig(teacher="t.pt")
+    with pytest.raises(SmartxError, match="--teacher gives the student its weights"):
+        TrainConfig(encoder="lite0", init="imagenet", teacher="t.pt")
 
 
 def test_rgbd_samples_carry_the_height_channel(tiny_data):
@@ -216,8 +227,10 @@ def test_class_weights_scale_each_pixels_semantic_loss():
     assert weighted == pytest.approx(float(ce[0, 0] + ce[0, 1] + 3 * ce[1, 0]) / 5, rel=1e-5)
 
 
-def test_output_contract_holds_for_the_lite_model(tmp_path):
-    seg = _segmenter(tmp_path)
+@pytest.mark.parametrize("config", [LITE, LIGHT], ids=["full", "light"])
+def test_output_contract_holds_for_the_lite_model(tmp_path, config):
+    seg = _segmenter(tmp_path, build_model(config))
+    assert seg.model.config.head == config.head  # read back from the checkpoint
     obs = synthetic_observation(np.random.default_rng(1), objects=4, width=128, height=96, cameras=2)
     out = seg.segment(obs)
     assert len(out) == 2
@@ -229,6 +242,33 @@ def test_output_contract_holds_for_the_lite_model(tmp_path):
             assert np.allclose(inst.class_probs.sum(1), 1.0, atol=1e-4)
             assert ((inst.fg_probs >= 0) & (inst.fg_probs <= 1)).all()
     assert seg.describe()["architecture"] == "lite0-panoptic-v2" and "RGB-D" in seg.describe()["description"]
+
+
+def test_distilling_trains_only_the_light_tail(tiny_data, tmp_path):
+    """--teacher: the student is the teacher below the stride-2 tail and stays so; its
+    light tail learns to match the teacher's outputs; a resume must name the teacher."""
+    torch.manual_seed(6)
+    teacher = build_model(LITE)
+    save_checkpoint(make_checkpoint(teacher, {"steps": 123, "train_seconds": 45.0}), tmp_path / "teacher.pt")
+    cfg = TrainConfig(epochs=3, batch_size=4, lr=3e-3, input_width=96, input_height=64, encoder="lite0", depth=True, head="light", teacher=str(tmp_path / "teacher.pt"), log_every=1)
+    path = train(tiny_data, tmp_path / "run", config=cfg, progress=False)
+    ckpt = read_checkpoint(path)
+    assert ckpt["hyper_params"]["head"] == "light" and ckpt["metadata"]["teacher"]["steps"] == 123
+    student, tail = ckpt["state_dict"], ("ups.3.", "shared.", "sem_head.", "inst_head.")
+    below = {k: v for k, v in teacher.state_dict().items() if not k.startswith(tail)}
+    assert below and all(torch.equal(student[k], v) for k, v in below.items())  # frozen, norms too
+    rows = [json.loads(line) for line in (tmp_path / "run" / "log.jsonl").read_text().splitlines()]
+    kd = [r["kd_semantic"] for r in rows if r["kind"] == "epoch"]
+    assert len(kd) == 3 and kd[-1] < 0.8 * kd[0]
+    with pytest.raises(SmartxError, match="pass the same --head and --teacher"):
+        train(tiny_data, tmp_path / "run", config=TrainConfig(**{**cfg.__dict__, "epochs": 4, "teacher": None}), resume=True, progress=False)
+
+
+def test_a_missing_teacher_is_refused_before_anything_is_written(tiny_data, tmp_path):
+    cfg = TrainConfig(epochs=1, batch_size=4, input_width=96, input_height=64, encoder="lite0", depth=True, head="light", teacher=str(tmp_path / "none.pt"))
+    with pytest.raises(SmartxError, match=r"--teacher: checkpoint .*none.pt does not exist"):
+        train(tiny_data, tmp_path / "run", config=cfg, progress=False)
+    assert not (tmp_path / "run").exists()
 
 
 def test_one_view_at_a_time_computes_what_the_batch_does(tmp_path):

@@ -77,6 +77,8 @@ def train_seg_cmd(
     offset_balance: Annotated[float, typer.Option(help="Weigh each pixel's offset loss by (a small object's area / its object's area) to this power, within 1/4..4x: thin and small objects count more; 0 is off (per pixel).")] = 0.0,
     crop: Annotated[Optional[str], typer.Option(help="Train on random WxH windows of the --input-size views: more steps a minute at the same pixel scale (validation sees whole views).")] = None,
     centre: Annotated[str, typer.Option(help="Where an object's centre (heatmap peak, offset target) is: mass (its centre of mass) or inside (its pixel deepest inside it, near the centre of mass).")] = "mass",
+    head: Annotated[str, typer.Option(help="lite0's stride-2 tail: full (3x3 convolutions) or light (depthwise-separable: faster inference).")] = "full",
+    teacher: Annotated[Optional[Path], typer.Option(help="A trained lite0 checkpoint to distil: the student copies it below the stride-2 tail (frozen) and trains only its --head to match the teacher's outputs.")] = None,
 ) -> None:
     """Train the instance segmenter (U-Net from scratch, or EfficientNet-Lite0 from ImageNet weights)."""
     from ..checks import check_output_dir, check_seed
@@ -90,7 +92,7 @@ def train_seg_cmd(
 
     w, h = _size(input_size)
     window = None if crop is None else _size(crop, "--crop")
-    config = TrainConfig(epochs=epochs, minutes=minutes, batch_size=batch_size, lr=lr, seed=seed, device=device, input_width=w, input_height=h, val_images=val_images, encoder=encoder, depth=depth, init=init, depth_noise_mm=depth_noise_mm, class_balance=class_balance, offset_balance=offset_balance, crop=window, centre=centre)
+    config = TrainConfig(epochs=epochs, minutes=minutes, batch_size=batch_size, lr=lr, seed=seed, device=device, input_width=w, input_height=h, val_images=val_images, encoder=encoder, depth=depth, init=init, depth_noise_mm=depth_noise_mm, class_balance=class_balance, offset_balance=offset_balance, crop=window, centre=centre, head=head, teacher=None if teacher is None else str(teacher))
     path = train(data, out, val=val, config=config, resume=resume)
     typer.echo(f"model: {path}")
 

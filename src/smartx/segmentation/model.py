@@ -39,6 +39,7 @@ from .base import SCORE_THRESHOLD, Instances, mask_boxes
 FORMAT_VERSION = 1
 ARCHITECTURES = {"unet": "unet-panoptic-v1", "lite0": "lite0-panoptic-v2"}  # encoder -> checkpoint name
 ARCHITECTURE = ARCHITECTURES["unet"]
+HEADS = ("full", "light")  # lite0's stride-2 tail (ModelConfig.head)
 OFFSET_SCALE = 16.0  # offsets are predicted in units of 16 input pixels: keeps targets ~O(1)
 MEAN = (0.485, 0.456, 0.406)
 STD = (0.229, 0.224, 0.225)
@@ -53,6 +54,7 @@ class ModelConfig:
     num_classes: int = NUM_CLASSES + 1
     encoder: str = "unet"  # unet (from scratch) | lite0 (EfficientNet-Lite0)
     depth: bool = False  # a 4th input channel: height above the table
+    head: str = "full"  # lite0's stride-2 tail: full (3x3 convolutions) | light (depthwise-separable, lite.py)
 
     @property
     def output_size(self) -> tuple[int, int]:
@@ -73,6 +75,10 @@ class ModelConfig:
             raise SmartxError("the lite0 decoder ends at stride 2: stem must be 2")
         if self.encoder == "unet" and self.depth:
             raise SmartxError("depth input is built for --encoder lite0 only")
+        if self.head not in HEADS:
+            raise SmartxError(f"--head must be one of {', '.join(HEADS)}, got {self.head!r}")
+        if self.head != "full" and self.encoder != "lite0":
+            raise SmartxError(f"--head {self.head} is built for --encoder lite0 only")
         f = 32 if self.encoder == "lite0" else self.stem * 2 ** (len(self.widths) - 1)
         if self.input_width % f or self.input_height % f:
             raise SmartxError(f"input size {self.input_width}x{self.input_height} must be divisible by {f}")
@@ -208,7 +214,7 @@ def make_checkpoint(model: PanopticUNet, metadata: dict[str, Any], extra: dict[s
     ckpt = {
         "format_version": FORMAT_VERSION,
         "architecture": c.architecture,
-        "hyper_params": {"widths": list(c.widths), "stem": c.stem, "offset_scale": OFFSET_SCALE, "mean": MEAN, "std": STD, "encoder": c.encoder, "depth": c.depth},
+        "hyper_params": {"widths": list(c.widths), "stem": c.stem, "offset_scale": OFFSET_SCALE, "mean": MEAN, "std": STD, "encoder": c.encoder, "depth": c.depth, "head": c.head},
         "class_names": ["background", *class_names()],
         "input_size": [c.input_width, c.input_height],
         "state_dict": {k: v.detach().cpu() for k, v in model.state_dict().items()},
@@ -269,9 +275,11 @@ def model_from_checkpoint(ckpt: dict[str, Any], source: str = "checkpoint") -> P
     w, h = ckpt.get("input_size", (384, 288))
     try:
         encoder = {v: k for k, v in ARCHITECTURES.items()}[ckpt["architecture"]]
-        config = ModelConfig(widths=tuple(hp["widths"]), input_width=int(w), input_height=int(h), stem=int(hp["stem"]), encoder=encoder, depth=bool(hp.get("depth", False)))
+        config = ModelConfig(widths=tuple(hp["widths"]), input_width=int(w), input_height=int(h), stem=int(hp["stem"]), encoder=encoder, depth=bool(hp.get("depth", False)), head=str(hp.get("head", "full")))
     except (KeyError, TypeError, ValueError) as e:
         raise SmartxError(f"{source}: malformed hyper-parameters ({type(e).__name__}: {e})") from None
+    except SmartxError as e:
+        raise SmartxError(f"{source}: {e}") from None
     model = build_model(config)
     try:
         model.load_state_dict(ckpt["state_dict"])

@@ -11,6 +11,11 @@ scores them all). Losses and validation scores go to ``log.jsonl`` and ``loss.pn
 Ctrl-C (or SIGTERM) saves a usable checkpoint before it stops, and ``resume`` goes on at
 the next batch of the interrupted epoch: every batch is trained on once, as in an
 uninterrupted run.
+
+With a ``teacher`` (a trained lite0 checkpoint) the run distils it into a network of
+another stride-2 tail (``head="light"``): the student starts as the teacher everywhere
+below that tail, which stays frozen, and only the tail learns, from the teacher's outputs
+on the same views (``distillation_losses``) plus half the usual losses on the labels.
 """
 
 from __future__ import annotations
@@ -54,6 +59,8 @@ class TrainConfig:
     offset_balance: float = 0.0  # power of the per-instance offset weights (TargetConfig.offset_balance); 0 is off
     crop: tuple[int, int] | None = None  # (width, height): train on random windows of the input-size views
     centre: str = "mass"  # where an instance's centre is (TargetConfig.centre): mass | inside
+    head: str = "full"  # lite0's stride-2 tail (ModelConfig.head)
+    teacher: str | None = None  # a lite0 checkpoint to distil into this head (module doc)
     center_weight: float = 1.0
     offset_weight: float = 1.0
     val_every: int = 1  # epochs
@@ -85,6 +92,10 @@ class TrainConfig:
             raise SmartxError(f"--init must be random or imagenet, got {self.init!r}")
         if self.init == "imagenet" and self.encoder != "lite0":
             raise SmartxError("--init imagenet needs --encoder lite0 (ImageNet weights exist for that encoder only)")
+        if self.teacher is not None and self.encoder != "lite0":
+            raise SmartxError("--teacher needs --encoder lite0 (the student is the teacher below its stride-2 tail)")
+        if self.teacher is not None and self.init != "random":
+            raise SmartxError("--teacher gives the student its weights: leave --init at random")
         if self.crop is not None:
             cw, ch = self.crop
             if not (0 < cw <= self.input_width and 0 < ch <= self.input_height):
@@ -97,7 +108,7 @@ class TrainConfig:
     def model_config(self):
         from .model import ModelConfig
 
-        return ModelConfig(self.widths, self.input_width, self.input_height, self.stem, encoder=self.encoder, depth=self.depth)
+        return ModelConfig(self.widths, self.input_width, self.input_height, self.stem, encoder=self.encoder, depth=self.depth, head=self.head)
 
 
 def schedule(progress: float, lr: float, warmup: float) -> float:
@@ -140,6 +151,27 @@ def losses(out: dict[str, Any], batch: dict[str, Any], config: TrainConfig, sema
     return {"loss": total, "semantic": sem, "center": center, "offset": offset}
 
 
+KD_CENTER_WEIGHT = 5.0  # the heatmap's distillation term is small beside the others'
+KD_LABEL_WEIGHT = 0.5  # the usual losses on the labels, beside the teacher's
+
+
+def distillation_losses(out: dict[str, Any], teacher: dict[str, Any]) -> dict[str, Any]:
+    """How far a student's outputs are from its teacher's: KL of the class distributions,
+    BCE to the teacher's heatmap (its peaks weigh up to 21x), L1 to its offsets where it
+    sees foreground."""
+    import torch
+    import torch.nn.functional as F
+
+    t_logp = F.log_softmax(teacher["semantic"].float(), 1)
+    t_p = t_logp.exp()
+    kl = (t_p * (t_logp - F.log_softmax(out["semantic"].float(), 1))).sum(1).mean()
+    t_c = torch.sigmoid(teacher["center"].float())
+    center = (F.binary_cross_entropy_with_logits(out["center"].float(), t_c, reduction="none") * (1 + 20 * t_c)).mean()
+    fg = 1 - t_p[:, :1]
+    offset = ((out["offset"].float() - teacher["offset"].float()).abs() * fg).sum() / (2 * fg.sum()).clamp(min=1)
+    return {"kd_semantic": kl, "kd_center": center, "kd_offset": offset}
+
+
 def center_focal_loss(logits, target, weight):
     """CenterNet's penalty-reduced focal loss: learns sparse peaks far faster than MSE."""
     import torch
@@ -178,6 +210,8 @@ def _plot(log_path: Path, png: Path) -> None:
         for key in ("loss", "semantic", "offset"):
             ax.plot(x, [r[key] for r in steps], label=key)
         ax.plot(x, [r["center"] * r.get("center_weight", 1) for r in steps], label="centre (weighted)")
+        if "kd_semantic" in steps[-1]:  # a distilling run (--teacher): how far from the teacher
+            ax.plot(x, [r.get("kd_semantic", float("nan")) for r in steps], "--", label="semantic KL to the teacher")
         ax.legend(loc="upper left")  # a run shorter than one log interval has no step rows
     ax.set_yscale("log")
     ax.set_xlabel("step")
@@ -221,6 +255,11 @@ def train(
         raise SmartxError(f"--resume: no {ckpt_path} to continue")
     if val is not None:
         load_coco(val)  # fail now, not after the first epoch
+    if config.teacher is not None:
+        try:  # a bad teacher fails now, not after loading the data
+            read_checkpoint(config.teacher)
+        except SmartxError as e:
+            raise SmartxError(f"--teacher: {e}") from None
 
     from ..host import one_blas_thread
 
@@ -240,9 +279,12 @@ def train(
     model = build_model(model_config)
     if weights is not None:
         model.load_imagenet(weights)
+    teacher = None
+    if config.teacher is not None:
+        teacher = _teacher(config.teacher, model).to(device).to(memory_format=torch.channels_last)
     model = model.to(device)
     model = model.to(memory_format=torch.channels_last)
-    opt = torch.optim.AdamW(model.parameters(), lr=config.lr, weight_decay=config.weight_decay)
+    opt = torch.optim.AdamW([p for p in model.parameters() if p.requires_grad], lr=config.lr, weight_decay=config.weight_decay)
     use_bf16 = device.type == "cuda" or _native_bf16()
     semantic_weights = None
     if config.class_balance:
@@ -256,6 +298,8 @@ def train(
         made = old.get("metadata", {}).get("config", {})
         if (made.get("encoder", "unet"), made.get("depth", False)) != (config.encoder, config.depth):
             raise SmartxError(f"--resume: {ckpt_path} is encoder {made.get('encoder', 'unet')} with depth {made.get('depth', False)}; pass the same --encoder and --depth")
+        if (made.get("head", "full"), made.get("teacher") is None) != (config.head, config.teacher is None):
+            raise SmartxError(f"--resume: {ckpt_path} is head {made.get('head', 'full')} with teacher {made.get('teacher')}; pass the same --head and --teacher")
         try:
             model.load_state_dict(old["state_dict"])
             opt.load_state_dict(old["optimizer"])
@@ -282,6 +326,8 @@ def train(
         "host": platform.machine(),
         "bf16": use_bf16,
     }
+    if teacher is not None:  # the student's training time and steps are the teacher's plus its own
+        meta_base["teacher"] = {k: teacher.metadata.get(k) for k in ("steps", "train_seconds", "train_data")}
 
     def checkpoint(kind: str) -> dict[str, Any]:
         meta = {**meta_base, "epochs": state["epoch"], "steps": state["step"], "train_seconds": round(state["elapsed"], 1), "saved": kind}
@@ -323,6 +369,10 @@ def train(
             train_set.set_epoch(state["epoch"])
             order = np.random.default_rng(np.random.SeedSequence([config.seed, state["epoch"]])).permutation(len(train_set))
             model.train()
+            if teacher is not None:  # only the tail learns: the rest keeps the teacher's norms
+                model.eval()
+                for m in model.tail_modules():
+                    m.train()
             sums: dict[str, float] = {}
             n = 0
             # An interrupted epoch goes on where it stopped: no batch is seen twice or skipped.
@@ -334,8 +384,18 @@ def train(
                 batch = {k: v.to(device) for k, v in batch.items()}
                 x = normalise(batch["image"], batch.get("height")).contiguous(memory_format=torch.channels_last)
                 with torch.autocast(device.type, dtype=torch.bfloat16, enabled=use_bf16):
-                    outputs = model(x)
+                    if teacher is None:
+                        outputs = model(x)
+                    else:
+                        with torch.no_grad():
+                            z = model.features(x)  # the teacher's own, frozen
+                            taught = teacher.tail(z)
+                        outputs = model.tail(z)
                 parts = losses(outputs, batch, config, semantic_weights)
+                if teacher is not None:
+                    kd = distillation_losses(outputs, taught)
+                    total = kd["kd_semantic"] + KD_CENTER_WEIGHT * kd["kd_center"] + kd["kd_offset"] + KD_LABEL_WEIGHT * parts["loss"]
+                    parts = {**parts, **kd, "loss": total}
                 opt.zero_grad(set_to_none=True)
                 parts["loss"].backward()
                 torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
@@ -388,6 +448,28 @@ def train(
     if interrupted:
         raise KeyboardInterrupt(f"training interrupted; checkpoint saved to {ckpt_path} (--resume continues)")
     return best_path if best_path.exists() else ckpt_path
+
+
+def _teacher(path: str, student) -> Any:
+    """The teacher's network (eval, frozen); ``student`` gets its weights below the
+    stride-2 tail, frozen too."""
+    from .model import load_model
+
+    teacher, ckpt = load_model(path)
+    tc, sc = teacher.config, student.config
+    if (tc.encoder, tc.depth) != (sc.encoder, sc.depth):
+        raise SmartxError(f"--teacher {path} is encoder {tc.encoder} with depth {tc.depth}; the student is {sc.encoder} with depth {sc.depth}")
+    tail = {id(p) for m in student.tail_modules() for p in m.parameters()} | {id(b) for m in student.tail_modules() for b in m.buffers()}
+    own = {k for k, v in {**dict(student.named_parameters()), **dict(student.named_buffers())}.items() if id(v) in tail}
+    below = {k: v for k, v in teacher.state_dict().items() if k in student.state_dict() and k not in own}
+    missing, _ = student.load_state_dict(below, strict=False)
+    if set(missing) - own:
+        raise SmartxError(f"--teacher {path}: its weights do not fit the student below the tail ({sorted(set(missing) - own)[0]} missing)")
+    for name, p in student.named_parameters():
+        p.requires_grad_(name in own)
+    teacher.eval().requires_grad_(False)
+    teacher.metadata = ckpt.get("metadata", {})
+    return teacher
 
 
 def _weights_only(ckpt: dict[str, Any]) -> dict[str, Any]:
