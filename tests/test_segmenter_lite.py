@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import builtins
 import json
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -264,10 +265,13 @@ def test_distilling_trains_only_the_light_tail(tiny_data, tmp_path):
         train(tiny_data, tmp_path / "run", config=TrainConfig(**{**cfg.__dict__, "epochs": 4, "teacher": None}), resume=True, progress=False)
 
 
-def test_a_missing_teacher_is_refused_before_anything_is_written(tiny_data, tmp_path):
+def test_a_missing_or_unfit_teacher_is_refused_before_anything_is_written(tiny_data, tmp_path):
     cfg = TrainConfig(epochs=1, batch_size=4, input_width=96, input_height=64, encoder="lite0", depth=True, head="light", teacher=str(tmp_path / "none.pt"))
     with pytest.raises(SmartxError, match=r"--teacher: checkpoint .*none.pt does not exist"):
         train(tiny_data, tmp_path / "run", config=cfg, progress=False)
+    save_checkpoint(make_checkpoint(build_model(ModelConfig(input_width=96, input_height=64, encoder="lite0")), {}), tmp_path / "rgb.pt")
+    with pytest.raises(SmartxError, match=r"--teacher .*rgb.pt is encoder lite0 with depth False; the student is lite0 with depth True"):
+        train(tiny_data, tmp_path / "run", config=replace(cfg, teacher=str(tmp_path / "rgb.pt")), progress=False)
     assert not (tmp_path / "run").exists()
 
 

@@ -255,11 +255,13 @@ def train(
         raise SmartxError(f"--resume: no {ckpt_path} to continue")
     if val is not None:
         load_coco(val)  # fail now, not after the first epoch
-    if config.teacher is not None:
-        try:  # a bad teacher fails now, not after loading the data
-            read_checkpoint(config.teacher)
+    if config.teacher is not None:  # a bad teacher fails now, not after loading the data
+        try:
+            hp = read_checkpoint(config.teacher).get("hyper_params", {})
         except SmartxError as e:
             raise SmartxError(f"--teacher: {e}") from None
+        if (hp.get("encoder", "unet"), bool(hp.get("depth", False))) != (config.encoder, config.depth):
+            raise SmartxError(f"--teacher {config.teacher} is encoder {hp.get('encoder', 'unet')} with depth {hp.get('depth', False)}; the student is {config.encoder} with depth {config.depth}")
 
     from ..host import one_blas_thread
 
@@ -455,10 +457,7 @@ def _teacher(path: str, student) -> Any:
     stride-2 tail, frozen too."""
     from .model import load_model
 
-    teacher, ckpt = load_model(path)
-    tc, sc = teacher.config, student.config
-    if (tc.encoder, tc.depth) != (sc.encoder, sc.depth):
-        raise SmartxError(f"--teacher {path} is encoder {tc.encoder} with depth {tc.depth}; the student is {sc.encoder} with depth {sc.depth}")
+    teacher, ckpt = load_model(path)  # train() checked its encoder and depth
     tail = {id(p) for m in student.tail_modules() for p in m.parameters()} | {id(b) for m in student.tail_modules() for b in m.buffers()}
     own = {k for k, v in {**dict(student.named_parameters()), **dict(student.named_buffers())}.items() if id(v) in tail}
     below = {k: v for k, v in teacher.state_dict().items() if k in student.state_dict() and k not in own}
