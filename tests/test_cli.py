@@ -53,6 +53,8 @@ def test_explore_evaluate_and_train_seg_refuse_bad_new_options(tmp_path):
         (("evaluate", "--scenes", str(tmp_path), "--combine", "mean", "--out", str(tmp_path / "res")), "unknown --combine 'mean'"),
         (("train-seg", "--data", str(tmp_path), "--out", str(tmp_path / "run"), "--offset-balance", "2"), "--offset-balance must be in [0, 1]"),
         (("train-seg", "--data", str(tmp_path), "--data", f"{tmp_path}/../{tmp_path.name}", "--out", str(tmp_path / "run")), "the same folder as --data"),
+        (("train-seg", "--data", str(tmp_path), "--out", str(tmp_path / "run"), "--head", "light"), "--head light is built for --encoder lite0 only"),
+        (("train-seg", "--data", str(tmp_path), "--out", str(tmp_path / "run"), "--encoder", "lite0", "--head", "light", "--teacher", str(tmp_path / "t.pt")), "--teacher: checkpoint"),
         (("make-dataset", "--out", str(tmp_path / "ds"), "--favour-weight", "3"), "--favour-weight needs --favour"),
         (("make-dataset", "--out", str(tmp_path / "ds"), "--favour", "spoon,spork"), "--favour: unknown class 'spork'"),
     )
