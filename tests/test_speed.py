@@ -157,12 +157,37 @@ def test_bench_steps_take_the_next_scene_when_smart_cannot_push(monkeypatch):
     timings = {"render": 0.3, "segment": 0.5, "lift_merge": 0.1, "uncertainty": 0.1, "decide": 0.01, "push_settle": 0.4}
     pushes = {2024: None, 2025: {"start": [0, 0]}}
     monkeypatch.setattr(episode, "run_episode", lambda spec, cfg, **k: {"steps": [{"push": pushes.get(spec), "timings": timings}]})
+    monkeypatch.setattr(bench, "fixed_look_row", lambda backend, spec, *a: bench.BenchRow(f"fixed look of {spec}", backend, 0.05, 1))
     rows = bench.step_rows("pybullet", 2, None, objects="proxy")
     assert seeds == [2024, 2025]
     assert {r.what: r.median_s for r in rows}["step: push + settle"] == 0.4
+    assert rows[-1].what == "fixed look of 2025"  # the scene the steps were timed on
 
     pushes[2025] = None
     seeds.clear()
     with pytest.raises(SmartxError, match="no executable push"):
         bench.step_rows("pybullet", 2, None, objects="proxy")
     assert seeds == [2024, 2025, 2026]
+
+
+def test_the_fixed_look_row_times_the_same_views_every_time():
+    """bench's segmenter row on one look: every call sees the same views, so two
+    segmenters compared side by side are timed on the same input."""
+    from smartx.bench import fixed_look_row
+    from smartx.camera import CameraRig, RigConfig
+
+    seen = []
+
+    class Recorder:
+        def segment(self, obs):
+            seen.append([v.rgb.tobytes() for v in obs.views])
+            return []
+
+        def describe(self):
+            return {"name": "recorder"}
+
+    spec = SceneSpec(objects=(ObjectSpec("mug", (0.0, 0.0, 0.041), (0.0, 0.0, 0.0, 1.0)),))
+    rig = CameraRig.build(RigConfig(cameras=2, width=64, height=48))
+    row = fixed_look_row("pybullet", spec, PROXY, Recorder(), rig, 3)
+    assert len(seen) == 4 and all(s == seen[0] for s in seen)  # a warm-up and three timed calls
+    assert row.what == "segment one 640x480 view, one fixed look (recorder)" and row.target_s == 0.06 and row.median_s >= 0

@@ -137,7 +137,21 @@ def step_rows(backend: str, repeats: int, ycb_root: Path | None, segmenter: str 
     rows.append(BenchRow("step: lift + merge + uncertainty + decide", backend, statistics.median(perception), len(steps), 0.5))
     per_view = [s["timings"]["segment"] / views for s in steps]
     rows.append(BenchRow(f"segment one 640x480 view ({name})", backend, statistics.median(per_view), len(steps), 0.06 if name != "oracle" else None))
+    rows.append(fixed_look_row(backend, spec, cat, seg, CameraRig.build(cfg.rig), 2 * repeats))
     return rows
+
+
+def fixed_look_row(backend: str, spec, cat, seg, rig, repeats: int) -> BenchRow:
+    """The segmenter alone on one look at the scene as generated, the same input every
+    time: under ``--compare`` with two segmenters the steps' views differ once their
+    pushes do, these do not."""
+    with open_scene(backend, BackendConfig(), cat) as scene:
+        scene.load(spec)
+        look = scene.observe(rig)
+    seg.segment(look)  # warm-up: the first call sets up kernels for the input size
+    name = seg.describe()["name"]
+    per_view = _median(lambda i: seg.segment(look), repeats) / len(look.views)
+    return BenchRow(f"segment one 640x480 view, one fixed look ({name})", backend, per_view, repeats, 0.06 if name != "oracle" else None)
 
 
 def run_bench(backends: list[str], robots: list[str], repeats: int, ycb_root=None, robot_root=None, console=None, steps: bool = True, segmenter: str = "auto", model: Path | None = None, objects: str = "ycb") -> list[BenchRow]:
