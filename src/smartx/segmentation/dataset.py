@@ -71,7 +71,7 @@ class DatasetConfig:
         d.pop("batch")
         d["levels"] = list(self.levels)
         if self.favour:  # absent otherwise, so folders made before it resume
-            d["favour"] = {name: w for name, w in self.favour}
+            d["favour"] = dict(self.favour)
         else:
             d.pop("favour")
         return d

@@ -217,18 +217,21 @@ def pointwise_kernels(model: LitePanoptic, dtype: torch.dtype) -> LitePanoptic:
         block._depthwise_conv = PointwiseConv(block._depthwise_conv, "hardtanh", dtype)
         block._project_conv = PointwiseConv(block._project_conv, "none", dtype)
         block._swish = nn.Identity()  # applied inside the two convolutions above
-    for seq in (model.bottom, *model.ups, model.shared, model.sem_head, model.inst_head):
-        _pointwise(seq, dtype)
-    model.sem_head, model.inst_head = (PointwiseConv(h, "none", dtype) if isinstance(h, nn.Conv2d) else h for h in (model.sem_head, model.inst_head))
+    for up in model.ups:
+        _pointwise(up, dtype)
+    for name in ("bottom", "shared", "sem_head", "inst_head"):
+        setattr(model, name, _pointwise(getattr(model, name), dtype))
     return model
 
 
-def _pointwise(seq: nn.Module, dtype: torch.dtype) -> None:
-    """In a (folded) Sequential, every convolution as a PointwiseConv that applies the
-    ReLU after it, if any (that ReLU becomes an identity)."""
-    if not isinstance(seq, nn.Sequential):
-        return
-    layers = list(seq)
+def _pointwise(m: nn.Module, dtype: torch.dtype) -> nn.Module:
+    """A (folded) convolution as a PointwiseConv, or in a Sequential every convolution as
+    one that applies the ReLU after it, if any (that ReLU becomes an identity)."""
+    if isinstance(m, nn.Conv2d):
+        return PointwiseConv(m, "none", dtype)
+    if not isinstance(m, nn.Sequential):
+        return m
+    seq, layers = m, list(m)
     for i, layer in enumerate(layers):
         if isinstance(layer, nn.Conv2d):
             after = next((m for m in layers[i + 1 :] if not isinstance(m, nn.Identity)), None)
@@ -236,6 +239,7 @@ def _pointwise(seq: nn.Module, dtype: torch.dtype) -> None:
             seq[i] = PointwiseConv(layer, "relu" if relu else "none", dtype)
             if relu:
                 seq[layers.index(after)] = nn.Identity()
+    return seq
 
 
 def _self_padding(conv: nn.Conv2d) -> nn.Conv2d:

@@ -255,11 +255,13 @@ def train(
         raise SmartxError(f"--resume: no {ckpt_path} to continue")
     if val is not None:
         load_coco(val)  # fail now, not after the first epoch
+    teacher_ckpt = None
     if config.teacher is not None:  # a bad teacher fails now, not after loading the data
         try:
-            hp = read_checkpoint(config.teacher).get("hyper_params", {})
+            teacher_ckpt = read_checkpoint(config.teacher)
         except SmartxError as e:
             raise SmartxError(f"--teacher: {e}") from None
+        hp = teacher_ckpt.get("hyper_params", {})
         if (hp.get("encoder", "unet"), bool(hp.get("depth", False))) != (config.encoder, config.depth):
             raise SmartxError(f"--teacher {config.teacher} is encoder {hp.get('encoder', 'unet')} with depth {hp.get('depth', False)}; the student is {config.encoder} with depth {config.depth}")
 
@@ -282,8 +284,8 @@ def train(
     if weights is not None:
         model.load_imagenet(weights)
     teacher = None
-    if config.teacher is not None:
-        teacher = _teacher(config.teacher, model).to(device).to(memory_format=torch.channels_last)
+    if teacher_ckpt is not None:
+        teacher = _teacher(teacher_ckpt, config.teacher, model).to(device).to(memory_format=torch.channels_last)
     model = model.to(device)
     model = model.to(memory_format=torch.channels_last)
     opt = torch.optim.AdamW([p for p in model.parameters() if p.requires_grad], lr=config.lr, weight_decay=config.weight_decay)
@@ -329,7 +331,7 @@ def train(
         "bf16": use_bf16,
     }
     if teacher is not None:  # the student's training time and steps are the teacher's plus its own
-        meta_base["teacher"] = {k: teacher.metadata.get(k) for k in ("steps", "train_seconds", "train_data")}
+        meta_base["teacher"] = {k: teacher_ckpt.get("metadata", {}).get(k) for k in ("steps", "train_seconds", "train_data")}
 
     def checkpoint(kind: str) -> dict[str, Any]:
         meta = {**meta_base, "epochs": state["epoch"], "steps": state["step"], "train_seconds": round(state["elapsed"], 1), "saved": kind}
@@ -452,23 +454,22 @@ def train(
     return best_path if best_path.exists() else ckpt_path
 
 
-def _teacher(path: str, student) -> Any:
+def _teacher(ckpt: dict[str, Any], path: str, student) -> Any:
     """The teacher's network (eval, frozen); ``student`` gets its weights below the
     stride-2 tail, frozen too."""
-    from .model import load_model
+    from .model import model_from_checkpoint
 
-    teacher, ckpt = load_model(path)  # train() checked its encoder and depth
-    tail = {id(p) for m in student.tail_modules() for p in m.parameters()} | {id(b) for m in student.tail_modules() for b in m.buffers()}
-    own = {k for k, v in {**dict(student.named_parameters()), **dict(student.named_buffers())}.items() if id(v) in tail}
-    below = {k: v for k, v in teacher.state_dict().items() if k in student.state_dict() and k not in own}
-    missing, _ = student.load_state_dict(below, strict=False)
-    if set(missing) - own:
-        raise SmartxError(f"--teacher {path}: its weights do not fit the student below the tail ({sorted(set(missing) - own)[0]} missing)")
+    teacher = model_from_checkpoint(ckpt, f"--teacher {path}")  # train() checked its encoder and depth
+    tail = set(student.tail_modules())
+    prefixes = tuple(f"{name}." for name, m in student.named_modules() if m in tail)
+    below = {k: v for k, v in teacher.state_dict().items() if not k.startswith(prefixes)}
+    missing, unexpected = student.load_state_dict(below, strict=False)
+    wrong = sorted(unexpected) + [k for k in missing if not k.startswith(prefixes)]
+    if wrong:
+        raise SmartxError(f"--teacher {path}: its weights do not fit the student below the tail ({wrong[0]})")
     for name, p in student.named_parameters():
-        p.requires_grad_(name in own)
-    teacher.eval().requires_grad_(False)
-    teacher.metadata = ckpt.get("metadata", {})
-    return teacher
+        p.requires_grad_(name.startswith(prefixes))
+    return teacher.eval().requires_grad_(False)
 
 
 def _weights_only(ckpt: dict[str, Any]) -> dict[str, Any]:
