@@ -8,12 +8,20 @@ restored and smart's push followed. Ground truth is used for SCORING ONLY. ``rep
 compares the errors left (FP + FN) after smart's push, the random candidates' mean, the
 best candidate (a one-step oracle), and candidates picked by quantities of the
 perception before the push: the mean uncertainty over the push's corridor and a
-leave-one-scene-out ridge regression on 12 such quantities. (``restoreState`` restores
+leave-one-scene-out ridge regression on 12 such quantities. With ``--twins`` every random
+candidate also gets a twin (its start moved ``TWIN_SHIFT_M`` sideways, its angle turned
+``TWIN_TURN_DEG``) and the first is made a second time unchanged: ``report`` then says how
+far a push's outcome repeats for a push almost like it, which bounds what any model of a
+push's effect could predict. With ``--twins`` each candidate starts from the scene loaded
+anew with the pushes so far made again, because pybullet's ``restoreState`` does not
+repeat a push exactly (the same push twice from one restored state can leave other
+errors). (``restoreState`` restores
 poses and speeds, not the dynamics pybullet changes to freeze a body that fell off the
 table; the edge rule makes that rare.)
 
     python scripts/push_lookahead.py collect --out look cal/*/*.json   # 43 scenes: 18 min as two processes (the list split in two)
     python scripts/push_lookahead.py report look
+    python scripts/push_lookahead.py collect --twins --out twins cal/*/*.json   # 43 scenes: ~40 min as two processes
 """
 
 from __future__ import annotations
@@ -48,10 +56,23 @@ def corridor_means(values: np.ndarray, grid, starts: np.ndarray, angles: np.ndar
     return v.reshape(len(angles), -1).mean(axis=1)
 
 
+TWIN_SHIFT_M = 0.005
+TWIN_TURN_DEG = 2.0
+
+
+def twin(push):
+    """A push almost like ``push``: its start moved sideways, its direction turned a little."""
+    from dataclasses import replace
+
+    a = push.angle
+    start = (push.start[0] - TWIN_SHIFT_M * math.sin(a), push.start[1] + TWIN_SHIFT_M * math.cos(a))
+    return replace(push, start=start, angle=a + math.radians(TWIN_TURN_DEG))
+
+
 FEATURES = ["u_mean", "u_max", "useg_mean", "uobj_mean", "h_max", "h_std", "occupied", "objects", "one_view_objects", "min_agreement", "distance", "u_sum"]
 
 
-def collect(out: Path, files: list[str], depth: int, n_random: int) -> None:
+def collect(out: Path, files: list[str], depth: int, n_random: int, twins: bool = False) -> None:
     import pybullet as pb
 
     from smartx.episode import EpisodeConfig
@@ -76,14 +97,26 @@ def collect(out: Path, files: list[str], depth: int, n_random: int) -> None:
         for d in range(depth):
             before = score_counts(look.counts, gt)
             saved = pb.saveState(physicsClientId=sc.cid)
+
+            def restore():
+                if twins:  # exact: the scene loaded again and the pushes so far made again
+                    sc.load(spec)
+                    for p in done:
+                        sc.push(p)
+                else:
+                    pb.restoreState(saved, physicsClientId=sc.cid)
             cands = [(n, choose_push(look, s, np.random.default_rng(1000 + d), tuple(done)).decision.push) for n, s in named.items()]
-            cands += [(f"random{i}", choose_push(look, rand, np.random.default_rng(d * 100 + i), tuple(done)).decision.push) for i in range(n_random)]
+            randoms = [(f"random{i}", choose_push(look, rand, np.random.default_rng(d * 100 + i), tuple(done)).decision.push) for i in range(n_random)]
+            cands += randoms
+            if twins:
+                cands += [(f"twin{name[6:]}", twin(push)) for name, push in randoms if push is not None]
+                cands += [("again0", randoms[0][1])] if randoms and randoms[0][1] is not None else []
             results, follow = [], None
             for name, push in cands:
                 if push is None:
                     results.append({"name": name, "push": None})
                     continue
-                pb.restoreState(saved, physicsClientId=sc.cid)
+                restore()
                 if not sc.push(push).executed:
                     results.append({"name": name, "push": None})
                     continue
@@ -106,8 +139,11 @@ def collect(out: Path, files: list[str], depth: int, n_random: int) -> None:
             if follow is None:
                 break
             look, state, push = follow
-            pb.restoreState(state, physicsClientId=sc.cid)
             done.append(push)
+            if twins:
+                restore()
+            else:
+                pb.restoreState(state, physicsClientId=sc.cid)
         ex.close()
         tmp = out / f"{tag}.json.tmp"
         tmp.write_text(json.dumps({"scene": f, "gt": gt, "states": states}))
@@ -149,6 +185,7 @@ def report(folder: Path) -> None:
             rows.append((f.stem, s["depth"], s["fp"] + s["fn"], [(c["name"], c["fp"] + c["fn"], _features(z, c["push"], s["objects"], grid), m) for c, m in zip(cands, corridor)]))
     if not rows:
         raise SystemExit(f"{folder}: no states with two or more scored candidates")
+    _twin_report(folder)
 
     def pick(score, among=lambda name: True) -> float:
         out = []
@@ -187,6 +224,32 @@ def report(folder: Path) -> None:
     print(f"  ridge on {len(FEATURES)} quantities, leave one scene out {pick(lambda r, x: -x[4]):.2f}")
 
 
+def _twin_report(folder: Path) -> None:
+    """How far a push's outcome repeats: each random candidate against its twin and its repeat."""
+    pairs, repeats, looks = [], [], []  # looks: per look, (errors, F1) of the random mean, twin-picked, best random
+    for f in sorted(folder.glob("*.json")):
+        for s in json.loads(f.read_text())["states"]:
+            got = {c["name"]: (c["fp"] + c["fn"], 100.0 * 2 * c["tp"] / max(1, 2 * c["tp"] + c["fp"] + c["fn"])) for c in s["cands"] if c.get("tp") is not None}
+            if "again0" in got and "random0" in got:
+                repeats.append(got["again0"] == got["random0"])
+            rand = {n: v for n, v in got.items() if n.startswith("random") and f"twin{n[6:]}" in got}
+            if len(rand) < 2:
+                continue
+            mean = np.mean([v[0] for v in rand.values()])
+            pairs += [(v[0] - mean, got[f"twin{n[6:]}"][0] - mean) for n, v in rand.items()]
+            # a perfect model of "what a push almost like this one does" picks by the twin
+            by_twin = rand[min(rand, key=lambda n: got[f"twin{n[6:]}"][0])]
+            looks.append((np.mean(list(rand.values()), axis=0), by_twin, min(rand.values())))
+    if not pairs:
+        return
+    a, lk = np.array(pairs), np.array(looks)  # lk: (looks, 3, [errors, F1])
+    print(f"twins: {len(pairs)} random pushes with a twin ({TWIN_SHIFT_M * 1000:.0f} mm aside, {TWIN_TURN_DEG:.0f} degrees turned) in {len(looks)} looks")
+    print(f"  the same push made twice leaves the same errors in {np.mean(repeats):.0%} of {len(repeats)} looks")
+    print(f"  correlation of a push's errors left with its twin's (within a look) {np.corrcoef(a[:, 0], a[:, 1])[0, 1]:+.2f}")
+    for k, name in enumerate(("a random push (mean)", "the random push whose twin did best", "the best random push (oracle)")):
+        print(f"  after {name:38s} errors {lk[:, k, 0].mean():.2f}, F1 {lk[:, k, 1].mean():.1f}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="command", required=True)
@@ -194,12 +257,13 @@ def main() -> None:
     c.add_argument("--out", type=Path, required=True)
     c.add_argument("--depth", type=int, default=3)
     c.add_argument("--random", type=int, default=6)
+    c.add_argument("--twins", action="store_true", help="also a twin of every random candidate, and the first made twice")
     c.add_argument("scenes", nargs="+")
     r = sub.add_parser("report")
     r.add_argument("folder", type=Path)
     a = ap.parse_args()
     if a.command == "collect":
-        collect(a.out, a.scenes, a.depth, a.random)
+        collect(a.out, a.scenes, a.depth, a.random, a.twins)
     else:
         report(a.folder)
 

@@ -1,0 +1,48 @@
+"""scripts/push_lookahead.py: the twin of a push, and what the report makes of twins."""
+
+import importlib.util
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from smartx.scene import Push
+
+
+@pytest.fixture(scope="module")
+def lookahead():
+    spec = importlib.util.spec_from_file_location("push_lookahead", Path(__file__).parents[1] / "scripts" / "push_lookahead.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_a_twin_is_moved_sideways_and_turned_a_little(lookahead):
+    push = Push(start=(0.1, -0.2), angle=math.pi / 2, distance=0.1, height=0.02)
+    t = lookahead.twin(push)
+    # pushing along +y, sideways is -x; the rest of the push is kept
+    assert t.start == pytest.approx((0.1 - lookahead.TWIN_SHIFT_M, -0.2))
+    assert t.angle == pytest.approx(math.pi / 2 + math.radians(lookahead.TWIN_TURN_DEG))
+    assert (t.distance, t.height) == (push.distance, push.height)
+
+
+def test_the_twin_report_picks_by_the_twin_and_checks_repeats(lookahead, tmp_path, capsys):
+    def cand(name, errors):
+        return {"name": name, "push": {}, "tp": 10, "fp": errors, "fn": 0}
+
+    # look 1: the twins rank the randoms as they do themselves; look 2: the other way round
+    looks = [
+        [cand("random0", 1), cand("random1", 3), cand("twin0", 0), cand("twin1", 4), cand("again0", 1)],
+        [cand("random0", 2), cand("random1", 0), cand("twin0", 0), cand("twin1", 3), cand("again0", 5)],
+    ]
+    (tmp_path / "s.json").write_text(json.dumps({"states": [{"cands": c} for c in looks]}))
+    lookahead._twin_report(tmp_path)
+    out = capsys.readouterr().out
+    assert "in 2 looks" in out
+    assert "same errors in 50% of 2 looks" in out  # look 2's repeat differs
+    assert "whose twin did best    errors 1.50" in out  # look 1 picks random0 (1), look 2 random0 (2)
+    assert "(oracle)          errors 0.50" in out  # the best randoms: 1 and 0
+    pairs = np.array([(-1, -2), (1, 2), (1, -1), (-1, 2)], float)  # errors and twins' minus the look's random mean
+    assert f"{np.corrcoef(pairs[:, 0], pairs[:, 1])[0, 1]:+.2f}" in out
