@@ -12,16 +12,15 @@ leave-one-scene-out ridge regression on 12 such quantities. With ``--twins`` eve
 candidate also gets a twin (its start moved ``TWIN_SHIFT_M`` sideways, its angle turned
 ``TWIN_TURN_DEG``) and the first is made a second time unchanged: ``report`` then says how
 far a push's outcome repeats for a push almost like it, which bounds what any model of a
-push's effect could predict. With ``--twins`` each candidate starts from the scene loaded
-anew with the pushes so far made again, because pybullet's ``restoreState`` does not
-repeat a push exactly (the same push twice from one restored state can leave other
-errors). (``restoreState`` restores
+push's effect could predict; and each candidate starts from the scene loaded anew with the
+pushes so far made again, because pybullet's ``restoreState`` does not repeat a push
+exactly (the same push twice from one restored state can leave other errors). (``restoreState`` restores
 poses and speeds, not the dynamics pybullet changes to freeze a body that fell off the
 table; the edge rule makes that rare.)
 
     python scripts/push_lookahead.py collect --out look cal/*/*.json   # 43 scenes: 18 min as two processes (the list split in two)
     python scripts/push_lookahead.py report look
-    python scripts/push_lookahead.py collect --twins --out twins cal/*/*.json   # 43 scenes: ~40 min as two processes
+    python scripts/push_lookahead.py collect --twins --depth 2 --out twins cal/*/*.json   # 43 scenes: 37 min as two processes
 """
 
 from __future__ import annotations
@@ -96,7 +95,7 @@ def collect(out: Path, files: list[str], depth: int, n_random: int, twins: bool 
         states, done = [], []
         for d in range(depth):
             before = score_counts(look.counts, gt)
-            saved = pb.saveState(physicsClientId=sc.cid)
+            saved = None if twins else pb.saveState(physicsClientId=sc.cid)
 
             def restore():
                 if twins:  # exact: the scene loaded again and the pushes so far made again
@@ -124,7 +123,7 @@ def collect(out: Path, files: list[str], depth: int, n_random: int, twins: bool 
                 s = score_counts(after.counts, gt)
                 results.append({"name": name, "push": {"start": list(push.start), "angle": push.angle, "distance": push.distance, "height": push.height}, "tp": s.tp, "fp": s.fp, "fn": s.fn})
                 if name == "smart":
-                    follow = (after, pb.saveState(physicsClientId=sc.cid), push)
+                    follow = (after, None if twins else pb.saveState(physicsClientId=sc.cid), push)
             grid = ex.grid
             objmap = np.zeros(grid.shape, np.int16)
             objects = []
@@ -237,7 +236,7 @@ def _twin_report(folder: Path) -> None:
                 continue
             mean = np.mean([v[0] for v in rand.values()])
             pairs += [(v[0] - mean, got[f"twin{n[6:]}"][0] - mean) for n, v in rand.items()]
-            # a perfect model of "what a push almost like this one does" picks by the twin
+            # a model that knew what a push almost like each one does would pick by the twins
             by_twin = rand[min(rand, key=lambda n: got[f"twin{n[6:]}"][0])]
             looks.append((np.mean(list(rand.values()), axis=0), by_twin, min(rand.values())))
     if not pairs:
