@@ -20,7 +20,7 @@ table; the edge rule makes that rare.)
 
     python scripts/push_lookahead.py collect --out look cal/*/*.json   # 43 scenes: 18 min as two processes (the list split in two)
     python scripts/push_lookahead.py report look
-    python scripts/push_lookahead.py collect --twins --depth 2 --out twins cal/*/*.json   # 43 scenes: 37 min as two processes
+    python scripts/push_lookahead.py collect --twins --depth 2 --out twins cal/*/*.json   # 43 scenes: 24 min as two processes
 """
 
 from __future__ import annotations
