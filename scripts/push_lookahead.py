@@ -21,6 +21,7 @@ table; the edge rule makes that rare.)
     python scripts/push_lookahead.py collect --out look cal/*/*.json   # 43 scenes: 18 min as two processes (the list split in two)
     python scripts/push_lookahead.py report look
     python scripts/push_lookahead.py collect --twins --depth 2 --out twins cal/*/*.json   # 43 scenes: 24 min as two processes
+    python scripts/push_lookahead.py value twins   # a push-value CNN on those looks' patches, scored leave scenes out
 """
 
 from __future__ import annotations
@@ -249,6 +250,85 @@ def _twin_report(folder: Path) -> None:
         print(f"  after {name:38s} errors {lk[:, k, 0].mean():.2f}, F1 {lk[:, k, 1].mean():.1f}")
 
 
+PATCH_ALONG = np.arange(-0.06, 0.26 + 1e-9, 0.01, dtype=np.float32)  # metres in the push's frame: behind the start to past its end
+PATCH_ACROSS = np.arange(-0.08, 0.08 + 1e-9, 0.01, dtype=np.float32)
+
+
+def push_patch(z, push: dict, grid) -> np.ndarray:
+    """The look's maps around a push, in the push's frame: (5, along, across) of U, U_seg,
+    U_obj, height and the gripper's swept corridor; cells off the grid are 0."""
+    tt, nn = np.meshgrid(PATCH_ALONG, PATCH_ACROSS, indexing="ij")
+    a = push["angle"]
+    x = push["start"][0] + tt.ravel() * math.cos(a) - nn.ravel() * math.sin(a)
+    y = push["start"][1] + tt.ravel() * math.sin(a) + nn.ravel() * math.cos(a)
+    r, c, inside = grid.cells(np.stack([x, y], axis=1))
+    maps = []
+    for key in ("total", "seg", "obj", "height"):
+        v = np.zeros(len(r), np.float32)
+        v[inside] = z[key][r[inside], c[inside]]
+        maps.append(v.reshape(tt.shape))
+    maps.append(((tt <= push["distance"] + 0.02) & (np.abs(nn) <= 0.025)).astype(np.float32))
+    return np.stack(maps)
+
+
+def value(folder: Path, folds: int = 6, epochs: int = 60) -> None:
+    """A learned push-value model: a small CNN on each candidate's patch, trained to predict
+    the errors it leaves (less its look's mean), scored on scenes it was not trained on."""
+    import torch
+
+    from smartx.camera import TopDownGrid
+
+    grid = TopDownGrid()
+    X, y, look, scene, names = [], [], [], [], []
+    for f in sorted(folder.glob("*.json")):
+        for s in json.loads(f.read_text())["states"]:
+            cands = [c for c in s["cands"] if c.get("tp") is not None]
+            if len(cands) < 2:
+                continue
+            z = np.load(folder / f"{f.stem}_d{s['depth']}.npz")
+            errors = np.array([c["fp"] + c["fn"] for c in cands], float)
+            X += [push_patch(z, c["push"], grid) for c in cands]
+            y += list(errors - errors.mean())
+            look += [look[-1] + 1 if look else 0] * len(cands)
+            scene += [f.stem] * len(cands)
+            names += [c["name"] for c in cands]
+    if not X:
+        raise SystemExit(f"{folder}: no looks with two or more scored candidates")
+    X, y, look, names = torch.from_numpy(np.array(X)), np.array(y), np.array(look), np.array(names)
+    X = (X - X.mean((0, 2, 3), keepdim=True)) / (X.std((0, 2, 3), keepdim=True) + 1e-6)
+    scenes = sorted(set(scene))
+    fold = np.array([scenes.index(s) % folds for s in scene])
+    torch.manual_seed(0)
+    pred = np.zeros(len(y))
+    for k in range(folds):
+        train = fold != k
+        net = torch.nn.Sequential(
+            torch.nn.Conv2d(X.shape[1], 16, 3, padding=1), torch.nn.ReLU(), torch.nn.Conv2d(16, 16, 3, padding=1, stride=2), torch.nn.ReLU(),
+            torch.nn.AdaptiveAvgPool2d(1), torch.nn.Flatten(), torch.nn.Linear(16, 1),
+        )
+        opt = torch.optim.Adam(net.parameters(), 1e-3, weight_decay=1e-3)
+        xt, yt = X[train], torch.from_numpy(y[train]).float()
+        for _ in range(epochs):
+            order = torch.randperm(len(xt))
+            for i in range(0, len(xt), 64):
+                b = order[i : i + 64]
+                loss = ((net(xt[b])[:, 0] - yt[b]) ** 2).mean()
+                opt.zero_grad()
+                loss.backward()
+                opt.step()
+        with torch.no_grad():
+            pred[~train] = net(X[~train])[:, 0].numpy()
+    picked, mean = [], []
+    for k in np.unique(look):
+        m = (look == k) & np.char.startswith(names, "random")
+        if m.sum() >= 2:
+            picked.append(y[m][np.argmin(pred[m])])
+            mean.append(y[m].mean())
+    print(f"push-value CNN on {len(y)} candidate pushes of {len(np.unique(look))} looks, {folds} folds by scene")
+    print(f"  correlation with the errors left on scenes it did not see (within a look) {np.corrcoef(pred, y)[0, 1]:+.3f}")
+    print(f"  its pick among the random candidates leaves {np.mean(picked) - np.mean(mean):+.2f} errors against their mean")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="command", required=True)
@@ -260,9 +340,13 @@ def main() -> None:
     c.add_argument("scenes", nargs="+")
     r = sub.add_parser("report")
     r.add_argument("folder", type=Path)
+    v = sub.add_parser("value", help="train and score a push-value CNN on collected looks, leave scenes out")
+    v.add_argument("folder", type=Path)
     a = ap.parse_args()
     if a.command == "collect":
         collect(a.out, a.scenes, a.depth, a.random, a.twins)
+    elif a.command == "value":
+        value(a.folder)
     else:
         report(a.folder)
 

@@ -46,3 +46,23 @@ def test_the_twin_report_picks_by_the_twin_and_checks_repeats(lookahead, tmp_pat
     assert "(oracle)          errors 0.50" in out  # the best randoms: 1 and 0
     pairs = np.array([(-1, -2), (1, 2), (1, -1), (-1, 2)], float)  # errors and twins' minus the look's random mean
     assert f"{np.corrcoef(pairs[:, 0], pairs[:, 1])[0, 1]:+.2f}" in out
+
+
+def test_a_push_patch_is_in_the_push_frame(lookahead):
+    from smartx.camera import TopDownGrid
+
+    grid = TopDownGrid()
+    z = {k: np.zeros(grid.shape, np.float32) for k in ("total", "seg", "obj")}
+    z["height"] = np.zeros(grid.shape, np.float32)
+    # a block 10 cm beyond the start along a push towards +y, 3 cm to the push's left (-x)
+    r, c, inside = grid.cells(np.array([[0.1 - 0.03, -0.1 + 0.10]]))
+    assert inside.all()
+    z["height"][r[0], c[0]] = 0.05
+    push = {"start": [0.1, -0.1], "angle": math.pi / 2, "distance": 0.08}
+    patch = lookahead.push_patch(z, push, grid)
+    assert patch.shape == (5, len(lookahead.PATCH_ALONG), len(lookahead.PATCH_ACROSS))
+    along, across = np.unravel_index(np.argmax(patch[3]), patch[3].shape)
+    assert lookahead.PATCH_ALONG[along] == pytest.approx(0.10, abs=0.006)
+    assert lookahead.PATCH_ACROSS[across] == pytest.approx(0.03, abs=0.006)  # +across is the push's left
+    corridor = patch[4]
+    assert corridor[lookahead.PATCH_ALONG <= 0.1].any() and not corridor[lookahead.PATCH_ALONG > 0.101].any()
