@@ -22,6 +22,7 @@ table; the edge rule makes that rare.)
     python scripts/push_lookahead.py report look
     python scripts/push_lookahead.py collect --twins --depth 2 --out twins cal/*/*.json   # 43 scenes: 24 min as two processes
     python scripts/push_lookahead.py value twins   # a push-value CNN on those looks' patches, scored leave scenes out
+    python scripts/push_lookahead.py picture twins hard_23_scene_0000 --depth 0 --out look.png
 """
 
 from __future__ import annotations
@@ -329,6 +330,45 @@ def value(folder: Path, folds: int = 6, epochs: int = 60) -> None:
     print(f"  its pick among the random candidates leaves {np.mean(picked) - np.mean(mean):+.2f} errors against their mean")
 
 
+def picture(folder: Path, tag: str, depth: int, out: Path) -> None:
+    """One look of a ``--twins`` run: its uncertainty map (left) and height map (right),
+    each random push (thick) and its twin (thin) drawn with the errors it left."""
+    import cv2
+
+    from smartx.camera import TopDownGrid
+    from smartx.pictures import heat
+    from smartx.render import write_png
+
+    grid = TopDownGrid()
+    data = json.loads((folder / f"{tag}.json").read_text())
+    state = next((s for s in data["states"] if s["depth"] == depth), None)
+    if state is None:
+        raise SystemExit(f"{folder / tag}.json has no look at depth {depth}")
+    z = np.load(folder / f"{tag}_d{depth}.npz")
+    u = heat(cv2.GaussianBlur(z["total"].astype(np.float32), (0, 0), 2.0))
+    h = (255 * np.clip(z["height"] / max(float(z["height"].max()), 1e-6), 0, 1)).astype(np.uint8)
+    panels = [u, np.repeat(h[..., None], 3, axis=2)]
+    got = {c["name"]: c for c in state["cands"] if c.get("tp") is not None}
+    colours = [(255, 80, 80), (80, 255, 80), (80, 160, 255), (255, 255, 80), (255, 80, 255), (80, 255, 255)]
+    for k, (name, c) in enumerate((n, c) for n, c in got.items() if n.startswith("random")):
+        colour = colours[k % len(colours)]
+        for cand, thick in ((c, 3), (got.get(f"twin{name[6:]}"), 1)):
+            if cand is None:
+                continue
+            push = cand["push"]
+            end = (push["start"][0] + push["distance"] * math.cos(push["angle"]), push["start"][1] + push["distance"] * math.sin(push["angle"]))
+            (r, c0, _), (r2, c2, _) = grid.cells(np.array([push["start"]])), grid.cells(np.array([end]))
+            for p in panels:
+                cv2.arrowedLine(p, (int(c0[0]), int(r[0])), (int(c2[0]), int(r2[0])), colour, thick, tipLength=0.2)
+        twin_errors = got[f"twin{name[6:]}"]["fp"] + got[f"twin{name[6:]}"]["fn"] if f"twin{name[6:]}" in got else "-"
+        label = f"{name}: {c['fp'] + c['fn']} errors, twin {twin_errors}"
+        cv2.putText(panels[1], label, (8, 22 + 20 * k), cv2.FONT_HERSHEY_SIMPLEX, 0.55, colour, 1, cv2.LINE_AA)
+    cv2.putText(panels[0], f"{tag}, look {depth}: {state['fp'] + state['fn']} errors before the push", (8, 22), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (255, 255, 255), 1, cv2.LINE_AA)
+    sep = np.full((grid.shape[0], 6, 3), 255, np.uint8)
+    write_png(out, np.concatenate([panels[0], sep, panels[1]], axis=1))
+    print(out)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="command", required=True)
@@ -342,11 +382,18 @@ def main() -> None:
     r.add_argument("folder", type=Path)
     v = sub.add_parser("value", help="train and score a push-value CNN on collected looks, leave scenes out")
     v.add_argument("folder", type=Path)
+    pic = sub.add_parser("picture", help="one look of a --twins run: maps, random pushes and twins, their errors")
+    pic.add_argument("folder", type=Path)
+    pic.add_argument("tag", help="a scene's file stem in the folder, e.g. hard_23_scene_0000")
+    pic.add_argument("--depth", type=int, default=0)
+    pic.add_argument("--out", type=Path, required=True)
     a = ap.parse_args()
     if a.command == "collect":
         collect(a.out, a.scenes, a.depth, a.random, a.twins)
     elif a.command == "value":
         value(a.folder)
+    elif a.command == "picture":
+        picture(a.folder, a.tag, a.depth, a.out)
     else:
         report(a.folder)
 

@@ -66,3 +66,22 @@ def test_a_push_patch_is_in_the_push_frame(lookahead):
     assert lookahead.PATCH_ACROSS[across] == pytest.approx(0.03, abs=0.006)  # +across is the push's left
     corridor = patch[4]
     assert corridor[lookahead.PATCH_ALONG <= 0.1].any() and not corridor[lookahead.PATCH_ALONG > 0.101].any()
+
+
+def test_a_look_picture_is_written(lookahead, tmp_path):
+    import cv2
+
+    from smartx.camera import TopDownGrid
+
+    grid = TopDownGrid()
+    maps = {k: np.zeros(grid.shape, np.float32) for k in ("total", "seg", "obj", "height", "objmap")}
+    np.savez_compressed(tmp_path / "s_d0.npz", **maps)
+    push = {"start": [0.0, 0.0], "angle": 0.0, "distance": 0.1, "height": 0.015}
+    cands = [{"name": n, "push": push, "tp": 5, "fp": e, "fn": 0} for n, e in (("random0", 1), ("twin0", 2))]
+    (tmp_path / "s.json").write_text(json.dumps({"states": [{"depth": 0, "tp": 5, "fp": 1, "fn": 1, "cands": cands}]}))
+    lookahead.picture(tmp_path, "s", 0, tmp_path / "look.png")
+    img = cv2.imread(str(tmp_path / "look.png"))
+    assert img.shape == (grid.shape[0], 2 * grid.shape[1] + 6, 3)
+    assert (img[:, : grid.shape[1]] > 0).any()  # the arrow and the label are drawn
+    with pytest.raises(SystemExit, match="no look at depth 1"):
+        lookahead.picture(tmp_path, "s", 1, tmp_path / "none.png")
