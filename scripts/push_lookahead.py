@@ -100,7 +100,7 @@ def collect(out: Path, files: list[str], depth: int, n_random: int, twins: bool 
             saved = None if twins else pb.saveState(physicsClientId=sc.cid)
 
             def restore():
-                if twins:  # exact: the scene loaded again and the pushes so far made again
+                if twins:  # the scene loaded again and the pushes so far made again: repeats where restoreState does not
                     sc.load(spec)
                     for p in done:
                         sc.push(p)
