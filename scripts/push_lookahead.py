@@ -12,7 +12,9 @@ leave-one-scene-out ridge regression on 12 such quantities. With ``--twins`` eve
 candidate also gets a twin (its start moved ``TWIN_SHIFT_M`` sideways, its angle turned
 ``TWIN_TURN_DEG``) and the first is made a second time unchanged: ``report`` then says how
 far a push's outcome repeats for a push almost like it, which bounds what any model of a
-push's effect could predict; and each candidate starts from the scene loaded anew with the
+push's effect could predict, and how far apart a push and its twin leave the objects (so
+whether a twin's other errors come from another pile or from the segmenter seeing much the
+same pile otherwise); and each candidate starts from the scene loaded anew with the
 pushes so far made again, because pybullet's ``restoreState`` does not repeat a push
 exactly (the same push twice from one restored state can leave other errors). (``restoreState`` restores
 poses and speeds, not the dynamics pybullet changes to freeze a body that fell off the
@@ -124,6 +126,8 @@ def collect(out: Path, files: list[str], depth: int, n_random: int, twins: bool 
                 after = perceive(sc.observe(ex.rig), spec.workspace, ex.segmenter, ex.recognition_config, ex.uncertainty_config, ex.grid)
                 s = score_counts(after.counts, gt)
                 results.append({"name": name, "push": {"start": list(push.start), "angle": push.angle, "distance": push.distance, "height": push.height}, "tp": s.tp, "fp": s.fp, "fn": s.fn})
+                if twins:  # where the objects came to rest (GROUND TRUTH, analysis only): do twins leave other piles?
+                    results[-1]["positions"] = {str(o.id): list(o.position) for o in sc.object_states()}
                 if name == "smart":
                     follow = (after, None if twins else pb.saveState(physicsClientId=sc.cid), push)
             grid = ex.grid
@@ -244,11 +248,34 @@ def _twin_report(folder: Path) -> None:
     if not pairs:
         return
     a, lk = np.array(pairs), np.array(looks)  # lk: (looks, 3, [errors, F1])
+    apart = _twin_piles(folder)
     print(f"twins: {len(pairs)} random pushes with a twin ({TWIN_SHIFT_M * 1000:.0f} mm aside, {TWIN_TURN_DEG:.0f} degrees turned) in {len(looks)} looks")
     print(f"  the same push made twice leaves the same errors in {np.mean(repeats):.0%} of {len(repeats)} looks")
     print(f"  correlation of a push's errors left with its twin's (within a look) {np.corrcoef(a[:, 0], a[:, 1])[0, 1]:+.2f}")
     for k, name in enumerate(("a random push (mean)", "the random push whose twin did best", "the best random push (oracle)")):
         print(f"  after {name:38s} errors {lk[:, k, 0].mean():.2f}, F1 {lk[:, k, 1].mean():.1f}")
+    if apart:
+        d, same = np.array([x[0] for x in apart]), np.array([x[1] for x in apart])
+        still = d <= 0.002
+        print(f"  a push and its twin leave the piles up to {1000 * np.median(d):.0f} mm apart (median over {len(d)} pairs of the farthest-moved object)")
+        print(f"  piles alike within 2 mm: {still.mean():.0%} of pairs, their errors differ in {1 - same[still].mean() if still.any() else float('nan'):.0%}; piles apart by more: errors differ in {1 - same[~still].mean() if (~still).any() else float('nan'):.0%}")
+
+
+def _twin_piles(folder: Path) -> list[tuple[float, bool]]:
+    """Each random push and its twin: how far apart their piles came to rest (the object that
+    ended farthest from its place in the other), and whether they left the same errors."""
+    out = []
+    for f in sorted(folder.glob("*.json")):
+        for s in json.loads(f.read_text())["states"]:
+            got = {c["name"]: c for c in s["cands"] if c.get("positions")}
+            for name, c in got.items():
+                t = got.get(f"twin{name[6:]}") if name.startswith("random") else None
+                if t is None:
+                    continue
+                shared = set(c["positions"]) & set(t["positions"])
+                d = max((math.dist(c["positions"][k], t["positions"][k]) for k in shared), default=0.0)
+                out.append((d, (c["fp"], c["fn"]) == (t["fp"], t["fn"])))
+    return out
 
 
 PATCH_ALONG = np.arange(-0.06, 0.26 + 1e-9, 0.01, dtype=np.float32)  # metres in the push's frame: behind the start to past its end

@@ -85,3 +85,17 @@ def test_a_look_picture_is_written(lookahead, tmp_path):
     assert (img[:, : grid.shape[1]] > 0).any()  # the arrow and the label are drawn
     with pytest.raises(SystemExit, match="no look at depth 1"):
         lookahead.picture(tmp_path, "s", 1, tmp_path / "none.png")
+
+
+def test_twin_piles_measure_how_far_apart_the_objects_came_to_rest(lookahead, tmp_path):
+    def cand(name, errors, x):
+        return {"name": name, "push": {}, "tp": 5, "fp": errors, "fn": 0, "positions": {"0": [x, 0.0, 0.0], "1": [0.3, 0.1, 0.0]}}
+
+    looks = [
+        [cand("random0", 1, 0.100), cand("twin0", 1, 0.101)],  # piles 1 mm apart, the same errors
+        [cand("random0", 2, 0.100), cand("twin0", 3, 0.150)],  # 5 cm apart, other errors
+    ]
+    (tmp_path / "s.json").write_text(json.dumps({"states": [{"cands": c} for c in looks]}))
+    apart = lookahead._twin_piles(tmp_path)
+    assert [round(d, 4) for d, _ in apart] == [0.001, 0.05]
+    assert [same for _, same in apart] == [True, False]
