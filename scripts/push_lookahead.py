@@ -63,6 +63,18 @@ TWIN_SHIFT_M = 0.005
 TWIN_TURN_DEG = 2.0
 
 
+def twin_name(name: str) -> str:
+    """The twin's candidate name of random candidate ``name`` (random3 -> twin3)."""
+    return f"twin{name[len('random'):]}"
+
+
+def _looks(folder: Path):
+    """Each collected look: (scene tag, state, its candidates that were made and scored)."""
+    for f in sorted(folder.glob("*.json")):
+        for s in json.loads(f.read_text())["states"]:
+            yield f.stem, s, [c for c in s["cands"] if c.get("tp") is not None]
+
+
 def twin(push):
     """A push almost like ``push``: its start moved sideways, its direction turned a little."""
     from dataclasses import replace
@@ -112,7 +124,7 @@ def collect(out: Path, files: list[str], depth: int, n_random: int, twins: bool 
             randoms = [(f"random{i}", choose_push(look, rand, np.random.default_rng(d * 100 + i), tuple(done)).decision.push) for i in range(n_random)]
             cands += randoms
             if twins:
-                cands += [(f"twin{name[6:]}", twin(push)) for name, push in randoms if push is not None]
+                cands += [(twin_name(name), twin(push)) for name, push in randoms if push is not None]
                 cands += [("again0", randoms[0][1])] if randoms and randoms[0][1] is not None else []
             results, follow = [], None
             for name, push in cands:
@@ -177,17 +189,14 @@ def report(folder: Path) -> None:
 
     grid = TopDownGrid()
     rows = []  # per state: (scene, depth, errors before, [(name, errors after, features, corridor mean)])
-    for f in sorted(folder.glob("*.json")):
-        data = json.loads(f.read_text())
-        for s in data["states"]:
-            cands = [c for c in s["cands"] if c.get("tp") is not None]
-            if len(cands) < 2:
-                continue
-            z = np.load(folder / f"{f.stem}_d{s['depth']}.npz")
-            starts = np.array([c["push"]["start"] for c in cands])
-            angles = np.array([c["push"]["angle"] for c in cands])
-            corridor = corridor_means(z["total"], grid, starts, angles, corridor_offsets(grid, 0.1, 0.025, 0.05))
-            rows.append((f.stem, s["depth"], s["fp"] + s["fn"], [(c["name"], c["fp"] + c["fn"], _features(z, c["push"], s["objects"], grid), m) for c, m in zip(cands, corridor)]))
+    for tag, s, cands in _looks(folder):
+        if len(cands) < 2:
+            continue
+        z = np.load(folder / f"{tag}_d{s['depth']}.npz")
+        starts = np.array([c["push"]["start"] for c in cands])
+        angles = np.array([c["push"]["angle"] for c in cands])
+        corridor = corridor_means(z["total"], grid, starts, angles, corridor_offsets(grid, 0.1, 0.025, 0.05))
+        rows.append((tag, s["depth"], s["fp"] + s["fn"], [(c["name"], c["fp"] + c["fn"], _features(z, c["push"], s["objects"], grid), m) for c, m in zip(cands, corridor)]))
     if not rows:
         raise SystemExit(f"{folder}: no states with two or more scored candidates")
     _twin_report(folder)
@@ -231,24 +240,23 @@ def report(folder: Path) -> None:
 
 def _twin_report(folder: Path) -> None:
     """How far a push's outcome repeats: each random candidate against its twin and its repeat."""
-    pairs, repeats, looks = [], [], []  # looks: per look, (errors, F1) of the random mean, twin-picked, best random
-    for f in sorted(folder.glob("*.json")):
-        for s in json.loads(f.read_text())["states"]:
-            got = {c["name"]: (c["fp"] + c["fn"], 100.0 * 2 * c["tp"] / max(1, 2 * c["tp"] + c["fp"] + c["fn"])) for c in s["cands"] if c.get("tp") is not None}
-            if "again0" in got and "random0" in got:
-                repeats.append(got["again0"] == got["random0"])
-            rand = {n: v for n, v in got.items() if n.startswith("random") and f"twin{n[6:]}" in got}
-            if len(rand) < 2:
-                continue
-            mean = np.mean([v[0] for v in rand.values()])
-            pairs += [(v[0] - mean, got[f"twin{n[6:]}"][0] - mean) for n, v in rand.items()]
-            # a model that knew what a push almost like each one does would pick by the twins
-            by_twin = rand[min(rand, key=lambda n: got[f"twin{n[6:]}"][0])]
-            looks.append((np.mean(list(rand.values()), axis=0), by_twin, min(rand.values())))
+    pairs, repeats, looks, apart = [], [], [], []  # looks: per look, (errors, F1) of the random mean, twin-picked, best random
+    for _, _, cands in _looks(folder):
+        got = {c["name"]: (c["fp"] + c["fn"], 100.0 * 2 * c["tp"] / max(1, 2 * c["tp"] + c["fp"] + c["fn"])) for c in cands}
+        if "again0" in got and "random0" in got:
+            repeats.append(got["again0"] == got["random0"])
+        apart += _pile_pairs(cands)
+        rand = {n: v for n, v in got.items() if n.startswith("random") and twin_name(n) in got}
+        if len(rand) < 2:
+            continue
+        mean = np.mean([v[0] for v in rand.values()])
+        pairs += [(v[0] - mean, got[twin_name(n)][0] - mean) for n, v in rand.items()]
+        # a model that knew what a push almost like each one does would pick by the twins
+        by_twin = rand[min(rand, key=lambda n: got[twin_name(n)][0])]
+        looks.append((np.mean(list(rand.values()), axis=0), by_twin, min(rand.values())))
     if not pairs:
         return
     a, lk = np.array(pairs), np.array(looks)  # lk: (looks, 3, [errors, F1])
-    apart = _twin_piles(folder)
     print(f"twins: {len(pairs)} random pushes with a twin ({TWIN_SHIFT_M * 1000:.0f} mm aside, {TWIN_TURN_DEG:.0f} degrees turned) in {len(looks)} looks")
     print(f"  the same push made twice leaves the same errors in {np.mean(repeats):.0%} of {len(repeats)} looks")
     print(f"  correlation of a push's errors left with its twin's (within a look) {np.corrcoef(a[:, 0], a[:, 1])[0, 1]:+.2f}")
@@ -264,17 +272,20 @@ def _twin_report(folder: Path) -> None:
 def _twin_piles(folder: Path) -> list[tuple[float, bool]]:
     """Each random push and its twin: how far apart their piles came to rest (the object that
     ended farthest from its place in the other), and whether they left the same errors."""
+    return [pair for _, _, cands in _looks(folder) for pair in _pile_pairs(cands)]
+
+
+def _pile_pairs(cands: list[dict]) -> list[tuple[float, bool]]:
+    """``_twin_piles`` for one look's scored candidates."""
+    got = {c["name"]: c for c in cands if c.get("positions")}
     out = []
-    for f in sorted(folder.glob("*.json")):
-        for s in json.loads(f.read_text())["states"]:
-            got = {c["name"]: c for c in s["cands"] if c.get("positions")}
-            for name, c in got.items():
-                t = got.get(f"twin{name[6:]}") if name.startswith("random") else None
-                if t is None:
-                    continue
-                shared = set(c["positions"]) & set(t["positions"])
-                d = max((math.dist(c["positions"][k], t["positions"][k]) for k in shared), default=0.0)
-                out.append((d, (c["fp"], c["fn"]) == (t["fp"], t["fn"])))
+    for name, c in got.items():
+        t = got.get(twin_name(name)) if name.startswith("random") else None
+        if t is None:
+            continue
+        shared = set(c["positions"]) & set(t["positions"])
+        d = max((math.dist(c["positions"][k], t["positions"][k]) for k in shared), default=0.0)
+        out.append((d, (c["fp"], c["fn"]) == (t["fp"], t["fn"])))
     return out
 
 
@@ -308,18 +319,16 @@ def value(folder: Path, folds: int = 6, epochs: int = 60) -> None:
 
     grid = TopDownGrid()
     X, y, look, scene, names = [], [], [], [], []
-    for f in sorted(folder.glob("*.json")):
-        for s in json.loads(f.read_text())["states"]:
-            cands = [c for c in s["cands"] if c.get("tp") is not None]
-            if len(cands) < 2:
-                continue
-            z = np.load(folder / f"{f.stem}_d{s['depth']}.npz")
-            errors = np.array([c["fp"] + c["fn"] for c in cands], float)
-            X += [push_patch(z, c["push"], grid) for c in cands]
-            y += list(errors - errors.mean())
-            look += [look[-1] + 1 if look else 0] * len(cands)
-            scene += [f.stem] * len(cands)
-            names += [c["name"] for c in cands]
+    for tag, s, cands in _looks(folder):
+        if len(cands) < 2:
+            continue
+        z = np.load(folder / f"{tag}_d{s['depth']}.npz")
+        errors = np.array([c["fp"] + c["fn"] for c in cands], float)
+        X += [push_patch(z, c["push"], grid) for c in cands]
+        y += list(errors - errors.mean())
+        look += [look[-1] + 1 if look else 0] * len(cands)
+        scene += [tag] * len(cands)
+        names += [c["name"] for c in cands]
     if not X:
         raise SystemExit(f"{folder}: no looks with two or more scored candidates")
     X, y, look, names = torch.from_numpy(np.array(X)), np.array(y), np.array(look), np.array(names)
@@ -365,6 +374,7 @@ def picture(folder: Path, tag: str, depth: int, out: Path) -> None:
     from smartx.camera import TopDownGrid
     from smartx.pictures import heat
     from smartx.render import write_png
+    from smartx.scene import Push
 
     grid = TopDownGrid()
     data = json.loads((folder / f"{tag}.json").read_text())
@@ -379,15 +389,15 @@ def picture(folder: Path, tag: str, depth: int, out: Path) -> None:
     colours = [(255, 80, 80), (80, 255, 80), (80, 160, 255), (255, 255, 80), (255, 80, 255), (80, 255, 255)]
     for k, (name, c) in enumerate((n, c) for n, c in got.items() if n.startswith("random")):
         colour = colours[k % len(colours)]
-        for cand, thick in ((c, 3), (got.get(f"twin{name[6:]}"), 1)):
+        twin_cand = got.get(twin_name(name))
+        for cand, thick in ((c, 3), (twin_cand, 1)):
             if cand is None:
                 continue
-            push = cand["push"]
-            end = (push["start"][0] + push["distance"] * math.cos(push["angle"]), push["start"][1] + push["distance"] * math.sin(push["angle"]))
-            (r, c0, _), (r2, c2, _) = grid.cells(np.array([push["start"]])), grid.cells(np.array([end]))
+            push = Push(tuple(cand["push"]["start"]), cand["push"]["angle"], cand["push"]["distance"])
+            (r, c0, _), (r2, c2, _) = grid.cells(np.array([push.start])), grid.cells(np.array([push.end]))
             for p in panels:
                 cv2.arrowedLine(p, (int(c0[0]), int(r[0])), (int(c2[0]), int(r2[0])), colour, thick, tipLength=0.2)
-        twin_errors = got[f"twin{name[6:]}"]["fp"] + got[f"twin{name[6:]}"]["fn"] if f"twin{name[6:]}" in got else "-"
+        twin_errors = twin_cand["fp"] + twin_cand["fn"] if twin_cand is not None else "-"
         label = f"{name}: {c['fp'] + c['fn']} errors, twin {twin_errors}"
         cv2.putText(panels[1], label, (8, 22 + 20 * k), cv2.FONT_HERSHEY_SIMPLEX, 0.55, colour, 1, cv2.LINE_AA)
     cv2.putText(panels[0], f"{tag}, look {depth}: {state['fp'] + state['fn']} errors before the push", (8, 22), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (255, 255, 255), 1, cv2.LINE_AA)
