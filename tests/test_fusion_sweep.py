@@ -64,8 +64,8 @@ def test_paper_and_v2_fusion_side_by_side_with_the_breakdown(scenes, tmp_path):
     assert {r["config"]["fusion"] for r in records} == {"paper", "v2"}
     for r in records:
         b = r["breakdown"]
-        assert set(b) == {"correct", "duplicate", "confusion", "fragment_merge", "phantom", "missed"}
-        assert b["correct"] + b["confusion"] + b["fragment_merge"] + b["missed"] == 4  # every true object once
+        assert set(b) == {"correct", "duplicate", "confusion", "fragment_merge", "phantom", "missed", "hidden"}
+        assert b["correct"] + b["confusion"] + b["fragment_merge"] + b["missed"] + b["hidden"] == 4  # every true object once
         assert r["step_breakdown"] == [b]
     write_report(records, tmp_path / "out", {})
     md = (tmp_path / "out" / "summary.md").read_text()

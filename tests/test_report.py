@@ -172,3 +172,26 @@ def test_count_change_rule_stops_once_the_recognised_counts_settle():
     pts = {p.threshold: p for p in replay_stop_rules([a], levels=("all",)) if p.statistic == "count-change-2"}
     # stop when no object changed over the last two pushes: after push 4
     assert pts[1.0].pushes == 4.0
+
+
+def test_errors_by_kind_are_summed_per_strategy_after_each_push(tmp_path):
+    from smartx.report import breakdown_by_push
+
+    def stepped(scene, strategy, steps):
+        r = rec(scene, "hard", strategy, "t=0", 1, 0, 0, len(steps) - 1)
+        return {**r, "breakdown": steps[-1], "step_breakdown": steps}
+
+    records = [
+        stepped("a", "smart", [{"correct": 3, "hidden": 2}, {"correct": 4, "hidden": 1}, {"correct": 5}]),
+        stepped("b", "smart", [{"correct": 2, "missed": 1, "hidden": 1}, {"correct": 3, "missed": 1}]),
+        stepped("a", "random", [{"correct": 3, "hidden": 2}, {"correct": 3, "hidden": 2, "duplicate": 1}]),
+    ]
+    rows = {(r.strategy, r.pushes): r for r in breakdown_by_push(records)}
+    assert rows[("smart", 0)].counts["hidden"] == 3 and rows[("smart", 0)].episodes == 2
+    assert rows[("smart", 1)].counts == {**rows[("smart", 1)].counts, "correct": 7, "hidden": 1, "missed": 1}
+    assert rows[("smart", 2)].episodes == 1 and rows[("smart", 2)].counts["correct"] == 5  # b stopped after one push
+    assert rows[("random", 1)].counts["duplicate"] == 1 and ("random", 2) not in rows
+    write_report(records, tmp_path, {"fingerprint": "x"})
+    table = list(csv.DictReader(open(tmp_path / "breakdown_steps.csv")))
+    assert [(r["strategy"], r["pushes"], r["hidden"]) for r in table] == [("random", "0", "2"), ("random", "1", "2"), ("smart", "0", "3"), ("smart", "1", "1"), ("smart", "2", "0")]
+    assert "Errors by kind after k pushes" in (tmp_path / "summary.md").read_text()

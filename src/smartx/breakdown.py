@@ -17,11 +17,13 @@ Each recognised object gets the true object holding most of its member pixels (i
 - a true object that owns nothing is a *fragment merge* when it went into a non-phantom
   recognised object owned by another (one of that object's member masks is mostly it,
   or it holds ``MERGED_SHARE`` of the object's pixels): two true objects counted as
-  one; else *missed*.
+  one; else *missed* when some view shows at least ``HIDDEN_PIXELS`` of it, else *hidden*:
+  no view saw enough of it to find, so only a push that uncovers it can help (a missed
+  object was in sight and recognition lost it).
 
 The kinds are per object, the count metric per class, so they do not add up to FP and
 FN exactly (a duplicate sugar box offsets a missed one in the counts): roughly,
-FP = duplicate + phantom + confusion and FN = missed + fragment merge + confusion.
+FP = duplicate + phantom + confusion and FN = missed + hidden + fragment merge + confusion.
 """
 
 from __future__ import annotations
@@ -34,9 +36,10 @@ import numpy as np
 from .scene import View
 from .segmentation.base import Instances
 
+HIDDEN_PIXELS = 150  # eval-seg's min_area: with fewer pixels in every view an object is not there to find
 PHANTOM_SHARE = 0.3  # the owner's share of the pixels under which an object is nobody's
 MERGED_SHARE = 0.2  # share of an object's pixels that a second true object needs to count as merged into it
-KINDS = ("correct", "duplicate", "confusion", "fragment_merge", "phantom", "missed")
+KINDS = ("correct", "duplicate", "confusion", "fragment_merge", "phantom", "missed", "hidden")
 ERROR_KINDS = KINDS[1:]
 
 
@@ -57,7 +60,8 @@ class Breakdown:
     counts: dict[str, int]  # every kind of KINDS -> number (objects or true objects)
     objects: tuple[ObjectVerdict, ...]  # per recognised object, in the recognition's order
     merged: tuple[int, ...]  # true object ids counted inside another's object
-    missed: tuple[int, ...]  # true object ids nothing was recognised on
+    missed: tuple[int, ...]  # true object ids nothing was recognised on, in sight of some view
+    hidden: tuple[int, ...] = ()  # true object ids nothing was recognised on, under HIDDEN_PIXELS in every view
 
     def to_dict(self) -> dict[str, int]:
         return dict(self.counts)
@@ -77,13 +81,27 @@ def member_pixels(views: Sequence[View], instances_per_view: Sequence[Instances]
     return out
 
 
+def visible_pixels(views: Sequence[View]) -> dict[int, float]:
+    """True object id -> its pixels in the view that shows most of it, as a 640x480 view's
+    (a smaller rig's views count in proportion)."""
+    out: dict[int, float] = {}
+    for view in views:
+        keys, counts = np.unique(view.seg[view.seg >= 0], return_counts=True)
+        scale = 640 * 480 / view.seg.size
+        for k, n in zip(keys.tolist(), counts.tolist()):
+            out[k] = max(out.get(k, 0.0), n * scale)
+    return out
+
+
 def breakdown(
     objects: Sequence[tuple[str, Sequence[tuple[int, int]]]],
     pixels: Mapping[tuple[int, int], Mapping[int, int]],
     truth: Mapping[int, str],
+    visible: Mapping[int, float] | None = None,
 ) -> Breakdown:
     """The kinds of ``objects`` ((class name, members) per recognised object) against
-    ``truth`` (true object id -> class name: the objects on the table now)."""
+    ``truth`` (true object id -> class name: the objects on the table now); ``visible``
+    (``visible_pixels``) tells hidden objects from missed ones (None: every one missed)."""
     per_obj: list[dict[int, int]] = []
     for _, members in objects:
         acc: dict[int, int] = {}
@@ -110,7 +128,7 @@ def breakdown(
         match = max(pool, key=lambda j: (per_obj[j].get(k, 0), -j))
         for j in js:
             kinds[j] = ("correct" if right else "confusion") if j == match else "duplicate"
-    merged, missed = [], []
+    merged, missed, hidden = [], [], []
     absorbed = set()  # true objects that are the majority of some member mask of a counted object
     for j, (_, members) in enumerate(objects):
         if owners[j] < 0:
@@ -125,23 +143,27 @@ def breakdown(
         if k in owned:
             continue
         held = [per_obj[j].get(k, 0) / max(1, sum(per_obj[j].values())) for j in range(len(objects)) if owners[j] >= 0]
-        (merged if k in absorbed or (held and max(held) >= MERGED_SHARE) else missed).append(k)
+        if k in absorbed or (held and max(held) >= MERGED_SHARE):
+            merged.append(k)
+        else:
+            (hidden if visible is not None and visible.get(k, 0) < HIDDEN_PIXELS else missed).append(k)
     counts = {kind: 0 for kind in KINDS}
     for kind in kinds:
         counts[kind] += 1
     counts["fragment_merge"] = len(merged)
     counts["missed"] = len(missed)
+    counts["hidden"] = len(hidden)
     verdicts = tuple(
         ObjectVerdict(kinds[j], objects[j][0], owners[j], truth.get(owners[j]), round(shares[j], 3), tuple(tuple(m) for m in objects[j][1]))
         for j in range(len(objects))
     )
-    return Breakdown(counts, verdicts, tuple(merged), tuple(missed))
+    return Breakdown(counts, verdicts, tuple(merged), tuple(missed), tuple(hidden))
 
 
 def recognition_breakdown(recognition, views: Sequence[View], instances_per_view: Sequence[Instances], truth: Mapping[int, str]) -> Breakdown:
     """``breakdown`` of a ``recognition.Recognition`` on the views it came from."""
     objs = [(o.class_name, o.members) for o in recognition.objects]
-    return breakdown(objs, member_pixels(views, instances_per_view), truth)
+    return breakdown(objs, member_pixels(views, instances_per_view), truth, visible_pixels(views))
 
 
 def truth_objects(scene, workspace=None) -> dict[int, str]:

@@ -237,6 +237,42 @@ def breakdown_rows(records: list[dict]) -> list[BreakdownRow]:
     return sorted(rows, key=lambda r: (_order(r.level, levels), r.setting != "-", r.setting, _order(r.strategy, STRATEGY_ORDER)))
 
 
+@dataclass(frozen=True)
+class StepBreakdownRow:
+    strategy: str
+    setting: str
+    pushes: int  # the look after this many pushes
+    counts: dict[str, int]  # breakdown.KINDS -> summed over the episodes that made that many pushes
+    episodes: int
+
+
+def breakdown_by_push(records: list[dict]) -> list[StepBreakdownRow]:
+    """Error kinds of the look after k pushes, summed over all scenes per strategy and
+    setting: what pushing changes (hidden objects uncovered, merged ones parted)."""
+    from .breakdown import add_counts
+
+    groups: dict[tuple[str, str, int], list[dict[str, int]]] = defaultdict(list)
+    for r in records:
+        if r["status"] == "ok":
+            for k, b in enumerate(r.get("step_breakdown") or []):
+                groups[(r["strategy"], r["setting"], k)].append(b)
+    rows = []
+    for (strategy, setting, k), looks in groups.items():
+        counts = add_counts(None, None)
+        for b in looks:
+            counts = add_counts(counts, b)
+        rows.append(StepBreakdownRow(strategy, setting, k, counts, len(looks)))
+    return sorted(rows, key=lambda r: (r.setting != "-", r.setting, _order(r.strategy, STRATEGY_ORDER), r.pushes))
+
+
+def breakdown_by_push_csv(rows: list[StepBreakdownRow]) -> str:
+    from .breakdown import KINDS
+
+    out = [["strategy", "setting", "pushes", *KINDS, "episodes"]]
+    out += [[r.strategy, r.setting, r.pushes, *(r.counts.get(k, 0) for k in KINDS), r.episodes] for r in rows]
+    return _csv_text(out)
+
+
 def breakdown_csv(rows: list[BreakdownRow]) -> str:
     from .breakdown import KINDS
 
@@ -251,13 +287,27 @@ def _breakdown_md(rows: list[BreakdownRow]) -> list[str]:
     lines = [
         "### Errors by kind at the last step (ground truth, scoring only: breakdown.py)",
         "",
-        "Recognised objects that are correct, a duplicate of a true object already counted, a confusion (right object, wrong class) or a phantom (no single object's points); true objects merged into another's object or missed.",
+        "Recognised objects that are correct, a duplicate of a true object already counted, a confusion (right object, wrong class) or a phantom (no single object's points); true objects merged into another's object, missed (in sight of some view) or hidden (under 150 pixels of a 640x480 view in every view: only a push can help).",
         "",
         "| level | method | setting | " + " | ".join(k.replace("_", " ") for k in KINDS) + " | episodes |",
         "|---|---|---|" + "---|" * (len(KINDS) + 1),
     ]
     for r in rows:
         lines.append(f"| {r.level} | {NAMES.get(r.strategy, r.strategy)} | {r.setting} | " + " | ".join(str(r.counts.get(k, 0)) for k in KINDS) + f" | {r.episodes} |")
+    return lines + [""]
+
+
+def _breakdown_by_push_md(rows: list[StepBreakdownRow]) -> list[str]:
+    from .breakdown import KINDS
+
+    lines = [
+        "### Errors by kind after k pushes, all scenes (each look on its own; breakdown_steps.csv)",
+        "",
+        "| method | setting | pushes | " + " | ".join(k.replace("_", " ") for k in KINDS) + " | looks |",
+        "|---|---|---|" + "---|" * (len(KINDS) + 1),
+    ]
+    for r in rows:
+        lines.append(f"| {NAMES.get(r.strategy, r.strategy)} | {r.setting} | {r.pushes} | " + " | ".join(str(r.counts.get(k, 0)) for k in KINDS) + f" | {r.episodes} |")
     return lines + [""]
 
 
@@ -271,7 +321,10 @@ def _md_table(rows: list[SummaryRow], title: str) -> list[str]:
     return lines + [""]
 
 
-def summary_md(rows: list[SummaryRow], comps: list[dict], meta: dict, curves: list[AnytimePoint] = (), anytime_comps: list[dict] = (), errors: list[BreakdownRow] = ()) -> str:
+def summary_md(
+    rows: list[SummaryRow], comps: list[dict], meta: dict, curves: list[AnytimePoint] = (), anytime_comps: list[dict] = (),
+    errors: list[BreakdownRow] = (), step_errors: list[StepBreakdownRow] = (),
+) -> str:
     from .host import describe
 
     on = f", measured on {describe(meta['host'])}" if meta.get("host") else ""
@@ -287,6 +340,8 @@ def summary_md(rows: list[SummaryRow], comps: list[dict], meta: dict, curves: li
         lines += _md_table(sorted(cams, key=lambda r: r.setting) + full, "Table II: camera settings (1 overhead + k-1 side views)")
     if errors:
         lines += _breakdown_md(errors)
+    if any(r.pushes for r in step_errors):  # only where some episode pushed
+        lines += _breakdown_by_push_md(step_errors)
     if comps:
         lines += ["### Paired bootstrap (scenes resampled, 2000 draws): F1 difference, 95% interval", "", "| level | method (setting) | vs | F1 diff (points) | 95% CI | scenes |", "|---|---|---|---|---|---|"]
         for c in comps:
@@ -455,15 +510,18 @@ def write_report(records: list[dict], out: Path, meta: dict) -> tuple[list[Summa
     anytime_comps = anytime_comparisons(records)
     write_atomic(out / "summary.csv", summary_csv(rows))
     errors = breakdown_rows(records)
+    step_errors = breakdown_by_push(records)
     from .per_scene import per_scene, per_scene_csv, per_scene_figure, per_scene_md
 
     scenes = per_scene(records)  # labelled by SceneSpec name, else by file
-    write_atomic(out / "summary.md", summary_md(rows, comps, meta, curves, anytime_comps, errors) + "\n".join(["", *per_scene_md(scenes, STRATEGY_ORDER, NAMES)]))
+    write_atomic(out / "summary.md", summary_md(rows, comps, meta, curves, anytime_comps, errors, step_errors) + "\n".join(["", *per_scene_md(scenes, STRATEGY_ORDER, NAMES)]))
     if scenes:
         write_atomic(out / "per_scene.csv", per_scene_csv(scenes, STRATEGY_ORDER))
         per_scene_figure(scenes, out / "per_scene_f1.png", STRATEGY_ORDER, NAMES, _save)
     if errors:
         write_atomic(out / "breakdown.csv", breakdown_csv(errors))
+    if any(r.pushes for r in step_errors):
+        write_atomic(out / "breakdown_steps.csv", breakdown_by_push_csv(step_errors))
     write_atomic(out / "comparisons.json", json.dumps(comps + anytime_comps, indent=1) + "\n")
     replays = replay_stop_rules(records)
     if curves:
