@@ -113,6 +113,18 @@ def test_anytime_comparison_cuts_both_strategies_at_each_budget(tmp_path):
     assert (tmp_path / "anytime_random_clutters.png").stat().st_size > 1000
 
 
+def test_strategies_are_paired_only_under_the_same_cameras_and_fusion():
+    from smartx.report import anytime_comparisons, comparisons
+
+    two = [{**r, "setting": r["setting"] + ",cameras=2"} for r in STEPPED]
+    nopush = [stepped(sc, "none", st, [c], TRUTH) for sc, st, c in (("a", "-", {"mug": 1}), ("b", "-", {"bowl": 1}), ("a", "cameras=2", {"mug": 2}), ("b", "cameras=2", {}))]
+    records = STEPPED + two + nopush
+    pairs = {(c["setting"], c["b_setting"]) for c in anytime_comparisons(records)}
+    assert pairs == {("t=0.5", "budget=2"), ("t=0.5,cameras=2", "budget=2,cameras=2")}
+    against_none = {(c["setting"], c["b_setting"]) for c in comparisons(records) if c["b"] == "none"}
+    assert against_none == {("t=0.5", "-"), ("t=0.5,cameras=2", "cameras=2")}
+
+
 def test_fusion_v2_is_compared_with_its_paper_twin_on_the_same_scenes(tmp_path):
     from smartx.report import comparisons
 

@@ -114,9 +114,15 @@ def paired_bootstrap(
     return res if at is None else {**res, "budget": at}
 
 
+def _conditions(setting: str) -> tuple[str, ...]:
+    """What a setting says about how the scene is seen and recognised (cameras=, fusion=),
+    not about the strategy's own knob (t=, budget=): only runs alike in it are paired."""
+    return tuple(p for p in setting.split(",") if p != "-" and not p.startswith(("t=", "budget=")))
+
+
 def _no_push_setting(setting: str) -> str:
-    """The no-push baseline's setting beside ``setting``: "-", or its fusion=... part."""
-    return ",".join(p for p in setting.split(",") if p.startswith("fusion=")) or "-"
+    """The no-push baseline's setting beside ``setting``: "-", or its cameras=/fusion= parts."""
+    return ",".join(_conditions(setting)) or "-"
 
 
 def comparisons(records: list[dict]) -> list[dict]:
@@ -160,6 +166,8 @@ def anytime_comparisons(records: list[dict]) -> list[dict]:
     for level in ("random clutters", "challenging", None):
         for a, s in driven:
             for other, other_setting in fixed:
+                if _conditions(other_setting) != _conditions(s):
+                    continue  # another rig or fusion: not a pair
                 budget = int(other_setting.split(",")[0].split("=")[1])
                 for k in range(1, budget + 1):
                     res = paired_bootstrap(records, a, other, s, other_setting, level=level, at=k)
