@@ -86,10 +86,10 @@ def visible_pixels(views: Sequence[View]) -> dict[int, float]:
     (a smaller rig's views count in proportion)."""
     out: dict[int, float] = {}
     for view in views:
-        keys, counts = np.unique(view.seg[view.seg >= 0], return_counts=True)
+        counts = np.bincount(view.seg[view.seg >= 0].ravel())  # ids are small: a pass, not a sort
         scale = 640 * 480 / view.seg.size
-        for k, n in zip(keys.tolist(), counts.tolist()):
-            out[k] = max(out.get(k, 0.0), n * scale)
+        for k in np.flatnonzero(counts).tolist():
+            out[k] = max(out.get(k, 0.0), float(counts[k]) * scale)
     return out
 
 
