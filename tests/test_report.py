@@ -207,3 +207,4 @@ def test_errors_by_kind_are_summed_per_strategy_after_each_push(tmp_path):
     table = list(csv.DictReader(open(tmp_path / "breakdown_steps.csv")))
     assert [(r["strategy"], r["pushes"], r["hidden"]) for r in table] == [("random", "0", "2"), ("random", "1", "2"), ("smart", "0", "3"), ("smart", "1", "1"), ("smart", "2", "0")]
     assert "Errors by kind after k pushes" in (tmp_path / "summary.md").read_text()
+    assert (tmp_path / "breakdown_steps.png").stat().st_size > 1000

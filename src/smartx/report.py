@@ -499,6 +499,36 @@ def _finish_f1_plot(fig, ax, xlabel: str, title: str, path: Path, legend_size: i
     return _save(fig, path)
 
 
+def breakdown_by_push_figure(rows: list[StepBreakdownRow], path: Path) -> Path:
+    """Stacked bars: each kind of error in the look after k pushes, one panel per strategy
+    and setting that pushed (``breakdown_by_push``)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from .breakdown import ERROR_KINDS
+
+    groups = [g for g in dict.fromkeys((r.strategy, r.setting) for r in rows) if any(r.pushes for r in rows if (r.strategy, r.setting) == g)]
+    fig, axes = plt.subplots(1, len(groups), figsize=(3.6 * len(groups) + 1.4, 3.8), sharey=True, squeeze=False)
+    for ax, (strategy, setting) in zip(axes[0], groups):
+        sel = sorted((r for r in rows if (r.strategy, r.setting) == (strategy, setting)), key=lambda r: r.pushes)
+        ks = [r.pushes for r in sel]
+        bottom = np.zeros(len(sel))
+        for kind in ERROR_KINDS:
+            vals = np.array([r.counts.get(kind, 0) for r in sel], float)
+            ax.bar(ks, vals, 0.8, bottom=bottom, label=kind.replace("_", " "))
+            bottom += vals
+        ax.set_title(f"{NAMES.get(strategy, strategy)} ({setting})", fontsize=9)
+        ax.set_xlabel("pushes (k)")
+        ax.set_xticks(ks)
+        ax.grid(axis="y", alpha=0.3)
+    axes[0][0].set_ylabel("errors in the look after k pushes")
+    axes[0][-1].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0))
+    fig.tight_layout()
+    return _save(fig, path)
+
+
 def _save(fig, path: Path) -> Path:
     import matplotlib.pyplot as plt
 
@@ -530,6 +560,7 @@ def write_report(records: list[dict], out: Path, meta: dict) -> tuple[list[Summa
         write_atomic(out / "breakdown.csv", breakdown_csv(errors))
     if any(r.pushes for r in step_errors):
         write_atomic(out / "breakdown_steps.csv", breakdown_by_push_csv(step_errors))
+        breakdown_by_push_figure(step_errors, out / "breakdown_steps.png")
     write_atomic(out / "comparisons.json", json.dumps(comps + anytime_comps, indent=1) + "\n")
     replays = replay_stop_rules(records)
     if curves:
