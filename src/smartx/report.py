@@ -289,34 +289,34 @@ def breakdown_csv(rows: list[BreakdownRow]) -> str:
     return _csv_text(out)
 
 
-def _breakdown_md(rows: list[BreakdownRow]) -> list[str]:
+def _kinds_md(title: str, columns: list[str], rows: list[tuple[list[str], dict[str, int], int]], last: str, intro: str = "") -> list[str]:
+    """A markdown table of error kinds (breakdown.KINDS): ``columns`` then the kinds then
+    ``last``; each row (its first cells, its counts, the number in ``last``)."""
     from .breakdown import KINDS
 
-    lines = [
-        "### Errors by kind at the last step (ground truth, scoring only: breakdown.py)",
-        "",
-        "Recognised objects that are correct, a duplicate of a true object already counted, a confusion (right object, wrong class) or a phantom (no single object's points); true objects merged into another's object, missed (in sight of some view) or hidden (under 150 pixels of a 640x480 view in every view: only a push can help).",
-        "",
-        "| level | method | setting | " + " | ".join(k.replace("_", " ") for k in KINDS) + " | episodes |",
-        "|---|---|---|" + "---|" * (len(KINDS) + 1),
-    ]
-    for r in rows:
-        lines.append(f"| {r.level} | {NAMES.get(r.strategy, r.strategy)} | {r.setting} | " + " | ".join(str(r.counts.get(k, 0)) for k in KINDS) + f" | {r.episodes} |")
+    lines = [f"### {title}", "", *([intro, ""] if intro else [])]
+    lines += ["| " + " | ".join([*columns, *(k.replace("_", " ") for k in KINDS), last]) + " |", "|" + "---|" * (len(columns) + len(KINDS) + 1)]
+    lines += ["| " + " | ".join([*cells, *(str(counts.get(k, 0)) for k in KINDS), str(n)]) + " |" for cells, counts, n in rows]
     return lines + [""]
+
+
+def _breakdown_md(rows: list[BreakdownRow]) -> list[str]:
+    return _kinds_md(
+        "Errors by kind at the last step (ground truth, scoring only: breakdown.py)",
+        ["level", "method", "setting"],
+        [([r.level, NAMES.get(r.strategy, r.strategy), r.setting], r.counts, r.episodes) for r in rows],
+        "episodes",
+        "Recognised objects that are correct, a duplicate of a true object already counted, a confusion (right object, wrong class) or a phantom (no single object's points); true objects merged into another's object, missed (in sight of some view) or hidden (under 150 pixels of a 640x480 view in every view: only a push can help).",
+    )
 
 
 def _breakdown_by_push_md(rows: list[StepBreakdownRow]) -> list[str]:
-    from .breakdown import KINDS
-
-    lines = [
-        "### Errors by kind after k pushes, all scenes (each look on its own; breakdown_steps.csv)",
-        "",
-        "| method | setting | pushes | " + " | ".join(k.replace("_", " ") for k in KINDS) + " | looks |",
-        "|---|---|---|" + "---|" * (len(KINDS) + 1),
-    ]
-    for r in rows:
-        lines.append(f"| {NAMES.get(r.strategy, r.strategy)} | {r.setting} | {r.pushes} | " + " | ".join(str(r.counts.get(k, 0)) for k in KINDS) + f" | {r.episodes} |")
-    return lines + [""]
+    return _kinds_md(
+        "Errors by kind after k pushes, all scenes (each look on its own; breakdown_steps.csv, breakdown_steps.png)",
+        ["method", "setting", "pushes"],
+        [([NAMES.get(r.strategy, r.strategy), r.setting, str(r.pushes)], r.counts, r.episodes) for r in rows],
+        "looks",
+    )
 
 
 def _md_table(rows: list[SummaryRow], title: str) -> list[str]:
