@@ -268,6 +268,20 @@ def test_a_whole_last_record_without_its_newline_is_kept(tmp_path):
     assert [r["key"] for r in read_records(path)] == ["a", "b", "c"]
 
 
+@pytest.mark.parametrize("umask", [0o022, 0o077])
+def test_atomic_writes_get_the_mode_open_would_give_not_mkstemps(tmp_path, umask):
+    from smartx.scenes import write_atomic
+
+    old = os.umask(umask)
+    try:
+        write_atomic(tmp_path / "summary.md", "# results\n")
+        (tmp_path / "plain.md").write_text("# results\n")
+    finally:
+        os.umask(old)
+    assert (tmp_path / "summary.md").read_text() == "# results\n"
+    assert (tmp_path / "summary.md").stat().st_mode & 0o777 == (tmp_path / "plain.md").stat().st_mode & 0o777 == 0o666 & ~umask
+
+
 # ---- 5. one writer at a time; reports count each key once -------------------------------
 
 

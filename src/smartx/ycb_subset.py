@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 import shutil
 import tempfile
 from dataclasses import dataclass
@@ -233,6 +232,7 @@ def build_subset(root: Path, out: Path, on_class: Callable[[str], None] | None =
     last, so a folder whose manifest matches its files is complete.
     """
     from .catalogue import classes, load_classes_csv
+    from .scenes import write_atomic
 
     root = Path(root)
     missing = [c.folder for c in classes() if not (root / c.folder / "google_16k" / "textured.obj").exists()]
@@ -264,7 +264,7 @@ def build_subset(root: Path, out: Path, on_class: Callable[[str], None] | None =
         "files": {f: {"sha256": sha256_file(out / f), "bytes": (out / f).stat().st_size} for f in files},
         "sources": sources,
     }
-    _write_text_atomic(out / MANIFEST, json.dumps(manifest, indent=1, sort_keys=True) + "\n")
+    write_atomic(out / MANIFEST, json.dumps(manifest, indent=1, sort_keys=True) + "\n")
     return out / MANIFEST
 
 
@@ -300,8 +300,3 @@ def verify_subset(folder: Path) -> list[Damage]:
     return verify_files(folder, read_manifest(folder)["files"])
 
 
-def _write_text_atomic(path: Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
-    with os.fdopen(fd, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
