@@ -298,5 +298,3 @@ def verify_files(folder: Path, expected: dict[str, dict], names: list[str] | Non
 
 def verify_subset(folder: Path) -> list[Damage]:
     return verify_files(folder, read_manifest(folder)["files"])
-
-
