@@ -22,11 +22,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from smartx.camera import CameraRig, RigConfig, TopDownGrid, height_map, project
-from smartx.catalogue import Catalogue, class_names, resolve_catalogue
-from smartx.errors import SmartxError
-from smartx.pushing import Robot, check_push
-from smartx.scene import BackendConfig, ObjectSpec, Push, Scene, SceneSpec, Workspace, open_scene
+from smartx.sim.camera import CameraRig, RigConfig, TopDownGrid, height_map, project
+from smartx.catalogue.classes import Catalogue, class_names, resolve_catalogue
+from smartx.core.errors import SmartxError
+from smartx.sim.pushing import Robot, check_push
+from smartx.sim.scene import BackendConfig, ObjectSpec, Push, Scene, SceneSpec, Workspace, open_scene
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared"
 PROXY = Catalogue("proxy")

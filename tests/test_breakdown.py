@@ -3,9 +3,9 @@ phantoms, misses and hidden objects are named as such."""
 
 import numpy as np
 
-from smartx.breakdown import KINDS, add_counts, breakdown, member_pixels, visible_pixels
-from smartx.scene import Intrinsics, View
-from smartx.segmentation.base import Instances, mask_boxes
+from smartx.scoring.breakdown import KINDS, add_counts, breakdown, member_pixels, visible_pixels
+from smartx.sim.scene import Intrinsics, View
+from smartx.perception.segmentation.base import Instances, mask_boxes
 
 TRUTH = {0: "sugar_box", 1: "bowl", 2: "mug", 3: "plate", 4: "banana"}
 

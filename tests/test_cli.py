@@ -5,7 +5,7 @@ import sys
 
 import cv2
 
-from smartx.scene import ObjectSpec, SceneSpec
+from smartx.sim.scene import ObjectSpec, SceneSpec
 
 
 def smartx(*args, env=None, cwd=None):

@@ -12,7 +12,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from smartx.scene import ObjectSpec, SceneSpec
+from smartx.sim.scene import ObjectSpec, SceneSpec
 from test_reliability import one_object_scene, run_main
 
 pytestmark = pytest.mark.slow

@@ -1,12 +1,12 @@
 import numpy as np
 import pytest
 
-from smartx.camera import CameraRig, RigConfig, TopDownGrid, project, unproject
-from smartx.catalogue import NUM_CLASSES, SUBSET, classes, resolve_catalogue
-from smartx.errors import SmartxError
-from smartx.metrics import score_counts
-from smartx.scene import ObjectSpec, SceneSpec
-from smartx.scenes import random_quaternion, scene_seed
+from smartx.sim.camera import CameraRig, RigConfig, TopDownGrid, project, unproject
+from smartx.catalogue.classes import NUM_CLASSES, SUBSET, classes, resolve_catalogue
+from smartx.core.errors import SmartxError
+from smartx.scoring.metrics import score_counts
+from smartx.sim.scene import ObjectSpec, SceneSpec
+from smartx.sim.generate import random_quaternion, scene_seed
 
 
 def test_catalogue_has_27_classes_indexed_1_to_27():

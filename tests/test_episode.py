@@ -3,10 +3,10 @@
 import json
 
 import pytest
-from smartx.catalogue import resolve_catalogue
-from smartx.episode import EpisodeConfig, run_episode
-from smartx.errors import SmartxError
-from smartx.scene import ObjectSpec, SceneSpec
+from smartx.catalogue.classes import resolve_catalogue
+from smartx.episode.loop import EpisodeConfig, run_episode
+from smartx.core.errors import SmartxError
+from smartx.sim.scene import ObjectSpec, SceneSpec
 
 SPEC = SceneSpec(
     objects=(
@@ -62,7 +62,7 @@ def test_bad_episode_settings(kwargs):
 def _run(args, tmp_path):
     import sys
 
-    from smartx.cli import main
+    from smartx.cli.main import main
 
     old = sys.argv
     try:

@@ -4,9 +4,9 @@ import importlib.util
 
 import pytest
 
-from smartx.episode import EpisodeConfig
-from smartx.evaluate import SweepPlan, read_records, run_sweep
-from smartx.scene import ObjectSpec, SceneSpec
+from smartx.episode.loop import EpisodeConfig
+from smartx.evaluation.sweep import SweepPlan, read_records, run_sweep
+from smartx.sim.scene import ObjectSpec, SceneSpec
 
 
 def _scenes(folder):
@@ -62,7 +62,7 @@ def test_interrupted_sweep_resumes_and_records_each_episode_once(tmp_path):
 
 
 def test_another_config_is_refused_in_the_same_folder(tmp_path):
-    from smartx.errors import SmartxError
+    from smartx.core.errors import SmartxError
 
     scenes = _scenes(tmp_path / "scenes")
     plan = SweepPlan(strategies=("none",))
@@ -74,7 +74,7 @@ def test_another_config_is_refused_in_the_same_folder(tmp_path):
 
 
 def test_bad_scene_files_are_all_named_before_anything_runs(tmp_path):
-    from smartx.errors import SmartxError
+    from smartx.core.errors import SmartxError
 
     scenes = _scenes(tmp_path / "scenes")
     (scenes / "scene_0002.json").write_text("{broken")
@@ -105,9 +105,9 @@ def test_ray_executor_gives_the_same_records_as_local(tmp_path):
 def test_records_name_the_machine_and_another_machine_does_not_resume_into_them(tmp_path, monkeypatch):
     import json
 
-    from smartx import evaluate
-    from smartx.errors import SmartxError
-    from smartx.host import host
+    from smartx.evaluation import sweep as evaluate
+    from smartx.core.errors import SmartxError
+    from smartx.core.host import host
 
     scenes = _scenes(tmp_path / "scenes")
     plan = SweepPlan(strategies=("none",))
@@ -135,7 +135,7 @@ def test_compare_runs_pairs_two_runs_scene_by_scene(tmp_path, capsys, monkeypatc
         return str(path)
 
     a, b = write("a", [1, 1, 1]), write("b", [0, 0, 1])  # B finds two more objects
-    spec = importlib.util.spec_from_file_location("compare_runs", Path(__file__).parents[1] / "scripts" / "compare_runs.py")
+    spec = importlib.util.spec_from_file_location("compare_runs", Path(__file__).parents[1] / "research" / "compare_runs.py")
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     monkeypatch.setattr(sys, "argv", ["compare_runs.py", a, b])

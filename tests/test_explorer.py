@@ -9,13 +9,13 @@ import time
 
 import numpy as np
 import pytest
-from smartx.camera import RigConfig
-from smartx.catalogue import resolve_catalogue
-from smartx.episode import EpisodeConfig, run_episode
-from smartx.errors import SmartxError
-from smartx.explorer import Explorer, StepRecord
-from smartx.scene import ObjectSpec, Push, SceneSpec
-from smartx.timer import Timer
+from smartx.sim.camera import RigConfig
+from smartx.catalogue.classes import resolve_catalogue
+from smartx.episode.loop import EpisodeConfig, run_episode
+from smartx.core.errors import SmartxError
+from smartx.episode.explorer import Explorer, StepRecord
+from smartx.sim.scene import ObjectSpec, Push, SceneSpec
+from smartx.core.timer import Timer
 
 SPEC = SceneSpec(
     objects=(
@@ -92,8 +92,9 @@ def test_reset_replays_the_episode(proxies):
 
 def test_the_episode_step_is_propose(proxies):
     """Step 0's counts and push equal ``propose`` on the same observation: one implementation."""
-    from smartx.propose import propose
-    from smartx.strategies.base import StrategyConfig, create_strategy
+    from smartx.decision.propose import propose
+    from smartx.decision.strategies.base import StrategyConfig
+    from smartx.decision.strategies.registry import create_strategy
 
     with Explorer(SPEC, _cfg(max_steps=1), catalogue=proxies) as ex:
         look = ex.reset()
@@ -107,8 +108,8 @@ def test_the_recorded_pushes_replay_the_episode(proxies):
     """episode.json's pushes are the executed ones to the bit: made again on the scene
     file, with fallen bodies removed after each as the episode does, they leave every
     object where the episode left it (rounded to 1e-5, a push sends the clutter elsewhere)."""
-    from smartx.pushing import remove_fallen
-    from smartx.scene import open_scene
+    from smartx.sim.pushing import remove_fallen
+    from smartx.sim.scene import open_scene
 
     with Explorer(SPEC, _cfg(strategy="random", budget=3, max_steps=3), catalogue=proxies) as ex:
         ex.reset()

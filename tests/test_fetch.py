@@ -14,14 +14,14 @@ import urllib.parse
 from pathlib import Path
 
 import pytest
-from smartx.catalogue import Catalogue, class_by_name, classes
-from smartx.fetch import DEFAULT_BASE_URL, STAGING, archive_name
+from smartx.catalogue.classes import Catalogue, class_by_name, classes
+from smartx.catalogue.fetch import DEFAULT_BASE_URL, STAGING, archive_name
 
 pytestmark = pytest.mark.slow
 
 
 def _cli(args, capsys) -> tuple[int, str, str]:
-    from smartx.cli import main
+    from smartx.cli.main import main
 
     old = sys.argv
     code = 0

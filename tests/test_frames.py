@@ -12,17 +12,17 @@ from pathlib import Path
 import cv2
 import numpy as np
 import pytest
-from smartx.camera import CameraRig, RigConfig
-from smartx.errors import SmartxError
-from smartx.frames import FRAMES_FILE, depth_to_mm, read_frames, write_frames
-from smartx.metrics import score_counts
-from smartx.scene import View, Workspace
+from smartx.sim.camera import CameraRig, RigConfig
+from smartx.core.errors import SmartxError
+from smartx.sim.frames import FRAMES_FILE, depth_to_mm, read_frames, write_frames
+from smartx.scoring.metrics import score_counts
+from smartx.sim.scene import View, Workspace
 
 SEED = 5
 
 
 def _cli(args) -> int:
-    from smartx.cli import main
+    from smartx.cli.main import main
 
     old = sys.argv
     try:
@@ -209,12 +209,12 @@ def test_missing_frames_folder(tmp_path, capsys):
 @pytest.fixture(scope="module")
 def rendered(tmp_path_factory):
     """A normal YCB clutter, its explore step 0 (shipped segmenter, smart), and its frames."""
-    from smartx.catalogue import resolve_catalogue
-    from smartx.episode import EpisodeConfig, run_episode
-    from smartx.render import render_scene_pngs
-    from smartx.scene import BackendConfig, open_scene
-    from smartx.scenes import generate_scene
-    from smartx.segmentation.registry import open_segmenter
+    from smartx.catalogue.classes import resolve_catalogue
+    from smartx.episode.loop import EpisodeConfig, run_episode
+    from smartx.viz.render import render_scene_pngs
+    from smartx.sim.scene import BackendConfig, open_scene
+    from smartx.sim.generate import generate_scene
+    from smartx.perception.segmentation.registry import open_segmenter
 
     cat = resolve_catalogue(None, "ycb")
     seg = open_segmenter("auto", cat)
@@ -230,8 +230,9 @@ def rendered(tmp_path_factory):
 
 
 def _propose(frames, seg):
-    from smartx.propose import propose
-    from smartx.strategies.base import StrategyConfig, create_strategy
+    from smartx.decision.propose import propose
+    from smartx.decision.strategies.base import StrategyConfig
+    from smartx.decision.strategies.registry import create_strategy
 
     return propose(frames.observation(), frames.workspace, seg, create_strategy("smart", StrategyConfig(threshold=0, seed=SEED)), seed=SEED)
 

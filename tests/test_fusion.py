@@ -4,9 +4,9 @@ joining touching objects; the paper's rule stays selectable. Synthetic partition
 import numpy as np
 import pytest
 
-from smartx.catalogue import class_by_name
-from smartx.errors import SmartxError
-from smartx.recognition import Partition, RecognitionConfig, extents, fits_class, merge, voxel_downsample
+from smartx.catalogue.classes import class_by_name
+from smartx.core.errors import SmartxError
+from smartx.perception.recognition.fusion import Partition, RecognitionConfig, extents, fits_class, merge, voxel_downsample
 
 V2 = RecognitionConfig()
 PAPER = RecognitionConfig(fusion="paper")
@@ -160,8 +160,8 @@ def test_one_view_object_where_another_view_looked_and_found_nothing_is_not_coun
     """A confident detection that only one view made counts when the other views could
     not see that spot (something in front of it), not when one had a clear line to it and
     found nothing there to join it (the duplicate or phantom of one view)."""
-    from smartx.camera import CameraRig, RigConfig
-    from smartx.scene import View
+    from smartx.sim.camera import CameraRig, RigConfig
+    from smartx.sim.scene import View
 
     rig = CameraRig.build(RigConfig(cameras=2, width=160, height=120))
     parts = [part(box(0.0, 0.0, *SUGAR)["top"], "sugar_box", 0, score=0.9)]

@@ -3,10 +3,10 @@ paper's fusion beside v2 in one run, with the error breakdown in the records and
 
 import pytest
 
-from smartx.episode import EpisodeConfig
-from smartx.evaluate import SweepPlan, run_sweep
-from smartx.report import write_report
-from smartx.scene import ObjectSpec, SceneSpec
+from smartx.episode.loop import EpisodeConfig
+from smartx.evaluation.sweep import SweepPlan, run_sweep
+from smartx.evaluation.report import write_report
+from smartx.sim.scene import ObjectSpec, SceneSpec
 
 
 @pytest.fixture
@@ -41,10 +41,10 @@ def test_strategies_start_from_the_same_no_push_recognition(scenes, tmp_path):
     # episode's own seed (as before), the same view's scores differ.
     import numpy as np
 
-    from smartx.camera import CameraRig, RigConfig
-    from smartx.catalogue import resolve_catalogue
-    from smartx.scene import BackendConfig, open_scene
-    from smartx.segmentation.oracle import OracleSegmenter
+    from smartx.sim.camera import CameraRig, RigConfig
+    from smartx.catalogue.classes import resolve_catalogue
+    from smartx.sim.scene import BackendConfig, open_scene
+    from smartx.perception.segmentation.oracle import OracleSegmenter
 
     with open_scene("pybullet", BackendConfig(), resolve_catalogue(None, "proxy")) as scene:
         scene.load(SceneSpec.load(next(scenes.glob("*.json"))))

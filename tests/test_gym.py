@@ -11,15 +11,16 @@ import pytest
 
 gym = pytest.importorskip("gymnasium")
 
-from smartx.camera import RigConfig  # noqa: E402
-from smartx.catalogue import resolve_catalogue  # noqa: E402
+from smartx.sim.camera import RigConfig  # noqa: E402
+from smartx.catalogue.classes import resolve_catalogue  # noqa: E402
 from smartx.envs import ENV_ID  # noqa: E402
-from smartx.envs.actions import action_of, push_of  # noqa: E402
-from smartx.envs.adapters import PolicyStrategy, StrategyPolicy  # noqa: E402
-from smartx.episode import EpisodeConfig, run_episode  # noqa: E402
-from smartx.errors import SmartxError  # noqa: E402
-from smartx.scene import ObjectSpec, Push, SceneSpec  # noqa: E402
-from smartx.strategies.base import StrategyConfig  # noqa: E402
+from smartx.decision.actions import action_of, push_of  # noqa: E402
+from smartx.decision.policy import PolicyStrategy  # noqa: E402
+from smartx.envs.adapters import StrategyPolicy  # noqa: E402
+from smartx.episode.loop import EpisodeConfig, run_episode  # noqa: E402
+from smartx.core.errors import SmartxError  # noqa: E402
+from smartx.sim.scene import ObjectSpec, Push, SceneSpec  # noqa: E402
+from smartx.decision.strategies.base import StrategyConfig  # noqa: E402
 
 SPEC = SceneSpec(
     objects=(
@@ -160,17 +161,17 @@ def test_a_policy_runs_as_a_strategy_in_episodes(monkeypatch):
     assert ep["strategy"] == "policy:smartx.envs.examples:through_peak" and len(ep["steps"]) >= 1
     # a strategy wrapped twice (strategy -> policy -> strategy) decides as itself
     wrapped = PolicyStrategy(StrategyPolicy("smart", StrategyConfig(threshold=0.0, max_steps=1, seed=SEED), seed=SEED), StrategyConfig(threshold=0.0, max_steps=1))
-    import smartx.strategies.base as base
+    import smartx.decision.strategies.registry as registry
 
     with monkeypatch.context() as m:
-        m.setattr(base, "create_strategy", lambda name, config: wrapped)
+        m.setattr(registry, "create_strategy", lambda name, config: wrapped)
         via = run_episode(SPEC, replace_cfg(max_steps=1), catalogue=cat)
     direct = run_episode(SPEC, replace_cfg(max_steps=1), catalogue=cat)
     assert same_push(via["steps"][0]["push"], direct["steps"][0]["push"]) and via["pushes"] == 1
 
 
 def test_a_policy_that_does_not_load_is_one_line(tmp_path):
-    from smartx.strategies.base import check_strategy
+    from smartx.decision.strategies.registry import check_strategy
 
     with pytest.raises(SmartxError, match="cannot load the policy"):
         check_strategy("policy:no_such_module_xyz:act")

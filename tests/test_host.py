@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import pytest
 
-from smartx import evaluate, host
-from smartx.episode import EpisodeConfig
-from smartx.errors import SmartxError
+from smartx.evaluation import sweep as evaluate
+from smartx.core import host
+from smartx.episode.loop import EpisodeConfig
+from smartx.core.errors import SmartxError
 
 
 def test_smartx_bf16_forces_the_segmenter_precision(monkeypatch):
@@ -14,7 +15,7 @@ def test_smartx_bf16_forces_the_segmenter_precision(monkeypatch):
     assert host.bf16() is True and host.host()["bf16"] is True
     monkeypatch.setenv("SMARTX_BF16", "0")
     assert host.bf16() is False
-    from smartx.segmentation.model import _cpu_has_bf16
+    from smartx.perception.segmentation.model import _cpu_has_bf16
 
     assert _cpu_has_bf16() is False  # the segmenter asks the same place
     monkeypatch.setenv("SMARTX_BF16", "yes")
@@ -35,7 +36,7 @@ def test_the_segmenter_keeps_numpys_blas_to_one_thread():
     about twofold on 2 cores; the segmenter limits the pool when it is made."""
     from threadpoolctl import threadpool_info, threadpool_limits
 
-    from smartx.segmentation.model import create
+    from smartx.perception.segmentation.model import create
 
     def blas_threads() -> set[int]:
         return {i["num_threads"] for i in threadpool_info() if i["user_api"] == "blas"}

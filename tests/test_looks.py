@@ -6,11 +6,11 @@ from __future__ import annotations
 from types import SimpleNamespace
 
 import pytest
-from smartx.catalogue import resolve_catalogue
-from smartx.episode import EpisodeConfig, run_episode
-from smartx.errors import SmartxError
-from smartx.explorer import Explorer
-from smartx.looks import combine_counts
+from smartx.catalogue.classes import resolve_catalogue
+from smartx.episode.loop import EpisodeConfig, run_episode
+from smartx.core.errors import SmartxError
+from smartx.episode.explorer import Explorer
+from smartx.perception.recognition.looks import combine_counts
 from test_explorer import RIG, SPEC  # three proxy objects, two small views
 
 

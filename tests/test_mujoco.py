@@ -9,11 +9,11 @@ import sys
 import numpy as np
 import pytest
 
-from smartx.camera import CameraRig, RigConfig, project
-from smartx.catalogue import Catalogue, ObjectGeometry, class_by_name, resolve_catalogue
-from smartx.errors import SmartxError
-from smartx.ycb_subset import hull_obj_text
-from smartx.scene import BackendConfig, Lighting, ObjectSpec, Push
+from smartx.sim.camera import CameraRig, RigConfig, project
+from smartx.catalogue.classes import Catalogue, ObjectGeometry, class_by_name, resolve_catalogue
+from smartx.core.errors import SmartxError
+from smartx.catalogue.ycb_subset import hull_obj_text
+from smartx.sim.scene import BackendConfig, Lighting, ObjectSpec, Push
 
 if importlib.util.find_spec("mujoco") is None:  # not importorskip: importing mujoco here would bind its GL backend
     pytest.skip("mujoco is not installed", allow_module_level=True)
@@ -53,9 +53,9 @@ def test_missing_gl_library_says_what_to_install(tmp_path):
     code = (
         "import ctypes.util\n"
         "ctypes.util.find_library = lambda name: None\n"
-        "from smartx.catalogue import Catalogue\n"
-        "from smartx.errors import SmartxError\n"
-        "from smartx.scene import BackendConfig\n"
+        "from smartx.catalogue.classes import Catalogue\n"
+        "from smartx.core.errors import SmartxError\n"
+        "from smartx.sim.scene import BackendConfig\n"
         "from smartx_mujoco import create_scene\n"
         "try:\n"
         "    create_scene(BackendConfig(), Catalogue('proxy'))\n"
@@ -100,8 +100,8 @@ def test_box_edges_land_on_the_projected_pixels(scene):
 
 def test_anisotropic_intrinsics_render_exactly(scene):
     """fx != fy and an off-centre principal point: the frustum is written, not a fovy."""
-    from smartx.camera import Camera
-    from smartx.scene import Intrinsics
+    from smartx.sim.camera import Camera
+    from smartx.sim.scene import Intrinsics
 
     scene.load(spec_of())
     base = RIG.cameras[0]
@@ -201,7 +201,7 @@ def test_a_descent_beside_a_light_object_does_not_press_it_into_the_table(robot)
 
 @pytest.mark.slow
 def test_ycb_scene_generation_settles(ycb_scene):
-    from smartx.scenes import generate_scene
+    from smartx.sim.generate import generate_scene
 
     s, cat = ycb_scene
     spec = generate_scene(s, "easy", 3, object_set="ycb")
@@ -231,7 +231,7 @@ def test_parked_ur5_shows_in_no_pixel(scene, ur5_scene, tilt):
     """Same objects, rendered with the parked UR5 and with the floating gripper (parked
     above every camera): identical depth and ids, before and after a push, plain and
     jittered rigs."""
-    from smartx.scene import spec_from_states
+    from smartx.sim.scene import spec_from_states
 
     spec = spec_of(resting(PROXY, "sugar_box", 0.0, 0.0), resting(PROXY, "master_chef_can", 0.25, -0.2))
     rigs = [CameraRig.build(RigConfig(tilt_deg=tilt, width=320, height=240))]

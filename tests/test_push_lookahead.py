@@ -8,12 +8,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from smartx.scene import Push
+from smartx.sim.scene import Push
 
 
 @pytest.fixture(scope="module")
 def lookahead():
-    spec = importlib.util.spec_from_file_location("push_lookahead", Path(__file__).parents[1] / "scripts" / "push_lookahead.py")
+    spec = importlib.util.spec_from_file_location("push_lookahead", Path(__file__).parents[1] / "research" / "push_lookahead.py")
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     return mod
@@ -49,7 +49,7 @@ def test_the_twin_report_picks_by_the_twin_and_checks_repeats(lookahead, tmp_pat
 
 
 def test_a_push_patch_is_in_the_push_frame(lookahead):
-    from smartx.camera import TopDownGrid
+    from smartx.sim.camera import TopDownGrid
 
     grid = TopDownGrid()
     z = {k: np.zeros(grid.shape, np.float32) for k in ("total", "seg", "obj")}
@@ -71,7 +71,7 @@ def test_a_push_patch_is_in_the_push_frame(lookahead):
 def test_a_look_picture_is_written(lookahead, tmp_path):
     import cv2
 
-    from smartx.camera import TopDownGrid
+    from smartx.sim.camera import TopDownGrid
 
     grid = TopDownGrid()
     maps = {k: np.zeros(grid.shape, np.float32) for k in ("total", "seg", "obj", "height", "objmap")}

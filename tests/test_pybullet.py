@@ -5,9 +5,9 @@ backend does alike is checked in test_backend_contract.py."""
 import numpy as np
 import pytest
 
-from smartx.camera import CameraRig, RigConfig
-from smartx.errors import SmartxError
-from smartx.scene import BackendConfig, Lighting, ObjectSpec, Push
+from smartx.sim.camera import CameraRig, RigConfig
+from smartx.core.errors import SmartxError
+from smartx.sim.scene import BackendConfig, Lighting, ObjectSpec, Push
 
 pytest.importorskip("pybullet")
 
@@ -74,7 +74,7 @@ import sys, numpy as np
 import smartx_pybullet.render as render
 render.EGL_WARM_UP = int(sys.argv[1])
 from smartx_pybullet import create_scene
-from smartx.scene import BackendConfig
+from smartx.sim.scene import BackendConfig
 from test_backend_contract import PROXY, SMALL_RIG, resting, spec_of
 with create_scene(BackendConfig(renderer="egl"), PROXY) as s:
     s.load(spec_of(resting(PROXY, "cracker_box", 0.0, 0.0), resting(PROXY, "mug", 0.12, 0.05)))

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from smartx.camera import CameraRig, RigConfig
-from smartx.catalogue import class_by_name
-from smartx.errors import SmartxError
-from smartx.recognition import (
+from smartx.sim.camera import CameraRig, RigConfig
+from smartx.catalogue.classes import class_by_name
+from smartx.core.errors import SmartxError
+from smartx.perception.recognition.fusion import (
     Partition,
     RecognitionConfig,
     chamfer,
@@ -16,8 +16,8 @@ from smartx.recognition import (
     recognise,
     voxel_downsample,
 )
-from smartx.scene import View
-from smartx.segmentation.base import Instances, mask_boxes
+from smartx.sim.scene import View
+from smartx.perception.segmentation.base import Instances, mask_boxes
 
 CFG = RecognitionConfig()
 STEP = 0.004  # surface sampling, a little finer than the 5 mm voxels
@@ -250,8 +250,8 @@ def _trapped(view: View) -> View:
 
 @pytest.mark.parametrize("fusion", ["v2", "paper"])
 def test_recognition_and_uncertainty_never_touch_view_seg(fusion):
-    from smartx.breakdown import recognition_breakdown
-    from smartx.uncertainty import uncertainty_map
+    from smartx.scoring.breakdown import recognition_breakdown
+    from smartx.perception.recognition.uncertainty import uncertainty_map
 
     boxes = [(-0.03, 0.0, 0.05, 0.094, 0.035), (0.025, 0.0, 0.05, 0.094, 0.035), (0.0, 0.11, 0.13, 0.12, 0.04)]
     views = raycast(boxes, 160, 120)

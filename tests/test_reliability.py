@@ -8,7 +8,7 @@ import sys
 
 import pytest
 
-from smartx.scene import ObjectSpec, SceneSpec
+from smartx.sim.scene import ObjectSpec, SceneSpec
 
 
 def smartx(*args, cwd=None, env=None):
@@ -65,7 +65,7 @@ def test_an_unreadable_scene_file_is_a_one_line_error(tmp_path):
 
 
 def test_an_unexpected_exception_is_one_line_and_its_traceback_is_saved(tmp_path, monkeypatch, capsys):
-    from smartx import cli
+    from smartx.cli import main as cli
 
     def boom(*a, **k):
         raise RuntimeError("something nobody expected")
@@ -99,8 +99,8 @@ def scenes_folder(folder, n=2):
 
 
 def sweep(scenes, out, seed=0, max_steps=1, strategies=("none", "random"), **kw):
-    from smartx.episode import EpisodeConfig
-    from smartx.evaluate import SweepPlan, run_sweep
+    from smartx.episode.loop import EpisodeConfig
+    from smartx.evaluation.sweep import SweepPlan, run_sweep
 
     base = EpisodeConfig(segmenter="oracle", max_steps=max_steps, pictures=False, seed=seed)
     plan = SweepPlan(strategies=strategies, cameras=(1,), budgets=(1,))
@@ -113,7 +113,7 @@ def run_main(monkeypatch, *args):
     import io
     import signal
 
-    from smartx import cli
+    from smartx.cli import main as cli
 
     monkeypatch.setattr(sys, "argv", ["smartx", *args])
     out, err = io.StringIO(), io.StringIO()
@@ -134,8 +134,8 @@ def run_main(monkeypatch, *args):
 
 
 def test_another_seed_is_refused_not_reported_as_this_one(tmp_path):
-    from smartx.errors import SmartxError
-    from smartx.results import read_records
+    from smartx.core.errors import SmartxError
+    from smartx.evaluation.results import read_records
 
     scenes = scenes_folder(tmp_path / "scenes")
     first = sweep(scenes, tmp_path / "ev", seed=0)
@@ -160,8 +160,8 @@ def test_another_seed_is_refused_not_reported_as_this_one(tmp_path):
 def test_the_key_holds_everything_that_changes_an_episode():
     from dataclasses import replace
 
-    from smartx.episode import EpisodeConfig
-    from smartx.evaluate import SceneRef, Stamp, make_jobs
+    from smartx.episode.loop import EpisodeConfig
+    from smartx.evaluation.sweep import SceneRef, Stamp, make_jobs
 
     ref = [SceneRef("s.json", "abc", "easy")]
     base = EpisodeConfig(segmenter="oracle", max_steps=1)
@@ -179,23 +179,23 @@ def test_the_key_holds_everything_that_changes_an_episode():
 
 
 def test_a_failed_episode_keeps_its_traceback_and_runs_again_on_rerun(tmp_path, monkeypatch):
-    import smartx.episode
+    import smartx.episode.loop
 
     scenes = scenes_folder(tmp_path / "scenes")
-    real = smartx.episode.run_episode
+    real = smartx.episode.loop.run_episode
 
     def flaky(spec, config, **kw):
         if config.strategy == "random" and spec.objects[0].position[0] == 0.0:
             raise RuntimeError("simulated crash")
         return real(spec, config, **kw)
 
-    monkeypatch.setattr(smartx.episode, "run_episode", flaky)
+    monkeypatch.setattr(smartx.episode.loop, "run_episode", flaky)
     records = sweep(scenes, tmp_path / "ev")
     failed = [r for r in records if r["status"] == "failed"]
     assert len(failed) == 1 and "simulated crash" in failed[0]["error"]
     assert "Traceback" in failed[0]["traceback"] and "flaky" in failed[0]["traceback"]
 
-    monkeypatch.setattr(smartx.episode, "run_episode", real)  # the cause fixed
+    monkeypatch.setattr(smartx.episode.loop, "run_episode", real)  # the cause fixed
     ran = []
     records = sweep(scenes, tmp_path / "ev", on_done=lambda r: ran.append(r))
     assert [r["status"] for r in ran if r is not None] == ["ok"]  # only the failed one ran again
@@ -224,14 +224,14 @@ def test_a_wrong_config_is_one_error_before_anything_is_written(tmp_path, monkey
 
 
 def test_evaluate_exits_1_when_an_episode_failed(tmp_path, monkeypatch):
-    import smartx.episode
+    import smartx.episode.loop
 
     scenes = scenes_folder(tmp_path / "scenes", n=1)
 
     def broken(spec, config, **kw):
         raise RuntimeError("simulated crash")
 
-    monkeypatch.setattr(smartx.episode, "run_episode", broken)
+    monkeypatch.setattr(smartx.episode.loop, "run_episode", broken)
     args = ("evaluate", "--scenes", str(scenes), "--strategies", "none", "--cameras", "1", "--max-steps", "1", "--segmenter", "oracle", "--objects", "proxy", "--out", str(tmp_path / "ev"))
     code, out, err = run_main(monkeypatch, *args)
     assert code == 1
@@ -242,7 +242,7 @@ def test_evaluate_exits_1_when_an_episode_failed(tmp_path, monkeypatch):
 
 
 def test_a_torn_last_line_is_healed_before_the_next_record(tmp_path):
-    from smartx.results import read_records
+    from smartx.evaluation.results import read_records
 
     scenes = scenes_folder(tmp_path / "scenes")
     whole = sweep(scenes, tmp_path / "ev")
@@ -258,7 +258,7 @@ def test_a_torn_last_line_is_healed_before_the_next_record(tmp_path):
 
 
 def test_a_whole_last_record_without_its_newline_is_kept(tmp_path):
-    from smartx.results import append_record, heal_tail, read_records
+    from smartx.evaluation.results import append_record, heal_tail, read_records
 
     path = tmp_path / "results.jsonl"
     append_record(path, {"key": "a", "status": "ok"})
@@ -270,7 +270,7 @@ def test_a_whole_last_record_without_its_newline_is_kept(tmp_path):
 
 @pytest.mark.parametrize("umask", [0o022, 0o077])
 def test_atomic_writes_get_the_mode_open_would_give_not_mkstemps(tmp_path, umask):
-    from smartx.scenes import write_atomic
+    from smartx.core.files import write_atomic
 
     old = os.umask(umask)
     try:
@@ -286,7 +286,7 @@ def test_atomic_writes_get_the_mode_open_would_give_not_mkstemps(tmp_path, umask
 
 
 def test_a_second_writer_is_refused_and_writes_nothing(tmp_path, monkeypatch):
-    from smartx.results import SweepLock
+    from smartx.evaluation.results import SweepLock
 
     scenes = scenes_folder(tmp_path / "scenes", n=1)
     (tmp_path / "ev").mkdir()
@@ -300,8 +300,8 @@ def test_a_second_writer_is_refused_and_writes_nothing(tmp_path, monkeypatch):
 
 
 def test_duplicated_records_are_reported_once(tmp_path):
-    from smartx.evaluate import report_records
-    from smartx.results import read_records
+    from smartx.evaluation.sweep import report_records
+    from smartx.evaluation.results import read_records
 
     scenes = scenes_folder(tmp_path / "scenes")
     records = sweep(scenes, tmp_path / "ev")
@@ -317,23 +317,23 @@ def test_duplicated_records_are_reported_once(tmp_path):
 
 
 def test_ctrl_c_with_two_workers_stops_cleanly_keeps_finished_records_and_says_how_to_resume(tmp_path, monkeypatch):
-    import smartx.evaluate
-    from smartx.results import read_records
+    import smartx.evaluation.sweep
+    from smartx.evaluation.results import read_records
 
     scenes = scenes_folder(tmp_path / "scenes")
-    real = smartx.evaluate.append_record
+    real = smartx.evaluation.sweep.append_record
 
     def then_ctrl_c(path, record):
         real(path, record)
         raise KeyboardInterrupt  # Ctrl-C right after the first episode is on record
 
-    monkeypatch.setattr(smartx.evaluate, "append_record", then_ctrl_c)
+    monkeypatch.setattr(smartx.evaluation.sweep, "append_record", then_ctrl_c)
     args = ("evaluate", "--scenes", str(scenes), "--strategies", "none,random", "--budgets", "1", "--cameras", "1", "--max-steps", "1", "--segmenter", "oracle", "--objects", "proxy", "--workers", "2", "--out", str(tmp_path / "ev"))
     code, out, err = run_main(monkeypatch, *args)
     assert code == 130, err
     assert "rerun the same command to resume" in err and "Traceback" not in err and "AttributeError" not in err, err
     assert len(read_records(tmp_path / "ev" / "results.jsonl")) == 1
-    monkeypatch.setattr(smartx.evaluate, "append_record", real)
+    monkeypatch.setattr(smartx.evaluation.sweep, "append_record", real)
     code, out, err = run_main(monkeypatch, *args)
     assert code == 0, err
     assert len(read_records(tmp_path / "ev" / "results.jsonl")) == 4

@@ -3,8 +3,8 @@ import csv
 import numpy as np
 import pytest
 
-from smartx.evaluate import append_record, read_records
-from smartx.report import paired_bootstrap, summarise, write_report
+from smartx.evaluation.sweep import append_record, read_records
+from smartx.evaluation.report import paired_bootstrap, summarise, write_report
 
 
 def rec(scene, level, strategy, setting, tp, fp, fn, motions):
@@ -65,7 +65,7 @@ def test_results_file_ignores_a_torn_last_line(tmp_path):
 
 def stepped(scene, strategy, setting, step_counts, truth):
     """A record with per-step counts; the final score is the last step's."""
-    from smartx.metrics import score_counts
+    from smartx.scoring.metrics import score_counts
 
     s = score_counts(step_counts[-1], truth)
     r = rec(scene, "easy", strategy, setting, s.tp, s.fp, s.fn, len(step_counts) - 1)
@@ -84,7 +84,7 @@ STEPPED = [
 
 
 def test_anytime_curves_score_each_prefix_and_carry_the_last_counts():
-    from smartx.anytime import anytime_curves
+    from smartx.scoring.anytime import anytime_curves
 
     pts = {(p.strategy, p.budget): p for p in anytime_curves(STEPPED, levels=("all",))}
     # smart after 0 pushes: a {mug 1} -> TP 1 FN 2; b {bowl 1} -> TP 1 FN 2
@@ -98,7 +98,7 @@ def test_anytime_curves_score_each_prefix_and_carry_the_last_counts():
 
 
 def test_anytime_comparison_cuts_both_strategies_at_each_budget(tmp_path):
-    from smartx.report import anytime_comparisons
+    from smartx.evaluation.report import anytime_comparisons
 
     comps = {(c["level"], c["budget"]): c for c in anytime_comparisons(STEPPED)}
     f1 = lambda tp, fp, fn: 2 * tp / (2 * tp + fp + fn)
@@ -114,7 +114,7 @@ def test_anytime_comparison_cuts_both_strategies_at_each_budget(tmp_path):
 
 
 def test_strategies_are_paired_only_under_the_same_cameras_and_fusion():
-    from smartx.report import anytime_comparisons, comparisons
+    from smartx.evaluation.report import anytime_comparisons, comparisons
 
     two = [{**r, "setting": r["setting"] + ",cameras=2"} for r in STEPPED]
     nopush = [stepped(sc, "none", st, [c], TRUTH) for sc, st, c in (("a", "-", {"mug": 1}), ("b", "-", {"bowl": 1}), ("a", "cameras=2", {"mug": 2}), ("b", "cameras=2", {}))]
@@ -126,7 +126,7 @@ def test_strategies_are_paired_only_under_the_same_cameras_and_fusion():
 
 
 def test_fusion_v2_is_compared_with_its_paper_twin_on_the_same_scenes(tmp_path):
-    from smartx.report import comparisons
+    from smartx.evaluation.report import comparisons
 
     paper = [rec("a", "easy", "none", "fusion=paper", 6, 6, 4, 0), rec("b", "hard", "none", "fusion=paper", 10, 9, 10, 0)]
     comps = [c for c in comparisons(RECORDS + paper) if c["b_setting"] == "fusion=paper" and c["level"] == "all"]
@@ -139,7 +139,7 @@ def test_fusion_v2_is_compared_with_its_paper_twin_on_the_same_scenes(tmp_path):
 
 
 def test_a_variant_of_smart_is_compared_with_smart_at_every_budget(tmp_path):
-    from smartx.report import anytime_comparisons
+    from smartx.evaluation.report import anytime_comparisons
 
     variant = [
         stepped("a", "smart-stack", "t=0.5", [{"mug": 1}, {"mug": 1}, {"mug": 2, "bowl": 1}], TRUTH),
@@ -157,7 +157,7 @@ def test_a_variant_of_smart_is_compared_with_smart_at_every_budget(tmp_path):
 
 
 def test_stop_rules_replayed_stop_at_the_first_step_under_the_threshold():
-    from smartx.anytime import replay_stop_rules, stop_step
+    from smartx.scoring.anytime import replay_stop_rules, stop_step
 
     assert stop_step([2.5, 1.9, 2.2], 2.0) == 1 and stop_step([2.5, 2.1], 2.0) == 1 and stop_step([1.0], 2.0) == 0
     a = {**stepped("a", "smart", "t=0.01", [{"mug": 1}, {"mug": 2}, {"mug": 2, "bowl": 1}], TRUTH), "max_uncertainty": [3.0, 2.0, 1.0], "config": {"threshold": 0.01}}
@@ -175,7 +175,7 @@ def test_stop_rules_replayed_stop_at_the_first_step_under_the_threshold():
 
 
 def test_count_change_rule_stops_once_the_recognised_counts_settle():
-    from smartx.anytime import count_changes, replay_stop_rules
+    from smartx.scoring.anytime import count_changes, replay_stop_rules
 
     steps = [{"mug": 1}, {"mug": 2}, {"mug": 2, "bowl": 1}, {"mug": 2, "bowl": 1}, {"bowl": 1, "mug": 2}, {"mug": 1, "bowl": 1}]
     assert count_changes(steps, 1) == [float("inf"), 1.0, 1.0, 0.0, 0.0, 1.0]
@@ -187,7 +187,7 @@ def test_count_change_rule_stops_once_the_recognised_counts_settle():
 
 
 def test_errors_by_kind_are_summed_per_strategy_after_each_push(tmp_path):
-    from smartx.report import breakdown_by_push
+    from smartx.evaluation.report import breakdown_by_push
 
     def stepped(scene, strategy, steps):
         r = rec(scene, "hard", strategy, "t=0", 1, 0, 0, len(steps) - 1)

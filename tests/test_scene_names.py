@@ -8,10 +8,10 @@ import io
 import json
 
 import pytest
-from smartx.errors import SmartxError
-from smartx.per_scene import per_scene, scene_labels
-from smartx.report import write_report
-from smartx.scene import ObjectSpec, SceneSpec, scene_schema
+from smartx.core.errors import SmartxError
+from smartx.evaluation.per_scene import per_scene, scene_labels
+from smartx.evaluation.report import write_report
+from smartx.sim.scene import ObjectSpec, SceneSpec, scene_schema
 
 OBJECTS = (ObjectSpec("mug", (0.0, 0.0, 0.041), (0.0, 0.0, 0.0, 1.0)),)
 
@@ -105,9 +105,9 @@ def test_challenging_figure_names_its_scenes(tmp_path, monkeypatch):
 
 @pytest.mark.slow
 def test_evaluate_records_carry_the_scene_name(tmp_path):
-    from smartx.episode import EpisodeConfig
-    from smartx.evaluate import SweepPlan, run_sweep
-    from smartx.results import read_records
+    from smartx.episode.loop import EpisodeConfig
+    from smartx.evaluation.sweep import SweepPlan, run_sweep
+    from smartx.evaluation.results import read_records
 
     scenes = tmp_path / "scenes"
     scenes.mkdir()

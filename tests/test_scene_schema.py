@@ -9,8 +9,8 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from smartx.errors import SmartxError
-from smartx.scene import MAX_OBJECTS, ObjectSpec, SceneSpec, scene_schema
+from smartx.core.errors import SmartxError
+from smartx.sim.scene import MAX_OBJECTS, ObjectSpec, SceneSpec, scene_schema
 
 GOOD = json.loads(
     SceneSpec(

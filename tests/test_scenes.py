@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from smartx.catalogue import resolve_catalogue
-from smartx.scene import BackendConfig, SceneSpec, open_scene
-from smartx.scenes import LEVELS, generate_scene, generate_scenes
+from smartx.catalogue.classes import resolve_catalogue
+from smartx.sim.scene import BackendConfig, SceneSpec, open_scene
+from smartx.sim.generate import LEVELS, generate_scene, generate_scenes
 
 
 @pytest.fixture(scope="module")
@@ -63,9 +63,9 @@ def test_challenging_piles_put_small_objects_under_large_ones(proxy_scene):
 
 
 def test_upright_objects_stand_clear_of_the_pile():
-    from smartx.catalogue import class_by_name
-    from smartx.scene import ObjectState
-    from smartx.scenes import _clear_radius
+    from smartx.catalogue.classes import class_by_name
+    from smartx.sim.scene import ObjectState
+    from smartx.sim.generate import _clear_radius
 
     class Pile:  # two objects at the centre, as the small ones lie before the tall ones come
         def object_states(self):
@@ -88,9 +88,9 @@ def test_resume_keeps_scenes_already_written(proxy_scene, tmp_path):
 
 
 def test_favoured_classes_enter_clutters_more_often_and_default_draws_are_unchanged():
-    from smartx.catalogue import classes
-    from smartx.errors import SmartxError
-    from smartx.scenes import GeneratorSettings, _settings_dict, draw_classes
+    from smartx.catalogue.classes import classes
+    from smartx.core.errors import SmartxError
+    from smartx.sim.generate import GeneratorSettings, _settings_dict, draw_classes
 
     def spoons(favour):
         rng = np.random.default_rng(3)
@@ -109,7 +109,7 @@ def test_favoured_classes_enter_clutters_more_often_and_default_draws_are_unchan
 
 
 def test_a_favoured_dataset_records_it_and_a_plain_one_does_not():
-    from smartx.segmentation.dataset import DatasetConfig
+    from smartx.training.dataset import DatasetConfig
 
     assert "favour" not in DatasetConfig(scenes=1, seed=0).identity()
     assert DatasetConfig(scenes=1, seed=0, favour=(("spoon", 4.0),)).identity()["favour"] == {"spoon": 4.0}

@@ -18,11 +18,11 @@ from pathlib import Path
 import pytest
 import torch
 
-from smartx.errors import SmartxError
-from smartx.safe_io import resolve_inside, safe_extract
-from smartx.scene import ObjectSpec, SceneSpec
-from smartx.segmentation.dataset import ANNOTATIONS, load_coco, write_synthetic_dataset
-from smartx.segmentation.model import ModelConfig, PanopticUNet, make_checkpoint, read_checkpoint, save_checkpoint
+from smartx.core.errors import SmartxError
+from smartx.core.safe_io import resolve_inside, safe_extract
+from smartx.sim.scene import ObjectSpec, SceneSpec
+from smartx.training.dataset import ANNOTATIONS, load_coco, write_synthetic_dataset
+from smartx.perception.segmentation.model import ModelConfig, PanopticUNet, make_checkpoint, read_checkpoint, save_checkpoint
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -81,7 +81,7 @@ def test_reading_a_crafted_checkpoint_runs_nothing(evil):
 
 def test_explore_with_a_crafted_model_exits_2_and_runs_nothing(evil, tmp_path):
     path, marker = evil
-    from smartx.catalogue import resolve_catalogue
+    from smartx.catalogue.classes import resolve_catalogue
 
     object_set = resolve_catalogue(None).object_set  # what the command will use by default
     spec = SceneSpec(objects=(ObjectSpec("mug", (0.0, 0.0, 0.041), (0.0, 0.0, 0.0, 1.0)),), object_set=object_set)
@@ -139,7 +139,7 @@ def test_a_checkpoint_with_foreign_objects_is_a_one_line_error(tmp_path):
 
 
 def test_resume_from_a_shipped_checkpoint_is_a_one_line_error(tiny_dataset, tmp_path):
-    from smartx.segmentation.train import TrainConfig, train
+    from smartx.training.train import TrainConfig, train
 
     run = tmp_path / "run"
     run.mkdir()
@@ -307,7 +307,7 @@ def _fake_ray(calls: list) -> types.ModuleType:
 
 @pytest.mark.parametrize("address", [None, "ray://cluster:10001"])
 def test_ray_starts_its_own_instance_on_the_loopback_only(tmp_path, monkeypatch, address):
-    from smartx.evaluate import _execute_ray
+    from smartx.evaluation.sweep import _execute_ray
 
     calls: list = []
     monkeypatch.setitem(sys.modules, "ray", _fake_ray(calls))
@@ -329,7 +329,7 @@ def test_ray_starts_its_own_instance_on_the_loopback_only(tmp_path, monkeypatch,
 RAY_PROBE = r"""
 import json, os, sys
 from pathlib import Path
-from smartx.evaluate import _execute_ray
+from smartx.evaluation.sweep import _execute_ray
 
 def children():
     parent = {}

@@ -11,11 +11,11 @@ import numpy as np
 import pytest
 import torch
 
-from smartx.catalogue import NUM_CLASSES, class_names
-from smartx.errors import SmartxError
-from smartx.scene import Observation
-from smartx.segmentation.base import SCORE_THRESHOLD, Instances
-from smartx.segmentation.dataset import (
+from smartx.catalogue.classes import NUM_CLASSES, class_names
+from smartx.core.errors import SmartxError
+from smartx.sim.scene import Observation
+from smartx.perception.segmentation.base import SCORE_THRESHOLD, Instances
+from smartx.training.dataset import (
     ANNOTATIONS,
     CocoWriter,
     SegDataset,
@@ -26,8 +26,8 @@ from smartx.segmentation.dataset import (
     synthetic_observation,
     write_synthetic_dataset,
 )
-from smartx.segmentation.evaluate import evaluate_segmenter
-from smartx.segmentation.model import (
+from smartx.training.eval_seg import evaluate_segmenter
+from smartx.perception.segmentation.model import (
     FORMAT_VERSION,
     OFFSET_SCALE,
     ModelConfig,
@@ -39,8 +39,8 @@ from smartx.segmentation.model import (
     read_checkpoint,
     save_checkpoint,
 )
-from smartx.segmentation.oracle import OracleSegmenter
-from smartx.segmentation.train import TrainConfig, train
+from smartx.perception.segmentation.oracle import OracleSegmenter
+from smartx.training.train import TrainConfig, train
 
 # One thread: on a small shared CPU two threads spin at barriers and run ~10x slower.
 torch.set_num_threads(1)
@@ -70,7 +70,7 @@ class GroundTruth:
             probs = np.zeros((len(ids), NUM_CLASSES + 1), np.float32)
             for r, i in enumerate(ids):
                 probs[r, names.index(obs.object_classes[i]) + 1] = 1.0
-            from smartx.segmentation.base import mask_boxes
+            from smartx.perception.segmentation.base import mask_boxes
 
             out.append(Instances(masks, probs, np.ones(len(ids), np.float32), mask_boxes(masks), masks.astype(np.float32)))
         return out
@@ -165,7 +165,7 @@ def test_inside_centres_move_a_spoons_centre_into_its_bowl():
     t = make_targets(ids, classes, crowd, TargetConfig(60, 40, stride=1, centre="inside"))
     ys, xs = np.nonzero(ids == 0)
     assert np.allclose(xs + t["offset"][0][ys, xs] * OFFSET_SCALE, 45) and np.allclose(ys + t["offset"][1][ys, xs] * OFFSET_SCALE, 20)
-    from smartx.segmentation.train import TrainConfig
+    from smartx.training.train import TrainConfig
 
     with pytest.raises(SmartxError, match="--centre must be mass or inside"):
         TrainConfig(centre="middle")
@@ -368,7 +368,7 @@ def test_best_is_chosen_on_the_views_every_epoch_was_scored_on(tiny_data, tmp_pa
 def test_a_run_interrupted_mid_epoch_resumes_where_it_stopped(tiny_data, tmp_path, monkeypatch):
     import torch
 
-    import smartx.segmentation.train as T
+    import smartx.training.train as T
 
     cfg = TrainConfig(epochs=2, batch_size=2, widths=TINY.widths, input_width=64, input_height=48, log_every=1)
     straight = read_checkpoint(train(tiny_data, tmp_path / "a", config=cfg, progress=False))
@@ -398,9 +398,9 @@ def test_a_run_interrupted_mid_epoch_resumes_where_it_stopped(tiny_data, tmp_pat
 def test_trained_checkpoint_finds_objects_in_a_rendered_scene(tmp_path):
     """Render a 3-object clutter in the simulator, overfit a tiny net on its views,
     and check the shipped inference path finds objects in a view."""
-    from smartx.camera import CameraRig, RigConfig
-    from smartx.catalogue import resolve_catalogue
-    from smartx.scene import BackendConfig, ObjectSpec, SceneSpec, open_scene
+    from smartx.sim.camera import CameraRig, RigConfig
+    from smartx.catalogue.classes import resolve_catalogue
+    from smartx.sim.scene import BackendConfig, ObjectSpec, SceneSpec, open_scene
 
     spec = SceneSpec(
         objects=(
@@ -518,7 +518,7 @@ def test_depth_noise_reaches_the_segmenter_seeded_and_leaves_missing_depth_missi
 
 
 def test_height_noise_augmentation_changes_the_height_channel_only():
-    from smartx.segmentation.dataset import AugmentConfig, augment
+    from smartx.training.dataset import AugmentConfig, augment
 
     rgb = np.random.default_rng(0).integers(0, 255, (48, 64, 3), np.uint8)
     ids = np.zeros((48, 64), np.int64)
@@ -556,8 +556,8 @@ def test_empty_dataset(tmp_path):
 
 
 def test_unknown_segmenter_options():
-    from smartx.segmentation.model import create as create_unet
-    from smartx.segmentation.oracle import create as create_oracle
+    from smartx.perception.segmentation.model import create as create_unet
+    from smartx.perception.segmentation.oracle import create as create_oracle
 
     with pytest.raises(SmartxError, match="unknown oracle"):
         create_oracle(seed=1, noise=0)
@@ -570,7 +570,7 @@ def test_unknown_segmenter_options():
 
 @pytest.mark.slow
 def test_make_dataset_is_deterministic_and_resumes(tmp_path):
-    from smartx.segmentation.dataset import make_dataset
+    from smartx.training.dataset import make_dataset
 
     kw = dict(seed=7, levels=("easy",), cameras=2, width=160, height=120, progress=False)
     a = tmp_path / "a"
@@ -594,7 +594,7 @@ def test_missed_objects_tells_each_fate_apart():
     merged into a bigger one, labelled otherwise, or not seen at all."""
     import importlib.util
 
-    spec = importlib.util.spec_from_file_location("missed_objects", Path(__file__).parents[1] / "scripts" / "missed_objects.py")
+    spec = importlib.util.spec_from_file_location("missed_objects", Path(__file__).parents[1] / "research" / "missed_objects.py")
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     truth = np.zeros((20, 40), bool)

@@ -13,10 +13,10 @@ import numpy as np
 import pytest
 import torch
 
-from smartx.errors import SmartxError
-from smartx.segmentation.dataset import SegDataset, TargetConfig, synthetic_observation, write_synthetic_dataset
-from smartx.segmentation.lite import height_channel, imagenet_weights_path
-from smartx.segmentation.model import (
+from smartx.core.errors import SmartxError
+from smartx.training.dataset import SegDataset, TargetConfig, synthetic_observation, write_synthetic_dataset
+from smartx.perception.segmentation.lite import height_channel, imagenet_weights_path
+from smartx.perception.segmentation.model import (
     ModelConfig,
     PanopticUNet,
     UNetSegmenter,
@@ -26,7 +26,7 @@ from smartx.segmentation.model import (
     read_checkpoint,
     save_checkpoint,
 )
-from smartx.segmentation.train import TrainConfig, class_weights, train
+from smartx.training.train import TrainConfig, class_weights, train
 
 torch.set_num_threads(1)
 
@@ -81,7 +81,7 @@ def test_inference_fusion_gives_the_same_outputs(config):
     """Folded BatchNorms, convolutions that pad themselves (the one-sided stride-2 ones
     with a widened kernel) and in-place ReLU6 change the time a forward takes, not what
     it computes."""
-    from smartx.segmentation.lite import fuse_lite
+    from smartx.perception.segmentation.lite import fuse_lite
 
     torch.manual_seed(3)
     model = build_model(config)
@@ -107,7 +107,7 @@ def test_inference_fusion_gives_the_same_outputs(config):
 def test_pointwise_kernels_give_the_same_outputs(dtype, config):
     """Each convolution with its ReLU/ReLU6 inside one oneDNN kernel computes what the
     two ops did: bit for bit in bf16 (what autocast runs), to float rounding in fp32."""
-    from smartx.segmentation.lite import PointwiseConv, fuse_lite, pointwise_kernels
+    from smartx.perception.segmentation.lite import PointwiseConv, fuse_lite, pointwise_kernels
 
     torch.manual_seed(4)
     model = fuse_lite(build_model(config)).to(memory_format=torch.channels_last)
@@ -214,7 +214,7 @@ def test_class_weights_favour_rare_classes_within_the_cap():
 
 
 def test_class_weights_scale_each_pixels_semantic_loss():
-    from smartx.segmentation.train import losses
+    from smartx.training.train import losses
 
     torch.manual_seed(0)
     semantic = torch.tensor([[[0, 1], [2, 255]]])
@@ -318,7 +318,7 @@ def test_the_old_unet_format_still_loads(tmp_path):
 
 @pytest.mark.parametrize("command", ["make-dataset", "train-seg"])
 def test_segmentation_commands_check_their_output_before_writing(command, tmp_path, capsys):
-    from smartx.cli import main
+    from smartx.cli.main import main
 
     (tmp_path / "taken").write_text("a file")
     args = {"make-dataset": ["--scenes", "1"], "train-seg": ["--data", str(tmp_path)]}[command]

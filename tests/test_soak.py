@@ -11,9 +11,9 @@ import time
 
 import pytest
 
-from smartx.evaluate import report_records
-from smartx.results import read_records
-from smartx.scene import ObjectSpec, SceneSpec
+from smartx.evaluation.sweep import report_records
+from smartx.evaluation.results import read_records
+from smartx.sim.scene import ObjectSpec, SceneSpec
 
 pytestmark = pytest.mark.soak
 

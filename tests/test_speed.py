@@ -9,12 +9,12 @@ import math
 
 import pytest
 
-from smartx.bench import push_rows
-from smartx.catalogue import Catalogue
-from smartx.errors import SmartxError
-from smartx.pushing import remove_fallen
-from smartx.scene import BackendConfig, ObjectSpec, Push, SceneSpec, open_scene
-from smartx.scenes import generate_scene
+from smartx.evaluation.bench import push_rows
+from smartx.catalogue.classes import Catalogue
+from smartx.core.errors import SmartxError
+from smartx.sim.pushing import remove_fallen
+from smartx.sim.scene import BackendConfig, ObjectSpec, Push, SceneSpec, open_scene
+from smartx.sim.generate import generate_scene
 
 PROXY = Catalogue("proxy")
 
@@ -94,7 +94,7 @@ def test_evaluate_workers_start_with_one_thread_each():
     import multiprocessing as mp
     from concurrent.futures import ProcessPoolExecutor
 
-    from smartx.evaluate import THREAD_ENV, _one_thread_env, _worker_init
+    from smartx.evaluation.sweep import THREAD_ENV, _one_thread_env, _worker_init
 
     with ProcessPoolExecutor(max_workers=1, mp_context=mp.get_context("spawn"), initializer=_worker_init) as pool, _one_thread_env():
         env, torch_threads, cv2_threads = pool.submit(_threads_seen).result()
@@ -105,7 +105,7 @@ def test_evaluate_workers_start_with_one_thread_each():
 def _threads_seen():
     import os
 
-    from smartx.evaluate import THREAD_ENV
+    from smartx.evaluation.sweep import THREAD_ENV
 
     try:
         import torch
@@ -123,7 +123,7 @@ def _threads_seen():
 
 
 def test_bench_compare_refuses_a_folder_that_is_no_checkout(tmp_path):
-    from smartx.bench_compare import resolve_ref
+    from smartx.evaluation.bench_compare import resolve_ref
 
     with pytest.raises(SmartxError, match="not a smartx checkout"):
         resolve_ref(str(tmp_path), tmp_path)
@@ -142,9 +142,9 @@ def test_bench_compare_bad_ref_is_one_error_line_and_exit_2(tmp_path):
 
 def test_bench_steps_take_the_next_scene_when_smart_cannot_push(monkeypatch):
     """A scene where every push is refused must not end bench in a traceback."""
-    import smartx.bench as bench
-    import smartx.episode as episode
-    import smartx.segmentation.registry as registry
+    import smartx.evaluation.bench as bench
+    import smartx.episode.loop as episode
+    import smartx.perception.segmentation.registry as registry
 
     seeds = []
     monkeypatch.setattr(bench, "generate_scene", lambda scene, level, seed, object_set=None: seeds.append(seed) or seed)
@@ -173,8 +173,8 @@ def test_bench_steps_take_the_next_scene_when_smart_cannot_push(monkeypatch):
 def test_the_fixed_look_row_times_the_same_views_every_time():
     """bench's segmenter row on one look: every call sees the same views, so two
     segmenters compared side by side are timed on the same input."""
-    from smartx.bench import fixed_look_row
-    from smartx.camera import CameraRig, RigConfig
+    from smartx.evaluation.bench import fixed_look_row
+    from smartx.sim.camera import CameraRig, RigConfig
 
     seen = []
 

@@ -7,13 +7,13 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from smartx.camera import TopDownGrid
-from smartx.errors import SmartxError
-from smartx.scene import Observation, Push, Workspace
-from smartx.strategies import Decision, StepContext, StrategyConfig, create_strategy
-from smartx.strategies.baselines import NoPush, RandomPush, SceRandomPush
-from smartx.strategies.smart import SmartExplorer, SmartExplorerMemory, SmartExplorerPaper, SmartExplorerStack, validity
-from smartx.uncertainty import UncertaintyMap
+from smartx.sim.camera import TopDownGrid
+from smartx.core.errors import SmartxError
+from smartx.sim.scene import Observation, Push, Workspace
+from smartx.decision.strategies import Decision, StepContext, StrategyConfig, create_strategy
+from smartx.decision.strategies.baselines import NoPush, RandomPush, SceRandomPush
+from smartx.decision.strategies.smart import SmartExplorer, SmartExplorerMemory, SmartExplorerPaper, SmartExplorerStack, validity
+from smartx.perception.recognition.uncertainty import UncertaintyMap
 
 GRID = TopDownGrid()
 ROWS, COLS = GRID.shape
@@ -245,7 +245,7 @@ class _Counts:
 
 
 def test_counts_settled_stop_rule_stops_where_its_replay_says():
-    from smartx.anytime import count_changes, stop_step
+    from smartx.scoring.anytime import count_changes, stop_step
 
     u, h = designed_scene()
     looks = [{"mug": 3}, {"mug": 2, "bowl": 1}, {"mug": 2, "bowl": 1}, {"mug": 2, "bowl": 2}, {"mug": 2, "bowl": 2}]
@@ -271,7 +271,7 @@ def test_counts_settled_stop_rule_stops_where_its_replay_says():
 
 def test_the_stop_changes_help_states_the_defaults():
     # explore_cli writes StrategyConfig's numbers out (importing it would slow `smartx --help`)
-    from smartx.explore_cli import StopChanges
+    from smartx.cli.explore import StopChanges
 
     text = StopChanges.__metadata__[0].help
     assert f"over the last {StrategyConfig.stop_window} pushes" in text and f"default: {StrategyConfig.stop_changes})" in text

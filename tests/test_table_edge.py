@@ -8,12 +8,12 @@ import math
 import numpy as np
 import pytest
 
-from smartx.camera import TopDownGrid
-from smartx.catalogue import Catalogue
-from smartx.episode import EpisodeConfig, run_episode
-from smartx.pushing import EdgeCheck, EdgeRule, edge_distance, edge_safe_push, predicted_front, push_front, remove_fallen, turned_edge_safe_push
-from smartx.scene import ObjectSpec, Push, SceneSpec, Workspace, open_scene
-from smartx.strategies.base import Decision, StrategyConfig
+from smartx.sim.camera import TopDownGrid
+from smartx.catalogue.classes import Catalogue
+from smartx.episode.loop import EpisodeConfig, run_episode
+from smartx.sim.pushing import EdgeCheck, EdgeRule, edge_distance, edge_safe_push, predicted_front, push_front, remove_fallen, turned_edge_safe_push
+from smartx.sim.scene import ObjectSpec, Push, SceneSpec, Workspace, open_scene
+from smartx.decision.strategies.base import Decision, StrategyConfig
 
 GRID = TopDownGrid()
 WS = Workspace()
@@ -89,8 +89,8 @@ def test_ground_no_view_saw_counts_as_occupied():
 
 
 def test_coverage_fills_the_gaps_between_pixels_not_the_table_beyond_the_views():
-    from smartx.camera import height_and_coverage, height_map
-    from smartx.segmentation.dataset import synthetic_observation
+    from smartx.sim.camera import height_and_coverage, height_map
+    from smartx.training.dataset import synthetic_observation
 
     obs = synthetic_observation(np.random.default_rng(0), objects=3, cameras=1)
     hm, seen = height_and_coverage(obs.views, GRID)
@@ -206,9 +206,9 @@ class EdgePusher:
 
 @pytest.fixture
 def edge_pusher(monkeypatch):
-    import smartx.strategies.base as base
+    import smartx.decision.strategies.registry as registry
 
-    monkeypatch.setattr(base, "create_strategy", lambda name, config: EdgePusher(config))
+    monkeypatch.setattr(registry, "create_strategy", lambda name, config: EdgePusher(config))
 
 
 def _episode():
@@ -216,9 +216,9 @@ def _episode():
 
 
 def test_without_the_edge_rule_a_lost_object_is_counted_and_scored_as_a_miss(edge_pusher, monkeypatch):
-    import smartx.propose
+    import smartx.decision.propose
 
-    monkeypatch.setattr(smartx.propose, "turned_edge_safe_push", lambda push, *a, **k: EdgeCheck(push, ""))
+    monkeypatch.setattr(smartx.decision.propose, "turned_edge_safe_push", lambda push, *a, **k: EdgeCheck(push, ""))
     ep = _episode()
     assert ep["pushes"] == 1 and ep["objects_lost"] == 1
     assert ep["lost_objects"][0]["class"] == "foam_brick" and ep["lost_objects"][0]["step"] == 0

@@ -5,11 +5,11 @@ import math
 import numpy as np
 import pytest
 
-from smartx.camera import TopDownGrid, intrinsics_for, look_at
-from smartx.errors import SmartxError
-from smartx.scene import View
-from smartx.segmentation.base import Instances
-from smartx.uncertainty import (
+from smartx.sim.camera import TopDownGrid, intrinsics_for, look_at
+from smartx.core.errors import SmartxError
+from smartx.sim.scene import View
+from smartx.perception.segmentation.base import Instances
+from smartx.perception.recognition.uncertainty import (
     UncertaintyConfig,
     best_square,
     box_mean,
@@ -211,7 +211,7 @@ def test_box_mean_and_best_square():
 def test_views_that_disagree_fuse_into_one_object_and_stay_uncertain():
     # Two views see the same slab; one calls it class 3, the other class 5. Fusion v2
     # counts one object with a split vote; U_obj still marks its cells with 2 classes.
-    from smartx.recognition import RecognitionConfig, recognise
+    from smartx.perception.recognition.fusion import RecognitionConfig, recognise
 
     a, b = overhead_view(name="a"), overhead_view(name="b")
     three = instances(120, 160, [{"box": (40, 30, 100, 90), "probs": onehot(3, 0.8), "score": 0.9}])
@@ -226,7 +226,7 @@ def test_views_that_disagree_fuse_into_one_object_and_stay_uncertain():
 
 
 def test_an_object_one_weak_view_saw_adds_a_hypothesis():
-    from smartx.recognition import RecognitionConfig, recognise
+    from smartx.perception.recognition.fusion import RecognitionConfig, recognise
 
     a, b = overhead_view(name="a"), overhead_view(name="b")
     weak = instances(120, 160, [{"box": (40, 30, 100, 90), "probs": onehot(3, 0.8), "score": 0.38}])

@@ -58,7 +58,7 @@ def test_wheel_carries_assets_model_and_licences(wheel):
     manifest = json.loads((REPO / "assets/ycb_subset/manifest.json").read_text())
     missing = [f for f in manifest["files"] if f"smartx_assets/ycb_subset/{f}" not in names]
     assert not missing, f"wheel lacks {len(missing)} subset files, e.g. {missing[:3]}"
-    for needed in ("smartx_assets/ycb_subset/manifest.json", "smartx_assets/ycb_subset/classes.csv", "smartx_assets/models/segmenter.pt", "smartx/scene.schema.json", "smartx/py.typed"):
+    for needed in ("smartx_assets/ycb_subset/manifest.json", "smartx_assets/ycb_subset/classes.csv", "smartx_assets/models/segmenter.pt", "smartx/sim/scene.schema.json", "smartx/py.typed"):
         assert needed in names
     assert any(n.endswith(".dist-info/licenses/LICENSE") for n in names)
     metadata = next(n for n in names if n.endswith(".dist-info/METADATA"))
@@ -89,7 +89,7 @@ def test_installed_wheel_runs_outside_the_checkout(wheel, tmp_path):
     probe = (
         "import json, smartx, smartx_assets\n"
         "from smartx.catalogue import resolve_catalogue\n"
-        "from smartx.segmentation.registry import open_segmenter\n"
+        "from smartx.perception.segmentation.registry import open_segmenter\n"
         "seg = open_segmenter('auto', resolve_catalogue())\n"
         "print(json.dumps({'smartx': smartx.__file__, 'assets': smartx_assets.__file__, 'segmenter': seg.describe()}, default=str))\n"
     )

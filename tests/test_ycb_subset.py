@@ -8,12 +8,13 @@ import sys
 import numpy as np
 import pytest
 
-from smartx import catalogue as catalogue_module
-from smartx.camera import CameraRig, RigConfig
-from smartx.catalogue import SUBSET, Catalogue, classes, resolve_catalogue
-from smartx.errors import SmartxError
-from smartx.scene import BackendConfig, ObjectSpec, SceneSpec, open_scene
-from smartx.ycb_subset import build_subset, verify_subset
+from smartx.catalogue import classes as catalogue_module
+from smartx.sim.camera import CameraRig, RigConfig
+from smartx.catalogue.classes import SUBSET, Catalogue, classes, resolve_catalogue
+from smartx.core.errors import SmartxError
+from smartx.sim.scene import BackendConfig, ObjectSpec, SceneSpec, open_scene
+from smartx.catalogue.build import build_subset
+from smartx.catalogue.ycb_subset import verify_subset
 
 MAX_BYTES = 15_000_000
 
@@ -126,7 +127,7 @@ def test_a_damaged_file_under_a_ycb_root_is_named(ycb, tmp_path):
 
 
 def test_a_scene_runs_only_on_the_object_set_it_was_made_with():
-    from smartx.catalogue import check_scene_objects
+    from smartx.catalogue.classes import check_scene_objects
 
     check_scene_objects(Catalogue("ycb"), "ycb", "s.json")
     with pytest.raises(SmartxError, match="made with proxy objects.*add --objects proxy"):

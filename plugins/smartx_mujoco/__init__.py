@@ -9,8 +9,8 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
-    from smartx.catalogue import Catalogue
-    from smartx.scene import BackendConfig
+    from smartx.catalogue.classes import Catalogue
+    from smartx.sim.scene import BackendConfig
 
     from .scene import MujocoScene
 

@@ -2,7 +2,7 @@
 body's mass, so a tool driven by a stiff weld or strong servos can press a light object
 deep into the table without lagging behind its target, and when it moves on the object
 shoots away (a pear: 2 cm down, then 0.2-1.2 m off). The push's descent stops once this
-force passes ``PRESS_FORCE`` (``smartx.motion``'s ``Tool.pressing``), where pybullet's
+force passes ``PRESS_FORCE`` (``smartx.sim.motion``'s ``Tool.pressing``), where pybullet's
 force-limited tools rest on the object and lag behind.
 """
 

@@ -13,7 +13,7 @@ import ctypes.util
 import os
 import sys
 
-from smartx.errors import SmartxError
+from smartx.core.errors import SmartxError
 
 RENDERERS = ("egl", "osmesa")
 INSTALL_HINT = {

@@ -55,7 +55,7 @@ def add_gripper(spec: mujoco.MjSpec) -> None:
 
 
 class Gripper:
-    """The floating gripper in a compiled model, a ``smartx.pushing.Robot``."""
+    """The floating gripper in a compiled model, a ``smartx.sim.pushing.Robot``."""
 
     def __init__(self, model: mujoco.MjModel, data: mujoco.MjData, geom_to_object: np.ndarray) -> None:
         self.model, self.data = model, data

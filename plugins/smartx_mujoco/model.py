@@ -15,8 +15,8 @@ import mujoco
 import numpy as np
 from scipy.spatial import ConvexHull, QhullError
 
-from smartx.errors import SmartxError
-from smartx.scene import Workspace
+from smartx.core.errors import SmartxError
+from smartx.sim.scene import Workspace
 
 TABLE_THICKNESS = 0.05  # the table is the workspace's footprint, top at z = 0
 TABLE_RGBA = (0.78, 0.74, 0.68, 1.0)

@@ -14,7 +14,7 @@ from typing import Iterator
 import mujoco
 import numpy as np
 
-from smartx.scene import Intrinsics, Lighting, View
+from smartx.sim.scene import Intrinsics, Lighting, View
 
 DEFAULT_LIGHTING = Lighting()
 

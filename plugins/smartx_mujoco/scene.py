@@ -20,14 +20,14 @@ import math
 import mujoco
 import numpy as np
 
-from smartx.errors import SmartxError
-from smartx.pushing import Robot, approach_height, approach_points, check_push, check_robot
-from smartx.scene import BackendConfig, Lighting, Observation, ObjectState, Push, PushResult, SceneSpec, Workspace
+from smartx.core.errors import SmartxError
+from smartx.sim.pushing import Robot, approach_height, approach_points, check_push, check_robot
+from smartx.sim.scene import BackendConfig, Lighting, Observation, ObjectState, Push, PushResult, SceneSpec, Workspace
 
 from . import gl
 from . import model as M
 from .gripper import Gripper, add_gripper
-from smartx.motion import run_push
+from smartx.sim.motion import run_push
 from .render import FrameRenderer
 
 MAX_PHYSICS_DT = 0.0025  # s

@@ -16,9 +16,9 @@ import warnings
 import mujoco
 import numpy as np
 
-from smartx.errors import SmartxError
-from smartx.motion import LIFT
-from smartx.scene import Push, Workspace
+from smartx.core.errors import SmartxError
+from smartx.sim.motion import LIFT
+from smartx.sim.scene import Push, Workspace
 
 from . import contact
 
@@ -54,7 +54,7 @@ def _assets():
 
 
 class UR5:
-    """Builds the robot into a scene spec; bound to a compiled model it is a ``smartx.pushing.Robot``."""
+    """Builds the robot into a scene spec; bound to a compiled model it is a ``smartx.sim.pushing.Robot``."""
 
     def __init__(self) -> None:
         self._assets = _assets()

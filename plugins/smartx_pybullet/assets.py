@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from smartx.catalogue import Catalogue, ObjectGeometry, cache_dir
+from smartx.catalogue.classes import Catalogue, ObjectGeometry, cache_dir
 
 from .client import pybullet
 
@@ -74,7 +74,7 @@ class ShapeLibrary:
             rgba = (1.0, 1.0, 1.0, 1.0) if g.texture else g.rgba  # a texture is not tinted
             vis = p.createVisualShape(p.GEOM_MESH, fileName=str(g.visual_mesh), rgbaColor=rgba, physicsClientId=cid)
         if col < 0 or vis < 0:
-            from smartx.errors import SmartxError
+            from smartx.core.errors import SmartxError
 
             raise SmartxError(f"pybullet could not build the shapes of {g.cls.name!r} (meshes in {g.visual_mesh})")
         return ClassShapes(g.cls.mass, col, vis)

@@ -51,7 +51,7 @@ def connect() -> int:
     with quiet():
         cid = p.connect(p.DIRECT)
     if cid < 0:
-        from smartx.errors import SmartxError
+        from smartx.core.errors import SmartxError
 
         raise SmartxError("pybullet could not open a physics client (p.DIRECT)")
     return cid

@@ -18,8 +18,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from smartx.errors import SmartxError
-from smartx.scene import Intrinsics, Lighting, View
+from smartx.core.errors import SmartxError
+from smartx.sim.scene import Intrinsics, Lighting, View
 
 from .client import pybullet, quiet
 

@@ -1,6 +1,6 @@
 """The pushing robots: a floating closed gripper (default) and a UR5 with a Robotiq 2F-85.
 
-Both implement ``smartx.pushing.Robot``, run ``smartx.motion.run_push`` (the motion
+Both implement ``smartx.sim.pushing.Robot``, run ``smartx.sim.motion.run_push`` (the motion
 every backend shares) and are parked out of every camera's view between pushes. The
 scene sets ``table`` (the table's body) before ``mount``.
 
@@ -17,9 +17,9 @@ from typing import Callable
 
 import numpy as np
 
-from smartx.errors import SmartxError
-from smartx.motion import LIFT, run_push
-from smartx.scene import BackendConfig, Push, Workspace
+from smartx.core.errors import SmartxError
+from smartx.sim.motion import LIFT, run_push
+from smartx.sim.scene import BackendConfig, Push, Workspace
 
 from .client import pybullet, quiet
 

@@ -13,9 +13,9 @@ from typing import Any
 
 import numpy as np
 
-from smartx.catalogue import Catalogue, class_by_name
-from smartx.pushing import approach_height, approach_points, check_push, check_robot
-from smartx.scene import BackendConfig, Lighting, Observation, ObjectState, Push, PushResult, SceneSpec, Workspace
+from smartx.catalogue.classes import Catalogue, class_by_name
+from smartx.sim.pushing import approach_height, approach_points, check_push, check_robot
+from smartx.sim.scene import BackendConfig, Lighting, Observation, ObjectState, Push, PushResult, SceneSpec, Workspace
 
 from .assets import ShapeLibrary, object_dynamics, table_mesh
 from .client import connect, pybullet, quiet

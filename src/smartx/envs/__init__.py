@@ -2,7 +2,8 @@
 
 Importing this package registers ``smartx/PushExplore-v0``; ``gymnasium.make`` can also
 import it itself: ``gymnasium.make("smartx.envs:smartx/PushExplore-v0", ...)``. The
-adapters (``smartx.envs.adapters``) and the action encoding need no gymnasium.
+adapters (``smartx.envs.adapters``, ``smartx.decision.policy``) and the action encoding
+(``smartx.decision.actions``) need no gymnasium.
 """
 
 from __future__ import annotations

@@ -22,12 +22,12 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from ..episode import EpisodeConfig
-from ..errors import SmartxError
-from ..propose import MAX_PUSH_RETRIES, disc
-from ..scene import SceneSpec
-from .actions import SIZE, push_of
-from .observations import H_MAX, H_MIN, U_MAX, observation_of
+from smartx.episode.loop import EpisodeConfig
+from smartx.core.errors import SmartxError
+from smartx.decision.propose import MAX_PUSH_RETRIES, disc
+from smartx.sim.scene import SceneSpec
+from smartx.decision.actions import SIZE, push_of
+from smartx.decision.observations import H_MAX, H_MIN, U_MAX, observation_of
 
 LEVELS = ("easy", "normal", "hard", "challenging")
 REWARDS = ("f1", "uncertainty")
@@ -48,9 +48,9 @@ class PushExploreEnv(gym.Env):
         maps: bool = True,
         render_mode: str | None = None,
     ) -> None:
-        from ..camera import CameraRig, TopDownGrid
-        from ..catalogue import resolve_catalogue
-        from ..segmentation.registry import open_segmenter
+        from smartx.sim.camera import CameraRig, TopDownGrid
+        from smartx.catalogue.classes import resolve_catalogue
+        from smartx.perception.segmentation.registry import open_segmenter
 
         if reward not in REWARDS:
             raise SmartxError(f"unknown reward {reward!r}; use one of {', '.join(REWARDS)}")
@@ -89,7 +89,7 @@ class PushExploreEnv(gym.Env):
     # ---- gymnasium API ---------------------------------------------------------------
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
-        from ..explorer import Explorer
+        from smartx.episode.explorer import Explorer
 
         super().reset(seed=seed)
         spec = self._scene(options or {})
@@ -159,8 +159,8 @@ class PushExploreEnv(gym.Env):
         level = options.get("level", self.level)
         if level not in LEVELS:
             raise SmartxError(f"unknown level {level!r}; use one of {', '.join(LEVELS)}")
-        from ..scene import open_scene
-        from ..scenes import generate_scene
+        from smartx.sim.scene import open_scene
+        from smartx.sim.generate import generate_scene
 
         if self._generator_scene is None:
             self._generator_scene = open_scene(self.config.backend, self.config.backend_config, self.catalogue)
@@ -170,7 +170,7 @@ class PushExploreEnv(gym.Env):
         return observation_of(look.observation.views, look.uncertainty.total, look.height_map, self.maps, self._far)
 
     def _score(self, look) -> float:
-        from ..metrics import score_counts
+        from smartx.scoring.metrics import score_counts
 
         return float(score_counts(look.counts, self.explorer.ground_truth).f1)  # SCORING ONLY: reward and info
 

@@ -1,0 +1,1 @@
+"""Layer 8: many episodes: resumable sweeps, results files, reports, benchmarks."""

@@ -1,0 +1,490 @@
+"""``smartx evaluate``: every (scene, strategy, setting) episode, resumable, in parallel.
+
+Records go to ``results.jsonl``, one JSON line per finished episode, appended as each
+episode finishes: a crash or Ctrl-C loses only the episodes in flight, and a rerun
+skips what is recorded. Baselines that push a fixed number of times get, by default,
+the mean number of pushes ``smart`` used at the same threshold (equal effort).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import hashlib
+import json
+import os
+import traceback
+from dataclasses import asdict, dataclass, replace
+from pathlib import Path
+from typing import Any, Callable, Iterable
+
+from smartx.core.version import __version__
+from smartx.episode.loop import EpisodeConfig, episode_seed
+from smartx.core.errors import SmartxError
+from smartx.core.host import host
+from smartx.evaluation.results import SweepLock, append_record, heal_tail, of_config, read_records
+
+BUDGETED = ("random", "sce-random")
+
+
+@dataclass(frozen=True)
+class Job:
+    scene_path: str
+    scene_sha: str
+    level: str
+    strategy: str
+    setting: str
+    config: EpisodeConfig
+    ycb_root: str | None
+    objects: str = "ycb"  # ycb | proxy (resolve_catalogue)
+    config_hash: str = ""  # everything else that changes the episode (config_hash)
+    fingerprint: str = ""  # the sweep config it belongs to (config_fingerprint)
+
+    @property
+    def key(self) -> str:
+        # the config hash too: a record made under another seed, step cap or model never
+        # stands in for this episode
+        return f"{self.scene_sha}|{self.strategy}|{self.setting}|{self.config_hash}"
+
+
+@dataclass(frozen=True)
+class SweepPlan:
+    strategies: tuple[str, ...]
+    thresholds: tuple[float, ...] = (0.6,)
+    cameras: tuple[int, ...] = (5,)
+    budgets: tuple[int, ...] | None = None  # None: match smart's mean pushes per setting
+    fusions: tuple[str, ...] = ("v2",)  # recognition rules run side by side (a setting each)
+
+
+def find_scenes(folder: Path) -> list[Path]:
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise SmartxError(f"--scenes {folder} is not a folder")
+    paths = sorted(p for p in folder.rglob("*.json") if not p.name.startswith("."))
+    if not paths:
+        raise SmartxError(f"--scenes {folder} holds no scene files (*.json)")
+    return paths
+
+
+def setting_label(threshold: float | None, cameras: int, budget: int | None = None, fusion: str = "v2") -> str:
+    parts = []
+    if threshold is not None:
+        parts.append(f"t={threshold:g}")
+    if budget is not None:
+        parts.append(f"budget={budget}")
+    if cameras != 5:
+        parts.append(f"cameras={cameras}")
+    if fusion != "v2":  # the default fusion leaves labels as they were
+        parts.append(f"fusion={fusion}")
+    return ",".join(parts) or "-"
+
+
+def config_fingerprint(config: EpisodeConfig, object_set: str, model_sha: str | None) -> str:
+    """What must agree for records to share a table: all but strategy and its setting
+    (the base seed too: two seeds' episodes of one scene are not one sample), and the
+    kind of machine (``host``: a sweep resumed on another kind would mix its numbers)."""
+    d = config.to_dict()
+    for k in ("strategy", "threshold", "budget", "pictures", "model", "fusion"):
+        d.pop(k)
+    d["rig"].pop("cameras")
+    d.update(object_set=object_set, model_sha=model_sha, smartx_version=__version__, host=host())
+    return _digest(d)
+
+
+def config_hash(config: EpisodeConfig, object_set: str, model_sha: str | None) -> str:
+    """Everything that changes one episode: its whole config (seed included), the object
+    set, the model's bytes (not its path) and the smartx version."""
+    d = config.to_dict()
+    for k in ("pictures", "model"):
+        d.pop(k)
+    d.update(object_set=object_set, model_sha=model_sha, smartx_version=__version__)
+    return _digest(d)
+
+
+def _digest(d: dict) -> str:
+    return hashlib.sha256(json.dumps(d, sort_keys=True, default=str).encode()).hexdigest()[:16]
+
+
+def file_sha(path: str | Path | None) -> str | None:
+    if path is None or not Path(path).exists():
+        return None
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:16]
+
+
+_SEGMENTERS: dict[tuple, Any] = {}
+
+
+def run_job(job: Job) -> dict[str, Any]:
+    """One episode as a results record; failures are records too, never exceptions."""
+    from smartx.catalogue.classes import resolve_catalogue
+    from smartx.episode.loop import run_episode
+    from smartx.sim.scene import SceneSpec
+    from smartx.perception.segmentation.registry import checkpoint_for, open_segmenter
+
+    base = {
+        "key": job.key,
+        "fingerprint": job.fingerprint,
+        "config_hash": job.config_hash,
+        "scene": job.scene_path,
+        "scene_sha256": job.scene_sha,
+        "level": job.level,
+        "strategy": job.strategy,
+        "setting": job.setting,
+    }
+    try:
+        spec = SceneSpec.load(job.scene_path)
+        cat = resolve_catalogue(job.ycb_root, job.objects)
+        # the oracle (also when auto picks it) is seeded per episode: shared, its noise would
+        # depend on which episodes a worker ran before
+        oracle = checkpoint_for(job.config.segmenter, cat, job.config.model) is None
+        cache_key = (job.config.segmenter, job.config.model, cat.object_set, job.config.segmenter_seed if oracle else None)
+        if cache_key not in _SEGMENTERS:  # loading a model per episode would dominate short episodes
+            _SEGMENTERS[cache_key] = open_segmenter(job.config.segmenter, cat, model=job.config.model, seed=job.config.segmenter_seed)
+        episode = run_episode(spec, job.config, out=None, catalogue=cat, segmenter=_SEGMENTERS[cache_key])
+    except SmartxError as e:
+        return {**base, "status": "failed", "error": str(e), "traceback": traceback.format_exc()}
+    except Exception as e:  # a crash in one episode must not end the sweep
+        return {**base, "status": "failed", "error": f"{type(e).__name__}: {e}", "traceback": traceback.format_exc()}
+    s = episode["score"]
+    return {
+        **base,
+        "status": "ok",
+        "scene_name": spec.name,  # the SceneSpec's label for reports (None: the file's name is used)
+        "tp": s["tp"],
+        "fp": s["fp"],
+        "fn": s["fn"],
+        "motions": episode["pushes"],
+        "final_counts": episode["final_counts"],
+        "ground_truth": episode["ground_truth"],
+        "objects_lost": episode["objects_lost"],  # pushed off the table: misses in fn
+        "max_uncertainty": [st["max_uncertainty"] for st in episode["steps"]],
+        # what each step counted and what was there: any prefix of the episode can be scored
+        "step_counts": [st["counts"] for st in episode["steps"]],  # the answer after each look (looks combined)
+        "step_look_counts": [st["look_counts"] for st in episode["steps"]],  # each look alone: the counts stop rule's
+        "step_truth": [st["ground_truth"] for st in episode["steps"]],
+        # scoring only: the kinds of error (breakdown.KINDS) at the end and at every step
+        "breakdown": episode["breakdown"],
+        "step_breakdown": [st["breakdown"] for st in episode["steps"]],
+        "step_uncertainty": {k: [st[k] for st in episode["steps"]] for k in ("uncertainty_total", "uncertainty_mean_occupied")},
+        "seconds": episode["seconds"],
+        "seed": job.config.seed,
+        "config": episode["config"],
+        "backend": episode["backend"],
+        "renderer": episode["renderer"],
+        "object_set": episode["object_set"],
+        "segmenter": episode["segmenter"],
+        "model_sha256": file_sha(episode["segmenter"].get("checkpoint")),
+        "smartx_version": __version__,
+        "host": host(),
+    }
+
+
+# ---- running --------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class SceneRef:
+    path: str
+    sha: str
+    level: str
+
+
+@dataclass(frozen=True)
+class Stamp:
+    """What a sweep adds to each job's config for its key: the resolved object set and model."""
+
+    object_set: str
+    model_sha: str | None
+    fingerprint: str
+
+
+def load_scenes(paths: list[Path], catalogue=None) -> list[SceneRef]:
+    """Every scene file validated (and, given a catalogue, made with its object set) before
+    anything runs; all bad files named in one error."""
+    from smartx.catalogue.classes import check_scene_objects
+    from smartx.sim.scene import SceneSpec
+
+    refs, bad = [], []
+    for path in paths:
+        try:
+            spec = SceneSpec.load(path)
+            if catalogue is not None:
+                check_scene_objects(catalogue, spec.object_set, str(path))
+        except SmartxError as e:
+            bad.append(str(e))
+            continue
+        refs.append(SceneRef(str(path), spec.sha256(), spec.level))
+    if bad:
+        raise SmartxError(f"{len(bad)} of {len(paths)} scene files are invalid; nothing was run:\n  " + "\n  ".join(bad))
+    return refs
+
+
+def make_jobs(
+    scenes: list[SceneRef],
+    strategies: Iterable[str],
+    settings: list[tuple[float | None, int, int | None]],
+    base: EpisodeConfig,
+    ycb_root: str | None,
+    objects: str = "ycb",
+    stamp: Stamp = Stamp("", None, ""),
+    fusions: Iterable[str] | None = None,
+) -> list[Job]:
+    jobs = []
+    for ref in scenes:
+        for strategy in strategies:
+            for (threshold, cams, budget), fusion in ((s, f) for s in settings for f in (fusions or (base.fusion,))):
+                fixed = strategy in BUDGETED and threshold is None
+                label = setting_label(None if strategy == "none" else threshold, cams, budget if fixed else None, fusion)
+                cfg = replace(
+                    base,
+                    strategy=strategy,
+                    # no push or a fixed budget: the threshold changes nothing, so one config
+                    threshold=0.0 if strategy == "none" or fixed else threshold if threshold is not None else base.threshold,
+                    budget=budget if strategy in BUDGETED else None,
+                    rig=replace(base.rig, cameras=cams),
+                    pictures=False,
+                    seed=episode_seed(ref.sha, strategy, label, base.seed),
+                    fusion=fusion,
+                    noise_seed=base.segmenter_seed,  # the oracle's noise: the same for every strategy (fair pairs)
+                )
+                digest = config_hash(cfg, stamp.object_set, stamp.model_sha)
+                jobs.append(Job(ref.path, ref.sha, ref.level, strategy, label, cfg, ycb_root, objects, digest, stamp.fingerprint))
+    unique = {j.key: j for j in jobs}  # `none` ignores the threshold: one episode per scene and camera count
+    return list(unique.values())
+
+
+def execute(jobs: list[Job], results: Path, workers: int, executor: str, ray_address: str | None, on_done: Callable[[dict], None]) -> None:
+    if not jobs:
+        return
+    if executor == "ray":
+        return _execute_ray(jobs, results, ray_address, on_done)
+    if workers <= 1:
+        for job in jobs:
+            rec = run_job(job)
+            append_record(results, rec)
+            on_done(rec)
+        return
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    # spawn, not fork: simulators and torch keep threads and GL state that fork copies badly
+    with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"), initializer=_worker_init) as pool, _one_thread_env():
+        futures = [pool.submit(run_job, job) for job in jobs]  # the workers start here, inside the pinned environment
+        try:
+            for fut in as_completed(futures):
+                rec = fut.result()
+                append_record(results, rec)
+                on_done(rec)
+        except BaseException:  # Ctrl-C, SIGTERM, a callback's error: stop the workers too
+            procs = list((getattr(pool, "_processes", None) or {}).values())  # shutdown sets it to None
+            pool.shutdown(wait=False, cancel_futures=True)
+            for proc in procs:
+                proc.terminate()
+            raise
+
+
+# One thread per worker for every pool a worker's libraries start (OpenBLAS under numpy,
+# OpenMP under torch and OpenCV, MKL): N workers on N cores, not N x cores threads
+# thrashing. Read once when each library loads, which in a spawned worker happens while
+# it unpickles its first job, before any initializer: so they are set for the children.
+THREAD_ENV = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMEXPR_NUM_THREADS")
+
+
+@contextlib.contextmanager
+def _one_thread_env():
+    saved = {k: os.environ.get(k) for k in THREAD_ENV}
+    os.environ.update({k: "1" for k in THREAD_ENV})
+    try:
+        yield
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+
+
+def _worker_init() -> None:
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C reaches the whole group: the parent stops the workers
+    for k in THREAD_ENV:
+        os.environ[k] = "1"  # for anything loaded later (a worker started outside execute)
+    try:
+        import torch
+
+        torch.set_num_threads(1)  # one core per worker: N workers share N cores without thrashing
+        try:
+            torch.set_num_interop_threads(1)
+        except RuntimeError:  # already set, or parallel work already ran
+            pass
+    except ImportError:
+        pass
+    try:
+        import cv2
+
+        cv2.setNumThreads(1)  # OpenCV's own pool (resizing, morphology in the segmenter)
+    except ImportError:
+        pass
+
+
+def _execute_ray(jobs: list[Job], results: Path, address: str | None, on_done) -> None:
+    if not address:
+        # On Linux Ray swaps 127.0.0.1 for the machine's network address (and listens there)
+        # unless told it runs one machine only; it reads this once, at import (#18).
+        os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")
+    try:
+        import ray
+    except ImportError:
+        raise SmartxError("--executor ray needs Ray: pip install 'smartx[ray]'") from None
+    if not ray.is_initialized():
+        # No --ray-address: a fresh instance of our own ("local", not whatever cluster is
+        # found), listening on the loopback only; Ray's dashboard stays off either way (#18).
+        where = {"address": address} if address else {"address": "local", "_node_ip_address": "127.0.0.1", "dashboard_host": "127.0.0.1"}
+        ray.init(**where, include_dashboard=False, log_to_driver=False, configure_logging=False)
+    remote = ray.remote(run_job)
+    pending = [remote.remote(job) for job in jobs]
+    while pending:
+        done, pending = ray.wait(pending, num_returns=1)
+        rec = ray.get(done[0])
+        append_record(results, rec)
+        on_done(rec)
+
+
+def smart_budgets(records: list[dict], setting: str) -> int | None:
+    """The mean number of pushes smart used at this setting, rounded (at least 1)."""
+    pushes = [r["motions"] for r in records if r["strategy"] == "smart" and r["setting"] == setting and r["status"] == "ok"]
+    if not pushes:
+        return None
+    return max(1, round(sum(pushes) / len(pushes)))
+
+
+def check_config(base: EpisodeConfig, catalogue) -> None:
+    """Open the backend and the segmenter once: a wrong --backend, --renderer, --robot-root
+    or --model is one error before the sweep, not a failed record per episode."""
+    from smartx.sim.scene import open_scene
+    from smartx.perception.segmentation.registry import checkpoint_for, open_segmenter
+
+    for what, opener in (
+        (f"--backend {base.backend}", lambda: open_scene(base.backend, base.backend_config, catalogue).close()),
+        (f"--segmenter {base.segmenter}", lambda: open_segmenter(base.segmenter, catalogue, model=base.model, seed=base.seed)),
+    ):
+        try:
+            made = opener()
+        except SmartxError:
+            raise
+        except Exception as e:
+            raise SmartxError(f"{what} does not start: {type(e).__name__}: {(str(e).splitlines() or [''])[0]}") from None
+        if made is not None and checkpoint_for(base.segmenter, catalogue, base.model) is not None:
+            _SEGMENTERS[(base.segmenter, base.model, catalogue.object_set, None)] = made  # run_job's key: loaded once
+
+
+def run_sweep(
+    scenes_dir: Path,
+    out: Path,
+    plan: SweepPlan,
+    base: EpisodeConfig,
+    ycb_root: str | None,
+    workers: int = 1,
+    executor: str = "local",
+    ray_address: str | None = None,
+    allow_mixed: bool = False,
+    on_total: Callable[[int], None] = lambda n: None,
+    on_done: Callable[[dict], None] = lambda r: None,
+    objects: str = "ycb",
+) -> list[dict]:
+    """Run what ``results.jsonl`` lacks for this plan and config; returns this config's
+    records, one per key. Everything is checked before the first write."""
+    from smartx.catalogue.classes import resolve_catalogue
+    from smartx.core.checks import check_cache, check_output_dir
+    from smartx.core.plugins import available
+    from smartx.core.files import write_atomic
+    from smartx.perception.segmentation.registry import checkpoint_for
+
+    if not plan.strategies:
+        raise SmartxError("--strategies names no strategy")
+    unknown = [s for s in plan.strategies if not s.startswith("policy:") and s not in available("strategy")]
+    if unknown:
+        raise SmartxError(f"unknown strategies: {', '.join(unknown)}; available: {', '.join(available('strategy'))}, or policy:MODULE:FUNCTION")
+    from smartx.decision.strategies.registry import check_strategy
+
+    for name in plan.strategies:
+        if name.startswith("policy:"):  # registered names were checked above; a policy must load before anything runs
+            check_strategy(name)
+    check_output_dir(out)
+    check_cache()
+    cat = resolve_catalogue(ycb_root, objects)
+    scenes = load_scenes(find_scenes(scenes_dir), cat)
+    checkpoint = checkpoint_for(base.segmenter, cat, base.model)
+    model = str(checkpoint) if checkpoint else None
+    check_config(base, cat)
+    fingerprint = config_fingerprint(base, cat.object_set, file_sha(model))
+    stamp = Stamp(cat.object_set, file_sha(model), fingerprint)
+    results = out / "results.jsonl"
+    matched = plan.budgets is None and any(s in BUDGETED for s in plan.strategies) and "smart" not in plan.strategies
+    if matched and not any(r["strategy"] == "smart" and r["status"] == "ok" for r in of_config(read_records(results), fingerprint)):
+        raise SmartxError("random baselines match smart's mean pushes, but --strategies has no smart and --out no smart episodes of this config; add smart or give --budgets")
+
+    out.mkdir(parents=True, exist_ok=True)
+    with SweepLock(out):
+        records = read_records(results)
+        others = sum(r.get("fingerprint") != fingerprint for r in records)
+        if others and not allow_mixed:
+            raise SmartxError(
+                f"{results} holds {others} records of another config (another seed, step cap, segmenter, backend, kind of machine... or an older smartx); "
+                "use another --out, or --allow-mixed to add this config's records beside them (a report covers one config)"
+            )
+        if heal_tail(results):  # a writer killed mid-line: the next record must not join its fragment
+            records = read_records(results)
+        meta = {"fingerprint": fingerprint, "config": base.to_dict(), "plan": asdict(plan), "object_set": cat.object_set, "model": model, "smartx_version": __version__, "host": host()}
+        write_atomic(out / "sweep.json", json.dumps(meta, indent=1, default=str) + "\n")
+
+        done = {r["key"] for r in records if r["status"] == "ok"}  # failed ones run again
+        direct = [(t, c, None) for t in plan.thresholds for c in plan.cameras]
+        plain = [s for s in plan.strategies if s not in BUDGETED]
+        budgeted = [s for s in plan.strategies if s in BUDGETED]
+        jobs = make_jobs(scenes, plain, direct, base, ycb_root, objects, stamp, plan.fusions)
+        if plan.budgets is not None:
+            jobs += make_jobs(scenes, budgeted, [(None, c, b) for b in plan.budgets for c in plan.cameras], base, ycb_root, objects, stamp, plan.fusions)
+        later_strategies = budgeted if plan.budgets is None else []
+        on_total(len(jobs) + len(scenes) * len(later_strategies) * len(direct) * len(plan.fusions))
+        todo = [j for j in jobs if j.key not in done]
+        for _ in range(len(jobs) - len(todo)):
+            on_done(None)
+        execute(todo, results, workers, executor, ray_address, on_done)
+        if later_strategies:
+            mine = of_config(read_records(results), fingerprint)
+            later: list[Job] = []
+            for (t, c, _), fusion in ((d, f) for d in direct for f in plan.fusions):
+                label = setting_label(t, c, fusion=fusion)
+                budget = smart_budgets(mine, label)
+                if budget is None:
+                    raise SmartxError(f"random baselines match smart's pushes, but no smart episode at {label} finished; add smart to --strategies or give --budgets")
+                later += make_jobs(scenes, later_strategies, [(t, c, budget)], base, ycb_root, objects, stamp, (fusion,))
+            todo = [j for j in later if j.key not in done]
+            for _ in range(len(later) - len(todo)):
+                on_done(None)
+            execute(todo, results, workers, executor, ray_address, on_done)
+        return of_config(read_records(results), fingerprint)
+
+
+def report_records(out: Path) -> tuple[list[dict], dict]:
+    """The records ``--report-only`` reports: those of the config in ``sweep.json`` (the
+    last run), one per key; without sweep.json, the one config the records hold."""
+    results, meta_path = out / "results.jsonl", out / "sweep.json"
+    records = read_records(results)
+    meta: dict = {}
+    if meta_path.exists():
+        try:
+            meta = json.loads(meta_path.read_text())
+        except (json.JSONDecodeError, UnicodeDecodeError):
+            raise SmartxError(f"{meta_path} is damaged (not JSON); rerun the sweep to rewrite it") from None
+    fingerprint = meta.get("fingerprint")
+    if fingerprint is None:
+        kinds = {r.get("fingerprint") for r in records}
+        if len(kinds) > 1:
+            raise SmartxError(f"{results} holds records of {len(kinds)} configs and {meta_path} is missing: rerun one sweep's command to say which")
+        fingerprint = next(iter(kinds), None)
+    mine = of_config(records, fingerprint) if fingerprint is not None else []
+    if not mine:
+        raise SmartxError(f"{results} holds no records" + (" of the config in sweep.json" if records else ""))
+    return mine, meta

@@ -1,0 +1,1 @@
+"""Layer 3: what the cameras show, never the ground truth: segmentation, then recognition."""

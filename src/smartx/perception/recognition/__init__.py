@@ -1,0 +1,1 @@
+"""Recognition: per-view masks lifted to world points, fused across views; uncertainty; looks combined."""

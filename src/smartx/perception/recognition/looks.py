@@ -1,0 +1,52 @@
+"""An episode's answer from all its looks, not only the last.
+
+Pushing changes how the clutter lies, not what it holds (the edge rule keeps every object
+on the table), so every look is a fresh, noisy count of the same objects: a duplicate or
+a miss in one look is often gone in the next and back in another. Each class's count over
+the looks so far, reduced by its lower median, keeps what most looks agree on; on the 43
+calibration scenes (8 pushes, smart and random) it scored 0.5 F1 points above the last
+look alone, averaged over 1-8 pushes (README, "One answer from every look").
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping, Sequence
+
+COMBINES = ("median", "last")  # median: the lower median of each class's counts over the looks; last: the last look's
+
+
+def combine_counts(looks: Sequence[Mapping[str, int]], rule: str = "median") -> dict[str, int]:
+    """The counts ``rule`` makes of ``looks`` (oldest first): recognition's output only."""
+    if rule not in COMBINES:
+        raise ValueError(f"unknown combine rule {rule!r}; use one of {', '.join(COMBINES)}")
+    if not looks:
+        return {}
+    if rule == "last":
+        return dict(looks[-1])
+    return per_class(looks, lower_median)
+
+
+def lower_median(values: Sequence[int]) -> int:
+    """Of two looks, the smaller count."""
+    return sorted(values)[(len(values) - 1) // 2]
+
+
+def per_class(looks: Sequence[Mapping[str, int]], reduce: Callable[[list[int]], int]) -> dict[str, int]:
+    """Each class's counts over ``looks`` (0 where a look has none) reduced to one; classes
+    that reduce to 0 are left out, as recognition leaves them out of a look's counts."""
+    combined = {}
+    for name in sorted(set().union(*looks)):
+        n = int(reduce([look.get(name, 0) for look in looks]))
+        if n > 0:
+            combined[name] = n
+    return combined
+
+
+def count_changes(step_counts: list[dict[str, int]], window: int) -> list[float]:
+    """Per step, how many objects the recognised counts gained or lost, class by class,
+    over the last ``window`` pushes (the sum of the step-to-step changes); inf before
+    ``window`` pushes were made. Recognition's own output: no ground truth."""
+    diffs = [0.0]
+    for a, b in zip(step_counts, step_counts[1:]):
+        diffs.append(float(sum(abs(a.get(c, 0) - b.get(c, 0)) for c in set(a) | set(b))))
+    return [float("inf") if i < window else sum(diffs[i - window + 1 : i + 1]) for i in range(len(step_counts))]

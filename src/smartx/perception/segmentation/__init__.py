@@ -1,0 +1,1 @@
+"""Per-view instance segmentation: the Segmenter protocol, the shipped networks and the oracle."""

@@ -1,0 +1,263 @@
+"""Recorded RGB-D frames on disk: the folder ``smartx render`` writes and ``smartx recognise`` reads.
+
+A frames folder holds ``frames.json`` and, per view, an RGB image and a depth image::
+
+    {"format": "smartx-frames", "version": 1,
+     "workspace": {"size_x": 1.5, "size_y": 1.0},            # optional: the table area that counts
+     "views": [{"name": "overhead", "rgb": "overhead_rgb.png", "depth": "overhead_depth_mm.png",
+                "intrinsics": {"width": 640, "height": 480, "fx": 342.8, "fy": 342.8, "cx": 319.5, "cy": 239.5},
+                "T_world_cam": [[1, 0, 0, 0], [0, -1, 0, 0], [0, 0, -1, 0.55], [0, 0, 0, 1]]}]}
+
+World frame: metres, z up, the table top is the plane z = 0, the workspace centred on the
+origin. Camera frame: OpenCV's (x right, y down, z forward); ``T_world_cam`` maps camera
+points to world points. Depth is the distance along the optical axis: a 16-bit PNG in
+millimetres (0: no reading) or a ``.npy`` of floats in metres (0, NaN or inf: none).
+The first view is the one the height map is taken from: put the overhead camera first.
+
+Only RGB and depth are read; a frames folder carries no ground truth, so nothing read here
+can reach the oracle.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from smartx.core.errors import SmartxError
+from smartx.sim.scene import Intrinsics, Observation, View, Workspace
+
+FRAMES_FILE = "frames.json"
+FORMAT = "smartx-frames"
+VERSION = 1
+MAX_VIEWS = 16
+MAX_SIDE = 8192  # pixels: larger than any RGB-D camera, small enough to refuse a bomb early
+MAX_JSON_BYTES = 1 << 20
+MAX_IMAGE_BYTES = 256 << 20
+NAME = re.compile(r"[A-Za-z0-9_.-]{1,64}")
+POSE_TOLERANCE = 1e-3  # rotation orthonormality; files round poses to 1e-9
+RENDERER = "frames"  # Observation.renderer of views read from disk
+
+
+@dataclass(frozen=True, eq=False)
+class Frames:
+    """The views of one recorded moment and the table area they look at."""
+
+    views: tuple[View, ...]
+    workspace: Workspace
+    source: Path
+
+    def observation(self) -> Observation:
+        return Observation(self.views, renderer=RENDERER)  # no object_classes: no ground truth
+
+
+# --- writing ---------------------------------------------------------------------------
+
+
+def depth_to_mm(depth: np.ndarray) -> np.ndarray:
+    """Metres (inf/NaN/<=0: no reading) to uint16 millimetres (0: no reading); what does not
+    fit 16 bits (> 65.5 m) is no reading too."""
+    mm = np.where(np.isfinite(depth) & (depth > 0), np.round(depth * 1000.0), 0.0)
+    mm[mm > 65535] = 0
+    return mm.astype(np.uint16)
+
+
+def write_frames(views: tuple[View, ...] | list[View], folder: Path, workspace: Workspace = Workspace()) -> list[str]:
+    """Write every view's RGB and depth and ``frames.json`` into ``folder`` (which the caller
+    makes atomic: ``render`` writes into a temporary folder); returns the names written."""
+    import cv2
+
+    names, entries = [], []
+    for view in views:
+        rgb_name, depth_name = f"{view.name}_rgb.png", f"{view.name}_depth_mm.png"
+        if not cv2.imwrite(str(folder / rgb_name), np.ascontiguousarray(view.rgb[..., ::-1])):
+            raise OSError(f"could not write {folder / rgb_name}")
+        if not cv2.imwrite(str(folder / depth_name), depth_to_mm(view.depth)):
+            raise OSError(f"could not write {folder / depth_name}")
+        i = view.intrinsics
+        entries.append(
+            {
+                "name": view.name,
+                "rgb": rgb_name,
+                "depth": depth_name,
+                "intrinsics": {"width": i.width, "height": i.height, "fx": i.fx, "fy": i.fy, "cx": i.cx, "cy": i.cy},
+                "T_world_cam": [[round(float(v), 9) + 0.0 for v in row] for row in np.asarray(view.T_world_cam)],  # + 0.0: no "-0.0"
+            }
+        )
+        names += [rgb_name, depth_name]
+    doc = {"format": FORMAT, "version": VERSION, "workspace": {"size_x": workspace.size_x, "size_y": workspace.size_y}, "views": entries}
+    text = re.sub(r"\[[^\[\]{}]*\]", lambda m: json.dumps(json.loads(m.group(0))), json.dumps(doc, indent=1))  # a matrix row on one line
+    (folder / FRAMES_FILE).write_text(text + "\n")
+    return [*names, FRAMES_FILE]
+
+
+# --- reading ---------------------------------------------------------------------------
+
+
+def read_frames(folder: str | Path) -> Frames:
+    """Read and check a frames folder. Every problem is one ``SmartxError`` naming the file
+    and the field; names in ``frames.json`` must stay inside ``folder``."""
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise SmartxError(f"frames folder {folder} does not exist" if not folder.exists() else f"{folder} is not a folder")
+    path = folder / FRAMES_FILE
+    if not path.is_file():
+        raise SmartxError(f"{folder} has no {FRAMES_FILE} (see the README, 'Recognising recorded frames')")
+    if path.stat().st_size > MAX_JSON_BYTES:
+        raise SmartxError(f"{path}: {path.stat().st_size} bytes is too large for a frames file (at most {MAX_JSON_BYTES})")
+    try:
+        doc = json.loads(path.read_bytes().decode("utf-8"))
+    except UnicodeDecodeError:
+        raise SmartxError(f"{path}: not UTF-8 text") from None
+    except json.JSONDecodeError as e:
+        raise SmartxError(f"{path}: not valid JSON ({e.msg} at line {e.lineno})") from None
+    except RecursionError:
+        raise SmartxError(f"{path}: JSON nested too deeply") from None
+    if not isinstance(doc, dict):
+        raise SmartxError(f"{path}: expected a JSON object")
+    if doc.get("format") != FORMAT:
+        raise SmartxError(f"{path}: format: expected {FORMAT!r}, got {doc.get('format')!r}")
+    version = doc.get("version")
+    if not _is_int(version) or not 1 <= version <= VERSION:
+        raise SmartxError(f"{path}: version: this smartx reads version {VERSION}, got {version!r}")
+    unknown = sorted(set(doc) - {"format", "version", "workspace", "views"})
+    if unknown:
+        raise SmartxError(f"{path}: unknown field(s) {', '.join(map(repr, unknown))}")
+    workspace = _workspace(doc.get("workspace", {}), path)
+    entries = doc.get("views")
+    if not isinstance(entries, list) or not 1 <= len(entries) <= MAX_VIEWS:
+        raise SmartxError(f"{path}: views: expected a list of 1 to {MAX_VIEWS} views")
+    views, seen = [], set()
+    for k, entry in enumerate(entries):
+        view = _view(folder, path, f"views[{k}]", entry)
+        if view.name in seen:
+            raise SmartxError(f"{path}: views[{k}].name: {view.name!r} appears twice")
+        seen.add(view.name)
+        views.append(view)
+    return Frames(tuple(views), workspace, folder)
+
+
+def _is_int(v) -> bool:
+    return isinstance(v, int) and not isinstance(v, bool)
+
+
+def _number(v, where: str, positive: bool = False) -> float:
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or (positive and v <= 0):
+        raise SmartxError(f"{where}: expected a finite{' positive' if positive else ''} number, got {v!r}")
+    return float(v)
+
+
+def _workspace(data, path: Path) -> Workspace:
+    if not isinstance(data, dict) or set(data) - {"size_x", "size_y"}:
+        raise SmartxError(f"{path}: workspace: expected {{\"size_x\": metres, \"size_y\": metres}}")
+    default = Workspace()
+    return Workspace(*(_number(data.get(k, getattr(default, k)), f"{path}: workspace.{k}", positive=True) for k in ("size_x", "size_y")))
+
+
+def _view(folder: Path, path: Path, where: str, entry) -> View:
+    from smartx.core.safe_io import resolve_inside
+
+    at = f"{path}: {where}"
+    if not isinstance(entry, dict):
+        raise SmartxError(f"{at}: expected an object")
+    missing = [k for k in ("name", "rgb", "depth", "intrinsics", "T_world_cam") if k not in entry]
+    if missing:
+        raise SmartxError(f"{at}: missing {', '.join(missing)}")
+    unknown = sorted(set(entry) - {"name", "rgb", "depth", "intrinsics", "T_world_cam"})
+    if unknown:
+        raise SmartxError(f"{at}: unknown field(s) {', '.join(map(repr, unknown))}")
+    name = entry["name"]
+    if not isinstance(name, str) or not NAME.fullmatch(name):
+        raise SmartxError(f"{at}.name: expected 1-64 letters, digits, '_', '-' or '.', got {name!r}")
+    intr = _intrinsics(entry["intrinsics"], f"{at}.intrinsics")
+    pose = _pose(entry["T_world_cam"], f"{at}.T_world_cam")
+    shape = (intr.height, intr.width)
+    rgb = _read_rgb(resolve_inside(folder, entry["rgb"], f"{at}.rgb"), f"{at}.rgb", shape)
+    depth = _read_depth(resolve_inside(folder, entry["depth"], f"{at}.depth"), f"{at}.depth", shape)
+    # Recorded frames have no instance ids: a constant "unknown" image stands in for View.seg,
+    # and the oracle (the only reader of it) is refused before it could see one.
+    seg = np.broadcast_to(np.int32(-1), shape)
+    return View(name, rgb, depth, seg, intr, pose)
+
+
+def _intrinsics(data, at: str) -> Intrinsics:
+    keys = ("width", "height", "fx", "fy", "cx", "cy")
+    if not isinstance(data, dict) or set(data) != set(keys):
+        raise SmartxError(f"{at}: expected exactly {', '.join(keys)}")
+    for k in ("width", "height"):
+        if not _is_int(data[k]) or not 1 <= data[k] <= MAX_SIDE:
+            raise SmartxError(f"{at}.{k}: expected a whole number of pixels in 1..{MAX_SIDE}, got {data[k]!r}")
+    fx, fy = (_number(data[k], f"{at}.{k}", positive=True) for k in ("fx", "fy"))
+    cx, cy = (_number(data[k], f"{at}.{k}") for k in ("cx", "cy"))
+    return Intrinsics(data["width"], data["height"], fx, fy, cx, cy)
+
+
+def _pose(data, at: str) -> np.ndarray:
+    if not (isinstance(data, list) and len(data) == 4 and all(isinstance(r, list) and len(r) == 4 for r in data)):
+        raise SmartxError(f"{at}: expected a 4x4 matrix (a list of 4 rows of 4 numbers)")
+    T = np.array([[_number(v, f"{at}[{i}][{j}]") for j, v in enumerate(row)] for i, row in enumerate(data)])
+    if np.abs(T[3] - (0, 0, 0, 1)).max() > 1e-9:
+        raise SmartxError(f"{at}: the last row must be [0, 0, 0, 1], got {T[3].tolist()}")
+    R = T[:3, :3]
+    if np.abs(R.T @ R - np.eye(3)).max() > POSE_TOLERANCE or np.linalg.det(R) < 0:
+        raise SmartxError(f"{at}: the upper-left 3x3 is not a rotation (orthonormal, determinant +1)")
+    return T
+
+
+def _read_image(file: Path, at: str, flags: int) -> np.ndarray:
+    import cv2
+
+    if not file.is_file():
+        raise SmartxError(f"{at}: {file} does not exist")
+    size = file.stat().st_size
+    if size > MAX_IMAGE_BYTES:
+        raise SmartxError(f"{at}: {file} is {size} bytes, more than {MAX_IMAGE_BYTES}")
+    data = np.frombuffer(file.read_bytes(), np.uint8)
+    img = cv2.imdecode(data, flags) if data.size else None
+    if img is None:
+        raise SmartxError(f"{at}: {file} is not an image OpenCV can read")
+    return img
+
+
+def _check_shape(img: np.ndarray, shape: tuple[int, int], file: Path, at: str) -> None:
+    if img.shape[:2] != shape:
+        raise SmartxError(f"{at}: {file} is {img.shape[1]}x{img.shape[0]}, the intrinsics say {shape[1]}x{shape[0]}")
+
+
+def _read_rgb(file: Path, at: str, shape: tuple[int, int]) -> np.ndarray:
+    import cv2
+
+    img = _read_image(file, at, cv2.IMREAD_UNCHANGED)
+    if img.dtype != np.uint8 or img.ndim != 3 or img.shape[2] not in (3, 4):
+        raise SmartxError(f"{at}: {file} must be 8-bit colour (RGB or RGBA), got {img.dtype} with {1 if img.ndim == 2 else img.shape[2]} channel(s)")
+    _check_shape(img, shape, file, at)
+    return np.ascontiguousarray(img[..., 2::-1])  # OpenCV's BGR(A) -> RGB
+
+
+def _read_depth(file: Path, at: str, shape: tuple[int, int]) -> np.ndarray:
+    if file.suffix.lower() == ".npy":
+        if not file.is_file():
+            raise SmartxError(f"{at}: {file} does not exist")
+        try:
+            depth = np.load(file, allow_pickle=False)  # data only: a pickled object is refused
+        except (ValueError, OSError, EOFError) as e:
+            raise SmartxError(f"{at}: {file} is not a numpy array file ({str(e).splitlines()[0][:120]})") from None
+        if depth.ndim != 2 or depth.dtype.kind != "f":
+            raise SmartxError(f"{at}: {file} must hold a 2-D array of floats in metres, got {depth.dtype} with shape {depth.shape}")
+        _check_shape(depth, shape, file, at)
+        depth = depth.astype(np.float32)
+        valid = np.isfinite(depth) & (depth > 0)
+    else:
+        import cv2
+
+        img = _read_image(file, at, cv2.IMREAD_UNCHANGED)
+        if img.ndim != 2 or img.dtype != np.uint16:
+            raise SmartxError(f"{at}: {file} must be a single-channel 16-bit PNG in millimetres, got {img.dtype} with {1 if img.ndim == 2 else img.shape[2]} channel(s)")
+        _check_shape(img, shape, file, at)
+        depth = img.astype(np.float32) / 1000.0
+        valid = img > 0
+    return np.where(valid, depth, np.float32(np.inf)).astype(np.float32)  # smartx's "nothing here"

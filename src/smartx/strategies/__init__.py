@@ -1,7 +1,0 @@
-"""Push strategies behind one protocol; found by name through the ``smartx.strategies``
-entry points (none, random, sce-random, smart, smart-paper, and the candidate rules
-smart-stack and smart-memory)."""
-
-from .base import Decision, StepContext, Strategy, StrategyConfig, create_strategy
-
-__all__ = ["Decision", "StepContext", "Strategy", "StrategyConfig", "create_strategy"]

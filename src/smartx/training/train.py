@@ -1,0 +1,483 @@
+"""Training the segmenter: the U-Net from scratch, or the EfficientNet-Lite0 model from
+ImageNet weights (``init="imagenet"``), on RGB or RGB-D.
+
+Seeded end to end; AdamW with a one-cycle schedule (linear warm-up, cosine decay) over
+the epoch count or the ``minutes`` budget, whichever ends first; bf16 autocast and
+channels_last (on CPUs with native bf16 this halves the step time). Every epoch writes
+``checkpoint.pt`` atomically (weights + optimiser, for ``resume``) and, when a
+validation set is given, keeps the best validation AP50 as ``best.pt``, always judged on
+the first ``val_images`` views so epochs compare like with like (the last validation also
+scores them all). Losses and validation scores go to ``log.jsonl`` and ``loss.png``.
+Ctrl-C (or SIGTERM) saves a usable checkpoint before it stops, and ``resume`` goes on at
+the next batch of the interrupted epoch: every batch is trained on once, as in an
+uninterrupted run.
+
+With a ``teacher`` (a trained lite0 checkpoint) the run distils it into a network of
+another stride-2 tail (``head="light"``): the student starts as the teacher everywhere
+below that tail, which stays frozen, and only the tail learns, from the teacher's outputs
+on the same views (``distillation_losses``) plus half the usual losses on the labels.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import platform
+import time
+from dataclasses import asdict, dataclass, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from smartx.core.errors import SmartxError
+
+CHECKPOINT = "checkpoint.pt"
+BEST = "best.pt"
+LOG = "log.jsonl"
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    epochs: int = 30
+    minutes: float | None = None  # wall-clock budget; the schedule stretches to fit it
+    batch_size: int = 8
+    lr: float = 3e-3
+    weight_decay: float = 1e-4
+    warmup: float = 0.04  # fraction of the run
+    seed: int = 0
+    device: str = "cpu"
+    input_width: int = 384
+    input_height: int = 288
+    stem: int = 2
+    widths: tuple[int, ...] = (16, 32, 64, 128, 192)
+    encoder: str = "unet"  # unet | lite0 (model.ARCHITECTURES)
+    depth: bool = False  # RGB-D input (lite0 only)
+    init: str = "random"  # random | imagenet (lite0 only: the packaged ImageNet weights)
+    depth_noise_mm: float = 0.0  # augmentation: max Gaussian noise on the height channel
+    class_balance: float = 0.0  # power of the class weights (class_weights); 0 is off
+    offset_balance: float = 0.0  # power of the per-instance offset weights (TargetConfig.offset_balance); 0 is off
+    crop: tuple[int, int] | None = None  # (width, height): train on random windows of the input-size views
+    centre: str = "mass"  # where an instance's centre is (TargetConfig.centre): mass | inside
+    head: str = "full"  # lite0's stride-2 tail (ModelConfig.head)
+    teacher: str | None = None  # a lite0 checkpoint to distil into this head (module doc)
+    center_weight: float = 1.0
+    offset_weight: float = 1.0
+    val_every: int = 1  # epochs
+    val_images: int | None = 200  # cap per validation pass (the final one uses all)
+    log_every: int = 20  # steps
+
+    def __post_init__(self) -> None:
+        if self.epochs < 1:
+            raise SmartxError(f"--epochs must be at least 1, got {self.epochs}")
+        if self.minutes is not None and self.minutes <= 0:
+            raise SmartxError(f"--minutes must be positive, got {self.minutes}")
+        if self.batch_size < 1:
+            raise SmartxError(f"--batch-size must be at least 1, got {self.batch_size}")
+        if not self.lr > 0:
+            raise SmartxError(f"--lr must be positive, got {self.lr}")
+        if not self.depth_noise_mm >= 0:
+            raise SmartxError(f"--depth-noise-mm must be 0 or more, got {self.depth_noise_mm}")
+        if not 0 <= self.class_balance <= 1:
+            raise SmartxError(f"--class-balance must be in [0, 1], got {self.class_balance}")
+        if not 0 <= self.offset_balance <= 1:
+            raise SmartxError(f"--offset-balance must be in [0, 1], got {self.offset_balance}")
+        from smartx.training.dataset import CENTRES
+
+        if self.centre not in CENTRES:
+            raise SmartxError(f"--centre must be {' or '.join(CENTRES)}, got {self.centre!r}")
+        if self.depth_noise_mm and not self.depth:
+            raise SmartxError("--depth-noise-mm needs --depth (the noise goes on the height channel)")
+        if self.init not in ("random", "imagenet"):
+            raise SmartxError(f"--init must be random or imagenet, got {self.init!r}")
+        if self.init == "imagenet" and self.encoder != "lite0":
+            raise SmartxError("--init imagenet needs --encoder lite0 (ImageNet weights exist for that encoder only)")
+        if self.teacher is not None and self.encoder != "lite0":
+            raise SmartxError("--teacher needs --encoder lite0 (the student is the teacher below its stride-2 tail)")
+        if self.teacher is not None and self.init != "random":
+            raise SmartxError("--teacher gives the student its weights: leave --init at random")
+        if self.crop is not None:
+            cw, ch = self.crop
+            if not (0 < cw <= self.input_width and 0 < ch <= self.input_height):
+                raise SmartxError(f"--crop {cw}x{ch} must fit inside --input-size {self.input_width}x{self.input_height}")
+            try:  # the network's own size rule (divisible by its total stride)
+                replace(self.model_config(), input_width=cw, input_height=ch)
+            except SmartxError as e:
+                raise SmartxError(f"--crop: {e}") from None
+
+    def model_config(self):
+        from smartx.perception.segmentation.model import ModelConfig
+
+        return ModelConfig(self.widths, self.input_width, self.input_height, self.stem, encoder=self.encoder, depth=self.depth, head=self.head)
+
+
+def schedule(progress: float, lr: float, warmup: float) -> float:
+    """One-cycle: linear warm-up to ``lr`` then cosine down to 2% of it."""
+    if progress < warmup:
+        return lr * (0.05 + 0.95 * progress / warmup)
+    t = min(1.0, (progress - warmup) / max(1e-9, 1 - warmup))
+    return lr * (0.02 + 0.98 * 0.5 * (1 + math.cos(math.pi * t)))
+
+
+def class_weights(pixel_counts: np.ndarray, power: float, cap: float = 3.0) -> np.ndarray:
+    """Median-frequency balancing (SegNet) softened by ``power`` and capped at ``cap``x either
+    way: the spoon, spatula and marker cover few pixels and are what the model misses most.
+    Index 0 (background) and classes absent from the data keep weight 1."""
+    weights = np.ones(len(pixel_counts), np.float32)
+    fg = pixel_counts[1:].astype(np.float64)
+    present = fg > 0
+    if power > 0 and present.any():
+        ratio = np.median(fg[present]) / np.where(present, fg, 1.0)
+        weights[1:] = np.where(present, np.clip(ratio**power, 1 / cap, cap), 1.0)
+    return weights
+
+
+def losses(out: dict[str, Any], batch: dict[str, Any], config: TrainConfig, semantic_weights: Any = None) -> dict[str, Any]:
+    """Weighted CE (semantic), focal loss (centre heatmap), L1 (offsets); in fp32 whatever autocast did.
+    ``semantic_weights`` (classes + 1,) scales each pixel's CE by its class (class_weights)."""
+    import torch.nn.functional as F
+
+    from smartx.training.dataset import IGNORE
+
+    ce = F.cross_entropy(out["semantic"].float(), batch["semantic"], ignore_index=IGNORE, reduction="none")
+    w = batch["weight"]
+    if semantic_weights is not None:  # IGNORE pixels already weigh 0; clamp only keeps the index valid
+        w = w * semantic_weights[batch["semantic"].clamp(max=len(semantic_weights) - 1)]
+    sem = (ce * w).sum() / w.sum().clamp(min=1)
+    center = center_focal_loss(out["center"].float(), batch["center"], batch["center_weight"])
+    ow = batch["offset_weight"]
+    offset = ((out["offset"].float() - batch["offset"]).abs() * ow).sum() / (2 * ow.sum()).clamp(min=1)
+    total = sem + config.center_weight * center + config.offset_weight * offset
+    return {"loss": total, "semantic": sem, "center": center, "offset": offset}
+
+
+KD_CENTER_WEIGHT = 5.0  # the heatmap's distillation term is small beside the others'
+KD_LABEL_WEIGHT = 0.5  # the usual losses on the labels, beside the teacher's
+
+
+def distillation_losses(out: dict[str, Any], teacher: dict[str, Any]) -> dict[str, Any]:
+    """How far a student's outputs are from its teacher's: KL of the class distributions,
+    BCE to the teacher's heatmap (its peaks weigh up to 21x), L1 to its offsets where it
+    sees foreground."""
+    import torch
+    import torch.nn.functional as F
+
+    t_logp = F.log_softmax(teacher["semantic"].float(), 1)
+    t_p = t_logp.exp()
+    kl = (t_p * (t_logp - F.log_softmax(out["semantic"].float(), 1))).sum(1).mean()
+    t_c = torch.sigmoid(teacher["center"].float())
+    center = (F.binary_cross_entropy_with_logits(out["center"].float(), t_c, reduction="none") * (1 + 20 * t_c)).mean()
+    fg = 1 - t_p[:, :1]
+    offset = ((out["offset"].float() - teacher["offset"].float()).abs() * fg).sum() / (2 * fg.sum()).clamp(min=1)
+    return {"kd_semantic": kl, "kd_center": center, "kd_offset": offset}
+
+
+def center_focal_loss(logits, target, weight):
+    """CenterNet's penalty-reduced focal loss: learns sparse peaks far faster than MSE."""
+    import torch
+    import torch.nn.functional as F
+
+    p = torch.sigmoid(logits).clamp(1e-4, 1 - 1e-4)
+    pos = (target >= 1.0).float()
+    pos_loss = -F.logsigmoid(logits) * (1 - p) ** 2 * pos
+    neg_loss = -F.logsigmoid(-logits) * p**2 * (1 - target) ** 4 * (1 - pos)
+    return ((pos_loss + neg_loss) * weight).sum() / pos.sum().clamp(min=1)
+
+
+def _collate(samples: list[dict[str, Any]]) -> dict[str, Any]:
+    import torch
+
+    return {k: torch.stack([s[k] for s in samples]) for k in samples[0]}
+
+
+def _batches(dataset, order: np.ndarray, batch_size: int):
+    for s in range(0, len(order) - batch_size + 1, batch_size):  # drop the ragged last batch: BN dislikes tiny ones
+        yield _collate([dataset[int(i)] for i in order[s : s + batch_size]])
+
+
+def _plot(log_path: Path, png: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rows = [json.loads(l) for l in log_path.read_text().splitlines() if l.strip()]
+    steps = [r for r in rows if r.get("kind") == "step"]
+    vals = [r for r in rows if r.get("kind") == "epoch" and r.get("val_ap50") is not None]
+    fig, ax = plt.subplots(figsize=(7, 4))
+    if steps:
+        x = [r["step"] for r in steps]
+        for key in ("loss", "semantic", "offset"):
+            ax.plot(x, [r[key] for r in steps], label=key)
+        ax.plot(x, [r["center"] * r.get("center_weight", 1) for r in steps], label="centre (weighted)")
+        if "kd_semantic" in steps[-1]:  # a distilling run (--teacher): how far from the teacher
+            ax.plot(x, [r.get("kd_semantic", float("nan")) for r in steps], "--", label="semantic KL to the teacher")
+        ax.legend(loc="upper left")  # a run shorter than one log interval has no step rows
+    ax.set_yscale("log")
+    ax.set_xlabel("step")
+    ax.set_ylabel("training loss")
+    if vals:
+        ax2 = ax.twinx()
+        ax2.plot([r["step"] for r in vals], [r["val_ap50"] for r in vals], "ko-", label="val AP50")
+        ax2.set_ylim(0, 1)
+        ax2.set_ylabel("validation mask AP50")
+        ax2.legend(loc="upper right")
+    fig.tight_layout()
+    tmp = png.with_name(f".{png.stem}.tmp.png")
+    fig.savefig(tmp, dpi=100)
+    plt.close(fig)
+    tmp.replace(png)
+
+
+def train(
+    data: str | Path | list[str | Path],
+    out: str | Path,
+    val: str | Path | None = None,
+    config: TrainConfig = TrainConfig(),
+    resume: bool = False,
+    progress: bool = True,
+) -> Path:
+    """Train on the COCO dataset(s) ``data``; returns the checkpoint to ship (best.pt with a
+    validation set, else checkpoint.pt)."""
+    import torch
+
+    from smartx.training.dataset import AugmentConfig, SegDataset, TargetConfig, load_coco
+    from smartx.training.eval_seg import evaluate_segmenter
+    from smartx.perception.segmentation.model import UNetSegmenter, build_model, count_parameters, make_checkpoint, normalise, read_checkpoint, save_checkpoint
+
+    if config.device.startswith("cuda") and not torch.cuda.is_available():
+        raise SmartxError("--device cuda asked for, but torch sees no CUDA device")
+    out = Path(out)
+    ckpt_path, best_path, log_path = out / CHECKPOINT, out / BEST, out / LOG
+    if not resume and ckpt_path.exists():
+        raise SmartxError(f"{ckpt_path} exists; pass --resume to continue it or choose another --out")
+    if resume and not ckpt_path.exists():
+        raise SmartxError(f"--resume: no {ckpt_path} to continue")
+    if val is not None:
+        load_coco(val)  # fail now, not after the first epoch
+    teacher_ckpt = None
+    if config.teacher is not None:  # a bad teacher fails now, not after loading the data
+        try:
+            teacher_ckpt = read_checkpoint(config.teacher)
+        except SmartxError as e:
+            raise SmartxError(f"--teacher: {e}") from None
+        hp = teacher_ckpt.get("hyper_params", {})
+        if (hp.get("encoder", "unet"), bool(hp.get("depth", False))) != (config.encoder, config.depth):
+            raise SmartxError(f"--teacher {config.teacher} is encoder {hp.get('encoder', 'unet')} with depth {hp.get('depth', False)}; the student is {config.encoder} with depth {config.depth}")
+
+    from smartx.core.host import one_blas_thread
+
+    one_blas_thread()  # numpy work between steps would leave BLAS threads spinning beside torch's
+    torch.manual_seed(config.seed)
+    model_config = config.model_config()  # bad encoder/depth combinations fail before loading data
+    weights = None
+    if config.init == "imagenet" and not resume:
+        from smartx.perception.segmentation.lite import imagenet_weights_path
+
+        weights = imagenet_weights_path()
+    target = TargetConfig(config.input_width, config.input_height, stride=config.stem, offset_balance=config.offset_balance, centre=config.centre)
+    train_set = SegDataset(data, target, AugmentConfig(height_noise_mm=config.depth_noise_mm), seed=config.seed, progress=progress, depth=config.depth, crop=config.crop)
+    if len(train_set) < config.batch_size:
+        raise SmartxError(f"{data} has {len(train_set)} images, fewer than one batch of {config.batch_size}")
+    device = torch.device(config.device)
+    model = build_model(model_config)
+    if weights is not None:
+        model.load_imagenet(weights)
+    teacher = None
+    if teacher_ckpt is not None:
+        teacher = _teacher(teacher_ckpt, config.teacher, model).to(device).to(memory_format=torch.channels_last)
+    model = model.to(device)
+    model = model.to(memory_format=torch.channels_last)
+    opt = torch.optim.AdamW([p for p in model.parameters() if p.requires_grad], lr=config.lr, weight_decay=config.weight_decay)
+    use_bf16 = device.type == "cuda" or _native_bf16()
+    semantic_weights = None
+    if config.class_balance:
+        semantic_weights = torch.from_numpy(class_weights(train_set.class_pixel_counts(), config.class_balance)).to(device)
+
+    state = {"epoch": 0, "step": 0, "batch": 0, "elapsed": 0.0, "best_ap50": -1.0}  # batch: done in this epoch
+    if resume:
+        old = read_checkpoint(ckpt_path)  # data only: a crafted checkpoint.pt runs nothing (#18)
+        if not isinstance(old.get("optimizer"), dict) or not isinstance(old.get("train_state"), dict):
+            raise SmartxError(f"--resume: {ckpt_path} has no optimiser state (a shipped best.pt?); resume needs the run's own checkpoint.pt")
+        made = old.get("metadata", {}).get("config", {})
+        if (made.get("encoder", "unet"), made.get("depth", False)) != (config.encoder, config.depth):
+            raise SmartxError(f"--resume: {ckpt_path} is encoder {made.get('encoder', 'unet')} with depth {made.get('depth', False)}; pass the same --encoder and --depth")
+        if (made.get("head", "full"), made.get("teacher") is None) != (config.head, config.teacher is None):
+            raise SmartxError(f"--resume: {ckpt_path} is head {made.get('head', 'full')} with teacher {made.get('teacher')}; pass the same --head and --teacher")
+        try:
+            model.load_state_dict(old["state_dict"])
+            opt.load_state_dict(old["optimizer"])
+        except (KeyError, RuntimeError, ValueError) as e:
+            raise SmartxError(f"--resume: {ckpt_path} does not fit this model and optimiser ({str(e).splitlines()[0]})") from None
+        state.update(old["train_state"])
+        saved = old.get("metadata", {}).get("config", {})
+        if saved.get("seed") != config.seed or saved.get("batch_size") != config.batch_size:
+            raise SmartxError(f"--resume: {ckpt_path} was trained with seed {saved.get('seed')} and batch size {saved.get('batch_size')}; pass the same")
+    steps_per_epoch = len(train_set) // config.batch_size
+    total_steps = config.epochs * steps_per_epoch
+    budget = config.minutes * 60 if config.minutes else None
+    folders = list(data) if isinstance(data, (list, tuple)) else [data]
+    infos = [load_coco(d)[0].get("info", {}) for d in folders]
+    meta_base = {
+        "config": {**asdict(config), "widths": list(config.widths)},
+        "seed": config.seed,
+        "train_data": [str(Path(d)) for d in folders],
+        "train_images": len(train_set),
+        "train_info": infos,
+        "val_data": str(Path(val)) if val is not None else None,
+        "parameters": count_parameters(model),
+        "torch": torch.__version__,
+        "host": platform.machine(),
+        "bf16": use_bf16,
+    }
+    if teacher is not None:  # the student's training time and steps are the teacher's plus its own
+        meta_base["teacher"] = {k: teacher_ckpt.get("metadata", {}).get(k) for k in ("steps", "train_seconds", "train_data")}
+
+    def checkpoint(kind: str) -> dict[str, Any]:
+        meta = {**meta_base, "epochs": state["epoch"], "steps": state["step"], "train_seconds": round(state["elapsed"], 1), "saved": kind}
+        return make_checkpoint(model, meta, {"optimizer": opt.state_dict(), "train_state": dict(state)})
+
+    def log(row: dict[str, Any]) -> None:
+        out.mkdir(parents=True, exist_ok=True)
+        with open(log_path, "a") as f:
+            f.write(json.dumps(row) + "\n")
+
+    def progress_fraction() -> float:
+        p = state["step"] / max(1, total_steps)
+        if budget:
+            p = max(p, state["elapsed"] / budget)
+        return p
+
+    def validate(max_images: int | None) -> dict[str, Any] | None:
+        if val is None:
+            return None
+        seg = UNetSegmenter.from_model(model, checkpoint("validation"), device=config.device)
+        try:
+            return evaluate_segmenter(seg, val, max_images=max_images)
+        finally:
+            model.train()
+
+    if semantic_weights is not None:  # the log says which loss each step ran under
+        log({"kind": "class_weights", "step": state["step"], "power": config.class_balance, "weights": [round(float(v), 3) for v in semantic_weights]})
+    bar = None
+    if progress:
+        from smartx.training.dataset import _progress
+
+        bar = _progress()
+        task = bar.add_task("training", total=1000, completed=int(1000 * min(1.0, progress_fraction())))
+        bar.start()
+    interrupted = False
+    last_plot = tick = time.perf_counter()
+    try:
+        while state["epoch"] < config.epochs and progress_fraction() < 1.0:
+            train_set.set_epoch(state["epoch"])
+            order = np.random.default_rng(np.random.SeedSequence([config.seed, state["epoch"]])).permutation(len(train_set))
+            model.train()
+            if teacher is not None:  # only the tail learns: the rest keeps the teacher's norms
+                model.eval()
+                for m in model.tail_modules():
+                    m.train()
+            sums: dict[str, float] = {}
+            n = 0
+            # An interrupted epoch goes on where it stopped: no batch is seen twice or skipped.
+            done = int(state.get("batch", 0)) * config.batch_size
+            for batch in _batches(train_set, order[done:], config.batch_size):
+                lr = schedule(progress_fraction(), config.lr, config.warmup)
+                for g in opt.param_groups:
+                    g["lr"] = lr
+                batch = {k: v.to(device) for k, v in batch.items()}
+                x = normalise(batch["image"], batch.get("height")).contiguous(memory_format=torch.channels_last)
+                with torch.autocast(device.type, dtype=torch.bfloat16, enabled=use_bf16):
+                    if teacher is None:
+                        outputs = model(x)
+                    else:
+                        with torch.no_grad():
+                            z = model.features(x)  # the teacher's own, frozen
+                            taught = teacher.tail(z)
+                        outputs = model.tail(z)
+                parts = losses(outputs, batch, config, semantic_weights)
+                if teacher is not None:
+                    kd = distillation_losses(outputs, taught)
+                    total = kd["kd_semantic"] + KD_CENTER_WEIGHT * kd["kd_center"] + kd["kd_offset"] + KD_LABEL_WEIGHT * parts["loss"]
+                    parts = {**parts, **kd, "loss": total}
+                opt.zero_grad(set_to_none=True)
+                parts["loss"].backward()
+                torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
+                opt.step()
+                state["step"] += 1
+                state["batch"] = state.get("batch", 0) + 1
+                now = time.perf_counter()  # wall clock: data loading and validation count too
+                state["elapsed"] += now - tick
+                tick = now
+                values = {k: float(v.detach()) for k, v in parts.items()}
+                if not math.isfinite(values["loss"]):
+                    raise SmartxError(f"training diverged at step {state['step']} (loss {values['loss']}); lower --lr")
+                for k, v in values.items():
+                    sums[k] = sums.get(k, 0.0) + v
+                n += 1
+                if state["step"] % config.log_every == 0:
+                    log({"kind": "step", "step": state["step"], "epoch": state["epoch"], "lr": lr, "elapsed": round(state["elapsed"], 1), "center_weight": config.center_weight, **values})
+                if bar:
+                    bar.update(task, completed=int(1000 * min(1.0, progress_fraction())), description=f"training e{state['epoch']} loss {values['loss']:.3f}")
+                if progress_fraction() >= 1.0:
+                    break
+            state["epoch"] += 1
+            state["batch"] = 0
+            row = {"kind": "epoch", "epoch": state["epoch"], "step": state["step"], "elapsed": round(state["elapsed"], 1), **{k: v / max(1, n) for k, v in sums.items()}}
+            last = state["epoch"] >= config.epochs or progress_fraction() >= 1.0
+            if val is not None and (state["epoch"] % config.val_every == 0 or last):
+                t0 = time.perf_counter()
+                res = validate(None if last else config.val_images)
+                row.update({"val_ap50": res["ap50"], "val_ap": res["ap"], "val_count_f1": res["count_f1"], "val_images": res["images"], "val_seconds": round(time.perf_counter() - t0, 1)})
+                chosen_by = res["ap50"]
+                if last and config.val_images is not None and res["images"] > config.val_images:
+                    # best.pt is chosen on the views every earlier epoch was scored on
+                    chosen_by = validate(config.val_images)["ap50"]
+                    row["val_ap50_selection"] = chosen_by
+                if chosen_by > state["best_ap50"]:
+                    state["best_ap50"] = chosen_by
+                    save_checkpoint(_weights_only(checkpoint("best")), best_path)
+            log(row)
+            save_checkpoint(checkpoint("epoch"), ckpt_path)
+            if last or time.perf_counter() - last_plot > 60:  # matplotlib costs ~1 s a plot
+                _plot(log_path, out / "loss.png")
+                last_plot = time.perf_counter()
+    except KeyboardInterrupt:
+        interrupted = True
+        save_checkpoint(checkpoint("interrupted"), ckpt_path)
+        log({"kind": "interrupted", "epoch": state["epoch"], "step": state["step"], "elapsed": round(state["elapsed"], 1)})
+    finally:
+        if bar:
+            bar.stop()
+    if interrupted:
+        raise KeyboardInterrupt(f"training interrupted; checkpoint saved to {ckpt_path} (--resume continues)")
+    return best_path if best_path.exists() else ckpt_path
+
+
+def _teacher(ckpt: dict[str, Any], path: str, student) -> Any:
+    """The teacher's network (eval, frozen); ``student`` gets its weights below the
+    stride-2 tail, frozen too."""
+    from smartx.perception.segmentation.model import model_from_checkpoint
+
+    teacher = model_from_checkpoint(ckpt, f"--teacher {path}")  # train() checked its encoder and depth
+    tail = set(student.tail_modules())
+    prefixes = tuple(f"{name}." for name, m in student.named_modules() if m in tail)
+    below = {k: v for k, v in teacher.state_dict().items() if not k.startswith(prefixes)}
+    missing, unexpected = student.load_state_dict(below, strict=False)
+    wrong = sorted(unexpected) + [k for k in missing if not k.startswith(prefixes)]
+    if wrong:
+        raise SmartxError(f"--teacher {path}: its weights do not fit the student below the tail ({wrong[0]})")
+    for name, p in student.named_parameters():
+        p.requires_grad_(name.startswith(prefixes))
+    return teacher.eval().requires_grad_(False)
+
+
+def _weights_only(ckpt: dict[str, Any]) -> dict[str, Any]:
+    """A shippable checkpoint: without optimiser state it is a third of the size."""
+    return {k: v for k, v in ckpt.items() if k not in ("optimizer", "train_state")}
+
+
+def _native_bf16() -> bool:
+    from smartx.perception.segmentation.model import _cpu_has_bf16
+
+    return _cpu_has_bf16()

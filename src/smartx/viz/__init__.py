@@ -1,0 +1,1 @@
+"""Layer 6: pictures a person looks at: step pictures, per-view previews."""

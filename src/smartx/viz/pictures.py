@@ -1,0 +1,75 @@
+"""Step pictures: overhead RGB | uncertainty heat map | top-down view with the push."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from smartx.sim.camera import TopDownGrid, view_points
+from smartx.viz.render import write_png
+from smartx.sim.scene import Observation
+
+PANEL_H = 500
+
+
+def top_down_rgb(obs: Observation, grid: TopDownGrid) -> np.ndarray:
+    """An orthographic colour image of the table: each cell takes its highest seen point's colour."""
+    rows, cols = grid.shape
+    best = np.full(rows * cols, -np.inf, np.float32)
+    img = np.full((rows * cols, 3), 40, np.uint8)
+    for view in obs.views:
+        pts = view_points(view).reshape(-1, 3)
+        r, c, inside = grid.cells(pts[:, :2])
+        idx = (r * cols + c)[inside]
+        z = pts[inside, 2]
+        colours = view.rgb.reshape(-1, 3)[inside]
+        order = np.argsort(z)  # later writes win: the highest point per cell ends up on top
+        idx, z, colours = idx[order], z[order], colours[order]
+        better = z > best[idx]
+        img[idx[better]] = colours[better]
+        np.maximum.at(best, idx, z)
+    return img.reshape(rows, cols, 3)
+
+
+def heat(values: np.ndarray, top: float | None = None) -> np.ndarray:
+    top = top if top is not None else max(float(values.max()), 1e-6)
+    scaled = (255 * np.clip(values / top, 0, 1)).astype(np.uint8)
+    return cv2.applyColorMap(scaled, cv2.COLORMAP_INFERNO)[..., ::-1].copy()
+
+
+def _cell_xy(cell) -> tuple[int, int]:
+    r, c = cell
+    return (int(round(c)), int(round(r)))
+
+
+def step_picture(path: Path, obs: Observation, unc, grid: TopDownGrid, decision, executed: bool) -> None:
+    overhead = obs.views[0].rgb
+    scale = PANEL_H / overhead.shape[0]
+    panel1 = cv2.resize(overhead, (int(overhead.shape[1] * scale), PANEL_H), interpolation=cv2.INTER_AREA)
+    # Cells are tiny (2 mm): blur a little so the map reads at a glance; the max stays printed.
+    u = unc.total
+    panel2 = heat(cv2.GaussianBlur(u.astype(np.float32), (0, 0), 2.0))
+    panel3 = top_down_rgb(obs, grid)
+    window = getattr(decision, "window", None)
+    if window is not None:
+        r0, c0, r1, c1 = window
+        for p in (panel2, panel3):
+            cv2.rectangle(p, (int(c0), int(r0)), (int(c1), int(r1)), (80, 200, 255), 2)
+    for r, c, radius in getattr(decision, "avoided", ()):  # where smart's memory says pushing did not help
+        cv2.circle(panel2, (int(c), int(r)), int(radius), (150, 150, 150), 2)
+    push = decision.push
+    if push is not None:
+        (r, c, _), (r2, c2, _) = grid.cells(np.array([push.start])), grid.cells(np.array([push.end]))
+        colour = (60, 255, 60) if executed else (255, 60, 60)
+        for p in (panel2, panel3):
+            cv2.arrowedLine(p, (int(c[0]), int(r[0])), (int(c2[0]), int(r2[0])), colour, 3, tipLength=0.25)
+    target = getattr(decision, "target_cell", None)
+    if target is not None:
+        cv2.circle(panel3, _cell_xy(target), 8, (255, 255, 255), 2)
+    peak = decision.peak_uncertainty if decision.peak_uncertainty is not None else float(u.max())
+    label = f"peak U {peak:.2f}  " + (decision.reason or "")
+    cv2.putText(panel3, label[:70], (8, 22), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (255, 255, 255), 1, cv2.LINE_AA)
+    sep = np.full((PANEL_H, 6, 3), 255, np.uint8)
+    write_png(path, np.concatenate([panel1, sep, panel2, sep, panel3], axis=1))

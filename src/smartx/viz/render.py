@@ -1,0 +1,96 @@
+"""Pictures a person can check a scene with: per-view RGB, depth, ids, and the height map.
+
+The same folder is a frames folder (``frames.py``): ``frames.json`` with every view's
+intrinsics and pose, the RGB PNGs and the depth as 16-bit millimetre PNGs, so
+``smartx recognise`` reads a rendered scene back as it would a real camera's.
+"""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from smartx.sim.camera import CameraRig, RigConfig, TopDownGrid, height_map
+from smartx.sim.scene import BackendConfig, SceneSpec, View
+
+
+def id_palette(n: int = 256) -> np.ndarray:
+    """Distinct, stable colours for object ids (index 0 is background)."""
+    rng = np.random.default_rng(12345)
+    pal = rng.integers(60, 256, size=(n, 3), dtype=np.uint8)
+    pal[0] = 0
+    return pal
+
+
+def colour_ids(seg: np.ndarray) -> np.ndarray:
+    pal = id_palette(int(seg.max()) + 2 if seg.size else 2)
+    return pal[np.clip(seg + 1, 0, None)]
+
+
+def colour_depth(depth: np.ndarray) -> np.ndarray:
+    finite = np.isfinite(depth)
+    out = np.zeros((*depth.shape, 3), np.uint8)
+    if finite.any():
+        lo, hi = np.percentile(depth[finite], [1, 99])
+        norm = np.clip((depth - lo) / max(hi - lo, 1e-6), 0, 1)
+        out = cv2.applyColorMap((255 * (1 - norm)).astype(np.uint8), cv2.COLORMAP_TURBO)[..., ::-1].copy()
+        out[~finite] = 0
+    return out
+
+
+def colour_heights(hm: np.ndarray, top: float | None = None) -> np.ndarray:
+    top = top or max(float(hm.max()), 1e-3)
+    img = cv2.applyColorMap((255 * np.clip(hm / top, 0, 1)).astype(np.uint8), cv2.COLORMAP_VIRIDIS)[..., ::-1].copy()
+    img[hm <= 0] = 30
+    return img
+
+
+def write_png(path: Path, rgb: np.ndarray) -> None:
+    if not cv2.imwrite(str(path), rgb[..., ::-1] if rgb.ndim == 3 else rgb):
+        raise OSError(f"could not write {path}")
+
+
+def view_images(view: View) -> dict[str, np.ndarray]:
+    return {"rgb": view.rgb, "depth": colour_depth(view.depth), "ids": colour_ids(view.seg)}
+
+
+PREVIEWS = ("depth", "ids")  # for people; frames.py writes rgb with the frames (ids are ground truth: recognise never reads them)
+
+
+def render_scene_pngs(spec: SceneSpec, out: Path, backend: str, config: BackendConfig, rig_cfg: RigConfig, ycb_root=None, objects: str = "ycb") -> list[Path]:
+    """Render ``spec`` and write the frames and preview PNGs into ``out``, all or nothing."""
+    from smartx.catalogue.classes import check_scene_objects, resolve_catalogue
+    from smartx.sim.frames import write_frames
+    from smartx.sim.scene import open_scene
+
+    cat = resolve_catalogue(ycb_root, objects)
+    check_scene_objects(cat, spec.object_set, "the scene")
+    rig = CameraRig.build(rig_cfg)
+    with open_scene(backend, config, cat) as scene:
+        scene.load(spec)
+        obs = scene.observe(rig)
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(dir=out, prefix=".render-"))
+    try:
+        names = write_frames(obs.views, tmp, spec.workspace)
+        for view in obs.views:
+            images = view_images(view)
+            for kind in PREVIEWS:
+                write_png(tmp / f"{view.name}_{kind}.png", images[kind])
+                names.append(f"{view.name}_{kind}.png")
+        hm = height_map(obs.views, TopDownGrid())
+        write_png(tmp / "heightmap.png", colour_heights(hm))
+        names.append("heightmap.png")
+        sheet = np.concatenate([np.concatenate(list(view_images(v).values()), axis=1) for v in obs.views], axis=0)
+        write_png(tmp / "overview.png", cv2.resize(sheet, None, fx=0.5, fy=0.5, interpolation=cv2.INTER_AREA))
+        names.append("overview.png")
+        for n in names:
+            (tmp / n).replace(out / n)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return [out / n for n in names]
