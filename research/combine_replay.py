@@ -19,8 +19,9 @@ import json
 from collections import Counter
 
 import numpy as np
-from smartx.scoring.anytime import look_counts
+
 from smartx.perception.recognition.looks import combine_counts, per_class
+from smartx.scoring.anytime import look_counts
 from smartx.scoring.metrics import score_counts
 
 
@@ -37,7 +38,10 @@ RULES = {
     "mean": lambda looks: per_class(looks, lambda v: np.floor(np.mean(v) + 0.5)),
     "mode": lambda looks: per_class(looks, _mode_latest),  # ties to the latest look
     # the median over recent looks only: for strategies whose looks keep improving
-    **{f"median-last{w}": (lambda w: lambda looks: combine_counts(looks[-w:], "median"))(w) for w in (3, 5, 7, 9)},
+    **{
+        f"median-last{w}": (lambda w: lambda looks: combine_counts(looks[-w:], "median"))(w)
+        for w in (3, 5, 7, 9)
+    },
     "median-later-half": lambda looks: combine_counts(looks[len(looks) // 2 :], "median"),
 }
 
@@ -66,20 +70,33 @@ def table(records: list[dict], rules: list[str], pushes: int, seed: int = 0) -> 
 
     rng = np.random.default_rng(seed)
     strategies = sorted({s for s, _ in scores})
-    lines = ["| rule | strategy | " + " | ".join(str(k) for k in range(pushes + 1)) + " | mean 1-%d |" % pushes, "|---" * (pushes + 4) + "|"]
+    lines = [
+        "| rule | strategy | " + " | ".join(str(k) for k in range(pushes + 1)) + f" | mean 1-{pushes} |",
+        "|---" * (pushes + 4) + "|",
+    ]
     for rule in rules:
         for strategy in strategies:
             m = np.stack(list(scores[(strategy, rule)].values())).sum(0)
             curve = f1(m)
-            lines.append(f"| {rule} | {strategy} | " + " | ".join(f"{v:.1f}" for v in curve) + f" | {curve[1:].mean():.2f} |")
+            lines.append(
+                f"| {rule} | {strategy} | "
+                + " | ".join(f"{v:.1f}" for v in curve)
+                + f" | {curve[1:].mean():.2f} |"
+            )
         scenes = len(scores[(strategies[0], rule)])
         idx = rng.integers(0, scenes, (2000, scenes))
         if {"smart", "random"} <= set(strategies):
-            cells = [_diff(scores[("smart", rule)], scores[("random", rule)], k, idx, f1) for k in range(1, pushes + 1)]
+            cells = [
+                _diff(scores[("smart", rule)], scores[("random", rule)], k, idx, f1)
+                for k in range(1, pushes + 1)
+            ]
             lines.append(f"| {rule} | smart - random | | " + " | ".join(cells) + " | |")
         if rule != rules[0]:
             for strategy in strategies:
-                cells = [_diff(scores[(strategy, rule)], scores[(strategy, rules[0])], k, idx, f1) for k in range(1, pushes + 1)]
+                cells = [
+                    _diff(scores[(strategy, rule)], scores[(strategy, rules[0])], k, idx, f1)
+                    for k in range(1, pushes + 1)
+                ]
                 lines.append(f"| {rule} - {rules[0]} | {strategy} | | " + " | ".join(cells) + " | |")
     return "\n".join(lines)
 
@@ -97,12 +114,17 @@ def stop_table(records: list[dict], rule: str, window: int, thresholds: list[flo
     answers = [[RULES[rule](look_counts(r)[: k + 1]) for k in range(len(look_counts(r)))] for r in smart]
 
     def f1(steps):
-        return 100 * total(score_counts(answers[i][k], smart[i]["ground_truth"]) for i, k in enumerate(steps)).f1
+        return (
+            100 * total(score_counts(answers[i][k], smart[i]["ground_truth"]) for i, k in enumerate(steps)).f1
+        )
 
     longest = max(len(a) for a in answers) - 1
     fixed = [f1([min(k, len(a) - 1) for a in answers]) for k in range(longest + 1)]
     lines = [f"fixed budget ({rule}): " + " ".join(f"{v:.1f}" for v in fixed)]
-    for watched, series in (("each look's counts", [look_counts(r) for r in smart]), ("the combined counts", answers)):
+    for watched, series in (
+        ("each look's counts", [look_counts(r) for r in smart]),
+        ("the combined counts", answers),
+    ):
         cells = []
         for t in thresholds:
             steps = [stop_step(count_changes(c, window), t) for c in series]
@@ -119,8 +141,12 @@ def main() -> None:
     ap.add_argument("results", help="an evaluate run's results.jsonl (episodes with steps)")
     ap.add_argument("--pushes", type=int, default=8, help="score after 0..this many pushes")
     ap.add_argument("--rules", default=",".join(RULES), help=f"comma-separated, of {', '.join(RULES)}")
-    ap.add_argument("--stop", metavar="RULE", help="also replay smart's counts stop rule, scored by this combine rule")
-    ap.add_argument("--window", type=int, default=3, help="the stop rule's window, pushes (smartx's default 3)")
+    ap.add_argument(
+        "--stop", metavar="RULE", help="also replay smart's counts stop rule, scored by this combine rule"
+    )
+    ap.add_argument(
+        "--window", type=int, default=3, help="the stop rule's window, pushes (smartx's default 3)"
+    )
     args = ap.parse_args()
     rules = [r for r in args.rules.split(",") if r]
     unknown = [r for r in rules if r not in RULES]

@@ -27,7 +27,11 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("a", help="run A's results.jsonl (before)")
     ap.add_argument("b", help="run B's results.jsonl (after)")
-    ap.add_argument("--budgets", default="", help="comma-separated push budgets to cut both at (default: the whole episodes)")
+    ap.add_argument(
+        "--budgets",
+        default="",
+        help="comma-separated push budgets to cut both at (default: the whole episodes)",
+    )
     args = ap.parse_args()
     a, b = (one_per_key(read_records(Path(p))) for p in (args.a, args.b))
     budgets = [int(k) for k in args.budgets.split(",") if k] or [None]
@@ -43,7 +47,9 @@ def main() -> None:
                 print(f"{strategy} {setting}, {when}: fewer than 2 scenes in both runs")
                 continue
             lo, hi = res["ci95"]
-            print(f"{strategy} {setting}, {when}: B - A {100 * res['f1_diff']:+.1f} F1 points [{100 * lo:+.1f}, {100 * hi:+.1f}] over {res['scenes']} scenes")
+            print(
+                f"{strategy} {setting}, {when}: B - A {100 * res['f1_diff']:+.1f} F1 points [{100 * lo:+.1f}, {100 * hi:+.1f}] over {res['scenes']} scenes"
+            )
 
 
 if __name__ == "__main__":

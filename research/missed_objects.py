@@ -28,7 +28,9 @@ FATES = ("found", "low score", "wrong class", "split", "merged", "background", "
 THIN = "spoon,spatula,large_clamp,large_marker,scissors,extra_large_clamp"
 
 
-def fate(truth: np.ndarray, cls: str, masks: np.ndarray, labels: list[str], scores: np.ndarray, threshold: float) -> str:
+def fate(
+    truth: np.ndarray, cls: str, masks: np.ndarray, labels: list[str], scores: np.ndarray, threshold: float
+) -> str:
     """The fate of one object (boolean mask ``truth``) among instances ``masks`` (N, H, W)."""
     area = truth.sum()
     inter = masks[:, truth].sum(1) if len(masks) else np.zeros(0)
@@ -48,20 +50,24 @@ def fate(truth: np.ndarray, cls: str, masks: np.ndarray, labels: list[str], scor
 
 def main() -> None:
     from smartx.catalogue.classes import class_names
-    from smartx.training.dataset import observations
     from smartx.perception.segmentation.model import SCORE_THRESHOLD, UNetSegmenter, default_checkpoint
+    from smartx.training.dataset import observations
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--model", default=None, help="a segmenter checkpoint [default: the shipped one]")
     ap.add_argument("--data", action="append", required=True, help="a make-dataset folder (repeatable)")
     ap.add_argument("--classes", default=THIN, help="classes listed on their own (comma-separated)")
-    ap.add_argument("--min-area", type=int, default=50, help="smaller objects (pixels in the view) are skipped")
+    ap.add_argument(
+        "--min-area", type=int, default=50, help="smaller objects (pixels in the view) are skipped"
+    )
     ap.add_argument("--threads", type=int, default=2)
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     names = class_names()
     own = set(args.classes.split(","))
-    seg = UNetSegmenter(args.model or default_checkpoint(), score_threshold=0.0)  # every instance; the threshold is applied here
+    seg = UNetSegmenter(
+        args.model or default_checkpoint(), score_threshold=0.0
+    )  # every instance; the threshold is applied here
     fates: dict[str, Counter] = defaultdict(Counter)
     for data in args.data:
         for _, obs in observations(data):
@@ -72,7 +78,9 @@ def main() -> None:
                     if truth.sum() < args.min_area:
                         continue
                     cls = obs.object_classes[int(oid)]
-                    fates[cls if cls in own else "(compact)"][fate(truth, cls, inst.masks, labels, inst.scores, SCORE_THRESHOLD)] += 1
+                    fates[cls if cls in own else "(compact)"][
+                        fate(truth, cls, inst.masks, labels, inst.scores, SCORE_THRESHOLD)
+                    ] += 1
     print(f"{'class':20s} {'objects':>7s} " + " ".join(f"{f:>11s}" for f in FATES))
     for cls in sorted(fates, key=lambda c: fates[c]["found"] / sum(fates[c].values())):
         n = sum(fates[cls].values())

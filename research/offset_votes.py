@@ -20,15 +20,22 @@ import torch
 
 def main() -> None:
     from smartx.catalogue.classes import class_names
-    from smartx.training.dataset import CENTRES, SegDataset, TargetConfig, _sample_ids, inside_centres
     from smartx.perception.segmentation.model import OFFSET_SCALE, load_model, normalise
+    from smartx.training.dataset import CENTRES, SegDataset, TargetConfig, _sample_ids, inside_centres
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--model", required=True, help="a segmenter checkpoint")
     ap.add_argument("--data", required=True, help="a make-dataset folder")
-    ap.add_argument("--radius", type=float, default=6.0, help="output pixels (6 at stride 2 is 12 input pixels)")
+    ap.add_argument(
+        "--radius", type=float, default=6.0, help="output pixels (6 at stride 2 is 12 input pixels)"
+    )
     ap.add_argument("--threads", type=int, default=1)
-    ap.add_argument("--centre", choices=CENTRES, default="mass", help="the centre the model was trained to vote for (train-seg --centre)")
+    ap.add_argument(
+        "--centre",
+        choices=CENTRES,
+        default="mass",
+        help="the centre the model was trained to vote for (train-seg --centre)",
+    )
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     model, _ = load_model(args.model)

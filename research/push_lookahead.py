@@ -37,7 +37,9 @@ from pathlib import Path
 import numpy as np
 
 
-def corridor_offsets(grid, distance: float, half_width: float = 0.025, ahead: float = 0.05, behind: float = 0.01) -> tuple[np.ndarray, np.ndarray]:
+def corridor_offsets(
+    grid, distance: float, half_width: float = 0.025, ahead: float = 0.05, behind: float = 0.01
+) -> tuple[np.ndarray, np.ndarray]:
     """Sample points of a push's corridor in its own frame (metres, along and across): the
     gripper's path from ``behind`` the start to ``ahead`` beyond the end, 2 x ``half_width`` wide."""
     t = np.arange(-behind, distance + ahead + 1e-9, grid.resolution, dtype=np.float32)
@@ -65,7 +67,7 @@ TWIN_TURN_DEG = 2.0
 
 def twin_name(name: str) -> str:
     """The twin's candidate name of random candidate ``name`` (random3 -> twin3)."""
-    return f"twin{name[len('random'):]}"
+    return f"twin{name[len('random') :]}"
 
 
 def _looks(folder: Path):
@@ -84,18 +86,31 @@ def twin(push):
     return replace(push, start=start, angle=a + math.radians(TWIN_TURN_DEG))
 
 
-FEATURES = ["u_mean", "u_max", "useg_mean", "uobj_mean", "h_max", "h_std", "occupied", "objects", "one_view_objects", "min_agreement", "distance", "u_sum"]
+FEATURES = [
+    "u_mean",
+    "u_max",
+    "useg_mean",
+    "uobj_mean",
+    "h_max",
+    "h_std",
+    "occupied",
+    "objects",
+    "one_view_objects",
+    "min_agreement",
+    "distance",
+    "u_sum",
+]
 
 
 def collect(out: Path, files: list[str], depth: int, n_random: int, twins: bool = False) -> None:
     import pybullet as pb
 
-    from smartx.episode.loop import EpisodeConfig
-    from smartx.episode.explorer import Explorer
-    from smartx.scoring.metrics import score_counts
     from smartx.decision.propose import choose_push, perceive
-    from smartx.sim.scene import SceneSpec
     from smartx.decision.strategies.registry import create_strategy
+    from smartx.episode.explorer import Explorer
+    from smartx.episode.loop import EpisodeConfig
+    from smartx.scoring.metrics import score_counts
+    from smartx.sim.scene import SceneSpec
 
     out.mkdir(parents=True, exist_ok=True)
     for f in files:
@@ -120,8 +135,18 @@ def collect(out: Path, files: list[str], depth: int, n_random: int, twins: bool 
                         sc.push(p)
                 else:
                     pb.restoreState(saved, physicsClientId=sc.cid)
-            cands = [(n, choose_push(look, s, np.random.default_rng(1000 + d), tuple(done)).decision.push) for n, s in named.items()]
-            randoms = [(f"random{i}", choose_push(look, rand, np.random.default_rng(d * 100 + i), tuple(done)).decision.push) for i in range(n_random)]
+
+            cands = [
+                (n, choose_push(look, s, np.random.default_rng(1000 + d), tuple(done)).decision.push)
+                for n, s in named.items()
+            ]
+            randoms = [
+                (
+                    f"random{i}",
+                    choose_push(look, rand, np.random.default_rng(d * 100 + i), tuple(done)).decision.push,
+                )
+                for i in range(n_random)
+            ]
             cands += randoms
             if twins:
                 cands += [(twin_name(name), twin(push)) for name, push in randoms if push is not None]
@@ -135,9 +160,29 @@ def collect(out: Path, files: list[str], depth: int, n_random: int, twins: bool 
                 if not sc.push(push).executed:
                     results.append({"name": name, "push": None})
                     continue
-                after = perceive(sc.observe(ex.rig), spec.workspace, ex.segmenter, ex.recognition_config, ex.uncertainty_config, ex.grid)
+                after = perceive(
+                    sc.observe(ex.rig),
+                    spec.workspace,
+                    ex.segmenter,
+                    ex.recognition_config,
+                    ex.uncertainty_config,
+                    ex.grid,
+                )
                 s = score_counts(after.counts, gt)
-                results.append({"name": name, "push": {"start": list(push.start), "angle": push.angle, "distance": push.distance, "height": push.height}, "tp": s.tp, "fp": s.fp, "fn": s.fn})
+                results.append(
+                    {
+                        "name": name,
+                        "push": {
+                            "start": list(push.start),
+                            "angle": push.angle,
+                            "distance": push.distance,
+                            "height": push.height,
+                        },
+                        "tp": s.tp,
+                        "fp": s.fp,
+                        "fn": s.fn,
+                    }
+                )
                 if twins:  # where the objects came to rest (GROUND TRUTH, analysis only): do twins leave other piles?
                     results[-1]["positions"] = {str(o.id): list(o.position) for o in sc.object_states()}
                 if name == "smart":
@@ -148,10 +193,33 @@ def collect(out: Path, files: list[str], depth: int, n_random: int, twins: bool 
             for k, o in enumerate(look.recognition.objects):
                 r, c, inside = grid.cells(o.points[:, :2])
                 objmap[r[inside], c[inside]] = k + 1
-                objects.append({"class": o.class_name, "views": o.views, "agreement": float(o.agreement), "score": float(o.score)})
+                objects.append(
+                    {
+                        "class": o.class_name,
+                        "views": o.views,
+                        "agreement": float(o.agreement),
+                        "score": float(o.score),
+                    }
+                )
             u = look.uncertainty
-            np.savez_compressed(out / f"{tag}_d{d}.npz", total=u.total, seg=u.seg, obj=u.obj, height=look.height_map, objmap=objmap)
-            states.append({"depth": d, "tp": before.tp, "fp": before.fp, "fn": before.fn, "cands": results, "objects": objects})
+            np.savez_compressed(
+                out / f"{tag}_d{d}.npz",
+                total=u.total,
+                seg=u.seg,
+                obj=u.obj,
+                height=look.height_map,
+                objmap=objmap,
+            )
+            states.append(
+                {
+                    "depth": d,
+                    "tp": before.tp,
+                    "fp": before.fp,
+                    "fn": before.fn,
+                    "cands": results,
+                    "objects": objects,
+                }
+            )
             print(tag, d, [(r["name"], r.get("fp", 0) + r.get("fn", 0)) for r in results], flush=True)
             if follow is None:
                 break
@@ -177,11 +245,22 @@ def _features(z, push: dict, objects: list[dict], grid) -> np.ndarray:
     u, h = z["total"].ravel()[cells], z["height"].ravel()[cells]
     ids = np.unique(z["objmap"].ravel()[cells])
     objs = [objects[i - 1] for i in ids if i > 0]
-    return np.array([
-        u.mean(), u.max(), z["seg"].ravel()[cells].mean(), z["obj"].ravel()[cells].mean(), h.max(), h.std(), (h > 0.01).mean(),
-        len(objs), sum(o["views"] <= 1 for o in objs), min([o["agreement"] for o in objs], default=1.0), push["distance"],
-        u.sum() * grid.resolution**2 * 1e3,
-    ])
+    return np.array(
+        [
+            u.mean(),
+            u.max(),
+            z["seg"].ravel()[cells].mean(),
+            z["obj"].ravel()[cells].mean(),
+            h.max(),
+            h.std(),
+            (h > 0.01).mean(),
+            len(objs),
+            sum(o["views"] <= 1 for o in objs),
+            min([o["agreement"] for o in objs], default=1.0),
+            push["distance"],
+            u.sum() * grid.resolution**2 * 1e3,
+        ]
+    )
 
 
 def report(folder: Path) -> None:
@@ -196,7 +275,17 @@ def report(folder: Path) -> None:
         starts = np.array([c["push"]["start"] for c in cands])
         angles = np.array([c["push"]["angle"] for c in cands])
         corridor = corridor_means(z["total"], grid, starts, angles, corridor_offsets(grid, 0.1, 0.025, 0.05))
-        rows.append((tag, s["depth"], s["fp"] + s["fn"], [(c["name"], c["fp"] + c["fn"], _features(z, c["push"], s["objects"], grid), m) for c, m in zip(cands, corridor)]))
+        rows.append(
+            (
+                tag,
+                s["depth"],
+                s["fp"] + s["fn"],
+                [
+                    (c["name"], c["fp"] + c["fn"], _features(z, c["push"], s["objects"], grid), m)
+                    for c, m in zip(cands, corridor)
+                ],
+            )
+        )
     if not rows:
         raise SystemExit(f"{folder}: no states with two or more scored candidates")
     _twin_report(folder)
@@ -211,7 +300,9 @@ def report(folder: Path) -> None:
     is_random = lambda name: name.startswith("random")  # noqa: E731
     random_mean = np.mean([np.mean([x[1] for x in r[3] if is_random(x[0])]) for r in rows])
     smart = [next(x[1] for x in r[3] if x[0] == "smart") for r in rows if any(x[0] == "smart" for x in r[3])]
-    print(f"{len(rows)} looks of {len({r[0] for r in rows})} scenes, {sum(len(r[3]) for r in rows)} candidate pushes; errors (FP + FN) per look")
+    print(
+        f"{len(rows)} looks of {len({r[0] for r in rows})} scenes, {sum(len(r[3]) for r in rows)} candidate pushes; errors (FP + FN) per look"
+    )
     print(f"  before the push                       {np.mean([r[2] for r in rows]):.2f}")
     print(f"  after smart's push                    {np.mean(smart):.2f}")
     print(f"  after a random push (mean)            {random_mean:.2f}")
@@ -224,7 +315,10 @@ def report(folder: Path) -> None:
     y = np.concatenate([np.array([x[1] for x in r[3]], float) - np.mean([x[1] for x in r[3]]) for r in rows])
     scene = np.concatenate([[r[0]] * len(r[3]) for r in rows])
     scale = X.std(axis=0) + 1e-9
-    print("  correlation of each quantity with the errors left (within a look): " + ", ".join(f"{n} {np.corrcoef(X[:, j], y)[0, 1]:+.2f}" for j, n in enumerate(FEATURES)))
+    print(
+        "  correlation of each quantity with the errors left (within a look): "
+        + ", ".join(f"{n} {np.corrcoef(X[:, j], y)[0, 1]:+.2f}" for j, n in enumerate(FEATURES))
+    )
     pred = np.zeros(len(y))
     for s in sorted(set(scene)):
         train = scene != s
@@ -240,9 +334,17 @@ def report(folder: Path) -> None:
 
 def _twin_report(folder: Path) -> None:
     """How far a push's outcome repeats: each random candidate against its twin and its repeat."""
-    pairs, repeats, looks, apart = [], [], [], []  # looks: per look, (errors, F1) of the random mean, twin-picked, best random
+    pairs, repeats, looks, apart = (
+        [],
+        [],
+        [],
+        [],
+    )  # looks: per look, (errors, F1) of the random mean, twin-picked, best random
     for _, _, cands in _looks(folder):
-        got = {c["name"]: (c["fp"] + c["fn"], 100.0 * 2 * c["tp"] / max(1, 2 * c["tp"] + c["fp"] + c["fn"])) for c in cands}
+        got = {
+            c["name"]: (c["fp"] + c["fn"], 100.0 * 2 * c["tp"] / max(1, 2 * c["tp"] + c["fp"] + c["fn"]))
+            for c in cands
+        }
         if "again0" in got and "random0" in got:
             repeats.append(got["again0"] == got["random0"])
         apart += _pile_pairs(cands)
@@ -257,16 +359,28 @@ def _twin_report(folder: Path) -> None:
     if not pairs:
         return
     a, lk = np.array(pairs), np.array(looks)  # lk: (looks, 3, [errors, F1])
-    print(f"twins: {len(pairs)} random pushes with a twin ({TWIN_SHIFT_M * 1000:.0f} mm aside, {TWIN_TURN_DEG:.0f} degrees turned) in {len(looks)} looks")
-    print(f"  the same push made twice leaves the same errors in {np.mean(repeats):.0%} of {len(repeats)} looks")
-    print(f"  correlation of a push's errors left with its twin's (within a look) {np.corrcoef(a[:, 0], a[:, 1])[0, 1]:+.2f}")
-    for k, name in enumerate(("a random push (mean)", "the random push whose twin did best", "the best random push (oracle)")):
+    print(
+        f"twins: {len(pairs)} random pushes with a twin ({TWIN_SHIFT_M * 1000:.0f} mm aside, {TWIN_TURN_DEG:.0f} degrees turned) in {len(looks)} looks"
+    )
+    print(
+        f"  the same push made twice leaves the same errors in {np.mean(repeats):.0%} of {len(repeats)} looks"
+    )
+    print(
+        f"  correlation of a push's errors left with its twin's (within a look) {np.corrcoef(a[:, 0], a[:, 1])[0, 1]:+.2f}"
+    )
+    for k, name in enumerate(
+        ("a random push (mean)", "the random push whose twin did best", "the best random push (oracle)")
+    ):
         print(f"  after {name:38s} errors {lk[:, k, 0].mean():.2f}, F1 {lk[:, k, 1].mean():.1f}")
     if apart:
         d, same = np.array([x[0] for x in apart]), np.array([x[1] for x in apart])
         still = d <= 0.002
-        print(f"  a push and its twin leave the piles up to {1000 * np.median(d):.0f} mm apart (median over {len(d)} pairs of the farthest-moved object)")
-        print(f"  piles alike within 2 mm: {still.mean():.0%} of pairs, their errors differ in {1 - same[still].mean() if still.any() else float('nan'):.0%}; piles apart by more: errors differ in {1 - same[~still].mean() if (~still).any() else float('nan'):.0%}")
+        print(
+            f"  a push and its twin leave the piles up to {1000 * np.median(d):.0f} mm apart (median over {len(d)} pairs of the farthest-moved object)"
+        )
+        print(
+            f"  piles alike within 2 mm: {still.mean():.0%} of pairs, their errors differ in {1 - same[still].mean() if still.any() else float('nan'):.0%}; piles apart by more: errors differ in {1 - same[~still].mean() if (~still).any() else float('nan'):.0%}"
+        )
 
 
 def _twin_piles(folder: Path) -> list[tuple[float, bool]]:
@@ -289,7 +403,9 @@ def _pile_pairs(cands: list[dict]) -> list[tuple[float, bool]]:
     return out
 
 
-PATCH_ALONG = np.arange(-0.06, 0.26 + 1e-9, 0.01, dtype=np.float32)  # metres in the push's frame: behind the start to past its end
+PATCH_ALONG = np.arange(
+    -0.06, 0.26 + 1e-9, 0.01, dtype=np.float32
+)  # metres in the push's frame: behind the start to past its end
 PATCH_ACROSS = np.arange(-0.08, 0.08 + 1e-9, 0.01, dtype=np.float32)
 
 
@@ -340,8 +456,13 @@ def value(folder: Path, folds: int = 6, epochs: int = 60) -> None:
     for k in range(folds):
         train = fold != k
         net = torch.nn.Sequential(
-            torch.nn.Conv2d(X.shape[1], 16, 3, padding=1), torch.nn.ReLU(), torch.nn.Conv2d(16, 16, 3, padding=1, stride=2), torch.nn.ReLU(),
-            torch.nn.AdaptiveAvgPool2d(1), torch.nn.Flatten(), torch.nn.Linear(16, 1),
+            torch.nn.Conv2d(X.shape[1], 16, 3, padding=1),
+            torch.nn.ReLU(),
+            torch.nn.Conv2d(16, 16, 3, padding=1, stride=2),
+            torch.nn.ReLU(),
+            torch.nn.AdaptiveAvgPool2d(1),
+            torch.nn.Flatten(),
+            torch.nn.Linear(16, 1),
         )
         opt = torch.optim.Adam(net.parameters(), 1e-3, weight_decay=1e-3)
         xt, yt = X[train], torch.from_numpy(y[train]).float()
@@ -361,9 +482,15 @@ def value(folder: Path, folds: int = 6, epochs: int = 60) -> None:
         if m.sum() >= 2:
             picked.append(y[m][np.argmin(pred[m])])
             mean.append(y[m].mean())
-    print(f"push-value CNN on {len(y)} candidate pushes of {len(np.unique(look))} looks, {folds} folds by scene")
-    print(f"  correlation with the errors left on scenes it did not see (within a look) {np.corrcoef(pred, y)[0, 1]:+.3f}")
-    print(f"  its pick among the random candidates leaves {np.mean(picked) - np.mean(mean):+.2f} errors against their mean")
+    print(
+        f"push-value CNN on {len(y)} candidate pushes of {len(np.unique(look))} looks, {folds} folds by scene"
+    )
+    print(
+        f"  correlation with the errors left on scenes it did not see (within a look) {np.corrcoef(pred, y)[0, 1]:+.3f}"
+    )
+    print(
+        f"  its pick among the random candidates leaves {np.mean(picked) - np.mean(mean):+.2f} errors against their mean"
+    )
 
 
 def picture(folder: Path, tag: str, depth: int, out: Path) -> None:
@@ -372,9 +499,9 @@ def picture(folder: Path, tag: str, depth: int, out: Path) -> None:
     import cv2
 
     from smartx.sim.camera import TopDownGrid
+    from smartx.sim.scene import Push
     from smartx.viz.pictures import heat
     from smartx.viz.render import write_png
-    from smartx.sim.scene import Push
 
     grid = TopDownGrid()
     data = json.loads((folder / f"{tag}.json").read_text())
@@ -396,11 +523,24 @@ def picture(folder: Path, tag: str, depth: int, out: Path) -> None:
             push = Push(tuple(cand["push"]["start"]), cand["push"]["angle"], cand["push"]["distance"])
             (r, c0, _), (r2, c2, _) = grid.cells(np.array([push.start])), grid.cells(np.array([push.end]))
             for p in panels:
-                cv2.arrowedLine(p, (int(c0[0]), int(r[0])), (int(c2[0]), int(r2[0])), colour, thick, tipLength=0.2)
+                cv2.arrowedLine(
+                    p, (int(c0[0]), int(r[0])), (int(c2[0]), int(r2[0])), colour, thick, tipLength=0.2
+                )
         twin_errors = twin_cand["fp"] + twin_cand["fn"] if twin_cand is not None else "-"
         label = f"{name}: {c['fp'] + c['fn']} errors, twin {twin_errors}"
-        cv2.putText(panels[1], label, (8, 22 + 20 * k), cv2.FONT_HERSHEY_SIMPLEX, 0.55, colour, 1, cv2.LINE_AA)
-    cv2.putText(panels[0], f"{tag}, look {depth}: {state['fp'] + state['fn']} errors before the push", (8, 22), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (255, 255, 255), 1, cv2.LINE_AA)
+        cv2.putText(
+            panels[1], label, (8, 22 + 20 * k), cv2.FONT_HERSHEY_SIMPLEX, 0.55, colour, 1, cv2.LINE_AA
+        )
+    cv2.putText(
+        panels[0],
+        f"{tag}, look {depth}: {state['fp'] + state['fn']} errors before the push",
+        (8, 22),
+        cv2.FONT_HERSHEY_SIMPLEX,
+        0.55,
+        (255, 255, 255),
+        1,
+        cv2.LINE_AA,
+    )
     sep = np.full((grid.shape[0], 6, 3), 255, np.uint8)
     write_png(out, np.concatenate([panels[0], sep, panels[1]], axis=1))
     print(out)
@@ -413,13 +553,17 @@ def main() -> None:
     c.add_argument("--out", type=Path, required=True)
     c.add_argument("--depth", type=int, default=3)
     c.add_argument("--random", type=int, default=6)
-    c.add_argument("--twins", action="store_true", help="also a twin of every random candidate, and the first made twice")
+    c.add_argument(
+        "--twins", action="store_true", help="also a twin of every random candidate, and the first made twice"
+    )
     c.add_argument("scenes", nargs="+")
     r = sub.add_parser("report")
     r.add_argument("folder", type=Path)
     v = sub.add_parser("value", help="train and score a push-value CNN on collected looks, leave scenes out")
     v.add_argument("folder", type=Path)
-    pic = sub.add_parser("picture", help="one look of a --twins run: maps, random pushes and twins, their errors")
+    pic = sub.add_parser(
+        "picture", help="one look of a --twins run: maps, random pushes and twins, their errors"
+    )
     pic.add_argument("folder", type=Path)
     pic.add_argument("tag", help="a scene's file stem in the folder, e.g. hard_23_scene_0000")
     pic.add_argument("--depth", type=int, default=0)

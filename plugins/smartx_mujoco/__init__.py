@@ -17,7 +17,7 @@ if TYPE_CHECKING:
 __all__ = ["create_scene"]
 
 
-def create_scene(config: "BackendConfig", catalogue: "Catalogue") -> "MujocoScene":
+def create_scene(config: BackendConfig, catalogue: Catalogue) -> MujocoScene:
     """A new MuJoCo scene: an empty table and the configured robot. The GL backend is
     chosen now; a context opens at the first ``observe`` (simulating needs none)."""
     from . import gl

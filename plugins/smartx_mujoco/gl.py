@@ -48,15 +48,21 @@ def resolve(requested: str) -> str:
         elif _library_present("EGL"):
             requested = "egl"
         else:
-            raise SmartxError(f"no OpenGL library for mujoco to render with: {INSTALL_HINT['egl']}, or {INSTALL_HINT['osmesa']}")
+            raise SmartxError(
+                f"no OpenGL library for mujoco to render with: {INSTALL_HINT['egl']}, or {INSTALL_HINT['osmesa']}"
+            )
     library = {"egl": "EGL", "osmesa": "OSMesa"}[requested]
     if not _library_present(library):
         # mujoco itself fails to import (inside PyOpenGL) with a missing backend library.
-        raise SmartxError(f"mujoco renderer {requested}: lib{library} is not installed; {INSTALL_HINT[requested]}")
+        raise SmartxError(
+            f"mujoco renderer {requested}: lib{library} is not installed; {INSTALL_HINT[requested]}"
+        )
     os.environ["MUJOCO_GL"] = requested
     os.environ.setdefault("PYOPENGL_PLATFORM", requested)
     if os.environ["PYOPENGL_PLATFORM"] != requested:
-        raise SmartxError(f"PYOPENGL_PLATFORM={os.environ['PYOPENGL_PLATFORM']} contradicts MUJOCO_GL={requested}; unset one")
+        raise SmartxError(
+            f"PYOPENGL_PLATFORM={os.environ['PYOPENGL_PLATFORM']} contradicts MUJOCO_GL={requested}; unset one"
+        )
     return requested
 
 
@@ -74,5 +80,9 @@ def _imported_backend() -> str:
 
 def context_error(renderer: str, error: Exception) -> SmartxError:
     """The one-line error for a render context that would not open, with what to install."""
-    hint = INSTALL_HINT.get(renderer, f"for headless rendering {INSTALL_HINT['egl']} (or osmesa) before anything imports mujoco")
-    return SmartxError(f"mujoco cannot open an OpenGL context with {renderer} ({type(error).__name__}: {error}); {hint}")
+    hint = INSTALL_HINT.get(
+        renderer, f"for headless rendering {INSTALL_HINT['egl']} (or osmesa) before anything imports mujoco"
+    )
+    return SmartxError(
+        f"mujoco cannot open an OpenGL context with {renderer} ({type(error).__name__}: {error}); {hint}"
+    )

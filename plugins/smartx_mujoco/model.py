@@ -145,7 +145,9 @@ def _hull_volume(verts: np.ndarray) -> float:
         return 0.0
 
 
-def add_object_body(spec: mujoco.MjSpec, object_id: int, geom, assets: ClassAssets | None, pos, quat_xyzw) -> None:
+def add_object_body(
+    spec: mujoco.MjSpec, object_id: int, geom, assets: ClassAssets | None, pos, quat_xyzw
+) -> None:
     """A free body at the bounding-box centre carrying the catalogue mass."""
     body = spec.worldbody.add_body()
     body.name = body_name(object_id)
@@ -208,7 +210,13 @@ def set_walls(spec: mujoco.MjSpec, region, height: float) -> None:
         return
     xmin, ymin, xmax, ymax = region
     t = WALL_THICKNESS / 2
-    cx, cy, hx, hy, hz = (xmin + xmax) / 2, (ymin + ymax) / 2, (xmax - xmin) / 2, (ymax - ymin) / 2, height / 2
+    cx, cy, hx, hy, hz = (
+        (xmin + xmax) / 2,
+        (ymin + ymax) / 2,
+        (xmax - xmin) / 2,
+        (ymax - ymin) / 2,
+        height / 2,
+    )
     boxes = [
         ((xmin - t, cy), (t, hy + 2 * t)),
         ((xmax + t, cy), (t, hy + 2 * t)),

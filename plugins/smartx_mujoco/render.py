@@ -9,7 +9,7 @@ pass gives RGB and depth together; a second, flat-shaded pass gives geom ids.
 from __future__ import annotations
 
 import contextlib
-from typing import Iterator
+from collections.abc import Iterator
 
 import mujoco
 import numpy as np
@@ -27,7 +27,12 @@ def _borrowed(gl) -> Iterator[None]:
     egl = _egl()
     prev = None
     if egl is not None:
-        prev = (egl.eglGetCurrentDisplay(), egl.eglGetCurrentSurface(egl.EGL_DRAW), egl.eglGetCurrentSurface(egl.EGL_READ), egl.eglGetCurrentContext())
+        prev = (
+            egl.eglGetCurrentDisplay(),
+            egl.eglGetCurrentSurface(egl.EGL_DRAW),
+            egl.eglGetCurrentSurface(egl.EGL_READ),
+            egl.eglGetCurrentContext(),
+        )
     gl.make_current()
     try:
         yield
@@ -67,10 +72,26 @@ class FrameRenderer:
 
     def update(self, data: mujoco.MjData, lighting: Lighting | None) -> None:
         """Take the current geometry; call once, then render any number of cameras."""
-        mujoco.mjv_updateScene(self.model, data, self._option, None, mujoco.MjvCamera(), mujoco.mjtCatBit.mjCAT_ALL.value, self._scene)
+        mujoco.mjv_updateScene(
+            self.model,
+            data,
+            self._option,
+            None,
+            mujoco.MjvCamera(),
+            mujoco.mjtCatBit.mjCAT_ALL.value,
+            self._scene,
+        )
         _apply_lighting(self._scene, lighting or DEFAULT_LIGHTING)
 
-    def render(self, name: str, intr: Intrinsics, T_world_cam: np.ndarray, geom_to_object: np.ndarray, near: float, far: float) -> View:
+    def render(
+        self,
+        name: str,
+        intr: Intrinsics,
+        T_world_cam: np.ndarray,
+        geom_to_object: np.ndarray,
+        near: float,
+        far: float,
+    ) -> View:
         """One view; ``geom_to_object`` maps a geom id to an object id or -1."""
         _set_camera(self._scene, intr, T_world_cam, near, far)
         flags = self._scene.flags
@@ -94,7 +115,11 @@ class FrameRenderer:
 
     def _decode_ids(self, img: np.ndarray) -> np.ndarray:
         """Geom id per pixel; -1 for non-geom things (e.g. decor), -2 where nothing was drawn."""
-        segid = img[..., 0].astype(np.int64) | (img[..., 1].astype(np.int64) << 8) | (img[..., 2].astype(np.int64) << 16)
+        segid = (
+            img[..., 0].astype(np.int64)
+            | (img[..., 1].astype(np.int64) << 8)
+            | (img[..., 2].astype(np.int64) << 16)
+        )
         n = self._scene.ngeom
         lut = np.full(n + 1, -1, np.int64)
         lut[0] = -2  # the cleared background

@@ -21,13 +21,22 @@ import mujoco
 import numpy as np
 
 from smartx.core.errors import SmartxError
+from smartx.sim.motion import run_push
 from smartx.sim.pushing import Robot, approach_height, approach_points, check_push, check_robot
-from smartx.sim.scene import BackendConfig, Lighting, Observation, ObjectState, Push, PushResult, SceneSpec, Workspace
+from smartx.sim.scene import (
+    BackendConfig,
+    Lighting,
+    ObjectState,
+    Observation,
+    Push,
+    PushResult,
+    SceneSpec,
+    Workspace,
+)
 
 from . import gl
 from . import model as M
 from .gripper import Gripper, add_gripper
-from smartx.sim.motion import run_push
 from .render import FrameRenderer
 
 MAX_PHYSICS_DT = 0.0025  # s
@@ -72,7 +81,9 @@ class MujocoScene:
         if self._robot is None:
             add_gripper(self._spec)
         else:
-            self._robot.mount(spec.workspace)  # before it is built in: the base stands under this table's edge
+            self._robot.mount(
+                spec.workspace
+            )  # before it is built in: the base stands under this table's edge
             self._robot.add_to(self._spec)
         self._assets: dict[str, M.ClassAssets | None] = {}
         self._classes: dict[int, str] = {}  # live object id -> class
@@ -104,7 +115,7 @@ class MujocoScene:
 
     def _explain_compile_error(self, message: str) -> str:
         for assets in self._assets.values():
-            for name, path in (assets.source.items() if assets else ()):
+            for name, path in assets.source.items() if assets else ():
                 if f"'{name}'" in message or f" {name}" in message:
                     return f"mujoco cannot compile {path} ({name}): {message.strip()}"
         return f"mujoco could not compile the scene: {message.strip()}"
@@ -120,9 +131,17 @@ class MujocoScene:
             self._qadr[oid], self._dadr[oid] = m.jnt_qposadr[jid], m.jnt_dofadr[jid]
             geom_to_object[m.geom_bodyid == bid] = oid
         self._geom_to_object = geom_to_object
-        self._dofs = np.concatenate([np.arange(a, a + 6) for a in self._dadr.values()]) if self._dadr else np.zeros(0, int)
+        self._dofs = (
+            np.concatenate([np.arange(a, a + 6) for a in self._dadr.values()])
+            if self._dadr
+            else np.zeros(0, int)
+        )
         self._zadr = np.array([a + 2 for a in self._qadr.values()], dtype=int)
-        self._tool = Gripper(m, self.data, geom_to_object) if self._robot is None else self._robot.bind(m, self.data, self.config.time_step, geom_to_object)
+        self._tool = (
+            Gripper(m, self.data, geom_to_object)
+            if self._robot is None
+            else self._robot.bind(m, self.data, self.config.time_step, geom_to_object)
+        )
 
     # --- Scene protocol ----------------------------------------------------------
 
@@ -252,7 +271,10 @@ class MujocoScene:
             if tool.touching_objects(self._geom_to_object):
                 tool.park()
                 mujoco.mj_forward(self.model, self.data)
-                return PushResult(False, f"the ur5's approach pose above ({push.start[0]:.3f}, {push.start[1]:.3f}) runs into the clutter")
+                return PushResult(
+                    False,
+                    f"the ur5's approach pose above ({push.start[0]:.3f}, {push.start[1]:.3f}) runs into the clutter",
+                )
         run_push(tool, push, approach, self.config.time_step, lambda: self.step(1))
         tool.park()
         return PushResult(True, settle_steps=self.settle_after_push())
@@ -276,7 +298,7 @@ class MujocoScene:
     def _close_renderers(self) -> None:
         _close_renderers(self._renderers)
 
-    def __enter__(self) -> "MujocoScene":
+    def __enter__(self) -> MujocoScene:
         return self
 
     def __exit__(self, *exc: object) -> None:

@@ -17,7 +17,7 @@ if TYPE_CHECKING:
 __all__ = ["create_scene"]
 
 
-def create_scene(config: "BackendConfig", catalogue: "Catalogue") -> "PyBulletScene":
+def create_scene(config: BackendConfig, catalogue: Catalogue) -> PyBulletScene:
     """A new PyBullet scene: an empty table, the configured renderer and robot."""
     from .scene import PyBulletScene
 

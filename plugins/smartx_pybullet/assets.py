@@ -18,6 +18,7 @@ from smartx.catalogue.classes import Catalogue, ObjectGeometry, cache_dir
 
 from .client import pybullet
 
+
 def object_dynamics() -> dict:
     """Contact parameters for a dense tabletop clutter (``changeDynamics`` keywords).
 
@@ -72,11 +73,15 @@ class ShapeLibrary:
             # both renderers. A loadTexture + changeVisualShape on top would decode every
             # 1024x1024 PNG a second time (measured 0.1-0.15 s a class).
             rgba = (1.0, 1.0, 1.0, 1.0) if g.texture else g.rgba  # a texture is not tinted
-            vis = p.createVisualShape(p.GEOM_MESH, fileName=str(g.visual_mesh), rgbaColor=rgba, physicsClientId=cid)
+            vis = p.createVisualShape(
+                p.GEOM_MESH, fileName=str(g.visual_mesh), rgbaColor=rgba, physicsClientId=cid
+            )
         if col < 0 or vis < 0:
             from smartx.core.errors import SmartxError
 
-            raise SmartxError(f"pybullet could not build the shapes of {g.cls.name!r} (meshes in {g.visual_mesh})")
+            raise SmartxError(
+                f"pybullet could not build the shapes of {g.cls.name!r} (meshes in {g.visual_mesh})"
+            )
         return ClassShapes(g.cls.mass, col, vis)
 
 
@@ -91,7 +96,9 @@ def _primitive(p, cid: int, g: ObjectGeometry) -> tuple[int, int]:
     if g.primitive == "cylinder":  # pybullet cylinders stand along z, like the proxies
         return (
             p.createCollisionShape(p.GEOM_CYLINDER, radius=g.radius, height=2 * hz, physicsClientId=cid),
-            p.createVisualShape(p.GEOM_CYLINDER, radius=g.radius, length=2 * hz, rgbaColor=g.rgba, physicsClientId=cid),
+            p.createVisualShape(
+                p.GEOM_CYLINDER, radius=g.radius, length=2 * hz, rgbaColor=g.rgba, physicsClientId=cid
+            ),
         )
     if g.primitive == "sphere":
         return (
@@ -124,9 +131,20 @@ def table_mesh(size_x: float, size_y: float, thickness: float, cell: float = 0.0
     base = len(xs) * len(ys)
     hx, hy, z = size_x / 2, size_y / 2, -thickness
     for k, ((x0, y0), (x1, y1), n) in enumerate(
-        (((-hx, -hy), (hx, -hy), "0 -1 0"), ((hx, -hy), (hx, hy), "1 0 0"), ((hx, hy), (-hx, hy), "0 1 0"), ((-hx, hy), (-hx, -hy), "-1 0 0"))
+        (
+            ((-hx, -hy), (hx, -hy), "0 -1 0"),
+            ((hx, -hy), (hx, hy), "1 0 0"),
+            ((hx, hy), (-hx, hy), "0 1 0"),
+            ((-hx, hy), (-hx, -hy), "-1 0 0"),
+        )
     ):
-        lines += [f"v {x0:.5f} {y0:.5f} 0", f"v {x1:.5f} {y1:.5f} 0", f"v {x1:.5f} {y1:.5f} {z:.5f}", f"v {x0:.5f} {y0:.5f} {z:.5f}", f"vn {n}"]
+        lines += [
+            f"v {x0:.5f} {y0:.5f} 0",
+            f"v {x1:.5f} {y1:.5f} 0",
+            f"v {x1:.5f} {y1:.5f} {z:.5f}",
+            f"v {x0:.5f} {y0:.5f} {z:.5f}",
+            f"vn {n}",
+        ]
         v, nn = base + 4 * k + 1, k + 2
         lines += [f"f {v}//{nn} {v + 3}//{nn} {v + 2}//{nn}", f"f {v}//{nn} {v + 2}//{nn} {v + 1}//{nn}"]
     _write_atomic(path, "\n".join(lines) + "\n")

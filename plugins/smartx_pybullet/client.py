@@ -11,8 +11,8 @@ import ctypes
 import importlib
 import os
 import sys
+from collections.abc import Iterator
 from contextlib import contextmanager
-from typing import Iterator
 
 _libc = ctypes.CDLL(None)
 

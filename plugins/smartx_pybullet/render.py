@@ -45,7 +45,9 @@ def open_renderer(cid: int, requested: str) -> Renderer:
     if requested not in RENDERERS:
         raise SmartxError(f"unknown pybullet renderer {requested!r}; choose from {', '.join(RENDERERS)}")
     if requested == "egl" and _egl_holder:
-        raise SmartxError("pybullet's EGL renderer serves one open scene per process and another scene holds it; close that one or use --renderer tiny")
+        raise SmartxError(
+            "pybullet's EGL renderer serves one open scene per process and another scene holds it; close that one or use --renderer tiny"
+        )
     if requested in ("auto", "egl") and not _egl_holder:
         plugin = _load_egl(cid)
         if plugin >= 0:
@@ -113,7 +115,9 @@ def linear_depth(buffer: np.ndarray, near: float, far: float) -> np.ndarray:
     return z
 
 
-def render_view(cid: int, renderer: Renderer, camera, near: float, far: float, lighting: Lighting, ids: np.ndarray) -> View:
+def render_view(
+    cid: int, renderer: Renderer, camera, near: float, far: float, lighting: Lighting, ids: np.ndarray
+) -> View:
     """One camera's View. ``ids[uid + 1]`` is the object id of body ``uid`` (-1: not an
     object), ``ids[0]`` = -1 for the background, for every body uid in the client."""
     p = pybullet()

@@ -11,9 +11,9 @@ from __future__ import annotations
 
 import math
 import os
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable
 
 import numpy as np
 
@@ -26,7 +26,7 @@ from .client import pybullet, quiet
 WARM_STARTING = 0.85  # Bullet's default solver warm-starting factor (the scene sets it too)
 
 
-def make_robot(config: BackendConfig, cid: int) -> "FloatingGripper | UR5":
+def make_robot(config: BackendConfig, cid: int) -> FloatingGripper | UR5:
     if config.robot == "gripper":
         return FloatingGripper(cid)
     return UR5(cid, ur5_urdf(config))
@@ -52,7 +52,9 @@ class FloatingGripper:
         # Two closed fingers side by side, and a wrist column above them.
         halves = [[g / 2, g, f / 2], [g / 2, g, f / 2], [g, g, w / 2]]
         frames = [[-g / 2, 0, f / 2], [g / 2, 0, f / 2], [0, 0, f + w / 2]]
-        self._col = p.createCollisionShapeArray([p.GEOM_BOX] * 3, halfExtents=halves, collisionFramePositions=frames, physicsClientId=cid)
+        self._col = p.createCollisionShapeArray(
+            [p.GEOM_BOX] * 3, halfExtents=halves, collisionFramePositions=frames, physicsClientId=cid
+        )
         self._vis = p.createVisualShapeArray(
             [p.GEOM_BOX] * 3,
             halfExtents=halves,
@@ -74,9 +76,13 @@ class FloatingGripper:
 
     def _build(self) -> None:
         p, cid = pybullet(), self.cid
-        self.body = p.createMultiBody(GRIPPER_MASS, self._col, self._vis, basePosition=PARK, physicsClientId=cid)
+        self.body = p.createMultiBody(
+            GRIPPER_MASS, self._col, self._vis, basePosition=PARK, physicsClientId=cid
+        )
         p.changeDynamics(self.body, -1, lateralFriction=0.5, restitution=0.0, physicsClientId=cid)
-        self.constraint = p.createConstraint(self.body, -1, -1, -1, p.JOINT_FIXED, [0, 0, 0], [0, 0, 0], PARK, physicsClientId=cid)
+        self.constraint = p.createConstraint(
+            self.body, -1, -1, -1, p.JOINT_FIXED, [0, 0, 0], [0, 0, 0], PARK, physicsClientId=cid
+        )
         self.park()
 
     table = -1
@@ -103,7 +109,13 @@ class FloatingGripper:
     def command(self, tip: np.ndarray, yaw: float) -> None:
         p = pybullet()
         orn = p.getQuaternionFromEuler([0, 0, yaw])
-        p.changeConstraint(self.constraint, tip.tolist(), jointChildFrameOrientation=orn, maxForce=GRIPPER_FORCE, physicsClientId=self.cid)
+        p.changeConstraint(
+            self.constraint,
+            tip.tolist(),
+            jointChildFrameOrientation=orn,
+            maxForce=GRIPPER_FORCE,
+            physicsClientId=self.cid,
+        )
 
     def tip(self) -> np.ndarray:
         return np.array(pybullet().getBasePositionAndOrientation(self.body, physicsClientId=self.cid)[0])
@@ -123,7 +135,14 @@ URDF = Path("urdf") / "ur5_robotiq_85.urdf"
 UR5_BASE_OUT = 0.08
 UR5_PARK_BASE = (0.0, 0.0, -20.0)
 UR5_READY = (math.pi / 2, -1.2, 1.6, -1.97, -1.57, 0.0)  # elbow up over the table: IK seed
-ARM_JOINTS = ("shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint")
+ARM_JOINTS = (
+    "shoulder_pan_joint",
+    "shoulder_lift_joint",
+    "elbow_joint",
+    "wrist_1_joint",
+    "wrist_2_joint",
+    "wrist_3_joint",
+)
 ARM_FORCES = (150.0, 150.0, 150.0, 28.0, 28.0, 28.0)  # the URDF's effort limits
 # pybullet ignores <mimic>: every finger joint is driven to the closed pose itself.
 FINGERS = {
@@ -142,19 +161,28 @@ PATH_CHECK = 0.01  # m between checked points of the planned path
 def ur5_urdf(config: BackendConfig) -> Path:
     root = config.robot_root or os.environ.get("SMARTX_ROBOT_ROOT")
     if not root:
-        raise SmartxError("the ur5 robot needs its URDF: pass --robot-root or set SMARTX_ROBOT_ROOT to the ur5_robotiq85 folder")
+        raise SmartxError(
+            "the ur5 robot needs its URDF: pass --robot-root or set SMARTX_ROBOT_ROOT to the ur5_robotiq85 folder"
+        )
     root = Path(root).expanduser()
     for folder in (root, root / "ur5_robotiq85"):  # the folder itself, or one that holds it
         if (folder / URDF).is_file():
             return folder / URDF
-    raise SmartxError(f"no {URDF} under {root} (--robot-root / SMARTX_ROBOT_ROOT must name the ur5_robotiq85 folder)")
+    raise SmartxError(
+        f"no {URDF} under {root} (--robot-root / SMARTX_ROBOT_ROOT must name the ur5_robotiq85 folder)"
+    )
 
 
 def _down(yaw: float) -> tuple[float, ...]:
     """ee_link orientation: the tool axis (ee_link +x) pointing down, turned by ``yaw``; the
     fingers close along ee_link +y, across the ``yaw`` direction."""
     p = pybullet()
-    return p.multiplyTransforms([0, 0, 0], p.getQuaternionFromEuler([0, 0, yaw]), [0, 0, 0], p.getQuaternionFromEuler([0, math.pi / 2, 0]))[1]
+    return p.multiplyTransforms(
+        [0, 0, 0],
+        p.getQuaternionFromEuler([0, 0, yaw]),
+        [0, 0, 0],
+        p.getQuaternionFromEuler([0, math.pi / 2, 0]),
+    )[1]
 
 
 @dataclass(frozen=True)
@@ -197,7 +225,9 @@ class UR5:
             fingers=tuple(index[n] for n in FINGERS),
             finger_targets=tuple(m * CLOSED for m in FINGERS.values()),
             ee=index["link:ee_link"],
-            gripper=tuple(range(index["link:ee_link"] + 1, p.getNumJoints(self.body, physicsClientId=self.cid))),
+            gripper=tuple(
+                range(index["link:ee_link"] + 1, p.getNumJoints(self.body, physicsClientId=self.cid))
+            ),
             movable=tuple(movable),
         )
 
@@ -208,9 +238,22 @@ class UR5:
 
     def _hold(self, arm_targets) -> None:
         p = pybullet()
-        p.setJointMotorControlArray(self.body, self.j.arm, p.POSITION_CONTROL, targetPositions=list(arm_targets), forces=ARM_FORCES, positionGains=[1.0] * 6, physicsClientId=self.cid)
         p.setJointMotorControlArray(
-            self.body, self.j.fingers, p.POSITION_CONTROL, targetPositions=list(self.j.finger_targets), forces=[50.0] * len(self.j.fingers), physicsClientId=self.cid
+            self.body,
+            self.j.arm,
+            p.POSITION_CONTROL,
+            targetPositions=list(arm_targets),
+            forces=ARM_FORCES,
+            positionGains=[1.0] * 6,
+            physicsClientId=self.cid,
+        )
+        p.setJointMotorControlArray(
+            self.body,
+            self.j.fingers,
+            p.POSITION_CONTROL,
+            targetPositions=list(self.j.finger_targets),
+            forces=[50.0] * len(self.j.fingers),
+            physicsClientId=self.cid,
         )
 
     def _tool_length(self) -> float:
@@ -225,15 +268,26 @@ class UR5:
         ee, R = self._ee()
         assert R[2, 0] < -0.999, "tool not pointing down while measuring it"
         # A static slab 0.5 m below the flange; the nearest finger point gives the length.
-        slab = p.createMultiBody(0, p.createCollisionShape(p.GEOM_BOX, halfExtents=[1, 1, 0.01], physicsClientId=self.cid), basePosition=[ee[0], ee[1], ee[2] - 0.51], physicsClientId=self.cid)
-        gap = min(c[8] for j in self.j.gripper for c in p.getClosestPoints(self.body, slab, 1.0, linkIndexA=j, physicsClientId=self.cid))
+        slab = p.createMultiBody(
+            0,
+            p.createCollisionShape(p.GEOM_BOX, halfExtents=[1, 1, 0.01], physicsClientId=self.cid),
+            basePosition=[ee[0], ee[1], ee[2] - 0.51],
+            physicsClientId=self.cid,
+        )
+        gap = min(
+            c[8]
+            for j in self.j.gripper
+            for c in p.getClosestPoints(self.body, slab, 1.0, linkIndexA=j, physicsClientId=self.cid)
+        )
         p.removeBody(slab, physicsClientId=self.cid)
         return 0.5 - gap
 
     # --- kinematics
 
     def _ee(self) -> tuple[np.ndarray, np.ndarray]:
-        st = pybullet().getLinkState(self.body, self.j.ee, computeForwardKinematics=True, physicsClientId=self.cid)
+        st = pybullet().getLinkState(
+            self.body, self.j.ee, computeForwardKinematics=True, physicsClientId=self.cid
+        )
         R = np.array(pybullet().getMatrixFromQuaternion(st[5])).reshape(3, 3)
         return np.array(st[4]), R
 
@@ -251,7 +305,13 @@ class UR5:
         """Arm joints putting ee_link at ``flange`` with the tool pointing down (from the current joints)."""
         p = pybullet()
         sol = p.calculateInverseKinematics(
-            self.body, self.j.ee, flange.tolist(), _down(yaw), maxNumIterations=100, residualThreshold=1e-5, physicsClientId=self.cid
+            self.body,
+            self.j.ee,
+            flange.tolist(),
+            _down(yaw),
+            maxNumIterations=100,
+            residualThreshold=1e-5,
+            physicsClientId=self.cid,
         )
         by_joint = dict(zip(self.j.movable, sol))
         return [by_joint[j] for j in self.j.arm]
@@ -277,7 +337,9 @@ class UR5:
         self._set(self.j.fingers, self.j.finger_targets)
         self._hold(UR5_READY)
         # Asleep (after Bullet's 2 s), the parked arm costs nothing a step (0.15 ms awake).
-        p.changeDynamics(self.body, -1, activationState=p.ACTIVATION_STATE_ENABLE_SLEEPING, physicsClientId=self.cid)
+        p.changeDynamics(
+            self.body, -1, activationState=p.ACTIVATION_STATE_ENABLE_SLEEPING, physicsClientId=self.cid
+        )
 
     def _wake(self) -> None:
         p = pybullet()
@@ -296,7 +358,12 @@ class UR5:
         yaw = _finger_yaw(push.angle)
         (x, y), (ex, ey) = push.start, push.end
         h = push.height
-        corners = [np.array([x, y, approach]), np.array([x, y, h]), np.array([ex, ey, h]), np.array([ex, ey, h + LIFT])]
+        corners = [
+            np.array([x, y, approach]),
+            np.array([x, y, h]),
+            np.array([ex, ey, h]),
+            np.array([ex, ey, h + LIFT]),
+        ]
         self._place(self.base)
         self._set(self.j.arm, UR5_READY)
         try:
@@ -336,7 +403,13 @@ class UR5:
         impulses: the same scene and push then give the same result in any session."""
         p = pybullet()
         self._wake()  # an arm asleep would skip the step
-        p.setJointMotorControlArray(self.body, self.j.movable, p.VELOCITY_CONTROL, forces=[0.0] * len(self.j.movable), physicsClientId=self.cid)
+        p.setJointMotorControlArray(
+            self.body,
+            self.j.movable,
+            p.VELOCITY_CONTROL,
+            forces=[0.0] * len(self.j.movable),
+            physicsClientId=self.cid,
+        )
         p.setPhysicsEngineParameter(warmStartingFactor=0.0, physicsClientId=self.cid)
         step()
         p.setPhysicsEngineParameter(warmStartingFactor=WARM_STARTING, physicsClientId=self.cid)

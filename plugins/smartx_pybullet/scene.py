@@ -15,7 +15,16 @@ import numpy as np
 
 from smartx.catalogue.classes import Catalogue, class_by_name
 from smartx.sim.pushing import approach_height, approach_points, check_push, check_robot
-from smartx.sim.scene import BackendConfig, Lighting, Observation, ObjectState, Push, PushResult, SceneSpec, Workspace
+from smartx.sim.scene import (
+    BackendConfig,
+    Lighting,
+    ObjectState,
+    Observation,
+    Push,
+    PushResult,
+    SceneSpec,
+    Workspace,
+)
 
 from .assets import ShapeLibrary, object_dynamics, table_mesh
 from .client import connect, pybullet, quiet
@@ -63,7 +72,10 @@ class PyBulletScene:
             self._next_id = 0
             self.robot = make_robot(config, self.cid)
             p = self._p
-            self._high = max(p.getBodyUniqueId(i, physicsClientId=self.cid) for i in range(p.getNumBodies(physicsClientId=self.cid)))  # highest body id used
+            self._high = max(
+                p.getBodyUniqueId(i, physicsClientId=self.cid)
+                for i in range(p.getNumBodies(physicsClientId=self.cid))
+            )  # highest body id used
             self._build_table(Workspace())  # after the robot: it is mounted beside the table
         except BaseException:
             self.close()
@@ -92,10 +104,18 @@ class PyBulletScene:
             half = [ws.size_x / 2, ws.size_y / 2, TABLE_THICKNESS / 2]
             col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=self.cid)
             mesh = table_mesh(ws.size_x, ws.size_y, TABLE_THICKNESS)
-            vis = p.createVisualShape(p.GEOM_MESH, fileName=str(mesh), rgbaColor=TABLE_RGBA, visualFramePosition=[0, 0, TABLE_THICKNESS / 2], physicsClientId=self.cid)
+            vis = p.createVisualShape(
+                p.GEOM_MESH,
+                fileName=str(mesh),
+                rgbaColor=TABLE_RGBA,
+                visualFramePosition=[0, 0, TABLE_THICKNESS / 2],
+                physicsClientId=self.cid,
+            )
             self._table_shapes[ws] = (col, vis)
         col, vis = self._table_shapes[ws]
-        self._table = p.createMultiBody(0, col, vis, basePosition=[0, 0, -TABLE_THICKNESS / 2], physicsClientId=self.cid)
+        self._table = p.createMultiBody(
+            0, col, vis, basePosition=[0, 0, -TABLE_THICKNESS / 2], physicsClientId=self.cid
+        )
         self._high = max(self._high, self._table)
         p.changeDynamics(self._table, -1, lateralFriction=0.5, restitution=0.0, physicsClientId=self.cid)
         self._workspace = ws
@@ -126,7 +146,12 @@ class PyBulletScene:
         for o in spec.objects:
             self.add_object(o.class_name, o.position, o.quaternion)
 
-    def add_object(self, class_name: str, position: tuple[float, float, float], quaternion: tuple[float, float, float, float]) -> int:
+    def add_object(
+        self,
+        class_name: str,
+        position: tuple[float, float, float],
+        quaternion: tuple[float, float, float, float],
+    ) -> int:
         p = self._p
         s = self._shapes.shapes(class_name)
         uid = p.createMultiBody(
@@ -170,7 +195,9 @@ class PyBulletScene:
 
     def _wake_all(self) -> None:
         for uid in self._bodies.values():
-            self._p.changeDynamics(uid, -1, activationState=self._p.ACTIVATION_STATE_WAKE_UP, physicsClientId=self.cid)
+            self._p.changeDynamics(
+                uid, -1, activationState=self._p.ACTIVATION_STATE_WAKE_UP, physicsClientId=self.cid
+            )
 
     def object_states(self) -> tuple[ObjectState, ...]:
         p = self._p
@@ -201,7 +228,9 @@ class PyBulletScene:
         ):
             half = [hx, hy, height / 2]
             col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=self.cid)
-            vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=[0.6, 0.6, 0.65, 1], physicsClientId=self.cid)
+            vis = p.createVisualShape(
+                p.GEOM_BOX, halfExtents=half, rgbaColor=[0.6, 0.6, 0.65, 1], physicsClientId=self.cid
+            )
             uid = p.createMultiBody(0, col, vis, basePosition=[px, py, height / 2], physicsClientId=self.cid)
             self._high = max(self._high, uid)
             p.changeDynamics(uid, -1, lateralFriction=0.3, restitution=0.0, physicsClientId=self.cid)
@@ -234,7 +263,11 @@ class PyBulletScene:
         their surface, which kept ``settle`` running to its cap after almost every
         push. Bodies that left the table are frozen out of the simulation at once.
         """
-        return self._settle(lambda before, after, dt: _max_surface_speed(before, after, dt, self._radius), REST_WINDOWS, freeze=True)
+        return self._settle(
+            lambda before, after, dt: _max_surface_speed(before, after, dt, self._radius),
+            REST_WINDOWS,
+            freeze=True,
+        )
 
     def _settle(self, speed, rest_windows: int, freeze: bool = False) -> int:
         """Step in check windows of SETTLE_CHECK_EVERY steps until ``speed(before, after,
@@ -251,7 +284,11 @@ class PyBulletScene:
             if freeze:
                 self._freeze_fallen()
             after = self._poses()
-            still = still + 1 if speed(before, after, n * self.config.time_step) < self.config.settle_velocity else 0
+            still = (
+                still + 1
+                if speed(before, after, n * self.config.time_step) < self.config.settle_velocity
+                else 0
+            )
             if still >= rest_windows:
                 break
             before = after
@@ -275,22 +312,34 @@ class PyBulletScene:
     def _poses(self) -> dict[int, tuple]:
         """Poses of the objects still on the table (fallen ones are not waited for)."""
         p = self._p
-        poses = {oid: p.getBasePositionAndOrientation(uid, physicsClientId=self.cid) for oid, uid in self._bodies.items()}
-        return {oid: pose for oid, pose in poses.items() if pose[0][2] > OFF_TABLE_Z and oid not in self._frozen}
+        poses = {
+            oid: p.getBasePositionAndOrientation(uid, physicsClientId=self.cid)
+            for oid, uid in self._bodies.items()
+        }
+        return {
+            oid: pose for oid, pose in poses.items() if pose[0][2] > OFF_TABLE_Z and oid not in self._frozen
+        }
 
     # --- sensing and acting -----------------------------------------------------
 
     def observe(self, rig: Any, lighting: Lighting | None = None) -> Observation:
         lighting = lighting or Lighting()
         p = self._p
-        uids = [p.getBodyUniqueId(i, physicsClientId=self.cid) for i in range(p.getNumBodies(physicsClientId=self.cid))]
+        uids = [
+            p.getBodyUniqueId(i, physicsClientId=self.cid)
+            for i in range(p.getNumBodies(physicsClientId=self.cid))
+        ]
         ids = np.full(max(uids, default=0) + 2, -1, dtype=np.int32)  # ids[uid + 1]: object id of a body
         for oid, uid in self._bodies.items():
             ids[uid + 1] = oid
         near, far = rig.config.near, rig.config.far
         with quiet():  # the EGL plugin reports the GL vendor while rendering
-            views = tuple(render_view(self.cid, self._renderer, cam, near, far, lighting, ids) for cam in rig.cameras)
-        return Observation(views=views, renderer=self.renderer, object_classes=dict(sorted(self._classes.items())))
+            views = tuple(
+                render_view(self.cid, self._renderer, cam, near, far, lighting, ids) for cam in rig.cameras
+            )
+        return Observation(
+            views=views, renderer=self.renderer, object_classes=dict(sorted(self._classes.items()))
+        )
 
     def push(self, push: Push) -> PushResult:
         reason = check_push(push, self.workspace)
@@ -305,13 +354,17 @@ class PyBulletScene:
                 break
         if reason:
             return PushResult(False, reason)
-        self.robot.execute(push, approach, self.config.time_step, lambda: self._p.stepSimulation(physicsClientId=self.cid))
+        self.robot.execute(
+            push, approach, self.config.time_step, lambda: self._p.stepSimulation(physicsClientId=self.cid)
+        )
         self.robot.park()
         return PushResult(True, settle_steps=self.settle_after_push())
 
     def _top(self) -> float:
         p = self._p
-        return max((p.getAABB(uid, physicsClientId=self.cid)[1][2] for uid in self._bodies.values()), default=0.0)
+        return max(
+            (p.getAABB(uid, physicsClientId=self.cid)[1][2] for uid in self._bodies.values()), default=0.0
+        )
 
     def _top_near(self, xy: tuple[float, float]) -> float:
         """Highest surface near ``xy`` (``pushing.approach_points``: rays cast downwards)."""
@@ -325,7 +378,7 @@ class PyBulletScene:
     def close(self) -> None:
         self._finalizer()  # runs once; later calls do nothing
 
-    def __enter__(self) -> "PyBulletScene":
+    def __enter__(self) -> PyBulletScene:
         return self
 
     def __exit__(self, *exc: object) -> None:
@@ -344,7 +397,11 @@ def _moves(before: dict[int, tuple], after: dict[int, tuple]):
     for oid, (p1, q1) in after.items():
         if oid in before:
             p0, q0 = before[oid]
-            yield oid, float(np.linalg.norm(np.subtract(p1, p0))), 2 * math.acos(min(1.0, abs(float(np.dot(q0, q1)))))
+            yield (
+                oid,
+                float(np.linalg.norm(np.subtract(p1, p0))),
+                2 * math.acos(min(1.0, abs(float(np.dot(q0, q1))))),
+            )
 
 
 def _max_speed(before: dict[int, tuple], after: dict[int, tuple], dt: float) -> float:
@@ -352,7 +409,9 @@ def _max_speed(before: dict[int, tuple], after: dict[int, tuple], dt: float) -> 
     return max((max(d / dt, a / dt) for _, d, a in _moves(before, after)), default=0.0)
 
 
-def _max_surface_speed(before: dict[int, tuple], after: dict[int, tuple], dt: float, radius: dict[int, float]) -> float:
+def _max_surface_speed(
+    before: dict[int, tuple], after: dict[int, tuple], dt: float, radius: dict[int, float]
+) -> float:
     """Largest mean speed (m/s) of any object's surface between two sets of poses: its
     centre's speed plus its rotation times half its longest side."""
     return max(((d + a * radius[oid]) / dt for oid, d, a in _moves(before, after)), default=0.0)

@@ -8,7 +8,17 @@ from collections.abc import Callable
 from pathlib import Path
 
 from smartx.catalogue.classes import classes, load_classes_csv
-from smartx.catalogue.ycb_subset import ATTRIBUTION, ATTRIBUTION_TEXT, DERIVE_VERSION, MANIFEST, OBJECT_FILES, RAW_FILES, VISUAL_FACES, derive_object, sha256_file
+from smartx.catalogue.ycb_subset import (
+    ATTRIBUTION,
+    ATTRIBUTION_TEXT,
+    DERIVE_VERSION,
+    MANIFEST,
+    OBJECT_FILES,
+    RAW_FILES,
+    VISUAL_FACES,
+    derive_object,
+    sha256_file,
+)
 from smartx.core.errors import SmartxError
 from smartx.core.files import write_atomic
 
@@ -22,7 +32,9 @@ def build_subset(root: Path, out: Path, on_class: Callable[[str], None] | None =
     root = Path(root)
     missing = [c.folder for c in classes() if not (root / c.folder / "google_16k" / "textured.obj").exists()]
     if missing:
-        raise SmartxError(f"--from {root}: no google_16k/textured.obj for {len(missing)} classes, e.g. {missing[0]}")
+        raise SmartxError(
+            f"--from {root}: no google_16k/textured.obj for {len(missing)} classes, e.g. {missing[0]}"
+        )
     out = Path(out)
     try:
         out.mkdir(parents=True, exist_ok=True)
@@ -41,7 +53,9 @@ def build_subset(root: Path, out: Path, on_class: Callable[[str], None] | None =
     if csv_src.resolve() != (out / "classes.csv").resolve():
         shutil.copyfile(csv_src, out / "classes.csv")
     (out / ATTRIBUTION).write_text(ATTRIBUTION_TEXT.format(faces=VISUAL_FACES))
-    files = ["classes.csv", ATTRIBUTION] + [f"{c.folder}/{n}" for c in classes() for n in OBJECT_FILES if (out / c.folder / n).exists()]
+    files = ["classes.csv", ATTRIBUTION] + [
+        f"{c.folder}/{n}" for c in classes() for n in OBJECT_FILES if (out / c.folder / n).exists()
+    ]
     manifest = {
         "derive_version": DERIVE_VERSION,
         "visual_faces": VISUAL_FACES,

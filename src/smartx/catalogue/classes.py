@@ -26,8 +26,18 @@ from pathlib import Path
 
 import numpy as np
 
+from smartx.catalogue.ycb_subset import (
+    DERIVE_VERSION,
+    MANIFEST,
+    OBJECT_FILES,
+    RAW_FILES,
+    Damage,
+    derive_object,
+    read_manifest,
+    read_obj_pieces,
+    verify_files,
+)
 from smartx.core.errors import SmartxError
-from smartx.catalogue.ycb_subset import DERIVE_VERSION, MANIFEST, OBJECT_FILES, RAW_FILES, Damage, derive_object, read_manifest, read_obj_pieces, verify_files
 
 OBJECT_SETS = ("ycb", "proxy")
 
@@ -139,7 +149,9 @@ def cache_dir() -> Path:
     try:
         path.mkdir(parents=True, exist_ok=True)
     except OSError as e:
-        raise SmartxError(f"cache folder {path} cannot be created ({e.strerror}; set SMARTX_CACHE to a writable folder)") from None
+        raise SmartxError(
+            f"cache folder {path} cannot be created ({e.strerror}; set SMARTX_CACHE to a writable folder)"
+        ) from None
     return path
 
 
@@ -173,7 +185,11 @@ class Catalogue:
                 found = ", ".join(n.split("/", 1)[1] for n in names)
             else:
                 d = self.ycb_root / c.folder / "google_16k"
-                names = [f"{c.folder}/google_16k/{n}" for n in RAW_FILES if f"{c.folder}/google_16k/{n}" in manifest.get("sources", {})]
+                names = [
+                    f"{c.folder}/google_16k/{n}"
+                    for n in RAW_FILES
+                    if f"{c.folder}/google_16k/{n}" in manifest.get("sources", {})
+                ]
                 damage = _verify_raw(self.ycb_root, manifest, names)
                 found = ", ".join(p for p in RAW_FILES if (d / p).exists()) or f"nothing in {d}"
             if damage:
@@ -204,7 +220,9 @@ def resolve_catalogue(ycb_root: str | Path | None = None, objects: str = "ycb") 
         raise SmartxError(f"YCB root {root} is not a directory (--ycb-root / SMARTX_YCB_ROOT)")
     missing = [c.folder for c in classes() if not (root / c.folder / "google_16k" / "textured.obj").exists()]
     if missing:
-        raise SmartxError(f"YCB root {root} has no google_16k/textured.obj for {len(missing)} classes, e.g. {missing[0]}")
+        raise SmartxError(
+            f"YCB root {root} has no google_16k/textured.obj for {len(missing)} classes, e.g. {missing[0]}"
+        )
     return Catalogue("ycb", root)
 
 
@@ -214,7 +232,9 @@ def check_scene_objects(cat: Catalogue, object_set: str, where: str) -> None:
     if object_set == cat.object_set:
         return
     hint = "add --objects proxy" if object_set == "proxy" else "drop --objects proxy"
-    raise SmartxError(f"{where} was made with {object_set} objects, but the object set in use is {cat.object_set}; {hint}")
+    raise SmartxError(
+        f"{where} was made with {object_set} objects, but the object set in use is {cat.object_set}; {hint}"
+    )
 
 
 def _geometry(cat: Catalogue, name: str) -> ObjectGeometry:
@@ -233,7 +253,9 @@ def _subset_geometry(c: ObjectClass) -> ObjectGeometry:
     damage = verify_files(SUBSET, files, names)
     if damage:
         d = damage[0]
-        raise SmartxError(f"embedded YCB subset: {SUBSET / d.path} is damaged ({d.problem} differs from {MANIFEST}); restore it (git checkout) or rebuild with 'smartx assets build'")
+        raise SmartxError(
+            f"embedded YCB subset: {SUBSET / d.path} is damaged ({d.problem} differs from {MANIFEST}); restore it (git checkout) or rebuild with 'smartx assets build'"
+        )
     return _derived_geometry(c, SUBSET / c.folder)
 
 
@@ -247,17 +269,25 @@ def _ycb_geometry(root: Path, c: ObjectClass) -> ObjectGeometry:
     out = cache_dir() / "meshes" / f"{c.folder}_{key}"
     if not all((out / n).exists() for n in ("visual.obj", "collision.obj", "meta.json")):
         manifest = read_manifest(SUBSET)
-        names = [f"{c.folder}/google_16k/{n}" for n in RAW_FILES if f"{c.folder}/google_16k/{n}" in manifest.get("sources", {})]
+        names = [
+            f"{c.folder}/google_16k/{n}"
+            for n in RAW_FILES
+            if f"{c.folder}/google_16k/{n}" in manifest.get("sources", {})
+        ]
         damage = _verify_raw(root, manifest, names)
         if damage:
             d = damage[0]
             # A checksum cannot tell a damaged file from another YCB release: both would
             # change renders, physics and every score, so both are refused.
-            raise SmartxError(f"YCB root: {root / d.path} does not match the checksum recorded in the subset manifest ({d.problem}: damaged, or another YCB release); see 'smartx assets check'")
+            raise SmartxError(
+                f"YCB root: {root / d.path} does not match the checksum recorded in the subset manifest ({d.problem}: damaged, or another YCB release); see 'smartx assets check'"
+            )
         try:
             derive_object(src, out)
         except OSError as e:
-            raise SmartxError(f"cannot write the mesh cache {out} ({e.strerror}; set SMARTX_CACHE to a writable folder)") from None
+            raise SmartxError(
+                f"cannot write the mesh cache {out} ({e.strerror}; set SMARTX_CACHE to a writable folder)"
+            ) from None
     return _derived_geometry(c, out)
 
 

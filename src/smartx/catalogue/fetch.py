@@ -15,9 +15,9 @@ import os
 import re
 import shutil
 import urllib.parse
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable
 
 from smartx.core.errors import SmartxError
 
@@ -127,7 +127,15 @@ def fetch_ycb(
     return results
 
 
-def _fetch_class(root: Path, staging: Path, folder: str, base_url: str, sha256s: dict[str, str], timeout: float, on_progress: Progress | None) -> None:
+def _fetch_class(
+    root: Path,
+    staging: Path,
+    folder: str,
+    base_url: str,
+    sha256s: dict[str, str],
+    timeout: float,
+    on_progress: Progress | None,
+) -> None:
     from smartx.core.safe_io import safe_extract
 
     name = archive_name(folder)
@@ -137,7 +145,12 @@ def _fetch_class(root: Path, staging: Path, folder: str, base_url: str, sha256s:
     part = staging / f"{name}.part"
     archive = staging / name
     if not archive.is_file():
-        download(base_url + urllib.parse.quote(name), part, timeout, lambda got, total: on_progress and on_progress(folder, got, total))
+        download(
+            base_url + urllib.parse.quote(name),
+            part,
+            timeout,
+            lambda got, total: on_progress and on_progress(folder, got, total),
+        )
         part.replace(archive)
     unpacked = staging / f"{folder}.unpacked"
     shutil.rmtree(unpacked, ignore_errors=True)  # a previous run's, killed half-way
@@ -151,7 +164,11 @@ def _fetch_class(root: Path, staging: Path, folder: str, base_url: str, sha256s:
         bad = damage(unpacked, folder)
         if bad:
             d = bad[0]
-            what = "missing" if d.problem == "missing" else f"not the published file (its {d.problem} differs from the manifest)"
+            what = (
+                "missing"
+                if d.problem == "missing"
+                else f"not the published file (its {d.problem} differs from the manifest)"
+            )
             raise SmartxError(f"{name}: {d.path} is {what}; not installed")
         _install(unpacked / folder, root / folder)
     except SmartxError:
@@ -172,7 +189,9 @@ def _install(src: Path, dest: Path) -> None:
     shutil.rmtree(old, ignore_errors=True)
 
 
-def download(url: str, part: Path, timeout: float, on_progress: Callable[[int, int | None], None] | None = None) -> None:
+def download(
+    url: str, part: Path, timeout: float, on_progress: Callable[[int, int | None], None] | None = None
+) -> None:
     """GET ``url`` into ``part``, continuing a partial file with a Range request; a server
     that ignores Range sends the whole file again, which then replaces the partial one."""
     import http.client
@@ -180,7 +199,9 @@ def download(url: str, part: Path, timeout: float, on_progress: Callable[[int, i
     import urllib.request
 
     have = part.stat().st_size if part.is_file() else 0
-    request = urllib.request.Request(url, headers={"User-Agent": USER_AGENT, **({"Range": f"bytes={have}-"} if have else {})})
+    request = urllib.request.Request(
+        url, headers={"User-Agent": USER_AGENT, **({"Range": f"bytes={have}-"} if have else {})}
+    )
     try:
         response = urllib.request.urlopen(request, timeout=timeout)
     except urllib.error.HTTPError as e:
@@ -198,7 +219,9 @@ def download(url: str, part: Path, timeout: float, on_progress: Callable[[int, i
         length = response.headers.get("Content-Length")
         total = have + int(length) if length and length.isdigit() else None
         if total is not None and total > MAX_ARCHIVE_BYTES:
-            raise SmartxError(f"GET {url}: {total} bytes is more than a google_16k archive ({MAX_ARCHIVE_BYTES})")
+            raise SmartxError(
+                f"GET {url}: {total} bytes is more than a google_16k archive ({MAX_ARCHIVE_BYTES})"
+            )
         got = have
         try:
             with open(part, "ab" if resumed else "wb") as f:
@@ -212,7 +235,12 @@ def download(url: str, part: Path, timeout: float, on_progress: Callable[[int, i
                         raise SmartxError(f"GET {url}: more than {MAX_ARCHIVE_BYTES} bytes; stopped")
                     if on_progress:
                         on_progress(got, total)
-        except (OSError, http.client.HTTPException) as e:  # the connection dropped: keep the part for next time
-            raise SmartxError(f"GET {url}: cut off after {got} bytes ({type(e).__name__}); run again to continue") from None
+        except (
+            OSError,
+            http.client.HTTPException,
+        ) as e:  # the connection dropped: keep the part for next time
+            raise SmartxError(
+                f"GET {url}: cut off after {got} bytes ({type(e).__name__}); run again to continue"
+            ) from None
     if total is not None and got < total:
         raise SmartxError(f"GET {url}: cut off after {got} of {total} bytes; run again to continue")

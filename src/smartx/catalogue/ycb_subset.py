@@ -27,7 +27,6 @@ import shutil
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable
 
 import numpy as np
 
@@ -99,7 +98,9 @@ def derive_object(src: Path, out: Path) -> None:
     except Exception as e:  # a truncated or malformed OBJ
         raise SmartxError(f"{src / 'textured.obj'}: cannot read the mesh ({e})") from None
     if len(verts) < 4 or len(faces) < 4:
-        raise SmartxError(f"{src / 'textured.obj'}: no usable mesh ({len(verts)} vertices, {len(faces)} faces)")
+        raise SmartxError(
+            f"{src / 'textured.obj'}: no usable mesh ({len(verts)} vertices, {len(faces)} faces)"
+        )
     lo, hi = verts.min(0), verts.max(0)
     centre = (lo + hi) / 2
     uv = getattr(mesh.visual, "uv", None)
@@ -117,7 +118,10 @@ def derive_object(src: Path, out: Path) -> None:
         if texture.exists():
             _copy_texture(texture, tmp / "texture_map.png")
         (tmp / "collision.obj").write_text(hull_obj_text(pieces))
-        meta = {"half_extents": [round(float(v), 6) for v in (hi - lo) / 2], "centre": [round(float(v), 6) for v in centre]}
+        meta = {
+            "half_extents": [round(float(v), 6) for v in (hi - lo) / 2],
+            "centre": [round(float(v), 6) for v in centre],
+        }
         (tmp / "meta.json").write_text(json.dumps(meta, indent=1) + "\n")
         if out.exists():
             shutil.rmtree(out)
@@ -161,9 +165,9 @@ def _write_obj(path: Path, verts, faces, uv, texture_name: str | None) -> None:
     lines += [f"v {x:.5f} {y:.5f} {z:.5f}" for x, y, z in verts]
     if uv is not None:
         lines += [f"vt {u:.5f} {v:.5f}" for u, v in uv]
-        lines += [f"f {a+1}/{a+1} {b+1}/{b+1} {c+1}/{c+1}" for a, b, c in faces]
+        lines += [f"f {a + 1}/{a + 1} {b + 1}/{b + 1} {c + 1}/{c + 1}" for a, b, c in faces]
     else:
-        lines += [f"f {a+1} {b+1} {c+1}" for a, b, c in faces]
+        lines += [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in faces]
     path.write_text("\n".join(lines) + "\n")
 
 
@@ -233,7 +237,9 @@ def read_manifest(folder: Path) -> dict:
         if not isinstance(files, dict):
             raise TypeError("files is not an object")
     except FileNotFoundError:
-        raise SmartxError(f"{path}: missing (the embedded YCB subset is incomplete; rebuild it with 'smartx assets build')") from None
+        raise SmartxError(
+            f"{path}: missing (the embedded YCB subset is incomplete; rebuild it with 'smartx assets build')"
+        ) from None
     except (ValueError, KeyError, TypeError) as e:
         raise SmartxError(f"{path}: not a smartx asset manifest ({e})") from None
     return data

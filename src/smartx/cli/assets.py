@@ -3,19 +3,41 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import Annotated
 
 import typer
 
+from smartx.catalogue.fetch import (
+    DEFAULT_BASE_URL,  # fetch.py imports its network modules only when it downloads
+)
 from smartx.core.errors import SmartxError
-from smartx.catalogue.fetch import DEFAULT_BASE_URL  # fetch.py imports its network modules only when it downloads
 
 
 def assets_fetch(
-    root: Annotated[Optional[Path], typer.Option("--root", help="Folder for the <id>_<name>/google_16k/ tree (default: $SMARTX_YCB_ROOT, else $SMARTX_CACHE/ycb).")] = None,
-    base_url: Annotated[str, typer.Option("--base-url", help="Where the <id>_<name>_google_16k.tgz archives are (default: the YCB project's download location).")] = DEFAULT_BASE_URL,
-    classes: Annotated[Optional[str], typer.Option("--classes", help="Comma-separated class names (default: all 27).")] = None,
-    sha256_file: Annotated[Optional[Path], typer.Option("--sha256-file", help="sha256sum lines for the archives; each archive is then checked before it is opened.")] = None,
+    root: Annotated[
+        Path | None,
+        typer.Option(
+            "--root",
+            help="Folder for the <id>_<name>/google_16k/ tree (default: $SMARTX_YCB_ROOT, else $SMARTX_CACHE/ycb).",
+        ),
+    ] = None,
+    base_url: Annotated[
+        str,
+        typer.Option(
+            "--base-url",
+            help="Where the <id>_<name>_google_16k.tgz archives are (default: the YCB project's download location).",
+        ),
+    ] = DEFAULT_BASE_URL,
+    classes: Annotated[
+        str | None, typer.Option("--classes", help="Comma-separated class names (default: all 27).")
+    ] = None,
+    sha256_file: Annotated[
+        Path | None,
+        typer.Option(
+            "--sha256-file",
+            help="sha256sum lines for the archives; each archive is then checked before it is opened.",
+        ),
+    ] = None,
     timeout: Annotated[float, typer.Option(help="Seconds to wait for the server, per request.")] = 60.0,
 ) -> None:
     """Download, verify and unpack the YCB google_16k meshes (resumable; for --ycb-root / SMARTX_YCB_ROOT)."""
@@ -23,8 +45,8 @@ def assets_fetch(
     from rich.progress import BarColumn, DownloadColumn, Progress, TextColumn, TransferSpeedColumn
 
     from smartx.catalogue.classes import class_by_name
-    from smartx.core.checks import check_output_dir
     from smartx.catalogue.fetch import check_base_url, default_root, fetch_ycb, read_sha256_file
+    from smartx.core.checks import check_output_dir
 
     url = check_base_url(base_url)
     root = root or default_root()
@@ -57,16 +79,32 @@ def assets_fetch(
             done.append(result)
             if result.folder in tasks:
                 progress.remove_task(tasks.pop(result.folder))
-            mark = {"present": "[dim]present[/]", "fetched": "[green]fetched[/]", "failed": "[red]failed[/]"}[result.status]
-            console.print(f"{len(done):>2} {result.folder}: {mark}" + (f" ({result.detail})" if result.detail else ""), highlight=False, soft_wrap=True)
+            mark = {"present": "[dim]present[/]", "fetched": "[green]fetched[/]", "failed": "[red]failed[/]"}[
+                result.status
+            ]
+            console.print(
+                f"{len(done):>2} {result.folder}: {mark}" + (f" ({result.detail})" if result.detail else ""),
+                highlight=False,
+                soft_wrap=True,
+            )
 
         results = fetch_ycb(root, url, folders, sums, timeout, on_progress, on_class)
     failed = [r for r in results if r.status == "failed"]
     fetched = sum(r.status == "fetched" for r in results)
-    console.print(f"{fetched} fetched, {len(results) - fetched - len(failed)} already present, {len(failed)} failed: {root}", highlight=False, soft_wrap=True)
+    console.print(
+        f"{fetched} fetched, {len(results) - fetched - len(failed)} already present, {len(failed)} failed: {root}",
+        highlight=False,
+        soft_wrap=True,
+    )
     if failed:
-        raise SmartxError(f"{len(failed)} class(es) not fetched: " + "; ".join(r.detail for r in failed)[:1500])
-    console.print(f"use it: smartx assets check --ycb-root {root}   (or export SMARTX_YCB_ROOT={root})", highlight=False, soft_wrap=True)  # pasteable: no wrapping
+        raise SmartxError(
+            f"{len(failed)} class(es) not fetched: " + "; ".join(r.detail for r in failed)[:1500]
+        )
+    console.print(
+        f"use it: smartx assets check --ycb-root {root}   (or export SMARTX_YCB_ROOT={root})",
+        highlight=False,
+        soft_wrap=True,
+    )  # pasteable: no wrapping
 
 
 def register(assets_app: typer.Typer) -> None:

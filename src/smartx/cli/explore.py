@@ -3,43 +3,106 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import Annotated
 
 import typer
 
+from smartx.cli.options import (
+    Backend,
+    Cameras,
+    ImageSize,
+    Objects,
+    Renderer,
+    Robot,
+    RobotRoot,
+    Tilt,
+    YcbRoot,
+    backend_config,
+    rig_config,
+)
 from smartx.core.errors import SmartxError
-from smartx.cli.options import Backend, Cameras, ImageSize, Objects, Renderer, Robot, RobotRoot, Tilt, YcbRoot, backend_config, rig_config
 
-Strategy = Annotated[str, typer.Option(help="Push strategy (entry point group smartx.strategies): smart, smart-paper, smart-stack, smart-memory, none, random, sce-random; or a gym policy, policy:MODULE:FUNCTION.")]
-Threshold = Annotated[float, typer.Option(help="Stop when the maximum recognition uncertainty falls below this (0: only --max-steps stops).")]
-MaxSteps = Annotated[int, typer.Option(help="At most this many pushes (paper: 20).")]
-Segmenter = Annotated[str, typer.Option(help="auto (shipped model with YCB objects, oracle with proxies), unet, or oracle (ground truth + noise: an upper bound, not a result).")]
-Model = Annotated[Optional[Path], typer.Option(help="Segmenter checkpoint for --segmenter unet (default: assets/models/segmenter.pt).")]
-MergeH = Annotated[
-    Optional[float],
-    typer.Option("--merge-h", help="Merge threshold h of paper eq. 1: the mean nearest-neighbour (Chamfer) distance in metres under which two partitions (of one class, with --fusion paper) are one object."),
+Strategy = Annotated[
+    str,
+    typer.Option(
+        help="Push strategy (entry point group smartx.strategies): smart, smart-paper, smart-stack, smart-memory, none, random, sce-random; or a gym policy, policy:MODULE:FUNCTION."
+    ),
 ]
-Fusion = Annotated[str, typer.Option(help="How partitions become objects: v2 (geometry first, then a class vote; the default) or paper (eq. 1: same class and Chamfer < h).")]
+Threshold = Annotated[
+    float,
+    typer.Option(
+        help="Stop when the maximum recognition uncertainty falls below this (0: only --max-steps stops)."
+    ),
+]
+MaxSteps = Annotated[int, typer.Option(help="At most this many pushes (paper: 20).")]
+Segmenter = Annotated[
+    str,
+    typer.Option(
+        help="auto (shipped model with YCB objects, oracle with proxies), unet, or oracle (ground truth + noise: an upper bound, not a result)."
+    ),
+]
+Model = Annotated[
+    Path | None,
+    typer.Option(help="Segmenter checkpoint for --segmenter unet (default: assets/models/segmenter.pt)."),
+]
+MergeH = Annotated[
+    float | None,
+    typer.Option(
+        "--merge-h",
+        help="Merge threshold h of paper eq. 1: the mean nearest-neighbour (Chamfer) distance in metres under which two partitions (of one class, with --fusion paper) are one object.",
+    ),
+]
+Fusion = Annotated[
+    str,
+    typer.Option(
+        help="How partitions become objects: v2 (geometry first, then a class vote; the default) or paper (eq. 1: same class and Chamfer < h)."
+    ),
+]
 Combine = Annotated[
     str,
-    typer.Option(help="The answer after each look: median (each class's lower median count over every look so far; the default) or last (the last look alone, as the paper)."),
+    typer.Option(
+        help="The answer after each look: median (each class's lower median count over every look so far; the default) or last (the last look alone, as the paper)."
+    ),
 ]
 StopChanges = Annotated[
-    Optional[int],
+    int | None,
     # the numbers are StrategyConfig's (stop_window, stop_changes), written out: importing it costs `smartx --help` 0.18 s
-    typer.Option(help="Stop once fewer than this many objects changed in the recognised counts over the last 3 pushes (0: off; default: 7)."),
+    typer.Option(
+        help="Stop once fewer than this many objects changed in the recognised counts over the last 3 pushes (0: off; default: 7)."
+    ),
 ]
 
 
-def episode_config(strategy, threshold, max_steps, budget, segmenter, model, seed, backend, robot, robot_root, renderer, cameras, tilt, image_size, merge_h, pictures=True, fusion="v2", stop_changes=None, combine="median"):
-    from smartx.episode.loop import EpisodeConfig
+def episode_config(
+    strategy,
+    threshold,
+    max_steps,
+    budget,
+    segmenter,
+    model,
+    seed,
+    backend,
+    robot,
+    robot_root,
+    renderer,
+    cameras,
+    tilt,
+    image_size,
+    merge_h,
+    pictures=True,
+    fusion="v2",
+    stop_changes=None,
+    combine="median",
+):
     from smartx.core.plugins import available
-
     from smartx.decision.strategies.registry import check_strategy
+    from smartx.episode.loop import EpisodeConfig
 
     check_strategy(strategy)
     if segmenter not in ("auto", *available("segmenter")):
-        raise SmartxError(f"unknown segmenter {segmenter!r}; available: auto, {', '.join(available('segmenter'))}")
+        raise SmartxError(
+            f"unknown segmenter {segmenter!r}; available: auto, {', '.join(available('segmenter'))}"
+        )
     if backend not in available("backend"):  # before any output folder is made (#16)
         raise SmartxError(f"unknown backend {backend!r}; available: {', '.join(available('backend'))}")
     from smartx.core.checks import check_seed
@@ -72,7 +135,9 @@ def show_episode(episode: dict, console) -> None:
     from rich.table import Table
 
     pred, truth = episode["final_counts"], episode["ground_truth"]
-    table = Table(title=f"{episode['strategy']}: {episode['pushes']} pushes, segmenter {episode['segmenter']['name']}")
+    table = Table(
+        title=f"{episode['strategy']}: {episode['pushes']} pushes, segmenter {episode['segmenter']['name']}"
+    )
     for col in ("class", "predicted", "true", ""):
         table.add_column(col, justify="right" if col in ("predicted", "true") else "left")
     for name in sorted(set(pred) | set(truth)):
@@ -81,7 +146,11 @@ def show_episode(episode: dict, console) -> None:
     s = episode["score"]
     looks = 1 + sum(st.get("push") is not None for st in episode["steps"][:-1])
     combine = episode.get("config", {}).get("combine", "last")
-    how = f"each class's lower median over {looks} looks" if combine == "median" and looks > 1 else "the last look"
+    how = (
+        f"each class's lower median over {looks} looks"
+        if combine == "median" and looks > 1
+        else "the last look"
+    )
     table.caption = f"P {100 * s['precision']:.1f}  R {100 * s['recall']:.1f}  F1 {100 * s['f1']:.1f}   (TP {s['tp']}, FP {s['fp']}, FN {s['fn']}); predicted: {how}"
     console.print(table)
     if episode.get("breakdown"):
@@ -102,7 +171,12 @@ def show_breakdown(episode: dict, console) -> None:
     table.add_row(*(str(b.get(kind, 0)) for kind in KINDS))
     wrong = [o for o in episode["steps"][-1].get("objects", []) if o["kind"] != "correct"]
     if wrong:
-        table.caption = "; ".join(f"{o['kind']}: {o['class']}" + (f" (is {o['true_class']})" if o["kind"] == "confusion" else "") + f", {o['views']} view{'s' * (o['views'] != 1)}" for o in wrong)
+        table.caption = "; ".join(
+            f"{o['kind']}: {o['class']}"
+            + (f" (is {o['true_class']})" if o["kind"] == "confusion" else "")
+            + f", {o['views']} view{'s' * (o['views'] != 1)}"
+            for o in wrong
+        )
     console.print(table)
 
 
@@ -111,11 +185,13 @@ def explore(
     strategy: Strategy = "smart",
     threshold: Threshold = 0.6,
     max_steps: MaxSteps = 20,
-    budget: Annotated[Optional[int], typer.Option(help="Fixed number of pushes (random, sce-random).")] = None,
+    budget: Annotated[int | None, typer.Option(help="Fixed number of pushes (random, sce-random).")] = None,
     segmenter: Segmenter = "auto",
     model: Model = None,
     seed: Annotated[int, typer.Option(help="Episode seed (random directions, baselines, oracle noise).")] = 0,
-    out: Annotated[Path, typer.Option(help="Folder for episode.json and the step pictures.")] = Path("runs/episode"),
+    out: Annotated[Path, typer.Option(help="Folder for episode.json and the step pictures.")] = Path(
+        "runs/episode"
+    ),
     backend: Backend = "pybullet",
     robot: Robot = "gripper",
     robot_root: RobotRoot = None,
@@ -139,7 +215,27 @@ def explore(
     from smartx.sim.scene import SceneSpec
 
     spec = SceneSpec.load(scene_file)
-    cfg = episode_config(strategy, threshold, max_steps, budget, segmenter, model, seed, backend, robot, robot_root, renderer, cameras, tilt, image_size, merge_h, pictures, fusion, stop_changes, combine)
+    cfg = episode_config(
+        strategy,
+        threshold,
+        max_steps,
+        budget,
+        segmenter,
+        model,
+        seed,
+        backend,
+        robot,
+        robot_root,
+        renderer,
+        cameras,
+        tilt,
+        image_size,
+        merge_h,
+        pictures,
+        fusion,
+        stop_changes,
+        combine,
+    )
     from smartx.core.checks import check_cache, check_output_dir
 
     check_output_dir(out)
@@ -152,14 +248,18 @@ def explore(
             cfg,
             out=out,
             catalogue=cat,
-            on_step=lambda i, r: status.update(f"step {i}: max U {r['max_uncertainty']:.3f}, {r['objects_recognised']} objects, {r['reason']}"),
+            on_step=lambda i, r: status.update(
+                f"step {i}: max U {r['max_uncertainty']:.3f}, {r['objects_recognised']} objects, {r['reason']}"
+            ),
         )
     show_episode(episode, console)
     console.print(f"object set: {cat.describe()}; wrote {out / 'episode.json'}")
 
 
 def demo(
-    out: Annotated[Path, typer.Option(help="Folder for the scene, episode.json and pictures.")] = Path("runs/demo"),
+    out: Annotated[Path, typer.Option(help="Folder for the scene, episode.json and pictures.")] = Path(
+        "runs/demo"
+    ),
     seed: Annotated[int, typer.Option(help="Scene seed.")] = 0,
     ycb_root: YcbRoot = None,
     objects: Objects = "ycb",
@@ -168,11 +268,11 @@ def demo(
     from rich.console import Console
 
     from smartx.catalogue.classes import resolve_catalogue
-    from smartx.episode.loop import run_episode
-    from smartx.sim.scene import BackendConfig, SceneSpec, open_scene
     from smartx.core.checks import check_cache, check_output_dir, check_seed
-    from smartx.sim.generate import generate_scene
     from smartx.core.files import write_atomic
+    from smartx.episode.loop import run_episode
+    from smartx.sim.generate import generate_scene
+    from smartx.sim.scene import BackendConfig, SceneSpec, open_scene
 
     check_seed(seed)
     check_output_dir(out)
@@ -183,14 +283,41 @@ def demo(
     if scene_path.exists():
         spec = SceneSpec.load(scene_path)
     else:
-        with console.status("generating a hard clutter..."), open_scene("pybullet", BackendConfig(), cat) as scene:
+        with (
+            console.status("generating a hard clutter..."),
+            open_scene("pybullet", BackendConfig(), cat) as scene,
+        ):
             spec = generate_scene(scene, "hard", seed, object_set=cat.object_set)
         write_atomic(scene_path, spec.to_json())
-    cfg = episode_config("smart", 0.6, 20, None, "auto", None, seed, "pybullet", "gripper", None, "auto", 5, 30.0, "640x480", None)
+    cfg = episode_config(
+        "smart",
+        0.6,
+        20,
+        None,
+        "auto",
+        None,
+        seed,
+        "pybullet",
+        "gripper",
+        None,
+        "auto",
+        5,
+        30.0,
+        "640x480",
+        None,
+    )
     with console.status("exploring...") as status:
-        episode = run_episode(spec, cfg, out=out, catalogue=cat, on_step=lambda i, r: status.update(f"step {i}: max U {r['max_uncertainty']:.3f}"))
+        episode = run_episode(
+            spec,
+            cfg,
+            out=out,
+            catalogue=cat,
+            on_step=lambda i, r: status.update(f"step {i}: max U {r['max_uncertainty']:.3f}"),
+        )
     show_episode(episode, console)
-    console.print(f"object set: {cat.describe()}; wrote {out}/episode.json and {len(episode['steps'])} step pictures")
+    console.print(
+        f"object set: {cat.describe()}; wrote {out}/episode.json and {len(episode['steps'])} step pictures"
+    )
 
 
 def register(app: typer.Typer) -> None:

@@ -8,13 +8,24 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import Annotated
 
 import typer
 
+from smartx.cli.options import (
+    Backend,
+    Cameras,
+    ImageSize,
+    Objects,
+    Renderer,
+    RobotRoot,
+    Tilt,
+    YcbRoot,
+    backend_config,
+    rig_config,
+)
 from smartx.core.checks import check_cache, check_output_dir, check_output_file, check_seed
 from smartx.core.errors import SmartxError
-from smartx.cli.options import Backend, Cameras, ImageSize, Objects, Renderer, RobotRoot, Tilt, YcbRoot, backend_config, rig_config
 
 app = typer.Typer(
     help="Smart Explorer: recognise every object in dense clutter by looking with several RGB-D cameras and pushing where recognition is least certain.",
@@ -54,12 +65,17 @@ def assets_check(ycb_root: YcbRoot = None, objects: Objects = "ycb") -> None:
 
 @assets_app.command("build")
 def assets_build(
-    source: Annotated[Path, typer.Option("--from", help="A YCB tree in the google_16k layout (<id>_<name>/google_16k/).")],
-    out: Annotated[Optional[Path], typer.Option("--out", help="Output folder [default: the embedded subset, assets/ycb_subset].")] = None,
+    source: Annotated[
+        Path, typer.Option("--from", help="A YCB tree in the google_16k layout (<id>_<name>/google_16k/).")
+    ],
+    out: Annotated[
+        Path | None,
+        typer.Option("--out", help="Output folder [default: the embedded subset, assets/ycb_subset]."),
+    ] = None,
 ) -> None:
     """Derive the compact YCB subset smartx runs on (meshes, textures, collision pieces, manifest)."""
-    from smartx.catalogue.classes import SUBSET, classes
     from smartx.catalogue.build import build_subset
+    from smartx.catalogue.classes import SUBSET, classes
 
     if not source.is_dir():
         raise SmartxError(f"--from {source} is not a directory")
@@ -80,7 +96,12 @@ def assets_build(
 
 @app.command("generate-scenes")
 def generate_scenes_cmd(
-    level: Annotated[str, typer.Option(help="easy (10 objects), normal (15), hard (20) or challenging (20, arranged for occlusion).")] = "hard",
+    level: Annotated[
+        str,
+        typer.Option(
+            help="easy (10 objects), normal (15), hard (20) or challenging (20, arranged for occlusion)."
+        ),
+    ] = "hard",
     count: Annotated[int, typer.Option(help="Number of scenes.")] = 10,
     seed: Annotated[int, typer.Option(help="Batch seed; scene i gets a seed derived from (seed, i).")] = 0,
     out: Annotated[Path, typer.Option(help="Output folder for scene_NNNN.json.")] = Path("scenes"),
@@ -92,8 +113,8 @@ def generate_scenes_cmd(
     from rich.progress import Progress
 
     from smartx.catalogue.classes import resolve_catalogue
-    from smartx.sim.scene import open_scene
     from smartx.sim.generate import LEVELS, generate_scenes
+    from smartx.sim.scene import open_scene
 
     if level not in LEVELS:
         raise SmartxError(f"--level must be one of {', '.join(LEVELS)}, got {level!r}")
@@ -114,7 +135,9 @@ def generate_scenes_cmd(
             progress.advance(task)
 
         paths = generate_scenes(scene, out, level, count, seed, object_set=cat.object_set, on_scene=done)
-    console.print(f"wrote {len(paths)} scenes to {out} (object set: {cat.describe()}; {removed} objects left the workspace and were removed)")
+    console.print(
+        f"wrote {len(paths)} scenes to {out} (object set: {cat.describe()}; {removed} objects left the workspace and were removed)"
+    )
 
 
 @app.command("render")
@@ -130,8 +153,8 @@ def render_cmd(
     image_size: ImageSize = "640x480",
 ) -> None:
     """Render every view's RGB, depth and instance ids, and the height map, as PNGs, with frames.json (what smartx recognise reads)."""
-    from smartx.viz.render import render_scene_pngs
     from smartx.sim.scene import SceneSpec
+    from smartx.viz.render import render_scene_pngs
 
     spec = SceneSpec.load(scene_file)
     rig = rig_config(cameras, tilt, image_size)
@@ -143,17 +166,29 @@ def render_cmd(
 
 @app.command("bench")
 def bench_cmd(
-    backend: Annotated[str, typer.Option(help="Comma-separated backends, measured side by side.")] = "pybullet",
+    backend: Annotated[
+        str, typer.Option(help="Comma-separated backends, measured side by side.")
+    ] = "pybullet",
     repeats: Annotated[int, typer.Option(help="Runs per measurement; the median is reported.")] = 3,
     robots: Annotated[str, typer.Option(help="Comma-separated robots to time pushes with.")] = "gripper,ur5",
     ycb_root: YcbRoot = None,
     objects: Objects = "ycb",
     robot_root: RobotRoot = None,
-    json_out: Annotated[Optional[Path], typer.Option("--json", help="Also write the rows as JSON.")] = None,
-    steps: Annotated[bool, typer.Option(help="Also time the stages of exploration steps on a hard scene.")] = True,
-    segmenter: Annotated[str, typer.Option(help="Segmenter for the step timings (auto: the shipped model with YCB objects).")] = "auto",
-    model: Annotated[Optional[Path], typer.Option(help="Checkpoint for --segmenter unet.")] = None,
-    compare: Annotated[Optional[str], typer.Option("--compare", help="Also time REF (a smartx checkout folder or a git revision), alternating with this one in the same run, and print REF / this.")] = None,
+    json_out: Annotated[Path | None, typer.Option("--json", help="Also write the rows as JSON.")] = None,
+    steps: Annotated[
+        bool, typer.Option(help="Also time the stages of exploration steps on a hard scene.")
+    ] = True,
+    segmenter: Annotated[
+        str, typer.Option(help="Segmenter for the step timings (auto: the shipped model with YCB objects).")
+    ] = "auto",
+    model: Annotated[Path | None, typer.Option(help="Checkpoint for --segmenter unet.")] = None,
+    compare: Annotated[
+        str | None,
+        typer.Option(
+            "--compare",
+            help="Also time REF (a smartx checkout folder or a git revision), alternating with this one in the same run, and print REF / this.",
+        ),
+    ] = None,
     rounds: Annotated[int, typer.Option(help="With --compare: bench runs per side, alternating.")] = 2,
 ) -> None:
     """Time scene generation, rendering, pushing and the exploration step (medians)."""
@@ -172,7 +207,19 @@ def bench_cmd(
         from smartx.evaluation.bench_compare import compare as run_compare
         from smartx.evaluation.bench_compare import print_compare
 
-        args = ["--backend", backend, "--repeats", str(repeats), "--robots", robots, "--objects", objects, "--segmenter", segmenter, "--steps" if steps else "--no-steps"]
+        args = [
+            "--backend",
+            backend,
+            "--repeats",
+            str(repeats),
+            "--robots",
+            robots,
+            "--objects",
+            objects,
+            "--segmenter",
+            segmenter,
+            "--steps" if steps else "--no-steps",
+        ]
         for flag, value in (("--ycb-root", ycb_root), ("--robot-root", robot_root), ("--model", model)):
             if value is not None:
                 args += [flag, str(Path(value).resolve())]
@@ -183,9 +230,32 @@ def bench_cmd(
 
             from smartx.core.files import write_atomic
 
-            write_atomic(json_out, json.dumps({"this": this.source, "ref": ref.source, "rounds": rounds, "rows": [{**asdict(r), "ratio": r.ratio} for r in cmp_rows]}, indent=1) + "\n")
+            write_atomic(
+                json_out,
+                json.dumps(
+                    {
+                        "this": this.source,
+                        "ref": ref.source,
+                        "rounds": rounds,
+                        "rows": [{**asdict(r), "ratio": r.ratio} for r in cmp_rows],
+                    },
+                    indent=1,
+                )
+                + "\n",
+            )
         return
-    rows = run_bench([b for b in backend.split(",") if b], [r for r in robots.split(",") if r], repeats, ycb_root, robot_root, console=_console(), objects=objects, steps=steps, segmenter=segmenter, model=model)
+    rows = run_bench(
+        [b for b in backend.split(",") if b],
+        [r for r in robots.split(",") if r],
+        repeats,
+        ycb_root,
+        robot_root,
+        console=_console(),
+        objects=objects,
+        steps=steps,
+        segmenter=segmenter,
+        model=model,
+    )
     print_table(rows, _console())
     if json_out:
         import json
@@ -197,9 +267,9 @@ def bench_cmd(
 
 def _register_subsystems() -> None:
     """Commands that live beside their subsystem (each module imports only typer at load)."""
+    from smartx.cli import assets as fetch_cli
     from smartx.cli import evaluate as evaluate_cli
     from smartx.cli import explore as explore_cli
-    from smartx.cli import assets as fetch_cli
     from smartx.cli import recognise as recognise_cli
     from smartx.cli import segmentation as segmentation_cli
 

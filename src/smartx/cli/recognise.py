@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import Annotated
 
 import typer
 
@@ -14,15 +14,45 @@ OUT_PICTURE = "uncertainty.png"
 
 
 def recognise_frames_cmd(
-    frames_dir: Annotated[Path, typer.Argument(help="A frames folder: frames.json, RGB and depth per view (smartx render writes one; README, 'Recognising recorded frames').")],
-    out: Annotated[Path, typer.Option(help=f"Folder for {OUT_JSON} (counts, next push) and {OUT_PICTURE}.")] = Path("runs/recognise"),
-    strategy: Annotated[str, typer.Option(help="Push strategy (entry point group smartx.strategies): smart, smart-paper, smart-stack, smart-memory, sce-random, random, none.")] = "smart",
-    threshold: Annotated[float, typer.Option(help="Propose no push when the peak uncertainty is below this (0: always propose one).")] = 0.0,
-    segmenter: Annotated[str, typer.Option(help="auto (the shipped model) or unet; the oracle needs a simulator's ground truth, which frames do not have.")] = "auto",
-    model: Annotated[Optional[Path], typer.Option(help="Segmenter checkpoint for --segmenter unet [default: the shipped one].")] = None,
-    seed: Annotated[int, typer.Option(help="Seed of the strategy's random choices (as an episode's --seed).")] = 0,
-    merge_h: Annotated[Optional[float], typer.Option("--merge-h", help="Merge threshold h in metres (recognition's default when not given).")] = None,
-    fusion: Annotated[str, typer.Option(help="How partitions become objects: v2 (the default) or paper (eq. 1).")] = "v2",
+    frames_dir: Annotated[
+        Path,
+        typer.Argument(
+            help="A frames folder: frames.json, RGB and depth per view (smartx render writes one; README, 'Recognising recorded frames')."
+        ),
+    ],
+    out: Annotated[
+        Path, typer.Option(help=f"Folder for {OUT_JSON} (counts, next push) and {OUT_PICTURE}.")
+    ] = Path("runs/recognise"),
+    strategy: Annotated[
+        str,
+        typer.Option(
+            help="Push strategy (entry point group smartx.strategies): smart, smart-paper, smart-stack, smart-memory, sce-random, random, none."
+        ),
+    ] = "smart",
+    threshold: Annotated[
+        float,
+        typer.Option(help="Propose no push when the peak uncertainty is below this (0: always propose one)."),
+    ] = 0.0,
+    segmenter: Annotated[
+        str,
+        typer.Option(
+            help="auto (the shipped model) or unet; the oracle needs a simulator's ground truth, which frames do not have."
+        ),
+    ] = "auto",
+    model: Annotated[
+        Path | None,
+        typer.Option(help="Segmenter checkpoint for --segmenter unet [default: the shipped one]."),
+    ] = None,
+    seed: Annotated[
+        int, typer.Option(help="Seed of the strategy's random choices (as an episode's --seed).")
+    ] = 0,
+    merge_h: Annotated[
+        float | None,
+        typer.Option("--merge-h", help="Merge threshold h in metres (recognition's default when not given)."),
+    ] = None,
+    fusion: Annotated[
+        str, typer.Option(help="How partitions become objects: v2 (the default) or paper (eq. 1).")
+    ] = "v2",
 ) -> None:
     """Recognise every object in recorded RGB-D frames: counts per class, the uncertainty map, the next push."""
     import json
@@ -38,9 +68,13 @@ def recognise_frames_cmd(
 
     check_strategy(strategy)  # a registered strategy, or a gym policy (policy:MODULE:FUNCTION)
     if segmenter == "oracle":
-        raise SmartxError("--segmenter oracle reads a simulator's ground truth, which recorded frames do not have; use auto or unet")
+        raise SmartxError(
+            "--segmenter oracle reads a simulator's ground truth, which recorded frames do not have; use auto or unet"
+        )
     if segmenter not in ("auto", *available("segmenter")):
-        raise SmartxError(f"unknown segmenter {segmenter!r}; available: auto, {', '.join(n for n in available('segmenter') if n != 'oracle')}")
+        raise SmartxError(
+            f"unknown segmenter {segmenter!r}; available: auto, {', '.join(n for n in available('segmenter') if n != 'oracle')}"
+        )
     if not 0 <= threshold < 100:
         raise SmartxError(f"--threshold must be in [0, 100) (0: always propose a push), got {threshold}")
     if model is not None and not model.is_file():
@@ -53,21 +87,25 @@ def recognise_frames_cmd(
 
     if fusion not in FUSIONS:
         raise SmartxError(f"unknown --fusion {fusion!r}; use one of {', '.join(FUSIONS)}")
-    rec_cfg = RecognitionConfig(fusion=fusion) if merge_h is None else RecognitionConfig(h=merge_h, fusion=fusion)
+    rec_cfg = (
+        RecognitionConfig(fusion=fusion) if merge_h is None else RecognitionConfig(h=merge_h, fusion=fusion)
+    )
 
     from smartx.sim.frames import read_frames
 
     frames = read_frames(frames_dir)
 
     from smartx.catalogue.classes import resolve_catalogue
-    from smartx.decision.propose import propose, proposal_dict
-    from smartx.perception.segmentation.registry import open_segmenter
+    from smartx.decision.propose import proposal_dict, propose
     from smartx.decision.strategies.base import StrategyConfig
     from smartx.decision.strategies.registry import create_strategy
+    from smartx.perception.segmentation.registry import open_segmenter
 
     seg = open_segmenter(segmenter, resolve_catalogue(), model=model, seed=seed)
     if seg.uses_ground_truth:  # auto falls back to the oracle when no model is installed
-        raise SmartxError(f"no trained segmenter to use ({seg.describe().get('chosen_by', seg.name)}); pass --model CHECKPOINT")
+        raise SmartxError(
+            f"no trained segmenter to use ({seg.describe().get('chosen_by', seg.name)}); pass --model CHECKPOINT"
+        )
     strat = create_strategy(strategy, StrategyConfig(threshold=threshold, seed=seed))
     console = Console()
     with console.status(f"recognising {len(frames.views)} views..."):
@@ -80,9 +118,13 @@ def recognise_frames_cmd(
     table.add_column("count", justify="right")
     for name, n in result.counts.items():
         table.add_row(name, str(n))
-    table.caption = f"{record['objects_recognised']} objects; peak uncertainty {record['max_uncertainty']:.3f}"
+    table.caption = (
+        f"{record['objects_recognised']} objects; peak uncertainty {record['max_uncertainty']:.3f}"
+    )
     console.print(table)
-    print(json.dumps({"push": record["push"], "reason": record["reason"]}))  # plain JSON on stdout, for scripts
+    print(
+        json.dumps({"push": record["push"], "reason": record["reason"]})
+    )  # plain JSON on stdout, for scripts
     console.print(f"wrote {out / OUT_JSON} and {out / OUT_PICTURE}")
 
 
@@ -91,13 +133,20 @@ def _write_outputs(out: Path, frames, result, record: dict) -> None:
     import json
     import os
 
-    from smartx.viz.pictures import step_picture
     from smartx.core.files import write_atomic
+    from smartx.viz.pictures import step_picture
 
     out.mkdir(parents=True, exist_ok=True)
     tmp = out / f".{OUT_PICTURE}.{os.getpid()}.tmp.png"
     try:
-        step_picture(tmp, frames.observation(), result.uncertainty, result.grid, result.decision, executed=result.push is not None)  # green: the push to make
+        step_picture(
+            tmp,
+            frames.observation(),
+            result.uncertainty,
+            result.grid,
+            result.decision,
+            executed=result.push is not None,
+        )  # green: the push to make
         write_atomic(out / OUT_JSON, json.dumps(record, indent=1, sort_keys=True) + "\n")
         os.replace(tmp, out / OUT_PICTURE)
     finally:

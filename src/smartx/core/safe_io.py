@@ -72,7 +72,9 @@ def safe_extract(archive: str | Path, dest: str | Path, *, sha256: str | None) -
     if sha256 is not None:
         actual = file_sha256(archive)
         if actual != sha256.strip().lower():
-            raise SmartxError(f"archive {archive} has sha256 {actual}, expected {sha256.strip().lower()}; not extracting")
+            raise SmartxError(
+                f"archive {archive} has sha256 {actual}, expected {sha256.strip().lower()}; not extracting"
+            )
     if dest.exists() and (not dest.is_dir() or any(dest.iterdir())):
         raise SmartxError(f"{dest} exists and is not an empty folder; not extracting {archive} over it")
     made = [p for p in (dest.parent, *dest.parent.parents) if not p.exists()]
@@ -99,7 +101,9 @@ def safe_extract(archive: str | Path, dest: str | Path, *, sha256: str | None) -
         if isinstance(e, Exception) and not isinstance(e, SmartxError):
             # Decoding untrusted bytes fails in many ways (a truncated download, zlib, lzma,
             # an encrypted zip, a file where a folder should be): each is one line.
-            raise SmartxError(f"archive {archive} cannot be extracted ({type(e).__name__}: {str(e).splitlines()[0] if str(e) else ''})") from None
+            raise SmartxError(
+                f"archive {archive} cannot be extracted ({type(e).__name__}: {str(e).splitlines()[0] if str(e) else ''})"
+            ) from None
         raise
     return dest
 

@@ -25,7 +25,11 @@ def push_of(action, grid: TopDownGrid = TopDownGrid()) -> Push | None:
         return None
     x = grid.centre[0] + a[0] * grid.size_x / 2
     y = grid.centre[1] + a[1] * grid.size_y / 2
-    return Push(start=(float(x), float(y)), angle=float(a[2] * math.pi), distance=float(D_MIN + (a[3] + 1) / 2 * (D_MAX - D_MIN)))
+    return Push(
+        start=(float(x), float(y)),
+        angle=float(a[2] * math.pi),
+        distance=float(D_MIN + (a[3] + 1) / 2 * (D_MAX - D_MIN)),
+    )
 
 
 def action_of(push: Push | None, grid: TopDownGrid = TopDownGrid()) -> np.ndarray:

@@ -13,9 +13,16 @@ U_MAX = 100.0  # the uncertainty map is clipped here (the stop thresholds live i
 H_MIN, H_MAX = -1.0, 1.0  # height map clip, metres
 
 
-def observation_of(views, uncertainty: np.ndarray | None, height: np.ndarray | None, maps: bool = True, far: float = 3.0) -> dict:
+def observation_of(
+    views, uncertainty: np.ndarray | None, height: np.ndarray | None, maps: bool = True, far: float = 3.0
+) -> dict:
     """Fresh arrays every call: a caller may keep or change them."""
-    obs: dict = {"views": {v.name: {"rgb": np.array(v.rgb, np.uint8, copy=True), "depth": _depth(v.depth, far)} for v in views}}
+    obs: dict = {
+        "views": {
+            v.name: {"rgb": np.array(v.rgb, np.uint8, copy=True), "depth": _depth(v.depth, far)}
+            for v in views
+        }
+    }
     if maps:
         obs["uncertainty"] = np.clip(np.nan_to_num(uncertainty, nan=0.0), 0.0, U_MAX).astype(np.float32)
         obs["height"] = np.clip(np.nan_to_num(height, nan=0.0), H_MIN, H_MAX).astype(np.float32)

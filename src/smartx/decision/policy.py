@@ -9,14 +9,13 @@ way round, ``smartx.envs.adapters.StrategyPolicy`` lets a strategy act on the en
 from __future__ import annotations
 
 import importlib
-from typing import Any, Callable
-
-import numpy as np
+from collections.abc import Callable
+from typing import Any
 
 from smartx.core.errors import SmartxError
-from smartx.decision.strategies.base import Decision, StepContext, StrategyConfig, budget_stop, peak_of
 from smartx.decision.actions import push_of
 from smartx.decision.observations import observation_of
+from smartx.decision.strategies.base import Decision, StepContext, StrategyConfig, budget_stop, peak_of
 
 POLICY_PREFIX = "policy:"
 
@@ -30,7 +29,13 @@ class PolicyStrategy:
 
     needs_uncertainty = True
 
-    def __init__(self, policy: Policy, config: StrategyConfig = StrategyConfig(), name: str = "policy", maps: bool = True) -> None:
+    def __init__(
+        self,
+        policy: Policy,
+        config: StrategyConfig = StrategyConfig(),
+        name: str = "policy",
+        maps: bool = True,
+    ) -> None:
         self.policy, self.config, self.name, self.maps = policy, config, name, maps
 
     def decide(self, ctx: StepContext) -> Decision:
@@ -42,8 +47,22 @@ class PolicyStrategy:
             return Decision(None, stop, peak_uncertainty=peak)
         unc = None if ctx.uncertainty is None else ctx.uncertainty.total
         obs = observation_of(ctx.observation.views, unc, ctx.height_map, self.maps)
-        perception = Perception(ctx.observation, ctx.instances, (), ctx.recognition, ctx.uncertainty, ctx.height_map, ctx.grid, ctx.workspace)
-        info = {"perception": perception, "pushes": ctx.previous_pushes, "step": ctx.step, "blocked": ctx.blocked}
+        perception = Perception(
+            ctx.observation,
+            ctx.instances,
+            (),
+            ctx.recognition,
+            ctx.uncertainty,
+            ctx.height_map,
+            ctx.grid,
+            ctx.workspace,
+        )
+        info = {
+            "perception": perception,
+            "pushes": ctx.previous_pushes,
+            "step": ctx.step,
+            "blocked": ctx.blocked,
+        }
         push = push_of(self.policy(obs, info), ctx.grid)
         return Decision(push, f"{self.name}: " + ("stop" if push is None else "push"), peak_uncertainty=peak)
 

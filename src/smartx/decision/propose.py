@@ -6,22 +6,25 @@ The single implementation of an exploration step's perception and decision halve
 ``explorer.Explorer`` calls both on every step, with the simulator executing the push;
 ``propose`` calls them on recorded frames (``smartx recognise``), where nothing executes.
 So recorded frames of a rendered scene give the counts and the push of ``explore``'s step 0
-(``tests/test_frames.py``).
+(``tests/sim/test_frames.py``).
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, replace
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
+from smartx.core.timer import Timer
 from smartx.sim.camera import TopDownGrid, height_and_coverage, height_map, view_points
 from smartx.sim.pushing import EdgeRule, turned_edge_safe_push
 from smartx.sim.scene import Observation, Push, Workspace
-from smartx.core.timer import Timer
 
-MAX_PUSH_RETRIES = 3  # a push the robot cannot execute or the edge refuses: mask its start region and ask again
+MAX_PUSH_RETRIES = (
+    3  # a push the robot cannot execute or the edge refuses: mask its start region and ask again
+)
 
 
 @dataclass(frozen=True, eq=False)
@@ -45,7 +48,11 @@ class Perception:
         """The same counts and maps (gymnasium's checker compares two runs' infos)."""
         if not isinstance(other, Perception):
             return NotImplemented
-        return self.counts == other.counts and np.array_equal(self.uncertainty.total, other.uncertainty.total) and np.array_equal(self.height_map, other.height_map)
+        return (
+            self.counts == other.counts
+            and np.array_equal(self.uncertainty.total, other.uncertainty.total)
+            and np.array_equal(self.height_map, other.height_map)
+        )
 
     __hash__ = None  # type: ignore[assignment]
 
@@ -77,9 +84,18 @@ def perceive(
         instances = tuple(segmenter.segment(obs))
     with timer("lift_merge"):
         points = tuple(view_points(v) for v in obs.views)  # lifted once, shared by both stages
-        recognition = recognise(obs.views, list(instances), recognition_config or RecognitionConfig(), workspace, list(points))
+        recognition = recognise(
+            obs.views, list(instances), recognition_config or RecognitionConfig(), workspace, list(points)
+        )
     with timer("uncertainty"):
-        unc = uncertainty_map(obs.views, list(instances), grid, uncertainty_config or UncertaintyConfig(), list(points), recognition)
+        unc = uncertainty_map(
+            obs.views,
+            list(instances),
+            grid,
+            uncertainty_config or UncertaintyConfig(),
+            list(points),
+            recognition,
+        )
         hmap = height_map(obs.views[:1], grid, list(points[:1]))
     return Perception(obs, instances, points, recognition, unc, hmap, grid, workspace)
 
@@ -204,8 +220,18 @@ def proposal_dict(p: Proposal, segmenter_description: dict, strategy: str) -> di
         "counts": p.counts,
         "objects_recognised": int(sum(p.counts.values())),
         "unconfirmed": len(p.recognition.unconfirmed),
-        "objects": [{"class": o.class_name, "views": o.views, "agreement": round(o.agreement, 3), "score": round(float(o.score), 3)} for o in p.recognition.objects],
-        "max_uncertainty": float(d.peak_uncertainty if d.peak_uncertainty is not None else p.uncertainty.total.max()),
+        "objects": [
+            {
+                "class": o.class_name,
+                "views": o.views,
+                "agreement": round(o.agreement, 3),
+                "score": round(float(o.score), 3),
+            }
+            for o in p.recognition.objects
+        ],
+        "max_uncertainty": float(
+            d.peak_uncertainty if d.peak_uncertainty is not None else p.uncertainty.total.max()
+        ),
         "max_cell_uncertainty": float(p.uncertainty.total.max()),
         "strategy": strategy,
         "push": push_dict(d.push),

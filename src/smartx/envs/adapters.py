@@ -20,7 +20,9 @@ class StrategyPolicy:
     ``info["perception"]`` (what the views say; no ground truth), ``info["pushes"]`` and
     ``info["blocked"]`` (the starts the env refused), with its own generator seeded by ``seed`` (as an episode's)."""
 
-    def __init__(self, strategy: str | Any = "smart", config: StrategyConfig | None = None, seed: int = 0) -> None:
+    def __init__(
+        self, strategy: str | Any = "smart", config: StrategyConfig | None = None, seed: int = 0
+    ) -> None:
         self.config = config or StrategyConfig(seed=seed)
         self.strategy = create_strategy(strategy, self.config) if isinstance(strategy, str) else strategy
         self.rng = np.random.default_rng(seed)
@@ -29,6 +31,18 @@ class StrategyPolicy:
     def __call__(self, observation: dict, info: dict) -> np.ndarray:
         p = info["perception"]
         pushes = tuple(info.get("pushes", ()))
-        ctx = StepContext(p.observation, p.instances, p.recognition, p.uncertainty, p.height_map, p.grid, p.workspace, len(pushes), pushes, self.rng, info.get("blocked"))
+        ctx = StepContext(
+            p.observation,
+            p.instances,
+            p.recognition,
+            p.uncertainty,
+            p.height_map,
+            p.grid,
+            p.workspace,
+            len(pushes),
+            pushes,
+            self.rng,
+            info.get("blocked"),
+        )
         self.last = self.strategy.decide(ctx)
         return action_of(self.last.push, p.grid)

@@ -11,9 +11,9 @@ import math
 
 import numpy as np
 
+from smartx.decision.actions import action_of
 from smartx.sim.camera import TopDownGrid
 from smartx.sim.scene import Push
-from smartx.decision.actions import action_of
 
 GRID = TopDownGrid()
 

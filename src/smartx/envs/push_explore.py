@@ -22,12 +22,12 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from smartx.episode.loop import EpisodeConfig
 from smartx.core.errors import SmartxError
-from smartx.decision.propose import MAX_PUSH_RETRIES, disc
-from smartx.sim.scene import SceneSpec
 from smartx.decision.actions import SIZE, push_of
 from smartx.decision.observations import H_MAX, H_MIN, U_MAX, observation_of
+from smartx.decision.propose import MAX_PUSH_RETRIES, disc
+from smartx.episode.loop import EpisodeConfig
+from smartx.sim.scene import SceneSpec
 
 LEVELS = ("easy", "normal", "hard", "challenging")
 REWARDS = ("f1", "uncertainty")
@@ -48,9 +48,9 @@ class PushExploreEnv(gym.Env):
         maps: bool = True,
         render_mode: str | None = None,
     ) -> None:
-        from smartx.sim.camera import CameraRig, TopDownGrid
         from smartx.catalogue.classes import resolve_catalogue
         from smartx.perception.segmentation.registry import open_segmenter
+        from smartx.sim.camera import CameraRig, TopDownGrid
 
         if reward not in REWARDS:
             raise SmartxError(f"unknown reward {reward!r}; use one of {', '.join(REWARDS)}")
@@ -62,9 +62,16 @@ class PushExploreEnv(gym.Env):
         self.catalogue = resolve_catalogue(ycb_root, objects)
         # One segmenter for every episode: its (oracle) noise is seeded by the config and
         # the view's content, so it needs no reseeding per episode.
-        self.segmenter = open_segmenter(self.config.segmenter, self.catalogue, model=self.config.model, seed=self.config.segmenter_seed)
+        self.segmenter = open_segmenter(
+            self.config.segmenter, self.catalogue, model=self.config.model, seed=self.config.segmenter_seed
+        )
         self.default_scene, self.level = scene, level
-        self.reward_kind, self.push_cost, self.maps, self.render_mode = reward, float(push_cost), maps, render_mode
+        self.reward_kind, self.push_cost, self.maps, self.render_mode = (
+            reward,
+            float(push_cost),
+            maps,
+            render_mode,
+        )
         self.grid = TopDownGrid()
         rig = CameraRig.build(self.config.rig)
         self._far = self.config.rig.far
@@ -72,7 +79,9 @@ class PushExploreEnv(gym.Env):
             cam.name: spaces.Dict(
                 {
                     "rgb": spaces.Box(0, 255, (cam.intrinsics.height, cam.intrinsics.width, 3), np.uint8),
-                    "depth": spaces.Box(0.0, self._far, (cam.intrinsics.height, cam.intrinsics.width), np.float32),
+                    "depth": spaces.Box(
+                        0.0, self._far, (cam.intrinsics.height, cam.intrinsics.width), np.float32
+                    ),
                 }
             )
             for cam in rig.cameras
@@ -114,7 +123,9 @@ class PushExploreEnv(gym.Env):
             self._look = self.explorer.observe()
             self._f1 = self._score(self._look)
             self._blocked, self._refused = np.zeros(self.grid.shape, bool), 0
-        elif push is not None:  # refused: its start region is masked for the next choice, as an episode's retries
+        elif (
+            push is not None
+        ):  # refused: its start region is masked for the next choice, as an episode's retries
             self._blocked = self._blocked | disc(self.grid, push.start, 0.03)
             self._refused += 1
         reward = 0.0
@@ -125,8 +136,16 @@ class PushExploreEnv(gym.Env):
                 reward = _integral(before) - _integral(self._look)
             reward -= self.push_cost
         # the step cap, or as many refused pushes in a row as an episode's step tries
-        truncated = not terminated and (len(self.explorer.pushes) >= self.config.max_steps or self._refused >= MAX_PUSH_RETRIES + 1)
-        return self._observation(self._look), float(reward), terminated, truncated, self._info(self._look, record)
+        truncated = not terminated and (
+            len(self.explorer.pushes) >= self.config.max_steps or self._refused >= MAX_PUSH_RETRIES + 1
+        )
+        return (
+            self._observation(self._look),
+            float(reward),
+            terminated,
+            truncated,
+            self._info(self._look, record),
+        )
 
     def render(self):
         if self.render_mode == "rgb_array" and self.explorer is not None:
@@ -159,20 +178,31 @@ class PushExploreEnv(gym.Env):
         level = options.get("level", self.level)
         if level not in LEVELS:
             raise SmartxError(f"unknown level {level!r}; use one of {', '.join(LEVELS)}")
-        from smartx.sim.scene import open_scene
         from smartx.sim.generate import generate_scene
+        from smartx.sim.scene import open_scene
 
         if self._generator_scene is None:
-            self._generator_scene = open_scene(self.config.backend, self.config.backend_config, self.catalogue)
-        return generate_scene(self._generator_scene, level, int(self.np_random.integers(2**31)), object_set=self.catalogue.object_set)
+            self._generator_scene = open_scene(
+                self.config.backend, self.config.backend_config, self.catalogue
+            )
+        return generate_scene(
+            self._generator_scene,
+            level,
+            int(self.np_random.integers(2**31)),
+            object_set=self.catalogue.object_set,
+        )
 
     def _observation(self, look) -> dict:
-        return observation_of(look.observation.views, look.uncertainty.total, look.height_map, self.maps, self._far)
+        return observation_of(
+            look.observation.views, look.uncertainty.total, look.height_map, self.maps, self._far
+        )
 
     def _score(self, look) -> float:
         from smartx.scoring.metrics import score_counts
 
-        return float(score_counts(look.counts, self.explorer.ground_truth).f1)  # SCORING ONLY: reward and info
+        return float(
+            score_counts(look.counts, self.explorer.ground_truth).f1
+        )  # SCORING ONLY: reward and info
 
     def _info(self, look, record) -> dict[str, Any]:
         return {
@@ -181,7 +211,9 @@ class PushExploreEnv(gym.Env):
             "blocked": self._blocked.copy(),  # cells around the starts refused since the last push made
             "counts": look.counts,
             # the step as episode.json has it, less its timings (which no two runs share)
-            "record": None if record is None else copy.deepcopy({k: v for k, v in record.to_dict().items() if k != "timings"}),
+            "record": None
+            if record is None
+            else copy.deepcopy({k: v for k, v in record.to_dict().items() if k != "timings"}),
             # GROUND TRUTH, for scoring only:
             "ground_truth": dict(self.explorer.ground_truth),
             "f1": self._f1,

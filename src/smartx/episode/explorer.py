@@ -19,14 +19,14 @@ from typing import Any
 
 import numpy as np
 
-from smartx.core.version import __version__
-from smartx.sim.camera import CameraRig, TopDownGrid
 from smartx.core.errors import SmartxError
-from smartx.perception.recognition.looks import combine_counts
+from smartx.core.timer import Timer
+from smartx.core.version import __version__
 from smartx.decision.propose import Perception, choose_push, perceive
+from smartx.perception.recognition.looks import combine_counts
+from smartx.sim.camera import CameraRig, TopDownGrid
 from smartx.sim.pushing import EdgeRule
 from smartx.sim.scene import Push, SceneSpec, ground_truth_counts, open_scene
-from smartx.core.timer import Timer
 
 STAGES = ("render", "segment", "lift_merge", "uncertainty", "decide", "push_settle")
 
@@ -46,7 +46,9 @@ class StepRecord:
     """One step as ``episode.json`` records it: what was recognised before the push, the push."""
 
     step: int  # pushes executed before this step
-    counts: dict[str, int]  # the episode's answer after this look: every look so far, combined (config.combine)
+    counts: dict[
+        str, int
+    ]  # the episode's answer after this look: every look so far, combined (config.combine)
     look_counts: dict[str, int]  # what this look alone recognised
     objects_recognised: int
     ground_truth: dict[str, int]  # SCORING ONLY: the clutter the episode started with
@@ -77,20 +79,37 @@ class Explorer:
     """One episode on ``spec`` under ``config`` (an ``episode.EpisodeConfig``). ``out``: the
     folder for step pictures (when ``config.pictures``)."""
 
-    def __init__(self, spec: SceneSpec, config, *, catalogue=None, segmenter=None, out: Path | None = None) -> None:
+    def __init__(
+        self, spec: SceneSpec, config, *, catalogue=None, segmenter=None, out: Path | None = None
+    ) -> None:
         from smartx.catalogue.classes import check_scene_objects, resolve_catalogue
-        from smartx.perception.recognition.fusion import RecognitionConfig
-        from smartx.perception.segmentation.registry import open_segmenter
         from smartx.decision.strategies.base import StrategyConfig
+        from smartx.perception.recognition.fusion import RecognitionConfig
         from smartx.perception.recognition.uncertainty import UncertaintyConfig
+        from smartx.perception.segmentation.registry import open_segmenter
 
         self.spec, self.config, self.out = spec, config, out
         self.catalogue = catalogue or resolve_catalogue()
-        check_scene_objects(self.catalogue, spec.object_set, f"the scene (level {spec.level}, seed {spec.seed})")
-        self.strategy_config = StrategyConfig(threshold=config.threshold, max_steps=config.max_steps, budget=config.budget, stop_changes=config.stop_changes, eta=config.eta, seed=config.seed)
+        check_scene_objects(
+            self.catalogue, spec.object_set, f"the scene (level {spec.level}, seed {spec.seed})"
+        )
+        self.strategy_config = StrategyConfig(
+            threshold=config.threshold,
+            max_steps=config.max_steps,
+            budget=config.budget,
+            stop_changes=config.stop_changes,
+            eta=config.eta,
+            seed=config.seed,
+        )
         self.strategy = self._new_strategy()  # an unknown name fails before anything opens
-        self.segmenter = segmenter or open_segmenter(config.segmenter, self.catalogue, model=config.model, seed=config.segmenter_seed)
-        self.recognition_config = RecognitionConfig(fusion=config.fusion) if config.merge_h is None else RecognitionConfig(h=config.merge_h, fusion=config.fusion)
+        self.segmenter = segmenter or open_segmenter(
+            config.segmenter, self.catalogue, model=config.model, seed=config.segmenter_seed
+        )
+        self.recognition_config = (
+            RecognitionConfig(fusion=config.fusion)
+            if config.merge_h is None
+            else RecognitionConfig(h=config.merge_h, fusion=config.fusion)
+        )
         self.uncertainty_config = UncertaintyConfig(lam=config.lam)
         self.rig = CameraRig.build(config.rig)
         self.grid = TopDownGrid()
@@ -123,7 +142,9 @@ class Explorer:
         # The episode's GROUND TRUTH is the clutter it started with: an object pushed off
         # the table is a miss, so no strategy gains by pushing hard objects away.
         self.ground_truth = ground_truth_counts(self.scene, self.spec.workspace)
-        self._truth_ids = truth_objects(self.scene, self.spec.workspace)  # the same clutter, by object: the breakdown's
+        self._truth_ids = truth_objects(
+            self.scene, self.spec.workspace
+        )  # the same clutter, by object: the breakdown's
         self._look: Perception | None = None
         return self.observe()
 
@@ -135,21 +156,31 @@ class Explorer:
             self._timer = Timer(*STAGES)
             with self._timer("render"):
                 obs = self.scene.observe(self.rig)
-            self._look = perceive(obs, self.spec.workspace, self.segmenter, self.recognition_config, self.uncertainty_config, self.grid, self._timer)
+            self._look = perceive(
+                obs,
+                self.spec.workspace,
+                self.segmenter,
+                self.recognition_config,
+                self.uncertainty_config,
+                self.grid,
+                self._timer,
+            )
         return self._look
 
     def step(self, push: Push | Any | None = DECIDE) -> StepRecord:
         """Look, then push: ``push`` is a ``Push`` to make (edge-safe, once), ``None`` to stop,
         a strategy to ask, or by default the configured strategy (retried as
         ``propose.choose_push`` retries). ``record.push`` is None where no push was made."""
-        from smartx.scoring.breakdown import recognition_breakdown
         from smartx.decision.strategies.base import Decision
+        from smartx.scoring.breakdown import recognition_breakdown
 
         look = self.observe()
         timer = self._timer
         lost_before = len(self.lost)
         # SCORING ONLY, after recognition: what kind of error each wrong object is
-        errors = recognition_breakdown(look.recognition, look.observation.views, look.instances, self._truth_ids)
+        errors = recognition_breakdown(
+            look.recognition, look.observation.views, look.instances, self._truth_ids
+        )
         peak = look.uncertainty.peak(self.strategy_config.gripper_px)
         if push is None:
             choice = None
@@ -160,10 +191,23 @@ class Explorer:
             else:
                 chooser, tries = (self.strategy if push is DECIDE else push), None
             kwargs = {} if tries is None else {"tries": tries, "edge_rule": EdgeRule(turn_step=0.0)}
-            before = tuple(r.look_counts for r in self.records if r.push is not None)  # one look before each push made
-            choice = choose_push(look, chooser, self.rng, tuple(self.pushes), execute=self._execute, timer=timer, previous_counts=before, **kwargs)
+            before = tuple(
+                r.look_counts for r in self.records if r.push is not None
+            )  # one look before each push made
+            choice = choose_push(
+                look,
+                chooser,
+                self.rng,
+                tuple(self.pushes),
+                execute=self._execute,
+                timer=timer,
+                previous_counts=before,
+                **kwargs,
+            )
             decision = choice.decision
-            if tries == 1 and decision.push is None and choice.failures:  # a given push: say why it was refused
+            if (
+                tries == 1 and decision.push is None and choice.failures
+            ):  # a given push: say why it was refused
                 decision = replace(decision, reason=f"push given, refused: {choice.failures[0][1]}")
         executed = decision.push
         unc = look.uncertainty
@@ -179,16 +223,26 @@ class Explorer:
             breakdown=errors.to_dict(),
             unconfirmed=len(look.recognition.unconfirmed),
             objects=[
-                {"class": o.class_name, "views": o.views, "agreement": round(o.agreement, 3), "kind": v.kind, "true_class": v.owner_class}
+                {
+                    "class": o.class_name,
+                    "views": o.views,
+                    "agreement": round(o.agreement, 3),
+                    "kind": v.kind,
+                    "true_class": v.owner_class,
+                }
                 for o, v in zip(look.recognition.objects, errors.objects)
             ],
-            max_uncertainty=float(decision.peak_uncertainty if decision.peak_uncertainty is not None else unc.total.max()),
+            max_uncertainty=float(
+                decision.peak_uncertainty if decision.peak_uncertainty is not None else unc.total.max()
+            ),
             max_cell_uncertainty=float(unc.total.max()),
             uncertainty_total=float(unc.total.sum() * self.grid.resolution**2),
             uncertainty_mean_occupied=float(unc.total[occupied].mean()) if occupied.any() else 0.0,
             push=_push_dict(executed) if executed else None,
             reason=decision.reason,
-            failed_pushes=[{"push": _push_dict(p), "reason": why} for p, why in (choice.failures if choice else ())],
+            failed_pushes=[
+                {"push": _push_dict(p), "reason": why} for p, why in (choice.failures if choice else ())
+            ],
             timings=timer.rounded(),
         )
         if self.out is not None and self.config.pictures:
@@ -207,7 +261,11 @@ class Explorer:
     def _looks(self, current: dict[str, int]) -> list[dict[str, int]]:
         """The counts of every distinct look so far, this one last: a state looked at twice
         (a step that made no push, then another) counts once."""
-        fresh = [r.look_counts for i, r in enumerate(self.records) if i == 0 or self.records[i - 1].push is not None]
+        fresh = [
+            r.look_counts
+            for i, r in enumerate(self.records)
+            if i == 0 or self.records[i - 1].push is not None
+        ]
         if self.records and self.records[-1].push is None:
             fresh.pop()  # the state did not change since: ``current`` is that look again
         return [*fresh, current]
@@ -222,7 +280,10 @@ class Explorer:
         step = len(self.pushes)
         self.pushes.append(push)
         # bodies that left the table leave the simulation; scored as misses
-        self.lost += [{"step": step, "id": o.id, "class": o.class_name, "position": [round(v, 4) for v in o.position]} for o in remove_fallen(self.scene, self.spec.workspace)]
+        self.lost += [
+            {"step": step, "id": o.id, "class": o.class_name, "position": [round(v, 4) for v in o.position]}
+            for o in remove_fallen(self.scene, self.spec.workspace)
+        ]
         return None
 
     def episode(self) -> dict[str, Any]:
@@ -237,7 +298,13 @@ class Explorer:
         spec, config = self.spec, self.config
         return {
             "smartx_version": __version__,
-            "scene": {"level": spec.level, "seed": spec.seed, "sha256": spec.sha256(), "object_set": spec.object_set, "settled_by": spec.backend},
+            "scene": {
+                "level": spec.level,
+                "seed": spec.seed,
+                "sha256": spec.sha256(),
+                "object_set": spec.object_set,
+                "settled_by": spec.backend,
+            },
             "config": config.to_dict(),
             "backend": config.backend,
             "renderer": self.scene.renderer,
@@ -251,7 +318,14 @@ class Explorer:
             "ground_truth_on_table": ground_truth_counts(self.scene, spec.workspace),
             "objects_lost": len(self.lost),
             "lost_objects": list(self.lost),
-            "score": {"tp": score.tp, "fp": score.fp, "fn": score.fn, "precision": score.precision, "recall": score.recall, "f1": score.f1},
+            "score": {
+                "tp": score.tp,
+                "fp": score.fp,
+                "fn": score.fn,
+                "precision": score.precision,
+                "recall": score.recall,
+                "f1": score.f1,
+            },
             "breakdown": self.records[-1].breakdown,
             "seconds": round(time.perf_counter() - self._t0, 3),
         }
@@ -261,7 +335,7 @@ class Explorer:
             self.scene.close()
             self.scene = None
 
-    def __enter__(self) -> "Explorer":
+    def __enter__(self) -> Explorer:
         return self
 
     def __exit__(self, *exc) -> None:
@@ -283,4 +357,10 @@ class _Given:
 def _push_dict(push: Push) -> dict[str, Any]:
     """The push as executed, to the last bit: ``Push(start, angle, distance, height)`` from
     these numbers replays the episode (rounded, a push sends the clutter elsewhere)."""
-    return {"start": [float(v) for v in push.start], "angle": float(push.angle), "distance": float(push.distance), "height": float(push.height), "end": [round(v, 5) for v in push.end]}
+    return {
+        "start": [float(v) for v in push.start],
+        "angle": float(push.angle),
+        "distance": float(push.distance),
+        "height": float(push.height),
+        "end": [round(v, 5) for v in push.end],
+    }

@@ -11,14 +11,15 @@ from __future__ import annotations
 
 import hashlib
 import json
+from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
-from smartx.sim.camera import RigConfig
 from smartx.core.errors import SmartxError
-from smartx.sim.scene import BackendConfig, SceneSpec
 from smartx.decision.strategies.base import StrategyConfig
+from smartx.sim.camera import RigConfig
+from smartx.sim.scene import BackendConfig, SceneSpec
 
 
 @dataclass(frozen=True)
@@ -27,7 +28,9 @@ class EpisodeConfig:
     threshold: float = 0.8  # on the window-mean uncertainty scale of uncertainty.py
     max_steps: int = 20
     budget: int | None = None  # fixed number of pushes (random baselines)
-    stop_changes: int = StrategyConfig.stop_changes  # stop once fewer objects than this changed over the last StrategyConfig.stop_window pushes (0: off)
+    stop_changes: int = (
+        StrategyConfig.stop_changes
+    )  # stop once fewer objects than this changed over the last StrategyConfig.stop_window pushes (0: off)
     segmenter: str = "auto"  # auto: the shipped model with YCB objects, the oracle with proxies
     model: str | None = None  # checkpoint for the unet segmenter; None = the shipped one
     seed: int = 0
@@ -36,15 +39,21 @@ class EpisodeConfig:
     rig: RigConfig = RigConfig()
     merge_h: float | None = None  # None = recognition's default
     fusion: str = "v2"  # how partitions become objects: v2 | paper (recognition.FUSIONS)
-    combine: str = "median"  # the answer after each look from the looks so far: median | last (looks.COMBINES)
-    noise_seed: int | None = None  # the segmenter's seed (oracle noise); None: ``seed``. Sweeps give every episode the user's seed
+    combine: str = (
+        "median"  # the answer after each look from the looks so far: median | last (looks.COMBINES)
+    )
+    noise_seed: int | None = (
+        None  # the segmenter's seed (oracle noise); None: ``seed``. Sweeps give every episode the user's seed
+    )
     lam: float = 0.1  # disagreement weight (paper eq. 5)
     eta: float = 0.5  # validity weight (paper eq. 8)
     pictures: bool = True
 
     def __post_init__(self) -> None:
         if not 0 <= self.threshold < 100:
-            raise SmartxError(f"--threshold must be in [0, 100) (0: never stop on uncertainty), got {self.threshold}")
+            raise SmartxError(
+                f"--threshold must be in [0, 100) (0: never stop on uncertainty), got {self.threshold}"
+            )
         if not 0 <= self.max_steps <= 200:
             raise SmartxError(f"--max-steps must be in 0..200, got {self.max_steps}")
         if self.budget is not None and self.budget < 0:
@@ -68,7 +77,9 @@ class EpisodeConfig:
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
-        d["backend_config"] = {k: (str(v) if isinstance(v, Path) else v) for k, v in d["backend_config"].items()}
+        d["backend_config"] = {
+            k: (str(v) if isinstance(v, Path) else v) for k, v in d["backend_config"].items()
+        }
         return d
 
 

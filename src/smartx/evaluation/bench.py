@@ -6,15 +6,15 @@ from __future__ import annotations
 import resource
 import statistics
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable
 
-from smartx.sim.camera import CameraRig, RigConfig
 from smartx.catalogue.classes import resolve_catalogue
 from smartx.core.errors import SmartxError
-from smartx.sim.scene import BackendConfig, Push, open_scene
+from smartx.sim.camera import CameraRig, RigConfig
 from smartx.sim.generate import generate_scene
+from smartx.sim.scene import BackendConfig, Push, open_scene
 
 
 @dataclass(frozen=True)
@@ -55,7 +55,14 @@ def _median(fn: Callable[[int], None], repeats: int) -> float:
     return statistics.median(times)
 
 
-def scene_rows(backend: str, robots: list[str], repeats: int, ycb_root: Path | None, robot_root: Path | None, objects: str = "ycb") -> list[BenchRow]:
+def scene_rows(
+    backend: str,
+    robots: list[str],
+    repeats: int,
+    ycb_root: Path | None,
+    robot_root: Path | None,
+    objects: str = "ycb",
+) -> list[BenchRow]:
     cat = resolve_catalogue(ycb_root, objects)
     rows = []
     rig = CameraRig.build(RigConfig())
@@ -65,10 +72,22 @@ def scene_rows(backend: str, robots: list[str], repeats: int, ycb_root: Path | N
         def gen(i):
             specs.append(generate_scene(scene, "hard", 1000 + i, object_set=cat.object_set))
 
-        rows.append(BenchRow(f"generate a hard scene ({cat.object_set})", backend, _median(gen, repeats), repeats, 10.0))
+        rows.append(
+            BenchRow(
+                f"generate a hard scene ({cat.object_set})", backend, _median(gen, repeats), repeats, 10.0
+            )
+        )
         scene.load(specs[0])
         scene.observe(rig)  # warm-up: first render compiles shaders / uploads textures
-        rows.append(BenchRow("observe 5 views 640x480 (rgb+depth+ids)", backend, _median(lambda i: scene.observe(rig), repeats), repeats, 1.0))
+        rows.append(
+            BenchRow(
+                "observe 5 views 640x480 (rgb+depth+ids)",
+                backend,
+                _median(lambda i: scene.observe(rig), repeats),
+                repeats,
+                1.0,
+            )
+        )
     for robot in robots:
         with open_scene(backend, BackendConfig(robot=robot, robot_root=robot_root), cat) as scene:
             rows += push_rows(scene, specs, robot, backend)
@@ -92,16 +111,37 @@ def push_rows(scene, specs, robot: str, backend: str) -> list[BenchRow]:
         raise RuntimeError(f"bench: the {robot} executed none of the pushes")
     dt = scene.config.time_step
     return [
-        BenchRow(f"one push + settle ({robot})", backend, statistics.median(seconds), len(seconds), 0.35 if robot == "gripper" else 1.0),
-        BenchRow(f"settle after a push, simulated ({robot})", backend, statistics.median(steps) * dt, len(steps)),
-        BenchRow(f"settle after a push reached the cap ({robot})", backend, sum(s >= cap for s in steps) / len(steps), len(steps), unit="share"),
+        BenchRow(
+            f"one push + settle ({robot})",
+            backend,
+            statistics.median(seconds),
+            len(seconds),
+            0.35 if robot == "gripper" else 1.0,
+        ),
+        BenchRow(
+            f"settle after a push, simulated ({robot})", backend, statistics.median(steps) * dt, len(steps)
+        ),
+        BenchRow(
+            f"settle after a push reached the cap ({robot})",
+            backend,
+            sum(s >= cap for s in steps) / len(steps),
+            len(steps),
+            unit="share",
+        ),
     ]
 
 
 BENCH_SCENE_SEEDS = (2024, 2025, 2026)
 
 
-def step_rows(backend: str, repeats: int, ycb_root: Path | None, segmenter: str = "auto", model: Path | None = None, objects: str = "ycb") -> list[BenchRow]:
+def step_rows(
+    backend: str,
+    repeats: int,
+    ycb_root: Path | None,
+    segmenter: str = "auto",
+    model: Path | None = None,
+    objects: str = "ycb",
+) -> list[BenchRow]:
     """Per-stage medians of exploration steps on a hard scene (smart strategy, 5 views)."""
     from smartx.episode.loop import EpisodeConfig, run_episode
     from smartx.perception.segmentation.registry import open_segmenter
@@ -109,7 +149,14 @@ def step_rows(backend: str, repeats: int, ycb_root: Path | None, segmenter: str 
     cat = resolve_catalogue(ycb_root, objects)
     seg = open_segmenter(segmenter, cat, model=model)
     # A threshold no map reaches and no stop rule: every episode runs the full number of steps.
-    cfg = EpisodeConfig(strategy="smart", threshold=1e-6, stop_changes=0, max_steps=max(2, repeats), backend=backend, pictures=False)
+    cfg = EpisodeConfig(
+        strategy="smart",
+        threshold=1e-6,
+        stop_changes=0,
+        max_steps=max(2, repeats),
+        backend=backend,
+        pictures=False,
+    )
     steps: list = []
     # Smart may find no executable push on a scene (every candidate refused): take the next one.
     for seed in BENCH_SCENE_SEEDS:
@@ -120,7 +167,9 @@ def step_rows(backend: str, repeats: int, ycb_root: Path | None, segmenter: str 
         if steps:
             break
     if not steps:
-        raise SmartxError(f"bench: smart found no executable push on the hard scenes of seeds {', '.join(map(str, BENCH_SCENE_SEEDS))}")
+        raise SmartxError(
+            f"bench: smart found no executable push on the hard scenes of seeds {', '.join(map(str, BENCH_SCENE_SEEDS))}"
+        )
     name = seg.describe()["name"]
     views = cfg.rig.cameras
     rows = []
@@ -132,11 +181,33 @@ def step_rows(backend: str, repeats: int, ycb_root: Path | None, segmenter: str 
         ("decide", "step: decide (smart)", 0.05),
         ("push_settle", "step: push + settle", 2.0),
     ):
-        rows.append(BenchRow(label, backend, statistics.median(s["timings"][stage] for s in steps), len(steps), target))
-    perception = [s["timings"]["lift_merge"] + s["timings"]["uncertainty"] + s["timings"]["decide"] for s in steps]
-    rows.append(BenchRow("step: lift + merge + uncertainty + decide", backend, statistics.median(perception), len(steps), 0.5))
+        rows.append(
+            BenchRow(
+                label, backend, statistics.median(s["timings"][stage] for s in steps), len(steps), target
+            )
+        )
+    perception = [
+        s["timings"]["lift_merge"] + s["timings"]["uncertainty"] + s["timings"]["decide"] for s in steps
+    ]
+    rows.append(
+        BenchRow(
+            "step: lift + merge + uncertainty + decide",
+            backend,
+            statistics.median(perception),
+            len(steps),
+            0.5,
+        )
+    )
     per_view = [s["timings"]["segment"] / views for s in steps]
-    rows.append(BenchRow(f"segment one 640x480 view ({name})", backend, statistics.median(per_view), len(steps), 0.06 if name != "oracle" else None))
+    rows.append(
+        BenchRow(
+            f"segment one 640x480 view ({name})",
+            backend,
+            statistics.median(per_view),
+            len(steps),
+            0.06 if name != "oracle" else None,
+        )
+    )
     rows.append(fixed_look_row(backend, spec, cat, seg, CameraRig.build(cfg.rig), 2 * repeats))
     return rows
 
@@ -151,10 +222,27 @@ def fixed_look_row(backend: str, spec, cat, seg, rig, repeats: int) -> BenchRow:
     seg.segment(look)  # warm-up: the first call sets up kernels for the input size
     name = seg.describe()["name"]
     per_view = _median(lambda i: seg.segment(look), repeats) / len(look.views)
-    return BenchRow(f"segment one 640x480 view, one fixed look ({name})", backend, per_view, repeats, 0.06 if name != "oracle" else None)
+    return BenchRow(
+        f"segment one 640x480 view, one fixed look ({name})",
+        backend,
+        per_view,
+        repeats,
+        0.06 if name != "oracle" else None,
+    )
 
 
-def run_bench(backends: list[str], robots: list[str], repeats: int, ycb_root=None, robot_root=None, console=None, steps: bool = True, segmenter: str = "auto", model: Path | None = None, objects: str = "ycb") -> list[BenchRow]:
+def run_bench(
+    backends: list[str],
+    robots: list[str],
+    repeats: int,
+    ycb_root=None,
+    robot_root=None,
+    console=None,
+    steps: bool = True,
+    segmenter: str = "auto",
+    model: Path | None = None,
+    objects: str = "ycb",
+) -> list[BenchRow]:
     rows: list[BenchRow] = []
     # pybullet first: its EGL plugin renders black once MuJoCo's EGL context ran in the process
     for backend in sorted(backends, key=lambda b: b != "pybullet"):
@@ -164,7 +252,16 @@ def run_bench(backends: list[str], robots: list[str], repeats: int, ycb_root=Non
         if steps:
             rows += step_rows(backend, repeats, ycb_root, segmenter, model, objects)
     # One bench process does what one evaluate worker does (scene, renderer, segmenter, episode).
-    rows.append(BenchRow("peak RSS of the process (one worker's work)", ",".join(sorted(backends)), peak_rss_mb(), 1, 2048.0, unit="MB"))
+    rows.append(
+        BenchRow(
+            "peak RSS of the process (one worker's work)",
+            ",".join(sorted(backends)),
+            peak_rss_mb(),
+            1,
+            2048.0,
+            unit="MB",
+        )
+    )
     return rows
 
 

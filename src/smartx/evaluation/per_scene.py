@@ -41,7 +41,9 @@ def scene_labels(records: list[dict]) -> dict[str, str]:
     taken = defaultdict(list)
     for sha, label in first.items():
         taken[label].append(sha)
-    return {sha: (label if len(taken[label]) == 1 else f"{label} ({sha[:6]})") for sha, label in first.items()}
+    return {
+        sha: (label if len(taken[label]) == 1 else f"{label} ({sha[:6]})") for sha, label in first.items()
+    }
 
 
 def per_scene(records: list[dict]) -> list[SceneResult]:
@@ -81,7 +83,16 @@ def per_scene_csv(rows: list[SceneResult], strategy_order: list[str]) -> str:
     cols = methods(rows, strategy_order)
     buf = io.StringIO()
     w = csv.writer(buf)
-    w.writerow(["scene", "level", "sha256", "objects", *(f"F1 {s} ({t})" for s, t in cols), *(f"motions {s} ({t})" for s, t in cols)])
+    w.writerow(
+        [
+            "scene",
+            "level",
+            "sha256",
+            "objects",
+            *(f"F1 {s} ({t})" for s, t in cols),
+            *(f"motions {s} ({t})" for s, t in cols),
+        ]
+    )
     for s in rows:
         f1 = [f"{100 * s.f1[k]:.1f}" if k in s.f1 else "" for k in cols]
         mo = [f"{s.motions[k]:.2f}" if k in s.motions else "" for k in cols]
@@ -94,7 +105,12 @@ def per_scene_md(rows: list[SceneResult], strategy_order: list[str], names: dict
         return []
     cols = methods(rows, strategy_order)
     head = " | ".join(f"{names.get(s, s)} ({t})" for s, t in cols)
-    lines = ["### Per scene: F1 (%) and #motions", "", f"| scene | level | objects | {head} |", "|---|---|---|" + "---|" * len(cols)]
+    lines = [
+        "### Per scene: F1 (%) and #motions",
+        "",
+        f"| scene | level | objects | {head} |",
+        "|---|---|---|" + "---|" * len(cols),
+    ]
     for s in rows:
         cells = [f"{100 * s.f1[k]:.1f} ({s.motions[k]:g})" if k in s.f1 else "" for k in cols]
         lines.append(f"| {_md_escape(s.label)} | {s.level} | {s.objects} | {' | '.join(cells)} |")
@@ -105,7 +121,9 @@ def _md_escape(text: str) -> str:
     return text.replace("|", "\\|")
 
 
-def per_scene_figure(rows: list[SceneResult], path: Path, strategy_order: list[str], names: dict[str, str], save) -> Path | None:
+def per_scene_figure(
+    rows: list[SceneResult], path: Path, strategy_order: list[str], names: dict[str, str], save
+) -> Path | None:
     """F1 of every method at every scene, the scenes named along the x axis."""
     if not rows:
         return None
@@ -118,7 +136,9 @@ def per_scene_figure(rows: list[SceneResult], path: Path, strategy_order: list[s
     markers = "os^vD<>pP*"
     for k, key in enumerate(cols):
         vals = [100 * s.f1[key] if key in s.f1 else np.nan for s in rows]
-        ax.plot(x, vals, markers[k % len(markers)], label=f"{names.get(key[0], key[0])} ({key[1]})", alpha=0.8)
+        ax.plot(
+            x, vals, markers[k % len(markers)], label=f"{names.get(key[0], key[0])} ({key[1]})", alpha=0.8
+        )
     ax.set_xticks(x, [s.label for s in rows], rotation=60, ha="right", fontsize=7)
     ax.set_xlim(-0.5, len(rows) - 0.5)
     ax.set_ylim(0, 105)

@@ -11,9 +11,18 @@ from pathlib import Path
 
 import numpy as np
 
-from smartx.scoring.anytime import RANDOM_LEVELS, AnytimePoint, ReplayPoint, anytime_curves, has_steps, in_level, prefix_score, replay_stop_rules
-from smartx.scoring.metrics import CountScore
 from smartx.core.files import write_atomic
+from smartx.scoring.anytime import (
+    RANDOM_LEVELS,
+    AnytimePoint,
+    ReplayPoint,
+    anytime_curves,
+    has_steps,
+    in_level,
+    prefix_score,
+    replay_stop_rules,
+)
+from smartx.scoring.metrics import CountScore
 
 LEVEL_ORDER = ["easy", "normal", "hard", "challenging"]
 STRATEGY_ORDER = ["none", "random", "sce-random", "smart-paper", "smart", "smart-stack", "smart-memory"]
@@ -73,19 +82,40 @@ def summarise(records: list[dict]) -> list[SummaryRow]:
             )
         )
     levels = LEVEL_ORDER + ["random clutters", "all"]
-    return sorted(rows, key=lambda r: (_order(r.level, levels), r.setting != "-", r.setting, _order(r.strategy, STRATEGY_ORDER)))
+    return sorted(
+        rows,
+        key=lambda r: (
+            _order(r.level, levels),
+            r.setting != "-",
+            r.setting,
+            _order(r.strategy, STRATEGY_ORDER),
+        ),
+    )
 
 
 def paired_bootstrap(
-    records: list[dict], a: str, b: str, setting: str, b_setting: str | None = None, level: str | None = None, n: int = 2000, seed: int = 0, at: int | None = None
+    records: list[dict],
+    a: str,
+    b: str,
+    setting: str,
+    b_setting: str | None = None,
+    level: str | None = None,
+    n: int = 2000,
+    seed: int = 0,
+    at: int | None = None,
 ):
     """95% interval of F1(a) - F1(b) over scenes resampled with replacement (paired by
     scene); ``at``: both cut after at most that many pushes (anytime.prefix_score)."""
+
     def by_scene(strategy, s):
         return {
             r["scene_sha256"]: r
             for r in records
-            if r["strategy"] == strategy and r["setting"] == s and r["status"] == "ok" and in_level(r, level) and (at is None or has_steps(r))
+            if r["strategy"] == strategy
+            and r["setting"] == s
+            and r["status"] == "ok"
+            and in_level(r, level)
+            and (at is None or has_steps(r))
         }
 
     def counts_of(r):
@@ -110,7 +140,16 @@ def paired_bootstrap(
     total = counts.sum(axis=0)
     point = float(f1(total[0], total[1], total[2]) - f1(total[3], total[4], total[5]))
     lo, hi = np.percentile(diff, [2.5, 97.5])
-    res = {"a": a, "b": b, "setting": setting, "b_setting": b_setting or setting, "level": level or "all", "scenes": len(common), "f1_diff": point, "ci95": [float(lo), float(hi)]}
+    res = {
+        "a": a,
+        "b": b,
+        "setting": setting,
+        "b_setting": b_setting or setting,
+        "level": level or "all",
+        "scenes": len(common),
+        "f1_diff": point,
+        "ci95": [float(lo), float(hi)],
+    }
     return res if at is None else {**res, "budget": at}
 
 
@@ -130,7 +169,12 @@ def comparisons(records: list[dict]) -> list[dict]:
     out = []
     for level in ("random clutters", "challenging", None):
         for s in settings:
-            for other, other_setting in (("random", s), ("sce-random", s), ("smart-paper", s), ("none", _no_push_setting(s))):
+            for other, other_setting in (
+                ("random", s),
+                ("sce-random", s),
+                ("smart-paper", s),
+                ("none", _no_push_setting(s)),
+            ):
                 res = paired_bootstrap(records, "smart", other, s, other_setting, level=level)
                 if res:
                     out.append(res)
@@ -161,7 +205,10 @@ def anytime_comparisons(records: list[dict]) -> list[dict]:
     the same setting, k = 1 to the most pushes either made (a variant against its base)."""
     with_steps = [r for r in records if has_steps(r) and r["strategy"] != "none"]
     fixed = sorted({(r["strategy"], r["setting"]) for r in with_steps if r["setting"].startswith("budget=")})
-    driven = sorted({(r["strategy"], r["setting"]) for r in with_steps if not r["setting"].startswith("budget=")}, key=lambda kv: (_order(kv[0], STRATEGY_ORDER[::-1]), kv[1]))
+    driven = sorted(
+        {(r["strategy"], r["setting"]) for r in with_steps if not r["setting"].startswith("budget=")},
+        key=lambda kv: (_order(kv[0], STRATEGY_ORDER[::-1]), kv[1]),
+    )
     out = []
     for level in ("random clutters", "challenging", None):
         for a, s in driven:
@@ -174,7 +221,11 @@ def anytime_comparisons(records: list[dict]) -> list[dict]:
                     if res:
                         out.append(res)
             if a != "smart" and ("smart", s) in driven:
-                most = max(len(r["step_counts"]) - 1 for r in with_steps if r["strategy"] in (a, "smart") and r["setting"] == s)
+                most = max(
+                    len(r["step_counts"]) - 1
+                    for r in with_steps
+                    if r["strategy"] in (a, "smart") and r["setting"] == s
+                )
                 for k in range(1, most + 1):
                     res = paired_bootstrap(records, a, "smart", s, s, level=level, at=k)
                     if res:
@@ -194,23 +245,57 @@ def _prf(score: CountScore) -> list[str]:
 
 
 def summary_csv(rows: list[SummaryRow]) -> str:
-    out = [["level", "strategy", "setting", "P", "R", "F1", "motions", "episodes", "failed", "F1_scene_mean", "F1_scene_std", "objects_lost"]]
+    out = [
+        [
+            "level",
+            "strategy",
+            "setting",
+            "P",
+            "R",
+            "F1",
+            "motions",
+            "episodes",
+            "failed",
+            "F1_scene_mean",
+            "F1_scene_std",
+            "objects_lost",
+        ]
+    ]
     for r in rows:
         if r.level == "random clutters":
             continue
-        out.append([r.level, r.strategy, r.setting, *_prf(r.score), f"{r.motions:.2f}", r.episodes, r.failed, f"{100 * r.f1_mean:.2f}", f"{100 * r.f1_std:.2f}", r.objects_lost])
+        out.append(
+            [
+                r.level,
+                r.strategy,
+                r.setting,
+                *_prf(r.score),
+                f"{r.motions:.2f}",
+                r.episodes,
+                r.failed,
+                f"{100 * r.f1_mean:.2f}",
+                f"{100 * r.f1_std:.2f}",
+                r.objects_lost,
+            ]
+        )
     return _csv_text(out)
 
 
 def anytime_csv(points: list[AnytimePoint]) -> str:
     out = [["level", "strategy", "setting", "budget", "P", "R", "F1", "pushes", "episodes"]]
-    out += [[p.level, p.strategy, p.setting, p.budget, *_prf(p.score), f"{p.pushes:.2f}", p.episodes] for p in points]
+    out += [
+        [p.level, p.strategy, p.setting, p.budget, *_prf(p.score), f"{p.pushes:.2f}", p.episodes]
+        for p in points
+    ]
     return _csv_text(out)
 
 
 def stop_rules_csv(points: list[ReplayPoint]) -> str:
     out = [["level", "statistic", "threshold", "P", "R", "F1", "pushes", "episodes"]]
-    out += [[p.level, p.statistic, f"{p.threshold:.4g}", *_prf(p.score), f"{p.pushes:.2f}", p.episodes] for p in points]
+    out += [
+        [p.level, p.statistic, f"{p.threshold:.4g}", *_prf(p.score), f"{p.pushes:.2f}", p.episodes]
+        for p in points
+    ]
     return _csv_text(out)
 
 
@@ -242,7 +327,15 @@ def breakdown_rows(records: list[dict]) -> list[BreakdownRow]:
             counts = add_counts(counts, r["breakdown"])
         rows.append(BreakdownRow(level, strategy, setting, counts, len(recs)))
     levels = LEVEL_ORDER + ["random clutters", "all"]
-    return sorted(rows, key=lambda r: (_order(r.level, levels), r.setting != "-", r.setting, _order(r.strategy, STRATEGY_ORDER)))
+    return sorted(
+        rows,
+        key=lambda r: (
+            _order(r.level, levels),
+            r.setting != "-",
+            r.setting,
+            _order(r.strategy, STRATEGY_ORDER),
+        ),
+    )
 
 
 @dataclass(frozen=True)
@@ -270,7 +363,9 @@ def breakdown_by_push(records: list[dict]) -> list[StepBreakdownRow]:
         for b in looks:
             counts = add_counts(counts, b)
         rows.append(StepBreakdownRow(strategy, setting, k, counts, len(looks)))
-    return sorted(rows, key=lambda r: (r.setting != "-", r.setting, _order(r.strategy, STRATEGY_ORDER), r.pushes))
+    return sorted(
+        rows, key=lambda r: (r.setting != "-", r.setting, _order(r.strategy, STRATEGY_ORDER), r.pushes)
+    )
 
 
 def breakdown_by_push_csv(rows: list[StepBreakdownRow]) -> str:
@@ -285,18 +380,34 @@ def breakdown_csv(rows: list[BreakdownRow]) -> str:
     from smartx.scoring.breakdown import KINDS
 
     out = [["level", "strategy", "setting", *KINDS, "episodes"]]
-    out += [[r.level, r.strategy, r.setting, *(r.counts.get(k, 0) for k in KINDS), r.episodes] for r in rows if r.level != "random clutters"]
+    out += [
+        [r.level, r.strategy, r.setting, *(r.counts.get(k, 0) for k in KINDS), r.episodes]
+        for r in rows
+        if r.level != "random clutters"
+    ]
     return _csv_text(out)
 
 
-def _kinds_md(title: str, columns: list[str], rows: list[tuple[list[str], dict[str, int], int]], last: str, intro: str = "") -> list[str]:
+def _kinds_md(
+    title: str,
+    columns: list[str],
+    rows: list[tuple[list[str], dict[str, int], int]],
+    last: str,
+    intro: str = "",
+) -> list[str]:
     """A markdown table of error kinds (breakdown.KINDS): ``columns`` then the kinds then
     ``last``; each row (its first cells, its counts, the number in ``last``)."""
     from smartx.scoring.breakdown import KINDS
 
     lines = [f"### {title}", "", *([intro, ""] if intro else [])]
-    lines += ["| " + " | ".join([*columns, *(k.replace("_", " ") for k in KINDS), last]) + " |", "|" + "---|" * (len(columns) + len(KINDS) + 1)]
-    lines += ["| " + " | ".join([*cells, *(str(counts.get(k, 0)) for k in KINDS), str(n)]) + " |" for cells, counts, n in rows]
+    lines += [
+        "| " + " | ".join([*columns, *(k.replace("_", " ") for k in KINDS), last]) + " |",
+        "|" + "---|" * (len(columns) + len(KINDS) + 1),
+    ]
+    lines += [
+        "| " + " | ".join([*cells, *(str(counts.get(k, 0)) for k in KINDS), str(n)]) + " |"
+        for cells, counts, n in rows
+    ]
     return lines + [""]
 
 
@@ -320,7 +431,12 @@ def _breakdown_by_push_md(rows: list[StepBreakdownRow]) -> list[str]:
 
 
 def _md_table(rows: list[SummaryRow], title: str) -> list[str]:
-    lines = [f"### {title}", "", "| Method | setting | P (%) | R (%) | F1 (%) | #Motions | episodes | per-scene F1 | objects lost |", "|---|---|---|---|---|---|---|---|---|"]
+    lines = [
+        f"### {title}",
+        "",
+        "| Method | setting | P (%) | R (%) | F1 (%) | #Motions | episodes | per-scene F1 | objects lost |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
     for r in rows:
         motions = "-" if r.strategy == "none" else f"{r.motions:.2f}"
         lines.append(
@@ -330,30 +446,56 @@ def _md_table(rows: list[SummaryRow], title: str) -> list[str]:
 
 
 def summary_md(
-    rows: list[SummaryRow], comps: list[dict], meta: dict, curves: list[AnytimePoint] = (), anytime_comps: list[dict] = (),
-    errors: list[BreakdownRow] = (), step_errors: list[StepBreakdownRow] = (),
+    rows: list[SummaryRow],
+    comps: list[dict],
+    meta: dict,
+    curves: list[AnytimePoint] = (),
+    anytime_comps: list[dict] = (),
+    errors: list[BreakdownRow] = (),
+    step_errors: list[StepBreakdownRow] = (),
 ) -> str:
     from smartx.core.host import describe
 
     on = f", measured on {describe(meta['host'])}" if meta.get("host") else ""
-    lines = ["# smartx evaluation", "", f"config fingerprint `{meta.get('fingerprint', '?')}`, object set {meta.get('object_set', '?')}, smartx {meta.get('smartx_version', '?')}{on}", ""]
+    lines = [
+        "# smartx evaluation",
+        "",
+        f"config fingerprint `{meta.get('fingerprint', '?')}`, object set {meta.get('object_set', '?')}, smartx {meta.get('smartx_version', '?')}{on}",
+        "",
+    ]
     cam_rows = [r for r in rows if "cameras=" in r.setting or (r.setting != "-" and r.strategy == "smart")]
-    for level, title in (("random clutters", "Table I: random clutters (easy, normal, hard)"), ("challenging", "Table III: challenging clutters"), ("all", "All scenes")):
+    for level, title in (
+        ("random clutters", "Table I: random clutters (easy, normal, hard)"),
+        ("challenging", "Table III: challenging clutters"),
+        ("all", "All scenes"),
+    ):
         sel = [r for r in rows if r.level == level and "cameras=" not in r.setting]
         if sel:
             lines += _md_table(sel, title)
     cams = [r for r in rows if r.level == "all" and r.strategy == "smart" and ("cameras=" in r.setting)]
     if cams:
-        full = [r for r in cam_rows if r.level == "all" and r.strategy == "smart" and "cameras=" not in r.setting]
-        lines += _md_table(sorted(cams, key=lambda r: r.setting) + full, "Table II: camera settings (1 overhead + k-1 side views)")
+        full = [
+            r for r in cam_rows if r.level == "all" and r.strategy == "smart" and "cameras=" not in r.setting
+        ]
+        lines += _md_table(
+            sorted(cams, key=lambda r: r.setting) + full,
+            "Table II: camera settings (1 overhead + k-1 side views)",
+        )
     if errors:
         lines += _breakdown_md(errors)
     if any(r.pushes for r in step_errors):  # only where some episode pushed
         lines += _breakdown_by_push_md(step_errors)
     if comps:
-        lines += ["### Paired bootstrap (scenes resampled, 2000 draws): F1 difference, 95% interval", "", "| level | method (setting) | vs | F1 diff (points) | 95% CI | scenes |", "|---|---|---|---|---|---|"]
+        lines += [
+            "### Paired bootstrap (scenes resampled, 2000 draws): F1 difference, 95% interval",
+            "",
+            "| level | method (setting) | vs | F1 diff (points) | 95% CI | scenes |",
+            "|---|---|---|---|---|---|",
+        ]
         for c in comps:
-            lines.append(f"| {c['level']} | {c['a']} ({c['setting']}) | {c['b']} ({c['b_setting']}) | {100 * c['f1_diff']:+.2f} | [{100 * c['ci95'][0]:+.2f}, {100 * c['ci95'][1]:+.2f}] | {c['scenes']} |")
+            lines.append(
+                f"| {c['level']} | {c['a']} ({c['setting']}) | {c['b']} ({c['b_setting']}) | {100 * c['f1_diff']:+.2f} | [{100 * c['ci95'][0]:+.2f}, {100 * c['ci95'][1]:+.2f}] | {c['scenes']} |"
+            )
         lines.append("")
     if curves:
         lines += _anytime_md(curves, anytime_comps)
@@ -364,23 +506,41 @@ def _anytime_md(curves: list[AnytimePoint], comps: list[dict]) -> list[str]:
     """F1 (%) after at most k pushes, a column per k; then smart minus each fixed-budget baseline."""
     lines = ["### Anytime F1 (%): every episode cut after at most k pushes (anytime.csv)", ""]
     longest = max(p.budget for p in curves)
-    lines += ["| level | method | setting | " + " | ".join(f"k={k}" for k in range(longest + 1)) + " |", "|---|---|---|" + "---|" * (longest + 1)]
+    lines += [
+        "| level | method | setting | " + " | ".join(f"k={k}" for k in range(longest + 1)) + " |",
+        "|---|---|---|" + "---|" * (longest + 1),
+    ]
     series: dict[tuple[str, str, str], dict[int, float]] = defaultdict(dict)
     for p in curves:
         series[(p.level, p.strategy, p.setting)][p.budget] = 100 * p.score.f1
-    for (level, strategy, setting), f1 in sorted(series.items(), key=lambda kv: (kv[0][0], _order(kv[0][1], STRATEGY_ORDER), kv[0][2])):
+    for (level, strategy, setting), f1 in sorted(
+        series.items(), key=lambda kv: (kv[0][0], _order(kv[0][1], STRATEGY_ORDER), kv[0][2])
+    ):
         cells = [f"{f1[k]:.1f}" if k in f1 else "" for k in range(longest + 1)]
         lines.append(f"| {level} | {NAMES.get(strategy, strategy)} | {setting} | " + " | ".join(cells) + " |")
     lines.append("")
     if comps:
-        lines += ["A strategy minus a fixed-budget baseline (or a variant of smart minus smart), both cut after at most k pushes (paired bootstrap, 95% interval):", "", "| level | method | vs | k | F1 diff (points) | 95% CI | scenes |", "|---|---|---|---|---|---|---|"]
+        lines += [
+            "A strategy minus a fixed-budget baseline (or a variant of smart minus smart), both cut after at most k pushes (paired bootstrap, 95% interval):",
+            "",
+            "| level | method | vs | k | F1 diff (points) | 95% CI | scenes |",
+            "|---|---|---|---|---|---|---|",
+        ]
         for c in comps:
-            lines.append(f"| {c['level']} | {c['a']} ({c['setting']}) | {c['b']} ({c['b_setting']}) | {c['budget']} | {100 * c['f1_diff']:+.2f} | [{100 * c['ci95'][0]:+.2f}, {100 * c['ci95'][1]:+.2f}] | {c['scenes']} |")
+            lines.append(
+                f"| {c['level']} | {c['a']} ({c['setting']}) | {c['b']} ({c['b_setting']}) | {c['budget']} | {100 * c['f1_diff']:+.2f} | [{100 * c['ci95'][0]:+.2f}, {100 * c['ci95'][1]:+.2f}] | {c['scenes']} |"
+            )
         lines.append("")
     return lines
 
 
-def plots(records: list[dict], rows: list[SummaryRow], out: Path, curves: list[AnytimePoint] = (), replays: list[ReplayPoint] = ()) -> list[Path]:
+def plots(
+    records: list[dict],
+    rows: list[SummaryRow],
+    out: Path,
+    curves: list[AnytimePoint] = (),
+    replays: list[ReplayPoint] = (),
+) -> list[Path]:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -396,8 +556,23 @@ def plots(records: list[dict], rows: list[SummaryRow], out: Path, curves: list[A
         width = 0.8 / max(1, len(strategies))
         for ax, metric in zip(axes, ("precision", "recall")):
             for k, s in enumerate(strategies):
-                vals = [next((getattr(r.score, metric) for r in rows if r.level == lv and r.strategy == s and r.setting == setting_of[s]), np.nan) for lv in levels]
-                ax.bar(np.arange(len(levels)) + k * width, np.array(vals) * 100, width, label=f"{NAMES.get(s, s)} ({setting_of[s]})")
+                vals = [
+                    next(
+                        (
+                            getattr(r.score, metric)
+                            for r in rows
+                            if r.level == lv and r.strategy == s and r.setting == setting_of[s]
+                        ),
+                        np.nan,
+                    )
+                    for lv in levels
+                ]
+                ax.bar(
+                    np.arange(len(levels)) + k * width,
+                    np.array(vals) * 100,
+                    width,
+                    label=f"{NAMES.get(s, s)} ({setting_of[s]})",
+                )
             ax.set_xticks(np.arange(len(levels)) + width * (len(strategies) - 1) / 2, levels)
             ax.set_title(metric.capitalize())
             ax.set_ylim(0, 100)
@@ -412,20 +587,44 @@ def plots(records: list[dict], rows: list[SummaryRow], out: Path, curves: list[A
         from smartx.evaluation.per_scene import scene_labels
 
         labels = scene_labels(chal)
-        scenes = sorted({r["scene"] for r in chal}, key=lambda sc: labels[next(r["scene_sha256"] for r in chal if r["scene"] == sc)])
+        scenes = sorted(
+            {r["scene"] for r in chal},
+            key=lambda sc: labels[next(r["scene_sha256"] for r in chal if r["scene"] == sc)],
+        )
         smart_setting = sorted({r["setting"] for r in chal if r["strategy"] == "smart"} or ["-"])[0]
         fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
         for ax, metric in zip(axes, ("precision", "recall")):
             for s, setting, style in (("smart", smart_setting, "o-"), ("random", smart_setting, "s-")):
-                vals = [next((getattr(CountScore(r["tp"], r["fp"], r["fn"]), metric) for r in chal if r["scene"] == sc and r["strategy"] == s and r["setting"] == setting), np.nan) for sc in scenes]
+                vals = [
+                    next(
+                        (
+                            getattr(CountScore(r["tp"], r["fp"], r["fn"]), metric)
+                            for r in chal
+                            if r["scene"] == sc and r["strategy"] == s and r["setting"] == setting
+                        ),
+                        np.nan,
+                    )
+                    for sc in scenes
+                ]
                 if not np.all(np.isnan(vals)):
-                    ax.plot(range(1, len(scenes) + 1), np.array(vals) * 100, style, label=f"{NAMES[s]} ({setting})")
-            base = [getattr(CountScore(r["tp"], r["fp"], r["fn"]), metric) for r in chal if r["strategy"] == "none"]
+                    ax.plot(
+                        range(1, len(scenes) + 1),
+                        np.array(vals) * 100,
+                        style,
+                        label=f"{NAMES[s]} ({setting})",
+                    )
+            base = [
+                getattr(CountScore(r["tp"], r["fp"], r["fn"]), metric)
+                for r in chal
+                if r["strategy"] == "none"
+            ]
             if base:
                 ax.axhline(100 * np.mean(base), ls="--", color="gray", label="no push (mean)")
             ax.set_title(f"{metric.capitalize()}, challenging scenes")
             names = [labels[next(r["scene_sha256"] for r in chal if r["scene"] == sc)] for sc in scenes]
-            ax.set_xticks(range(1, len(scenes) + 1), names, rotation=60, ha="right", fontsize=7)  # scenes by name, not by position
+            ax.set_xticks(
+                range(1, len(scenes) + 1), names, rotation=60, ha="right", fontsize=7
+            )  # scenes by name, not by position
             ax.set_ylim(0, 105)
             ax.grid(alpha=0.3)
         axes[0].set_ylabel("%")
@@ -443,7 +642,15 @@ def plots(records: list[dict], rows: list[SummaryRow], out: Path, curves: list[A
             if pts:
                 xs, ys = zip(*pts)
                 ax.plot(xs, ys, "o--" if s == "none" else "o-", label=NAMES.get(s, s))
-        written.append(_finish_f1_plot(fig, ax, "mean #motions", f"Accuracy-efficiency trade-off ({level})", out / f"tradeoff_{level.replace(' ', '_')}.png"))
+        written.append(
+            _finish_f1_plot(
+                fig,
+                ax,
+                "mean #motions",
+                f"Accuracy-efficiency trade-off ({level})",
+                out / f"tradeoff_{level.replace(' ', '_')}.png",
+            )
+        )
     if curves:
         written += _anytime_plots(curves, out, plt)
     if replays:
@@ -458,12 +665,22 @@ def _anytime_plots(curves: list[AnytimePoint], out: Path, plt) -> list[Path]:
         if not sel:
             continue
         fig, ax = plt.subplots(figsize=(6.5, 4))
-        for key in sorted({(p.strategy, p.setting) for p in sel}, key=lambda kv: (_order(kv[0], STRATEGY_ORDER), kv[1])):
+        for key in sorted(
+            {(p.strategy, p.setting) for p in sel}, key=lambda kv: (_order(kv[0], STRATEGY_ORDER), kv[1])
+        ):
             pts = sorted((p.budget, 100 * p.score.f1) for p in sel if (p.strategy, p.setting) == key)
             xs, ys = zip(*pts)
             ax.plot(xs, ys, "o-", label=f"{NAMES.get(key[0], key[0])} ({key[1]})")
         ax.xaxis.get_major_locator().set_params(integer=True)
-        written.append(_finish_f1_plot(fig, ax, "pushes allowed (k)", f"Anytime F1: episodes cut after k pushes ({level})", out / f"anytime_{level.replace(' ', '_')}.png"))
+        written.append(
+            _finish_f1_plot(
+                fig,
+                ax,
+                "pushes allowed (k)",
+                f"Anytime F1: episodes cut after k pushes ({level})",
+                out / f"anytime_{level.replace(' ', '_')}.png",
+            )
+        )
     return written
 
 
@@ -476,13 +693,35 @@ def _stop_rule_plots(curves: list[AnytimePoint], replays: list[ReplayPoint], out
         if not sel:
             continue
         fig, ax = plt.subplots(figsize=(6.5, 4))
-        for key in sorted({(p.strategy, p.setting) for p in curves if p.level == level}, key=lambda kv: (_order(kv[0], STRATEGY_ORDER), kv[1])):
-            pts = sorted((p.pushes, 100 * p.score.f1) for p in curves if p.level == level and (p.strategy, p.setting) == key)
-            ax.plot(*zip(*pts), "-", color=CUT_COLOURS.get(key[0], "tab:brown"), alpha=0.6, label=f"{NAMES.get(key[0], key[0])}, cut after k pushes")
+        for key in sorted(
+            {(p.strategy, p.setting) for p in curves if p.level == level},
+            key=lambda kv: (_order(kv[0], STRATEGY_ORDER), kv[1]),
+        ):
+            pts = sorted(
+                (p.pushes, 100 * p.score.f1)
+                for p in curves
+                if p.level == level and (p.strategy, p.setting) == key
+            )
+            ax.plot(
+                *zip(*pts),
+                "-",
+                color=CUT_COLOURS.get(key[0], "tab:brown"),
+                alpha=0.6,
+                label=f"{NAMES.get(key[0], key[0])}, cut after k pushes",
+            )
         for stat in sorted({p.statistic for p in sel}):
             pts = sorted((p.pushes, 100 * p.score.f1) for p in sel if p.statistic == stat)
             ax.plot(*zip(*pts), "o--", ms=4, label=f"smart, stop when {stat} < t")
-        written.append(_finish_f1_plot(fig, ax, "mean pushes", f"Stop rules replayed on smart's episodes ({level})", out / f"stop_rules_{level.replace(' ', '_')}.png", legend_size=7))
+        written.append(
+            _finish_f1_plot(
+                fig,
+                ax,
+                "mean pushes",
+                f"Stop rules replayed on smart's episodes ({level})",
+                out / f"stop_rules_{level.replace(' ', '_')}.png",
+                legend_size=7,
+            )
+        )
     return written
 
 
@@ -509,10 +748,18 @@ def breakdown_by_push_figure(rows: list[StepBreakdownRow], path: Path) -> Path:
 
     from smartx.scoring.breakdown import ERROR_KINDS
 
-    groups = [g for g in dict.fromkeys((r.strategy, r.setting) for r in rows) if any(r.pushes for r in rows if (r.strategy, r.setting) == g)]
-    fig, axes = plt.subplots(1, len(groups), figsize=(3.6 * len(groups) + 1.4, 3.8), sharey=True, squeeze=False)
+    groups = [
+        g
+        for g in dict.fromkeys((r.strategy, r.setting) for r in rows)
+        if any(r.pushes for r in rows if (r.strategy, r.setting) == g)
+    ]
+    fig, axes = plt.subplots(
+        1, len(groups), figsize=(3.6 * len(groups) + 1.4, 3.8), sharey=True, squeeze=False
+    )
     for ax, (strategy, setting) in zip(axes[0], groups):
-        sel = sorted((r for r in rows if (r.strategy, r.setting) == (strategy, setting)), key=lambda r: r.pushes)
+        sel = sorted(
+            (r for r in rows if (r.strategy, r.setting) == (strategy, setting)), key=lambda r: r.pushes
+        )
         ks = [r.pushes for r in sel]
         bottom = np.zeros(len(sel))
         for kind in ERROR_KINDS:
@@ -552,7 +799,11 @@ def write_report(records: list[dict], out: Path, meta: dict) -> tuple[list[Summa
     from smartx.evaluation.per_scene import per_scene, per_scene_csv, per_scene_figure, per_scene_md
 
     scenes = per_scene(records)  # labelled by SceneSpec name, else by file
-    write_atomic(out / "summary.md", summary_md(rows, comps, meta, curves, anytime_comps, errors, step_errors) + "\n".join(["", *per_scene_md(scenes, STRATEGY_ORDER, NAMES)]))
+    write_atomic(
+        out / "summary.md",
+        summary_md(rows, comps, meta, curves, anytime_comps, errors, step_errors)
+        + "\n".join(["", *per_scene_md(scenes, STRATEGY_ORDER, NAMES)]),
+    )
     if scenes:
         write_atomic(out / "per_scene.csv", per_scene_csv(scenes, STRATEGY_ORDER))
         per_scene_figure(scenes, out / "per_scene_f1.png", STRATEGY_ORDER, NAMES, _save)

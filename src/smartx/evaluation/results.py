@@ -106,7 +106,7 @@ class SweepLock:
         self.folder = Path(folder)
         self.fd: int | None = None
 
-    def __enter__(self) -> "SweepLock":
+    def __enter__(self) -> SweepLock:
         self.fd = os.open(self.folder, os.O_RDONLY)
         try:
             fcntl.flock(self.fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
@@ -114,7 +114,9 @@ class SweepLock:
             os.close(self.fd)
             self.fd = None
             if e.errno in (errno.EWOULDBLOCK, errno.EAGAIN):
-                raise SmartxError(f"another smartx evaluate is writing to {self.folder}; wait for it to finish or use another --out") from None
+                raise SmartxError(
+                    f"another smartx evaluate is writing to {self.folder}; wait for it to finish or use another --out"
+                ) from None
             raise
         return self
 

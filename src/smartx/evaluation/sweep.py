@@ -13,14 +13,15 @@ import hashlib
 import json
 import os
 import traceback
+from collections.abc import Callable, Iterable
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
-from typing import Any, Callable, Iterable
+from typing import Any
 
-from smartx.core.version import __version__
-from smartx.episode.loop import EpisodeConfig, episode_seed
 from smartx.core.errors import SmartxError
 from smartx.core.host import host
+from smartx.core.version import __version__
+from smartx.episode.loop import EpisodeConfig, episode_seed
 from smartx.evaluation.results import SweepLock, append_record, heal_tail, of_config, read_records
 
 BUDGETED = ("random", "sce-random")
@@ -65,7 +66,9 @@ def find_scenes(folder: Path) -> list[Path]:
     return paths
 
 
-def setting_label(threshold: float | None, cameras: int, budget: int | None = None, fusion: str = "v2") -> str:
+def setting_label(
+    threshold: float | None, cameras: int, budget: int | None = None, fusion: str = "v2"
+) -> str:
     parts = []
     if threshold is not None:
         parts.append(f"t={threshold:g}")
@@ -117,8 +120,8 @@ def run_job(job: Job) -> dict[str, Any]:
     """One episode as a results record; failures are records too, never exceptions."""
     from smartx.catalogue.classes import resolve_catalogue
     from smartx.episode.loop import run_episode
-    from smartx.sim.scene import SceneSpec
     from smartx.perception.segmentation.registry import checkpoint_for, open_segmenter
+    from smartx.sim.scene import SceneSpec
 
     base = {
         "key": job.key,
@@ -136,14 +139,26 @@ def run_job(job: Job) -> dict[str, Any]:
         # the oracle (also when auto picks it) is seeded per episode: shared, its noise would
         # depend on which episodes a worker ran before
         oracle = checkpoint_for(job.config.segmenter, cat, job.config.model) is None
-        cache_key = (job.config.segmenter, job.config.model, cat.object_set, job.config.segmenter_seed if oracle else None)
+        cache_key = (
+            job.config.segmenter,
+            job.config.model,
+            cat.object_set,
+            job.config.segmenter_seed if oracle else None,
+        )
         if cache_key not in _SEGMENTERS:  # loading a model per episode would dominate short episodes
-            _SEGMENTERS[cache_key] = open_segmenter(job.config.segmenter, cat, model=job.config.model, seed=job.config.segmenter_seed)
+            _SEGMENTERS[cache_key] = open_segmenter(
+                job.config.segmenter, cat, model=job.config.model, seed=job.config.segmenter_seed
+            )
         episode = run_episode(spec, job.config, out=None, catalogue=cat, segmenter=_SEGMENTERS[cache_key])
     except SmartxError as e:
         return {**base, "status": "failed", "error": str(e), "traceback": traceback.format_exc()}
     except Exception as e:  # a crash in one episode must not end the sweep
-        return {**base, "status": "failed", "error": f"{type(e).__name__}: {e}", "traceback": traceback.format_exc()}
+        return {
+            **base,
+            "status": "failed",
+            "error": f"{type(e).__name__}: {e}",
+            "traceback": traceback.format_exc(),
+        }
     s = episode["score"]
     return {
         **base,
@@ -158,13 +173,19 @@ def run_job(job: Job) -> dict[str, Any]:
         "objects_lost": episode["objects_lost"],  # pushed off the table: misses in fn
         "max_uncertainty": [st["max_uncertainty"] for st in episode["steps"]],
         # what each step counted and what was there: any prefix of the episode can be scored
-        "step_counts": [st["counts"] for st in episode["steps"]],  # the answer after each look (looks combined)
-        "step_look_counts": [st["look_counts"] for st in episode["steps"]],  # each look alone: the counts stop rule's
+        "step_counts": [
+            st["counts"] for st in episode["steps"]
+        ],  # the answer after each look (looks combined)
+        "step_look_counts": [
+            st["look_counts"] for st in episode["steps"]
+        ],  # each look alone: the counts stop rule's
         "step_truth": [st["ground_truth"] for st in episode["steps"]],
         # scoring only: the kinds of error (breakdown.KINDS) at the end and at every step
         "breakdown": episode["breakdown"],
         "step_breakdown": [st["breakdown"] for st in episode["steps"]],
-        "step_uncertainty": {k: [st[k] for st in episode["steps"]] for k in ("uncertainty_total", "uncertainty_mean_occupied")},
+        "step_uncertainty": {
+            k: [st[k] for st in episode["steps"]] for k in ("uncertainty_total", "uncertainty_mean_occupied")
+        },
         "seconds": episode["seconds"],
         "seed": job.config.seed,
         "config": episode["config"],
@@ -214,7 +235,9 @@ def load_scenes(paths: list[Path], catalogue=None) -> list[SceneRef]:
             continue
         refs.append(SceneRef(str(path), spec.sha256(), spec.level))
     if bad:
-        raise SmartxError(f"{len(bad)} of {len(paths)} scene files are invalid; nothing was run:\n  " + "\n  ".join(bad))
+        raise SmartxError(
+            f"{len(bad)} of {len(paths)} scene files are invalid; nothing was run:\n  " + "\n  ".join(bad)
+        )
     return refs
 
 
@@ -231,14 +254,22 @@ def make_jobs(
     jobs = []
     for ref in scenes:
         for strategy in strategies:
-            for (threshold, cams, budget), fusion in ((s, f) for s in settings for f in (fusions or (base.fusion,))):
+            for (threshold, cams, budget), fusion in (
+                (s, f) for s in settings for f in (fusions or (base.fusion,))
+            ):
                 fixed = strategy in BUDGETED and threshold is None
-                label = setting_label(None if strategy == "none" else threshold, cams, budget if fixed else None, fusion)
+                label = setting_label(
+                    None if strategy == "none" else threshold, cams, budget if fixed else None, fusion
+                )
                 cfg = replace(
                     base,
                     strategy=strategy,
                     # no push or a fixed budget: the threshold changes nothing, so one config
-                    threshold=0.0 if strategy == "none" or fixed else threshold if threshold is not None else base.threshold,
+                    threshold=0.0
+                    if strategy == "none" or fixed
+                    else threshold
+                    if threshold is not None
+                    else base.threshold,
                     budget=budget if strategy in BUDGETED else None,
                     rig=replace(base.rig, cameras=cams),
                     pictures=False,
@@ -247,12 +278,32 @@ def make_jobs(
                     noise_seed=base.segmenter_seed,  # the oracle's noise: the same for every strategy (fair pairs)
                 )
                 digest = config_hash(cfg, stamp.object_set, stamp.model_sha)
-                jobs.append(Job(ref.path, ref.sha, ref.level, strategy, label, cfg, ycb_root, objects, digest, stamp.fingerprint))
+                jobs.append(
+                    Job(
+                        ref.path,
+                        ref.sha,
+                        ref.level,
+                        strategy,
+                        label,
+                        cfg,
+                        ycb_root,
+                        objects,
+                        digest,
+                        stamp.fingerprint,
+                    )
+                )
     unique = {j.key: j for j in jobs}  # `none` ignores the threshold: one episode per scene and camera count
     return list(unique.values())
 
 
-def execute(jobs: list[Job], results: Path, workers: int, executor: str, ray_address: str | None, on_done: Callable[[dict], None]) -> None:
+def execute(
+    jobs: list[Job],
+    results: Path,
+    workers: int,
+    executor: str,
+    ray_address: str | None,
+    on_done: Callable[[dict], None],
+) -> None:
     if not jobs:
         return
     if executor == "ray":
@@ -267,8 +318,15 @@ def execute(jobs: list[Job], results: Path, workers: int, executor: str, ray_add
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
     # spawn, not fork: simulators and torch keep threads and GL state that fork copies badly
-    with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"), initializer=_worker_init) as pool, _one_thread_env():
-        futures = [pool.submit(run_job, job) for job in jobs]  # the workers start here, inside the pinned environment
+    with (
+        ProcessPoolExecutor(
+            max_workers=workers, mp_context=mp.get_context("spawn"), initializer=_worker_init
+        ) as pool,
+        _one_thread_env(),
+    ):
+        futures = [
+            pool.submit(run_job, job) for job in jobs
+        ]  # the workers start here, inside the pinned environment
         try:
             for fut in as_completed(futures):
                 rec = fut.result()
@@ -306,7 +364,9 @@ def _one_thread_env():
 def _worker_init() -> None:
     import signal
 
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C reaches the whole group: the parent stops the workers
+    signal.signal(
+        signal.SIGINT, signal.SIG_IGN
+    )  # Ctrl-C reaches the whole group: the parent stops the workers
     for k in THREAD_ENV:
         os.environ[k] = "1"  # for anything loaded later (a worker started outside execute)
     try:
@@ -339,7 +399,11 @@ def _execute_ray(jobs: list[Job], results: Path, address: str | None, on_done) -
     if not ray.is_initialized():
         # No --ray-address: a fresh instance of our own ("local", not whatever cluster is
         # found), listening on the loopback only; Ray's dashboard stays off either way (#18).
-        where = {"address": address} if address else {"address": "local", "_node_ip_address": "127.0.0.1", "dashboard_host": "127.0.0.1"}
+        where = (
+            {"address": address}
+            if address
+            else {"address": "local", "_node_ip_address": "127.0.0.1", "dashboard_host": "127.0.0.1"}
+        )
         ray.init(**where, include_dashboard=False, log_to_driver=False, configure_logging=False)
     remote = ray.remote(run_job)
     pending = [remote.remote(job) for job in jobs]
@@ -352,7 +416,11 @@ def _execute_ray(jobs: list[Job], results: Path, address: str | None, on_done) -
 
 def smart_budgets(records: list[dict], setting: str) -> int | None:
     """The mean number of pushes smart used at this setting, rounded (at least 1)."""
-    pushes = [r["motions"] for r in records if r["strategy"] == "smart" and r["setting"] == setting and r["status"] == "ok"]
+    pushes = [
+        r["motions"]
+        for r in records
+        if r["strategy"] == "smart" and r["setting"] == setting and r["status"] == "ok"
+    ]
     if not pushes:
         return None
     return max(1, round(sum(pushes) / len(pushes)))
@@ -361,21 +429,31 @@ def smart_budgets(records: list[dict], setting: str) -> int | None:
 def check_config(base: EpisodeConfig, catalogue) -> None:
     """Open the backend and the segmenter once: a wrong --backend, --renderer, --robot-root
     or --model is one error before the sweep, not a failed record per episode."""
-    from smartx.sim.scene import open_scene
     from smartx.perception.segmentation.registry import checkpoint_for, open_segmenter
+    from smartx.sim.scene import open_scene
 
     for what, opener in (
-        (f"--backend {base.backend}", lambda: open_scene(base.backend, base.backend_config, catalogue).close()),
-        (f"--segmenter {base.segmenter}", lambda: open_segmenter(base.segmenter, catalogue, model=base.model, seed=base.seed)),
+        (
+            f"--backend {base.backend}",
+            lambda: open_scene(base.backend, base.backend_config, catalogue).close(),
+        ),
+        (
+            f"--segmenter {base.segmenter}",
+            lambda: open_segmenter(base.segmenter, catalogue, model=base.model, seed=base.seed),
+        ),
     ):
         try:
             made = opener()
         except SmartxError:
             raise
         except Exception as e:
-            raise SmartxError(f"{what} does not start: {type(e).__name__}: {(str(e).splitlines() or [''])[0]}") from None
+            raise SmartxError(
+                f"{what} does not start: {type(e).__name__}: {(str(e).splitlines() or [''])[0]}"
+            ) from None
         if made is not None and checkpoint_for(base.segmenter, catalogue, base.model) is not None:
-            _SEGMENTERS[(base.segmenter, base.model, catalogue.object_set, None)] = made  # run_job's key: loaded once
+            _SEGMENTERS[(base.segmenter, base.model, catalogue.object_set, None)] = (
+                made  # run_job's key: loaded once
+            )
 
 
 def run_sweep(
@@ -396,19 +474,23 @@ def run_sweep(
     records, one per key. Everything is checked before the first write."""
     from smartx.catalogue.classes import resolve_catalogue
     from smartx.core.checks import check_cache, check_output_dir
-    from smartx.core.plugins import available
     from smartx.core.files import write_atomic
+    from smartx.core.plugins import available
     from smartx.perception.segmentation.registry import checkpoint_for
 
     if not plan.strategies:
         raise SmartxError("--strategies names no strategy")
     unknown = [s for s in plan.strategies if not s.startswith("policy:") and s not in available("strategy")]
     if unknown:
-        raise SmartxError(f"unknown strategies: {', '.join(unknown)}; available: {', '.join(available('strategy'))}, or policy:MODULE:FUNCTION")
+        raise SmartxError(
+            f"unknown strategies: {', '.join(unknown)}; available: {', '.join(available('strategy'))}, or policy:MODULE:FUNCTION"
+        )
     from smartx.decision.strategies.registry import check_strategy
 
     for name in plan.strategies:
-        if name.startswith("policy:"):  # registered names were checked above; a policy must load before anything runs
+        if name.startswith(
+            "policy:"
+        ):  # registered names were checked above; a policy must load before anything runs
             check_strategy(name)
     check_output_dir(out)
     check_cache()
@@ -420,9 +502,18 @@ def run_sweep(
     fingerprint = config_fingerprint(base, cat.object_set, file_sha(model))
     stamp = Stamp(cat.object_set, file_sha(model), fingerprint)
     results = out / "results.jsonl"
-    matched = plan.budgets is None and any(s in BUDGETED for s in plan.strategies) and "smart" not in plan.strategies
-    if matched and not any(r["strategy"] == "smart" and r["status"] == "ok" for r in of_config(read_records(results), fingerprint)):
-        raise SmartxError("random baselines match smart's mean pushes, but --strategies has no smart and --out no smart episodes of this config; add smart or give --budgets")
+    matched = (
+        plan.budgets is None
+        and any(s in BUDGETED for s in plan.strategies)
+        and "smart" not in plan.strategies
+    )
+    if matched and not any(
+        r["strategy"] == "smart" and r["status"] == "ok"
+        for r in of_config(read_records(results), fingerprint)
+    ):
+        raise SmartxError(
+            "random baselines match smart's mean pushes, but --strategies has no smart and --out no smart episodes of this config; add smart or give --budgets"
+        )
 
     out.mkdir(parents=True, exist_ok=True)
     with SweepLock(out):
@@ -435,7 +526,15 @@ def run_sweep(
             )
         if heal_tail(results):  # a writer killed mid-line: the next record must not join its fragment
             records = read_records(results)
-        meta = {"fingerprint": fingerprint, "config": base.to_dict(), "plan": asdict(plan), "object_set": cat.object_set, "model": model, "smartx_version": __version__, "host": host()}
+        meta = {
+            "fingerprint": fingerprint,
+            "config": base.to_dict(),
+            "plan": asdict(plan),
+            "object_set": cat.object_set,
+            "model": model,
+            "smartx_version": __version__,
+            "host": host(),
+        }
         write_atomic(out / "sweep.json", json.dumps(meta, indent=1, default=str) + "\n")
 
         done = {r["key"] for r in records if r["status"] == "ok"}  # failed ones run again
@@ -444,7 +543,16 @@ def run_sweep(
         budgeted = [s for s in plan.strategies if s in BUDGETED]
         jobs = make_jobs(scenes, plain, direct, base, ycb_root, objects, stamp, plan.fusions)
         if plan.budgets is not None:
-            jobs += make_jobs(scenes, budgeted, [(None, c, b) for b in plan.budgets for c in plan.cameras], base, ycb_root, objects, stamp, plan.fusions)
+            jobs += make_jobs(
+                scenes,
+                budgeted,
+                [(None, c, b) for b in plan.budgets for c in plan.cameras],
+                base,
+                ycb_root,
+                objects,
+                stamp,
+                plan.fusions,
+            )
         later_strategies = budgeted if plan.budgets is None else []
         on_total(len(jobs) + len(scenes) * len(later_strategies) * len(direct) * len(plan.fusions))
         todo = [j for j in jobs if j.key not in done]
@@ -458,8 +566,12 @@ def run_sweep(
                 label = setting_label(t, c, fusion=fusion)
                 budget = smart_budgets(mine, label)
                 if budget is None:
-                    raise SmartxError(f"random baselines match smart's pushes, but no smart episode at {label} finished; add smart to --strategies or give --budgets")
-                later += make_jobs(scenes, later_strategies, [(t, c, budget)], base, ycb_root, objects, stamp, (fusion,))
+                    raise SmartxError(
+                        f"random baselines match smart's pushes, but no smart episode at {label} finished; add smart to --strategies or give --budgets"
+                    )
+                later += make_jobs(
+                    scenes, later_strategies, [(t, c, budget)], base, ycb_root, objects, stamp, (fusion,)
+                )
             todo = [j for j in later if j.key not in done]
             for _ in range(len(later) - len(todo)):
                 on_done(None)
@@ -482,7 +594,9 @@ def report_records(out: Path) -> tuple[list[dict], dict]:
     if fingerprint is None:
         kinds = {r.get("fingerprint") for r in records}
         if len(kinds) > 1:
-            raise SmartxError(f"{results} holds records of {len(kinds)} configs and {meta_path} is missing: rerun one sweep's command to say which")
+            raise SmartxError(
+                f"{results} holds records of {len(kinds)} configs and {meta_path} is missing: rerun one sweep's command to say which"
+            )
         fingerprint = next(iter(kinds), None)
     mine = of_config(records, fingerprint) if fingerprint is not None else []
     if not mine:

@@ -19,7 +19,11 @@ RANDOM_LEVELS = ("easy", "normal", "hard")
 
 
 def has_steps(record: dict) -> bool:
-    return record.get("status") == "ok" and bool(record.get("step_counts")) and len(record["step_counts"]) == len(record.get("step_truth", ()))
+    return (
+        record.get("status") == "ok"
+        and bool(record.get("step_counts"))
+        and len(record["step_counts"]) == len(record.get("step_truth", ()))
+    )
 
 
 def look_counts(record: dict) -> list[dict[str, int]]:
@@ -54,7 +58,9 @@ class AnytimePoint:
     episodes: int
 
 
-def anytime_curves(records: list[dict], levels: tuple[str, ...] = ("random clutters", "challenging", "all")) -> list[AnytimePoint]:
+def anytime_curves(
+    records: list[dict], levels: tuple[str, ...] = ("random clutters", "challenging", "all")
+) -> list[AnytimePoint]:
     """F1 after 0..N pushes for every (level, strategy, setting) whose records carry steps;
     N is the most pushes any of its episodes made."""
     groups: dict[tuple[str, str], list[dict]] = defaultdict(list)
@@ -107,7 +113,12 @@ class ReplayPoint:
     episodes: int
 
 
-def replay_stop_rules(records: list[dict], strategy: str = "smart", levels: tuple[str, ...] = ("random clutters", "challenging", "all"), quantiles: int = 12) -> list[ReplayPoint]:
+def replay_stop_rules(
+    records: list[dict],
+    strategy: str = "smart",
+    levels: tuple[str, ...] = ("random clutters", "challenging", "all"),
+    quantiles: int = 12,
+) -> list[ReplayPoint]:
     """F1 and mean pushes of ``strategy``'s recorded episodes had they stopped by each
     statistic at each threshold (thresholds: quantiles of the statistic's recorded values).
 
@@ -131,13 +142,20 @@ def replay_stop_rules(records: list[dict], strategy: str = "smart", levels: tupl
         if not usable:
             continue
         pooled = sorted(v for r in usable for v in read(r))
-        cuts = sorted({pooled[min(len(pooled) - 1, int(q * len(pooled) / (quantiles + 1)))] for q in range(1, quantiles + 1)})
+        cuts = sorted(
+            {
+                pooled[min(len(pooled) - 1, int(q * len(pooled) / (quantiles + 1)))]
+                for q in range(1, quantiles + 1)
+            }
+        )
         for level in levels:
             sel = [r for r in usable if in_level(r, level)]
             if not sel:
                 continue
             for t in cuts:
                 stops = [stop_step(read(r), t) for r in sel]
-                score = total(score_counts(r["step_counts"][k], r["step_truth"][k]) for r, k in zip(sel, stops))
+                score = total(
+                    score_counts(r["step_counts"][k], r["step_truth"][k]) for r, k in zip(sel, stops)
+                )
                 points.append(ReplayPoint(level, name, float(t), score, sum(stops) / len(stops), len(sel)))
     return points

@@ -28,13 +28,13 @@ FP = duplicate + phantom + confusion and FN = missed + hidden + fragment merge +
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Mapping, Sequence
 
 import numpy as np
 
-from smartx.sim.scene import View
 from smartx.perception.segmentation.base import Instances
+from smartx.sim.scene import View
 
 HIDDEN_PIXELS = 150  # eval-seg's min_area: with fewer pixels in every view an object is not there to find
 PHANTOM_SHARE = 0.3  # the owner's share of the pixels under which an object is nobody's
@@ -61,13 +61,17 @@ class Breakdown:
     objects: tuple[ObjectVerdict, ...]  # per recognised object, in the recognition's order
     merged: tuple[int, ...]  # true object ids counted inside another's object
     missed: tuple[int, ...]  # true object ids nothing was recognised on, in sight of some view
-    hidden: tuple[int, ...] = ()  # true object ids nothing was recognised on, under HIDDEN_PIXELS in every view
+    hidden: tuple[
+        int, ...
+    ] = ()  # true object ids nothing was recognised on, under HIDDEN_PIXELS in every view
 
     def to_dict(self) -> dict[str, int]:
         return dict(self.counts)
 
 
-def member_pixels(views: Sequence[View], instances_per_view: Sequence[Instances]) -> dict[tuple[int, int], dict[int, int]]:
+def member_pixels(
+    views: Sequence[View], instances_per_view: Sequence[Instances]
+) -> dict[tuple[int, int], dict[int, int]]:
     """(view, instance) -> {true object id (-1: background): pixels under its mask}."""
     out: dict[tuple[int, int], dict[int, int]] = {}
     for v, (view, inst) in enumerate(zip(views, instances_per_view)):
@@ -142,7 +146,11 @@ def breakdown(
     for k in sorted(truth):
         if k in owned:
             continue
-        held = [per_obj[j].get(k, 0) / max(1, sum(per_obj[j].values())) for j in range(len(objects)) if owners[j] >= 0]
+        held = [
+            per_obj[j].get(k, 0) / max(1, sum(per_obj[j].values()))
+            for j in range(len(objects))
+            if owners[j] >= 0
+        ]
         if k in absorbed or (held and max(held) >= MERGED_SHARE):
             merged.append(k)
         else:
@@ -154,13 +162,22 @@ def breakdown(
     counts["missed"] = len(missed)
     counts["hidden"] = len(hidden)
     verdicts = tuple(
-        ObjectVerdict(kinds[j], objects[j][0], owners[j], truth.get(owners[j]), round(shares[j], 3), tuple(tuple(m) for m in objects[j][1]))
+        ObjectVerdict(
+            kinds[j],
+            objects[j][0],
+            owners[j],
+            truth.get(owners[j]),
+            round(shares[j], 3),
+            tuple(tuple(m) for m in objects[j][1]),
+        )
         for j in range(len(objects))
     )
     return Breakdown(counts, verdicts, tuple(merged), tuple(missed), tuple(hidden))
 
 
-def recognition_breakdown(recognition, views: Sequence[View], instances_per_view: Sequence[Instances], truth: Mapping[int, str]) -> Breakdown:
+def recognition_breakdown(
+    recognition, views: Sequence[View], instances_per_view: Sequence[Instances], truth: Mapping[int, str]
+) -> Breakdown:
     """``breakdown`` of a ``recognition.Recognition`` on the views it came from."""
     objs = [(o.class_name, o.members) for o in recognition.objects]
     return breakdown(objs, member_pixels(views, instances_per_view), truth, visible_pixels(views))
@@ -168,7 +185,11 @@ def recognition_breakdown(recognition, views: Sequence[View], instances_per_view
 
 def truth_objects(scene, workspace=None) -> dict[int, str]:
     """True object id -> class name of the objects on the table now (GROUND TRUTH)."""
-    return {s.id: s.class_name for s in scene.object_states() if workspace is None or workspace.contains(*s.position)}
+    return {
+        s.id: s.class_name
+        for s in scene.object_states()
+        if workspace is None or workspace.contains(*s.position)
+    }
 
 
 def add_counts(a: Mapping[str, int] | None, b: Mapping[str, int] | None) -> dict[str, int]:

@@ -3,8 +3,8 @@ FP = max(pred - true, 0), FN = max(true - pred, 0); P, R and F1 from the totals.
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
-from typing import Iterable, Mapping
 
 
 @dataclass(frozen=True)
@@ -26,7 +26,7 @@ class CountScore:
         p, r = self.precision, self.recall
         return 2 * p * r / (p + r) if p + r else 0.0
 
-    def __add__(self, other: "CountScore") -> "CountScore":
+    def __add__(self, other: CountScore) -> CountScore:
         return CountScore(self.tp + other.tp, self.fp + other.fp, self.fn + other.fn)
 
 

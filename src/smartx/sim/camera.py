@@ -70,7 +70,7 @@ class CameraRig:
     config: RigConfig
 
     @staticmethod
-    def build(config: RigConfig = RigConfig(), jitter: np.random.Generator | None = None) -> "CameraRig":
+    def build(config: RigConfig = RigConfig(), jitter: np.random.Generator | None = None) -> CameraRig:
         """The rig; ``jitter`` perturbs poses slightly (datasets only)."""
         target = np.asarray(config.target, dtype=np.float64)
         intr = intrinsics_for(config.width, config.height, config.vfov_deg)
@@ -85,7 +85,9 @@ class CameraRig:
                 tilt = abs(tilt + jitter.normal(0, math.radians(3)))
                 azimuth += jitter.normal(0, math.radians(5))
                 dist *= 1 + jitter.normal(0, 0.04)
-            offset = np.array([math.sin(tilt) * math.cos(azimuth), math.sin(tilt) * math.sin(azimuth), math.cos(tilt)])
+            offset = np.array(
+                [math.sin(tilt) * math.cos(azimuth), math.sin(tilt) * math.sin(azimuth), math.cos(tilt)]
+            )
             look = target + (jitter.normal(0, 0.01, 3) * [1, 1, 0] if jitter is not None else 0)
             eye = look + dist * offset
             # Image "up" points away from the camera's side of the table; overhead: +y up.
@@ -95,7 +97,9 @@ class CameraRig:
         return CameraRig(tuple(cams), config)
 
 
-def project(points_world: np.ndarray, intr: Intrinsics, T_world_cam: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def project(
+    points_world: np.ndarray, intr: Intrinsics, T_world_cam: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
     """Pixel coordinates (N, 2) as (u, v) and depths (N,) of world points."""
     T_cam_world = np.linalg.inv(T_world_cam)
     pc = points_world @ T_cam_world[:3, :3].T + T_cam_world[:3, 3]
@@ -106,7 +110,9 @@ def project(points_world: np.ndarray, intr: Intrinsics, T_world_cam: np.ndarray)
     return np.stack([u, v], axis=1), z
 
 
-def pixels_to_world(u, v, z, intr: Intrinsics, T_world_cam: np.ndarray, axes: tuple[int, ...] = (0, 1, 2)) -> np.ndarray:
+def pixels_to_world(
+    u, v, z, intr: Intrinsics, T_world_cam: np.ndarray, axes: tuple[int, ...] = (0, 1, 2)
+) -> np.ndarray:
     """World coordinates (..., len(axes)) float32 of pixels at columns ``u`` and rows ``v``
     with depth ``z`` (arrays that broadcast together); NaN where ``z`` is not finite.
 
@@ -163,14 +169,21 @@ class TopDownGrid:
         return (x, y)
 
 
-def height_map(views: tuple[View, ...] | list[View], grid: TopDownGrid = TopDownGrid(), points: list[np.ndarray] | None = None) -> np.ndarray:
+def height_map(
+    views: tuple[View, ...] | list[View],
+    grid: TopDownGrid = TopDownGrid(),
+    points: list[np.ndarray] | None = None,
+) -> np.ndarray:
     """Highest observed surface per cell (metres above the table), 0 where unseen
     (``points``: the views' ``view_points``, if the caller has them already)."""
     return _scatter(views, grid, points)[0]
 
 
 def height_and_coverage(
-    views: tuple[View, ...] | list[View], grid: TopDownGrid = TopDownGrid(), points: list[np.ndarray] | None = None, fill: int = 2
+    views: tuple[View, ...] | list[View],
+    grid: TopDownGrid = TopDownGrid(),
+    points: list[np.ndarray] | None = None,
+    fill: int = 2,
 ) -> tuple[np.ndarray, np.ndarray]:
     """``height_map`` and the cells some view saw: a cell counts as seen when a pixel's
     point landed within ``fill`` cells of it, which closes the gaps between a far view's

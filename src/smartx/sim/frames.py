@@ -66,7 +66,9 @@ def depth_to_mm(depth: np.ndarray) -> np.ndarray:
     return mm.astype(np.uint16)
 
 
-def write_frames(views: tuple[View, ...] | list[View], folder: Path, workspace: Workspace = Workspace()) -> list[str]:
+def write_frames(
+    views: tuple[View, ...] | list[View], folder: Path, workspace: Workspace = Workspace()
+) -> list[str]:
     """Write every view's RGB and depth and ``frames.json`` into ``folder`` (which the caller
     makes atomic: ``render`` writes into a temporary folder); returns the names written."""
     import cv2
@@ -84,13 +86,29 @@ def write_frames(views: tuple[View, ...] | list[View], folder: Path, workspace: 
                 "name": view.name,
                 "rgb": rgb_name,
                 "depth": depth_name,
-                "intrinsics": {"width": i.width, "height": i.height, "fx": i.fx, "fy": i.fy, "cx": i.cx, "cy": i.cy},
-                "T_world_cam": [[round(float(v), 9) + 0.0 for v in row] for row in np.asarray(view.T_world_cam)],  # + 0.0: no "-0.0"
+                "intrinsics": {
+                    "width": i.width,
+                    "height": i.height,
+                    "fx": i.fx,
+                    "fy": i.fy,
+                    "cx": i.cx,
+                    "cy": i.cy,
+                },
+                "T_world_cam": [
+                    [round(float(v), 9) + 0.0 for v in row] for row in np.asarray(view.T_world_cam)
+                ],  # + 0.0: no "-0.0"
             }
         )
         names += [rgb_name, depth_name]
-    doc = {"format": FORMAT, "version": VERSION, "workspace": {"size_x": workspace.size_x, "size_y": workspace.size_y}, "views": entries}
-    text = re.sub(r"\[[^\[\]{}]*\]", lambda m: json.dumps(json.loads(m.group(0))), json.dumps(doc, indent=1))  # a matrix row on one line
+    doc = {
+        "format": FORMAT,
+        "version": VERSION,
+        "workspace": {"size_x": workspace.size_x, "size_y": workspace.size_y},
+        "views": entries,
+    }
+    text = re.sub(
+        r"\[[^\[\]{}]*\]", lambda m: json.dumps(json.loads(m.group(0))), json.dumps(doc, indent=1)
+    )  # a matrix row on one line
     (folder / FRAMES_FILE).write_text(text + "\n")
     return [*names, FRAMES_FILE]
 
@@ -103,12 +121,16 @@ def read_frames(folder: str | Path) -> Frames:
     and the field; names in ``frames.json`` must stay inside ``folder``."""
     folder = Path(folder)
     if not folder.is_dir():
-        raise SmartxError(f"frames folder {folder} does not exist" if not folder.exists() else f"{folder} is not a folder")
+        raise SmartxError(
+            f"frames folder {folder} does not exist" if not folder.exists() else f"{folder} is not a folder"
+        )
     path = folder / FRAMES_FILE
     if not path.is_file():
         raise SmartxError(f"{folder} has no {FRAMES_FILE} (see the README, 'Recognising recorded frames')")
     if path.stat().st_size > MAX_JSON_BYTES:
-        raise SmartxError(f"{path}: {path.stat().st_size} bytes is too large for a frames file (at most {MAX_JSON_BYTES})")
+        raise SmartxError(
+            f"{path}: {path.stat().st_size} bytes is too large for a frames file (at most {MAX_JSON_BYTES})"
+        )
     try:
         doc = json.loads(path.read_bytes().decode("utf-8"))
     except UnicodeDecodeError:
@@ -146,16 +168,26 @@ def _is_int(v) -> bool:
 
 
 def _number(v, where: str, positive: bool = False) -> float:
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or (positive and v <= 0):
+    if (
+        isinstance(v, bool)
+        or not isinstance(v, (int, float))
+        or not math.isfinite(v)
+        or (positive and v <= 0)
+    ):
         raise SmartxError(f"{where}: expected a finite{' positive' if positive else ''} number, got {v!r}")
     return float(v)
 
 
 def _workspace(data, path: Path) -> Workspace:
     if not isinstance(data, dict) or set(data) - {"size_x", "size_y"}:
-        raise SmartxError(f"{path}: workspace: expected {{\"size_x\": metres, \"size_y\": metres}}")
+        raise SmartxError(f'{path}: workspace: expected {{"size_x": metres, "size_y": metres}}')
     default = Workspace()
-    return Workspace(*(_number(data.get(k, getattr(default, k)), f"{path}: workspace.{k}", positive=True) for k in ("size_x", "size_y")))
+    return Workspace(
+        *(
+            _number(data.get(k, getattr(default, k)), f"{path}: workspace.{k}", positive=True)
+            for k in ("size_x", "size_y")
+        )
+    )
 
 
 def _view(folder: Path, path: Path, where: str, entry) -> View:
@@ -190,14 +222,18 @@ def _intrinsics(data, at: str) -> Intrinsics:
         raise SmartxError(f"{at}: expected exactly {', '.join(keys)}")
     for k in ("width", "height"):
         if not _is_int(data[k]) or not 1 <= data[k] <= MAX_SIDE:
-            raise SmartxError(f"{at}.{k}: expected a whole number of pixels in 1..{MAX_SIDE}, got {data[k]!r}")
+            raise SmartxError(
+                f"{at}.{k}: expected a whole number of pixels in 1..{MAX_SIDE}, got {data[k]!r}"
+            )
     fx, fy = (_number(data[k], f"{at}.{k}", positive=True) for k in ("fx", "fy"))
     cx, cy = (_number(data[k], f"{at}.{k}") for k in ("cx", "cy"))
     return Intrinsics(data["width"], data["height"], fx, fy, cx, cy)
 
 
 def _pose(data, at: str) -> np.ndarray:
-    if not (isinstance(data, list) and len(data) == 4 and all(isinstance(r, list) and len(r) == 4 for r in data)):
+    if not (
+        isinstance(data, list) and len(data) == 4 and all(isinstance(r, list) and len(r) == 4 for r in data)
+    ):
         raise SmartxError(f"{at}: expected a 4x4 matrix (a list of 4 rows of 4 numbers)")
     T = np.array([[_number(v, f"{at}[{i}][{j}]") for j, v in enumerate(row)] for i, row in enumerate(data)])
     if np.abs(T[3] - (0, 0, 0, 1)).max() > 1e-9:
@@ -225,7 +261,9 @@ def _read_image(file: Path, at: str, flags: int) -> np.ndarray:
 
 def _check_shape(img: np.ndarray, shape: tuple[int, int], file: Path, at: str) -> None:
     if img.shape[:2] != shape:
-        raise SmartxError(f"{at}: {file} is {img.shape[1]}x{img.shape[0]}, the intrinsics say {shape[1]}x{shape[0]}")
+        raise SmartxError(
+            f"{at}: {file} is {img.shape[1]}x{img.shape[0]}, the intrinsics say {shape[1]}x{shape[0]}"
+        )
 
 
 def _read_rgb(file: Path, at: str, shape: tuple[int, int]) -> np.ndarray:
@@ -233,7 +271,9 @@ def _read_rgb(file: Path, at: str, shape: tuple[int, int]) -> np.ndarray:
 
     img = _read_image(file, at, cv2.IMREAD_UNCHANGED)
     if img.dtype != np.uint8 or img.ndim != 3 or img.shape[2] not in (3, 4):
-        raise SmartxError(f"{at}: {file} must be 8-bit colour (RGB or RGBA), got {img.dtype} with {1 if img.ndim == 2 else img.shape[2]} channel(s)")
+        raise SmartxError(
+            f"{at}: {file} must be 8-bit colour (RGB or RGBA), got {img.dtype} with {1 if img.ndim == 2 else img.shape[2]} channel(s)"
+        )
     _check_shape(img, shape, file, at)
     return np.ascontiguousarray(img[..., 2::-1])  # OpenCV's BGR(A) -> RGB
 
@@ -245,9 +285,13 @@ def _read_depth(file: Path, at: str, shape: tuple[int, int]) -> np.ndarray:
         try:
             depth = np.load(file, allow_pickle=False)  # data only: a pickled object is refused
         except (ValueError, OSError, EOFError) as e:
-            raise SmartxError(f"{at}: {file} is not a numpy array file ({str(e).splitlines()[0][:120]})") from None
+            raise SmartxError(
+                f"{at}: {file} is not a numpy array file ({str(e).splitlines()[0][:120]})"
+            ) from None
         if depth.ndim != 2 or depth.dtype.kind != "f":
-            raise SmartxError(f"{at}: {file} must hold a 2-D array of floats in metres, got {depth.dtype} with shape {depth.shape}")
+            raise SmartxError(
+                f"{at}: {file} must hold a 2-D array of floats in metres, got {depth.dtype} with shape {depth.shape}"
+            )
         _check_shape(depth, shape, file, at)
         depth = depth.astype(np.float32)
         valid = np.isfinite(depth) & (depth > 0)
@@ -256,7 +300,9 @@ def _read_depth(file: Path, at: str, shape: tuple[int, int]) -> np.ndarray:
 
         img = _read_image(file, at, cv2.IMREAD_UNCHANGED)
         if img.ndim != 2 or img.dtype != np.uint16:
-            raise SmartxError(f"{at}: {file} must be a single-channel 16-bit PNG in millimetres, got {img.dtype} with {1 if img.ndim == 2 else img.shape[2]} channel(s)")
+            raise SmartxError(
+                f"{at}: {file} must be a single-channel 16-bit PNG in millimetres, got {img.dtype} with {1 if img.ndim == 2 else img.shape[2]} channel(s)"
+            )
         _check_shape(img, shape, file, at)
         depth = img.astype(np.float32) / 1000.0
         valid = img > 0

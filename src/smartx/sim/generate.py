@@ -15,9 +15,9 @@ leaving the table). Free drops onto the pile give denser piles (0.10-0.18 m).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
-from typing import Callable
 
 import numpy as np
 
@@ -60,14 +60,21 @@ def random_quaternion(rng: np.random.Generator) -> tuple[float, float, float, fl
     """Uniform over rotations (Shoemake), as (x, y, z, w)."""
     u1, u2, u3 = rng.random(3)
     a, b = math.sqrt(1 - u1), math.sqrt(u1)
-    return (a * math.sin(2 * math.pi * u2), a * math.cos(2 * math.pi * u2), b * math.sin(2 * math.pi * u3), b * math.cos(2 * math.pi * u3))
+    return (
+        a * math.sin(2 * math.pi * u2),
+        a * math.cos(2 * math.pi * u2),
+        b * math.sin(2 * math.pi * u3),
+        b * math.cos(2 * math.pi * u3),
+    )
 
 
 def yaw_quaternion(yaw: float) -> tuple[float, float, float, float]:
     return (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
 
 
-def draw_classes(rng: np.random.Generator, n: int, pool_fraction: float, favour: tuple[tuple[str, float], ...] = ()) -> list[ObjectClass]:
+def draw_classes(
+    rng: np.random.Generator, n: int, pool_fraction: float, favour: tuple[tuple[str, float], ...] = ()
+) -> list[ObjectClass]:
     size = max(2, math.ceil(pool_fraction * n))
     if favour:
         weight = dict(favour)
@@ -84,7 +91,9 @@ def _half(cls: ObjectClass) -> float:
 
 def _pile_top(scene: Scene) -> float:
     """The pile's top, from centres and half the longest side (exact for the common poses)."""
-    return max((s.position[2] + _half(class_by_name(s.class_name)) for s in scene.object_states()), default=0.0)
+    return max(
+        (s.position[2] + _half(class_by_name(s.class_name)) for s in scene.object_states()), default=0.0
+    )
 
 
 def _drop(scene: Scene, cls: ObjectClass, xy, quat, settings: GeneratorSettings) -> None:
@@ -95,7 +104,13 @@ def _drop(scene: Scene, cls: ObjectClass, xy, quat, settings: GeneratorSettings)
     scene.step(settings.steps_per_drop)
 
 
-def generate_scene(scene: Scene, level: str, seed: int, settings: GeneratorSettings = GeneratorSettings(), object_set: str = "proxy") -> SceneSpec:
+def generate_scene(
+    scene: Scene,
+    level: str,
+    seed: int,
+    settings: GeneratorSettings = GeneratorSettings(),
+    object_set: str = "proxy",
+) -> SceneSpec:
     """Build one clutter in ``scene`` and return its settled SceneSpec."""
     if level not in LEVELS:
         raise SmartxError(f"unknown level {level!r}; choose from {', '.join(LEVELS)}")
@@ -135,7 +150,9 @@ def generate_scene(scene: Scene, level: str, seed: int, settings: GeneratorSetti
     return replace(spec_from_states(scene.object_states(), base), removed=removed)
 
 
-def _build_challenging(scene: Scene, rng: np.random.Generator, drawn: list[ObjectClass], settings: GeneratorSettings) -> None:
+def _build_challenging(
+    scene: Scene, rng: np.random.Generator, drawn: list[ObjectClass], settings: GeneratorSettings
+) -> None:
     rx, ry = settings.challenging_region
     if settings.wall_height > 0:
         scene.set_walls((-rx / 2, -ry / 2, rx / 2, ry / 2), settings.wall_height)
@@ -160,13 +177,18 @@ def _build_challenging(scene: Scene, rng: np.random.Generator, drawn: list[Objec
         _drop(scene, cls, rng.uniform(-0.04, 0.04, 2), random_quaternion(rng), settings)
 
 
-def _clear_radius(scene: Scene, cls: ObjectClass, angle: float, r: float, step: float = 0.005, limit: float = 0.3) -> float:
+def _clear_radius(
+    scene: Scene, cls: ObjectClass, angle: float, r: float, step: float = 0.005, limit: float = 0.3
+) -> float:
     """The smallest radius from ``r`` outwards at which ``cls``, standing upright, does not
     spawn inside an object already there: large objects got radii near the centre, inside
     the small ones, and pybullet ejected both from the table. Objects count as discs of
     0.6 x half their longest side (lying objects are thinner than their bounding sphere)."""
     footprint = max(cls.extents[:2]) / 2
-    others = [(s.position[0], s.position[1], 0.6 * _half(class_by_name(s.class_name))) for s in scene.object_states()]
+    others = [
+        (s.position[0], s.position[1], 0.6 * _half(class_by_name(s.class_name)))
+        for s in scene.object_states()
+    ]
     r = max(0.0, r)
     while r < limit:
         x, y = r * math.cos(angle), r * math.sin(angle)
@@ -207,7 +229,12 @@ def generate_scenes(
         path = Path(out) / f"scene_{i:04d}.json"
         s = scene_seed(seed, i)
         existing = _existing(path)
-        if existing is not None and existing.seed == s and existing.level == level and existing.object_set == object_set:
+        if (
+            existing is not None
+            and existing.seed == s
+            and existing.level == level
+            and existing.object_set == object_set
+        ):
             spec = None  # resumed: already generated
         else:
             spec = generate_scene(scene, level, s, settings, object_set)

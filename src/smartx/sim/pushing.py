@@ -82,7 +82,9 @@ class EdgeRule:
     """How far pushed objects may be driven towards the edge, judged from the overhead
     height map only (never the ground truth)."""
 
-    margin: float = 0.06  # m the predicted front of the pushed objects keeps from the edge (rolling, sideways slip)
+    margin: float = (
+        0.06  # m the predicted front of the pushed objects keeps from the edge (rolling, sideways slip)
+    )
     corridor: float = 0.06  # m: width of the strip ahead of the push whose occupied cells count
     occupied_height: float = 0.01  # m: cells higher than this hold objects (the baselines' rule)
     min_distance: float = 0.02  # m: a push shortened below this is refused
@@ -107,7 +109,14 @@ class EdgeRule:
     turn_step: float = 30.0
 
 
-def push_front(push: Push, height_map: np.ndarray, grid: "TopDownGrid", rule: EdgeRule, reach: float, seen: np.ndarray | None = None) -> np.ndarray:
+def push_front(
+    push: Push,
+    height_map: np.ndarray,
+    grid: TopDownGrid,
+    rule: EdgeRule,
+    reach: float,
+    seen: np.ndarray | None = None,
+) -> np.ndarray:
     """The occupied stations of the corridor ahead of the push, every grid cell up to
     ``reach`` from its start: an (n, 3) array of (station, occupied length from the
     start up to it, the highest surface across the corridor there), in metres along the
@@ -134,7 +143,14 @@ def push_front(push: Push, height_map: np.ndarray, grid: "TopDownGrid", rule: Ed
     return np.stack([s[occupied], cumulative[occupied], top[occupied]], axis=1)
 
 
-def predicted_front(distance: float, occupied: np.ndarray, slide: float = 0.0, topple: float = 0.0, window: float = EdgeRule.topple_window, tall: float = EdgeRule.topple_height) -> float:
+def predicted_front(
+    distance: float,
+    occupied: np.ndarray,
+    slide: float = 0.0,
+    topple: float = 0.0,
+    window: float = EdgeRule.topple_window,
+    tall: float = EdgeRule.topple_height,
+) -> float:
     """Where the farthest pushed object ends up after a push of ``distance``, in the push's
     1-D snowplough picture: the gripper gathers what it meets into a solid block in front
     of it and that block, carried ``slide`` beyond the gripper, pushes what it reaches;
@@ -159,7 +175,10 @@ def predicted_front(distance: float, occupied: np.ndarray, slide: float = 0.0, t
 def edge_distance(start: tuple[float, float], direction: tuple[float, float], workspace: Workspace) -> float:
     """How far from ``start`` along ``direction`` the table's edge is."""
     t = math.inf
-    for p, d, half in ((start[0], direction[0], workspace.size_x / 2), (start[1], direction[1], workspace.size_y / 2)):
+    for p, d, half in (
+        (start[0], direction[0], workspace.size_x / 2),
+        (start[1], direction[1], workspace.size_y / 2),
+    ):
         if d > 1e-12:
             t = min(t, (half - p) / d)
         elif d < -1e-12:
@@ -184,18 +203,27 @@ class EdgeCheck:
 
 
 def edge_safe_push(
-    push: Push, height_map: np.ndarray, grid: "TopDownGrid", workspace: Workspace, rule: EdgeRule = EdgeRule(), seen: np.ndarray | None = None
+    push: Push,
+    height_map: np.ndarray,
+    grid: TopDownGrid,
+    workspace: Workspace,
+    rule: EdgeRule = EdgeRule(),
+    seen: np.ndarray | None = None,
 ) -> EdgeCheck:
     """``push`` as far as it can go without driving what lies ahead of it over the edge,
     straight on or turned up to ``rule.spread`` to either side: unchanged, shortened, or
     refused when less than ``rule.min_distance`` would be left. The same for every
     strategy; reads the observed height map, the cells the views saw (``seen``: ground
     nobody saw may hold the end of an object) and the workspace only."""
-    limit = min(edge_distance(push.start, d, workspace) for d in _fan(push.direction, rule.spread)) - rule.margin
+    limit = (
+        min(edge_distance(push.start, d, workspace) for d in _fan(push.direction, rule.spread)) - rule.margin
+    )
     occupied = push_front(push, height_map, grid, rule, max(0.0, limit) + push.distance, seen)
 
     def front(distance: float) -> float:
-        return predicted_front(distance, occupied, rule.slide, rule.topple, rule.topple_window, rule.topple_height)
+        return predicted_front(
+            distance, occupied, rule.slide, rule.topple, rule.topple_window, rule.topple_height
+        )
 
     if front(push.distance) <= limit:
         return EdgeCheck(push, "")
@@ -207,12 +235,23 @@ def edge_safe_push(
         best = d
         d += step
     if best < rule.min_distance:
-        return EdgeCheck(None, f"would push objects over the table's edge (predicted front {front(push.distance):.3f} m ahead, edge {limit + rule.margin:.3f} m within {rule.spread:.0f} degrees of the push)")
-    return EdgeCheck(replace(push, distance=round(best, 4)), f"shortened from {push.distance:.3f} m to {best:.3f} m: objects ahead near the table's edge")
+        return EdgeCheck(
+            None,
+            f"would push objects over the table's edge (predicted front {front(push.distance):.3f} m ahead, edge {limit + rule.margin:.3f} m within {rule.spread:.0f} degrees of the push)",
+        )
+    return EdgeCheck(
+        replace(push, distance=round(best, 4)),
+        f"shortened from {push.distance:.3f} m to {best:.3f} m: objects ahead near the table's edge",
+    )
 
 
 def turned_edge_safe_push(
-    push: Push, height_map: np.ndarray, grid: "TopDownGrid", workspace: Workspace, rule: EdgeRule = EdgeRule(), seen: np.ndarray | None = None
+    push: Push,
+    height_map: np.ndarray,
+    grid: TopDownGrid,
+    workspace: Workspace,
+    rule: EdgeRule = EdgeRule(),
+    seen: np.ndarray | None = None,
 ) -> EdgeCheck:
     """``edge_safe_push``; where it refuses ``push``, the same push turned about its start
     by the smallest multiple of ``rule.turn_step`` (to the left first) that stays on the
@@ -229,14 +268,18 @@ def turned_edge_safe_push(
                 continue
             c = edge_safe_push(turned, height_map, grid, workspace, rule, seen)
             if c.push is not None:
-                return EdgeCheck(c.push, f"turned {turn:+.0f} degrees: straight on it {check.reason}" + (f"; {c.reason}" if c.reason else ""))
+                return EdgeCheck(
+                    c.push,
+                    f"turned {turn:+.0f} degrees: straight on it {check.reason}"
+                    + (f"; {c.reason}" if c.reason else ""),
+                )
     return check
 
 
 # --- what fell ---------------------------------------------------------------------------
 
 
-def remove_fallen(scene: "Scene", workspace: Workspace) -> tuple[ObjectState, ...]:
+def remove_fallen(scene: Scene, workspace: Workspace) -> tuple[ObjectState, ...]:
     """Take every object that left the table (below it, or its centre outside the
     workspace) out of the simulation; returns them. Bookkeeping of the simulator, for
     scoring: no strategy sees it."""

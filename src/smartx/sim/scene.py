@@ -81,7 +81,7 @@ class SceneSpec:
         return hashlib.sha256(text.encode()).hexdigest()
 
     @staticmethod
-    def from_json(text: str, source: str = "scene") -> "SceneSpec":
+    def from_json(text: str, source: str = "scene") -> SceneSpec:
         """Parse and validate: the JSON Schema (``scene_schema()``), then what a schema
         cannot say. Every problem is a one-line ``SmartxError`` naming ``source`` and the field."""
         try:
@@ -94,7 +94,9 @@ class SceneSpec:
             raise SmartxError(f"{source}: expected a JSON object")
         version = data.get("schema_version")
         if isinstance(version, int) and not isinstance(version, bool) and version > SCHEMA_VERSION:
-            raise SmartxError(f"{source}: schema_version {version} is newer than this smartx reads ({SCHEMA_VERSION}); upgrade smartx")
+            raise SmartxError(
+                f"{source}: schema_version {version} is newer than this smartx reads ({SCHEMA_VERSION}); upgrade smartx"
+            )
         _check_schema(data, source)
         ws = Workspace(**data.get("workspace", {}))
         _check_physics(data, ws, source)
@@ -106,20 +108,26 @@ class SceneSpec:
             except SmartxError as e:
                 raise SmartxError(f"{source}: objects[{i}].class_name: {e}") from None
         return SceneSpec(
-            objects=tuple(ObjectSpec(o["class_name"], _vec(o["position"], 3), _vec(o["quaternion"], 4)) for o in data["objects"]),
+            objects=tuple(
+                ObjectSpec(o["class_name"], _vec(o["position"], 3), _vec(o["quaternion"], 4))
+                for o in data["objects"]
+            ),
             workspace=ws,
             level=data.get("level", "custom"),
             seed=data.get("seed"),
             object_set=data.get("object_set", "proxy"),
             backend=data.get("backend", "pybullet"),
             generator=dict(data.get("generator", {})),
-            removed=tuple(RemovedObject(r["class_name"], _vec(r["position"], 3), r["reason"]) for r in data.get("removed", [])),
+            removed=tuple(
+                RemovedObject(r["class_name"], _vec(r["position"], 3), r["reason"])
+                for r in data.get("removed", [])
+            ),
             schema_version=data["schema_version"],
             name=data.get("name"),
         )
 
     @staticmethod
-    def load(path: str | Path) -> "SceneSpec":
+    def load(path: str | Path) -> SceneSpec:
         path = Path(path)
         if not path.exists():
             raise SmartxError(f"scene file {path} does not exist")
@@ -127,7 +135,9 @@ class SceneSpec:
             raise SmartxError(f"scene file {path} is not a file")
         try:
             if path.stat().st_size > MAX_SCENE_BYTES:
-                raise SmartxError(f"{path}: {path.stat().st_size} bytes is too large for a scene file (at most {MAX_SCENE_BYTES})")
+                raise SmartxError(
+                    f"{path}: {path.stat().st_size} bytes is too large for a scene file (at most {MAX_SCENE_BYTES})"
+                )
             text = path.read_bytes().decode("utf-8")
         except UnicodeDecodeError:
             raise SmartxError(f"{path}: not a scene file (not UTF-8 text)") from None
@@ -198,7 +208,9 @@ def _check_physics(data: dict, ws: Workspace, source: str) -> None:
                 continue
             norm = math.sqrt(sum(v * v for v in o["quaternion"]))
             if abs(norm - 1.0) > QUATERNION_TOLERANCE:
-                raise SmartxError(f"{where}.quaternion: must have unit length (x, y, z, w), got length {norm:.6g}")
+                raise SmartxError(
+                    f"{where}.quaternion: must have unit length (x, y, z, w), got length {norm:.6g}"
+                )
             x, y, z = _rounded([float(v) for v in o["position"]])  # as to_json writes it: what loads, reloads
             if not ws.contains(x, y, z) or z > MAX_HEIGHT:
                 raise SmartxError(
@@ -327,7 +339,12 @@ class Scene(Protocol):
     def load(self, spec: SceneSpec) -> None:
         """Reset to an empty table and place the spec's objects at rest at their poses."""
 
-    def add_object(self, class_name: str, position: tuple[float, float, float], quaternion: tuple[float, float, float, float]) -> int:
+    def add_object(
+        self,
+        class_name: str,
+        position: tuple[float, float, float],
+        quaternion: tuple[float, float, float, float],
+    ) -> int:
         """Add one free object; returns its id (the next index)."""
 
     def set_walls(self, region: tuple[float, float, float, float] | None, height: float = 0.3) -> None:
@@ -352,7 +369,7 @@ class Scene(Protocol):
 
     def close(self) -> None: ...
 
-    def __enter__(self) -> "Scene": ...
+    def __enter__(self) -> Scene: ...
 
     def __exit__(self, *exc: object) -> None: ...
 
@@ -369,11 +386,15 @@ def spec_from_states(states: tuple[ObjectState, ...], base: SceneSpec) -> SceneS
 
     # Rounded as files hold them, so a spec explored at once is the one its file reloads:
     # the simulation amplifies a difference of 1e-8 m into another episode.
-    objs = tuple(ObjectSpec(s.class_name, tuple(_rounded(s.position)), tuple(_rounded(s.quaternion))) for s in states)
+    objs = tuple(
+        ObjectSpec(s.class_name, tuple(_rounded(s.position)), tuple(_rounded(s.quaternion))) for s in states
+    )
     return replace(base, objects=objs)
 
 
-def open_scene(backend: str = "pybullet", config: BackendConfig | None = None, catalogue: Any = None) -> Scene:
+def open_scene(
+    backend: str = "pybullet", config: BackendConfig | None = None, catalogue: Any = None
+) -> Scene:
     """Create a scene from the ``smartx.backends`` entry point named ``backend``."""
     from smartx.catalogue.classes import resolve_catalogue
     from smartx.core.plugins import load

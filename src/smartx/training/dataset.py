@@ -21,9 +21,10 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Iterator
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any
 
 import numpy as np
 
@@ -85,7 +86,12 @@ def random_lighting(rng: np.random.Generator) -> Lighting:
     az = rng.uniform(0, 2 * math.pi)
     el = rng.uniform(math.radians(35), math.radians(85))
     d = (math.cos(el) * math.cos(az), math.cos(el) * math.sin(az), math.sin(el))
-    return Lighting(direction=d, ambient=float(rng.uniform(0.4, 0.8)), diffuse=float(rng.uniform(0.25, 0.65)), specular=float(rng.uniform(0.0, 0.3)))
+    return Lighting(
+        direction=d,
+        ambient=float(rng.uniform(0.4, 0.8)),
+        diffuse=float(rng.uniform(0.25, 0.65)),
+        specular=float(rng.uniform(0.0, 0.3)),
+    )
 
 
 def _atomic_json(path: Path, data: Any) -> None:
@@ -116,7 +122,9 @@ def decode_depth(png: np.ndarray) -> np.ndarray:
     return d
 
 
-def view_annotations(seg: np.ndarray, object_classes: dict[int, str], image_id: int, min_area: int) -> list[dict[str, Any]]:
+def view_annotations(
+    seg: np.ndarray, object_classes: dict[int, str], image_id: int, min_area: int
+) -> list[dict[str, Any]]:
     """COCO annotations (RLE) of every object visible in a ground-truth id map."""
     from pycocotools import mask as mask_util
 
@@ -167,7 +175,15 @@ class CocoWriter:
     images: list[dict[str, Any]] = field(default_factory=list)
     annotations: list[dict[str, Any]] = field(default_factory=list)
 
-    def add_view(self, image_id: int, stem: str, view: View, object_classes: dict[int, str], min_area: int, **extra: Any) -> None:
+    def add_view(
+        self,
+        image_id: int,
+        stem: str,
+        view: View,
+        object_classes: dict[int, str],
+        min_area: int,
+        **extra: Any,
+    ) -> None:
         rel = f"images/{stem}.png"
         _write_png(self.root / rel, view.rgb)
         if view.depth is not None:
@@ -178,7 +194,13 @@ class CocoWriter:
     def data(self) -> dict[str, Any]:
         images = sorted(self.images, key=lambda im: im["id"])
         anns = sorted(self.annotations, key=lambda a: a["id"])
-        return {"info": self.info, "licenses": [], "categories": categories(), "images": images, "annotations": anns}
+        return {
+            "info": self.info,
+            "licenses": [],
+            "categories": categories(),
+            "images": images,
+            "annotations": anns,
+        }
 
     def save(self) -> Path:
         path = self.root / ANNOTATIONS
@@ -187,9 +209,22 @@ class CocoWriter:
 
 
 def _progress():
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
 
-    return Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(), TimeRemainingColumn())
+    return Progress(
+        TextColumn("{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        TimeRemainingColumn(),
+    )
 
 
 def make_dataset(
@@ -217,11 +252,11 @@ def make_dataset(
     stream of (seed, i), so every scene is reproducible on its own and a resumed run
     writes the same files as an uninterrupted one.
     """
-    from smartx.sim.camera import CameraRig, RigConfig
     from smartx.catalogue.classes import resolve_catalogue
-    from smartx.sim.scene import BackendConfig, open_scene
-    from smartx.sim.generate import LEVELS, GeneratorSettings, generate_scene, scene_seed
     from smartx.core.files import write_atomic
+    from smartx.sim.camera import CameraRig, RigConfig
+    from smartx.sim.generate import LEVELS, GeneratorSettings, generate_scene, scene_seed
+    from smartx.sim.scene import BackendConfig, open_scene
 
     levels = tuple(levels)
     for lv in levels:
@@ -229,8 +264,18 @@ def make_dataset(
             raise SmartxError(f"unknown level {lv!r}; choose from {', '.join(LEVELS)}")
     catalogue = resolve_catalogue(ycb_root, objects)
     config = DatasetConfig(
-        scenes=scenes, seed=seed, levels=levels, backend=backend, object_set=catalogue.object_set, renderer=renderer,
-        cameras=cameras, width=width, height=height, tilt_deg=tilt_deg, renders_per_scene=renders_per_scene, min_area=min_area,
+        scenes=scenes,
+        seed=seed,
+        levels=levels,
+        backend=backend,
+        object_set=catalogue.object_set,
+        renderer=renderer,
+        cameras=cameras,
+        width=width,
+        height=height,
+        tilt_deg=tilt_deg,
+        renders_per_scene=renders_per_scene,
+        min_area=min_area,
         favour=tuple(favour),
     )
     settings = GeneratorSettings(favour=config.favour)  # checks the class names before any file is written
@@ -242,7 +287,9 @@ def make_dataset(
     if manifest_path.exists():
         old = json.loads(manifest_path.read_text())
         if old.get("config") != config.identity():
-            raise SmartxError(f"{out} holds a dataset made with other settings (see {MANIFEST}); use another --out")
+            raise SmartxError(
+                f"{out} holds a dataset made with other settings (see {MANIFEST}); use another --out"
+            )
         if (out / ANNOTATIONS).exists():
             coco = json.loads((out / ANNOTATIONS).read_text())
             writer.images, writer.annotations = coco["images"], coco["annotations"]
@@ -260,7 +307,13 @@ def make_dataset(
     rig_config = RigConfig(cameras=cameras, width=width, height=height, tilt_deg=config.tilt_deg)
     with open_scene(backend, BackendConfig(renderer=renderer), catalogue) as scene:
         manifest["renderer"] = scene.renderer
-        writer.info = {"description": "smartx segmentation dataset", "version": DATASET_VERSION, "seed": seed, "backend": backend, "renderer": scene.renderer}
+        writer.info = {
+            "description": "smartx segmentation dataset",
+            "version": DATASET_VERSION,
+            "seed": seed,
+            "backend": backend,
+            "renderer": scene.renderer,
+        }
         bar = _progress() if progress else None
         task = bar.add_task(f"dataset {out.name}", total=len(todo)) if bar else None
         if bar:
@@ -277,8 +330,24 @@ def make_dataset(
                     obs = scene.observe(rig, random_lighting(rng))
                     for k, view in enumerate(obs.views):
                         image_id = i * per_scene_images + r * cameras + k + 1
-                        writer.add_view(image_id, f"s{i:05d}_r{r}_{view.name}", view, obs.object_classes, min_area, scene=i, render=r, level=level, scene_seed=s)
-                manifest["scenes"][str(i)] = {"seed": s, "level": level, "objects": len(spec.objects), "removed": len(spec.removed), "spec_sha256": spec.sha256()}
+                        writer.add_view(
+                            image_id,
+                            f"s{i:05d}_r{r}_{view.name}",
+                            view,
+                            obs.object_classes,
+                            min_area,
+                            scene=i,
+                            render=r,
+                            level=level,
+                            scene_seed=s,
+                        )
+                manifest["scenes"][str(i)] = {
+                    "seed": s,
+                    "level": level,
+                    "objects": len(spec.objects),
+                    "removed": len(spec.removed),
+                    "spec_sha256": spec.sha256(),
+                }
                 if (n + 1) % config.batch == 0 or n + 1 == len(todo):
                     writer.save()
                     _atomic_json(manifest_path, manifest)
@@ -303,7 +372,9 @@ def annotations_path(data: str | Path) -> Path:
     if not path.exists():
         if not data.exists():
             raise SmartxError(f"dataset {data} does not exist")
-        raise SmartxError(f"{data} is not a smartx dataset: no {path.name} (make one with 'smartx make-dataset')")
+        raise SmartxError(
+            f"{data} is not a smartx dataset: no {path.name} (make one with 'smartx make-dataset')"
+        )
     return path
 
 
@@ -381,10 +452,14 @@ def observations(data: str | Path) -> Iterator[tuple[list[dict[str, Any]], Obser
             for a in anns:
                 classes[int(a.get("object_id", a["id"]))] = names[a["category_id"] - 1]
             depth = np.full(ids.shape, np.inf, np.float32)
-            depth_path = resolve_inside(root, im["depth_file"], "image depth_file") if im.get("depth_file") else None
+            depth_path = (
+                resolve_inside(root, im["depth_file"], "image depth_file") if im.get("depth_file") else None
+            )
             if depth_path is not None and depth_path.exists():
                 depth = decode_depth(cv2.imread(str(depth_path), cv2.IMREAD_UNCHANGED))
-            fx, fy, cx, cy = im.get("intrinsics", [im["width"], im["width"], im["width"] / 2, im["height"] / 2])
+            fx, fy, cx, cy = im.get(
+                "intrinsics", [im["width"], im["width"], im["width"] / 2, im["height"] / 2]
+            )
             T = np.asarray(im.get("T_world_cam", np.eye(4)), dtype=np.float64)
             intr = Intrinsics(im["width"], im["height"], fx, fy, cx, cy)
             views.append(View(im.get("view", str(im["id"])), read_rgb(root, im), depth, seg, intr, T))
@@ -415,7 +490,9 @@ CENTRES = ("mass", "inside")
 INSIDE_PULL = 0.1  # a pixel 10 px farther from the centre of mass wins only if 1 px deeper
 
 
-def inside_centres(ids: np.ndarray, cx: np.ndarray, cy: np.ndarray, pull: float = INSIDE_PULL) -> tuple[np.ndarray, np.ndarray]:
+def inside_centres(
+    ids: np.ndarray, cx: np.ndarray, cy: np.ndarray, pull: float = INSIDE_PULL
+) -> tuple[np.ndarray, np.ndarray]:
     """Each instance's pixel deepest inside it (the Euclidean distance to the nearest pixel
     of another id or outside the image) less ``pull`` times its distance from (cx, cy), its
     centre of mass. A convex object keeps (about) its centre of mass; a spoon's moves from
@@ -424,7 +501,12 @@ def inside_centres(ids: np.ndarray, cx: np.ndarray, cy: np.ndarray, pull: float 
 
     pad = np.pad(ids, 1, constant_values=-2)
     inner = pad[1:-1, 1:-1]
-    edge = (pad[:-2, 1:-1] != inner) | (pad[2:, 1:-1] != inner) | (pad[1:-1, :-2] != inner) | (pad[1:-1, 2:] != inner)
+    edge = (
+        (pad[:-2, 1:-1] != inner)
+        | (pad[2:, 1:-1] != inner)
+        | (pad[1:-1, :-2] != inner)
+        | (pad[1:-1, 2:] != inner)
+    )
     depth = cv2.distanceTransform((~edge).astype(np.uint8), cv2.DIST_L2, cv2.DIST_MASK_PRECISE)
     ys, xs = np.nonzero(ids >= 0)
     k = ids[ys, xs]
@@ -458,7 +540,9 @@ def _sample_ids(ids: np.ndarray, h: int, w: int) -> np.ndarray:
     return ids[rows[:, None], cols[None, :]]
 
 
-def make_targets(ids: np.ndarray, classes: np.ndarray, crowd: np.ndarray, cfg: TargetConfig = TargetConfig()) -> dict[str, np.ndarray]:
+def make_targets(
+    ids: np.ndarray, classes: np.ndarray, crowd: np.ndarray, cfg: TargetConfig = TargetConfig()
+) -> dict[str, np.ndarray]:
     """Semantic labels, per-pixel loss weights, centre heatmap and offsets from an id map.
 
     ``ids`` (h, w) int: instance index or -1; ``classes`` (n,) 1..27; ``crowd`` (n,) bool.
@@ -509,7 +593,9 @@ def make_targets(ids: np.ndarray, classes: np.ndarray, crowd: np.ndarray, cfg: T
         offset[:, ~valid] = 0
     offset_weight = valid.astype(np.float32)
     if n and cfg.offset_balance:
-        per_instance = np.clip((cfg.small_area * h * w / np.maximum(area, 1)) ** cfg.offset_balance, 0.25, 4.0).astype(np.float32)
+        per_instance = np.clip(
+            (cfg.small_area * h * w / np.maximum(area, 1)) ** cfg.offset_balance, 0.25, 4.0
+        ).astype(np.float32)
         offset_weight[valid] = per_instance[safe[valid]]
     center_weight = np.ones((h, w), np.float32)
     if n:
@@ -525,7 +611,11 @@ def make_targets(ids: np.ndarray, classes: np.ndarray, crowd: np.ndarray, cfg: T
 
 
 def augment(
-    rgb: np.ndarray, ids: np.ndarray, rng: np.random.Generator, cfg: AugmentConfig = AugmentConfig(), height: np.ndarray | None = None
+    rgb: np.ndarray,
+    ids: np.ndarray,
+    rng: np.random.Generator,
+    cfg: AugmentConfig = AugmentConfig(),
+    height: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray] | tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Zoom-crop, flips and colour jitter; a ``height`` channel gets the same geometry
     (a pixel's height above the table does not change when the image is flipped or
@@ -540,7 +630,11 @@ def augment(
         rgb = cv2.resize(rgb[y0 : y0 + ch, x0 : x0 + cw], (w, h), interpolation=cv2.INTER_LINEAR)
         ids = _sample_ids(ids[y0 : y0 + ch, x0 : x0 + cw], h, w)
         if height is not None:
-            height = cv2.resize(np.ascontiguousarray(height[y0 : y0 + ch, x0 : x0 + cw]), (w, h), interpolation=cv2.INTER_LINEAR)
+            height = cv2.resize(
+                np.ascontiguousarray(height[y0 : y0 + ch, x0 : x0 + cw]),
+                (w, h),
+                interpolation=cv2.INTER_LINEAR,
+            )
     if rng.random() < cfg.hflip:
         rgb, ids = rgb[:, ::-1], ids[:, ::-1]
         height = None if height is None else height[:, ::-1]
@@ -617,7 +711,9 @@ class SegDataset:
         seen: dict[Path, str | Path] = {}
         for d in folders:  # a folder given twice would be trained on twice as often as the others
             if (key := Path(d).resolve()) in seen:
-                raise SmartxError(f"--data {d}: the same folder as --data {seen[key]}; each dataset counts once")
+                raise SmartxError(
+                    f"--data {d}: the same folder as --data {seen[key]}; each dataset counts once"
+                )
             seen[key] = d
         loaded = [load_coco(d) for d in folders]  # validate every folder before the slow part
         self.paths = [annotations_path(d) for d in folders]
@@ -649,7 +745,9 @@ class SegDataset:
                     self.rgb[i] = cv2.resize(read_rgb(root, im), (w, h), interpolation=cv2.INTER_AREA)
                     self.ids[i] = _sample_ids(id_map(im, anns), h, w)
                     if self.height is not None:
-                        self.height[i] = cv2.resize(read_height(root, im), (w, h), interpolation=cv2.INTER_AREA)
+                        self.height[i] = cv2.resize(
+                            read_height(root, im), (w, h), interpolation=cv2.INTER_AREA
+                        )
                     cls = np.array([a["category_id"] for a in anns], np.int64)
                     if len(cls) and (cls.min() < 1 or cls.max() > NUM_CLASSES):
                         raise SmartxError(f"{path}: category ids must be 1..{NUM_CLASSES}")
@@ -707,19 +805,26 @@ class SegDataset:
 # ---------------------------------------------------------------- synthetic views
 
 
-def synthetic_observation(rng: np.random.Generator, objects: int = 6, width: int = 320, height: int = 240, cameras: int = 2) -> Observation:
+def synthetic_observation(
+    rng: np.random.Generator, objects: int = 6, width: int = 320, height: int = 240, cameras: int = 2
+) -> Observation:
     """Coloured boxes and discs on a grey table: a simulator-free stand-in for tests and
     smoke runs. Each object's class sets its colour, so the task is learnable."""
     import cv2
 
-    from smartx.sim.camera import intrinsics_for
     from smartx.catalogue.classes import classes
+    from smartx.sim.camera import intrinsics_for
 
     cls = rng.integers(1, NUM_CLASSES + 1, size=objects)
-    shapes = [(rng.uniform(0.15, 0.85), rng.uniform(0.15, 0.85), rng.uniform(0.05, 0.12), rng.integers(0, 2)) for _ in range(objects)]
+    shapes = [
+        (rng.uniform(0.15, 0.85), rng.uniform(0.15, 0.85), rng.uniform(0.05, 0.12), rng.integers(0, 2))
+        for _ in range(objects)
+    ]
     views = []
     for c in range(cameras):
-        rgb = np.full((height, width, 3), 110, np.uint8) + rng.integers(0, 8, (height, width, 1)).astype(np.uint8)
+        rgb = np.full((height, width, 3), 110, np.uint8) + rng.integers(0, 8, (height, width, 1)).astype(
+            np.uint8
+        )
         seg = np.full((height, width), -1, np.int32)
         depth = np.full((height, width), 0.55, np.float32)
         for k, (x, y, s, kind) in enumerate(shapes):
@@ -737,10 +842,20 @@ def synthetic_observation(rng: np.random.Generator, objects: int = 6, width: int
             depth[m] = 0.5 - 0.005 * k
         views.append(View(f"cam{c}", rgb, depth, seg, intrinsics_for(width, height, 70.0), np.eye(4)))
     names = class_names()
-    return Observation(tuple(views), renderer="synthetic", object_classes={k: names[cls[k] - 1] for k in range(objects)})
+    return Observation(
+        tuple(views), renderer="synthetic", object_classes={k: names[cls[k] - 1] for k in range(objects)}
+    )
 
 
-def write_synthetic_dataset(out: str | Path, scenes: int, seed: int, objects: int = 6, width: int = 320, height: int = 240, min_area: int = 30) -> Path:
+def write_synthetic_dataset(
+    out: str | Path,
+    scenes: int,
+    seed: int,
+    objects: int = 6,
+    width: int = 320,
+    height: int = 240,
+    min_area: int = 30,
+) -> Path:
     """A COCO dataset of ``synthetic_observation`` scenes, in the same layout as make_dataset."""
     out = Path(out)
     rng = np.random.default_rng(seed)
@@ -748,5 +863,14 @@ def write_synthetic_dataset(out: str | Path, scenes: int, seed: int, objects: in
     for i in range(scenes):
         obs = synthetic_observation(rng, objects, width, height)
         for k, view in enumerate(obs.views):
-            writer.add_view(i * len(obs.views) + k + 1, f"s{i:05d}_r0_{view.name}", view, obs.object_classes, min_area, scene=i, render=0, level="synthetic")
+            writer.add_view(
+                i * len(obs.views) + k + 1,
+                f"s{i:05d}_r0_{view.name}",
+                view,
+                obs.object_classes,
+                min_area,
+                scene=i,
+                render=0,
+                level="synthetic",
+            )
     return writer.save()

@@ -51,8 +51,19 @@ def coco_eval(coco_gt: dict[str, Any], detections: list[dict[str, Any]]) -> dict
     with contextlib.redirect_stdout(io.StringIO()):  # pycocotools prints its progress
         gt.createIndex()
         if not detections:
-            return {"ap50": 0.0, "ap": 0.0, "per_class": {names[c - 1]: 0.0 for c in sorted({a["category_id"] for a in coco_gt["annotations"] if not a.get("iscrowd")})}}
-        dt = gt.loadRes([{k: d[k] for k in ("image_id", "category_id", "segmentation", "score")} for d in detections])  # loadRes writes into what it gets
+            return {
+                "ap50": 0.0,
+                "ap": 0.0,
+                "per_class": {
+                    names[c - 1]: 0.0
+                    for c in sorted(
+                        {a["category_id"] for a in coco_gt["annotations"] if not a.get("iscrowd")}
+                    )
+                },
+            }
+        dt = gt.loadRes(
+            [{k: d[k] for k in ("image_id", "category_id", "segmentation", "score")} for d in detections]
+        )  # loadRes writes into what it gets
         ev = COCOeval(gt, dt, iouType="segm")
         ev.evaluate()
         ev.accumulate()
@@ -67,14 +78,18 @@ def coco_eval(coco_gt: dict[str, Any], detections: list[dict[str, Any]]) -> dict
     return {"ap50": max(0.0, float(ev.stats[1])), "ap": max(0.0, float(ev.stats[0])), "per_class": per_class}
 
 
-def class_agnostic(coco_gt: dict[str, Any], detections: list[dict[str, Any]]) -> tuple[dict[str, Any], list[dict[str, Any]]]:
+def class_agnostic(
+    coco_gt: dict[str, Any], detections: list[dict[str, Any]]
+) -> tuple[dict[str, Any], list[dict[str, Any]]]:
     """``coco_gt`` and ``detections`` with every category replaced by the first one."""
     one = coco_gt["categories"][0]["id"]
     gt = {**coco_gt, "annotations": [{**a, "category_id": one} for a in coco_gt["annotations"]]}
     return gt, [{**d, "category_id": one} for d in detections]
 
 
-def confusion_table(coco_gt: dict[str, Any], detections: list[dict[str, Any]], iou: float = 0.5) -> dict[str, dict[str, int]]:
+def confusion_table(
+    coco_gt: dict[str, Any], detections: list[dict[str, Any]], iou: float = 0.5
+) -> dict[str, dict[str, int]]:
     """Per view, detections in descending score order each take the unmatched non-crowd
     true instance whose mask they overlap most, if by IoU >= ``iou``, whatever the two
     classes; ``{true class: {class it was detected as, or "missed": count}}``."""
@@ -93,13 +108,19 @@ def confusion_table(coco_gt: dict[str, Any], detections: list[dict[str, Any]], i
         dts = sorted(found.get(image, []), key=lambda d: -d["score"])
         taken = np.zeros(len(gts), bool)
         if dts:
-            overlap = np.asarray(mask_util.iou([d["segmentation"] for d in dts], [g["segmentation"] for g in gts], [0] * len(gts)))
+            overlap = np.asarray(
+                mask_util.iou(
+                    [d["segmentation"] for d in dts], [g["segmentation"] for g in gts], [0] * len(gts)
+                )
+            )
             for k, d in enumerate(dts):
                 row = np.where(taken, -1.0, overlap[k])
                 j = int(np.argmax(row))
                 if row[j] >= iou:
                     taken[j] = True
-                    table.setdefault(names[gts[j]["category_id"] - 1], Counter())[names[d["category_id"] - 1]] += 1
+                    table.setdefault(names[gts[j]["category_id"] - 1], Counter())[
+                        names[d["category_id"] - 1]
+                    ] += 1
         for g, hit in zip(gts, taken):
             if not hit:
                 table.setdefault(names[g["category_id"] - 1], Counter())["missed"] += 1
@@ -107,7 +128,12 @@ def confusion_table(coco_gt: dict[str, Any], detections: list[dict[str, Any]], i
 
 
 def evaluate_segmenter(
-    segmenter: Any, data: str | Path, max_images: int | None = None, progress: bool = False, depth_noise_mm: float = 0.0, noise_seed: int = 0
+    segmenter: Any,
+    data: str | Path,
+    max_images: int | None = None,
+    progress: bool = False,
+    depth_noise_mm: float = 0.0,
+    noise_seed: int = 0,
 ) -> dict[str, Any]:
     """Run ``segmenter`` on every view of the dataset and score it (see module doc).
 
@@ -140,18 +166,35 @@ def evaluate_segmenter(
             if max_images is not None and len(used_images) >= max_images:
                 break
             if depth_noise_mm:
-                obs = replace(obs, views=tuple(
-                    replace(v, depth=noisy_depth(v.depth, depth_noise_mm / 1000, np.random.default_rng([noise_seed, int(im["id"])])))
-                    for im, v in zip(images, obs.views)
-                ))
+                obs = replace(
+                    obs,
+                    views=tuple(
+                        replace(
+                            v,
+                            depth=noisy_depth(
+                                v.depth,
+                                depth_noise_mm / 1000,
+                                np.random.default_rng([noise_seed, int(im["id"])]),
+                            ),
+                        )
+                        for im, v in zip(images, obs.views)
+                    ),
+                )
             t = time.perf_counter()
             per_view = segmenter.segment(obs)
             seconds += time.perf_counter() - t
-            for im, view, inst in zip(images, obs.views, per_view):
+            for im, inst in zip(images, per_view):
                 used_images.append(im)
                 labels = inst.labels
                 for m, lab, s in zip(inst.masks, labels, inst.scores):
-                    detections.append({"image_id": im["id"], "category_id": int(lab), "segmentation": _rle(m), "score": float(s)})
+                    detections.append(
+                        {
+                            "image_id": im["id"],
+                            "category_id": int(lab),
+                            "segmentation": _rle(m),
+                            "score": float(s),
+                        }
+                    )
                 truth = truths.get(im["id"], Counter())
                 pred = Counter(names[int(lab) - 1] for lab in labels)
                 scores.append(score_counts(pred, truth))

@@ -56,7 +56,9 @@ class TrainConfig:
     init: str = "random"  # random | imagenet (lite0 only: the packaged ImageNet weights)
     depth_noise_mm: float = 0.0  # augmentation: max Gaussian noise on the height channel
     class_balance: float = 0.0  # power of the class weights (class_weights); 0 is off
-    offset_balance: float = 0.0  # power of the per-instance offset weights (TargetConfig.offset_balance); 0 is off
+    offset_balance: float = (
+        0.0  # power of the per-instance offset weights (TargetConfig.offset_balance); 0 is off
+    )
     crop: tuple[int, int] | None = None  # (width, height): train on random windows of the input-size views
     centre: str = "mass"  # where an instance's centre is (TargetConfig.centre): mass | inside
     head: str = "full"  # lite0's stride-2 tail (ModelConfig.head)
@@ -91,15 +93,21 @@ class TrainConfig:
         if self.init not in ("random", "imagenet"):
             raise SmartxError(f"--init must be random or imagenet, got {self.init!r}")
         if self.init == "imagenet" and self.encoder != "lite0":
-            raise SmartxError("--init imagenet needs --encoder lite0 (ImageNet weights exist for that encoder only)")
+            raise SmartxError(
+                "--init imagenet needs --encoder lite0 (ImageNet weights exist for that encoder only)"
+            )
         if self.teacher is not None and self.encoder != "lite0":
-            raise SmartxError("--teacher needs --encoder lite0 (the student is the teacher below its stride-2 tail)")
+            raise SmartxError(
+                "--teacher needs --encoder lite0 (the student is the teacher below its stride-2 tail)"
+            )
         if self.teacher is not None and self.init != "random":
             raise SmartxError("--teacher gives the student its weights: leave --init at random")
         if self.crop is not None:
             cw, ch = self.crop
             if not (0 < cw <= self.input_width and 0 < ch <= self.input_height):
-                raise SmartxError(f"--crop {cw}x{ch} must fit inside --input-size {self.input_width}x{self.input_height}")
+                raise SmartxError(
+                    f"--crop {cw}x{ch} must fit inside --input-size {self.input_width}x{self.input_height}"
+                )
             try:  # the network's own size rule (divisible by its total stride)
                 replace(self.model_config(), input_width=cw, input_height=ch)
             except SmartxError as e:
@@ -108,7 +116,15 @@ class TrainConfig:
     def model_config(self):
         from smartx.perception.segmentation.model import ModelConfig
 
-        return ModelConfig(self.widths, self.input_width, self.input_height, self.stem, encoder=self.encoder, depth=self.depth, head=self.head)
+        return ModelConfig(
+            self.widths,
+            self.input_width,
+            self.input_height,
+            self.stem,
+            encoder=self.encoder,
+            depth=self.depth,
+            head=self.head,
+        )
 
 
 def schedule(progress: float, lr: float, warmup: float) -> float:
@@ -132,7 +148,9 @@ def class_weights(pixel_counts: np.ndarray, power: float, cap: float = 3.0) -> n
     return weights
 
 
-def losses(out: dict[str, Any], batch: dict[str, Any], config: TrainConfig, semantic_weights: Any = None) -> dict[str, Any]:
+def losses(
+    out: dict[str, Any], batch: dict[str, Any], config: TrainConfig, semantic_weights: Any = None
+) -> dict[str, Any]:
     """Weighted CE (semantic), focal loss (centre heatmap), L1 (offsets); in fp32 whatever autocast did.
     ``semantic_weights`` (classes + 1,) scales each pixel's CE by its class (class_weights)."""
     import torch.nn.functional as F
@@ -166,9 +184,13 @@ def distillation_losses(out: dict[str, Any], teacher: dict[str, Any]) -> dict[st
     t_p = t_logp.exp()
     kl = (t_p * (t_logp - F.log_softmax(out["semantic"].float(), 1))).sum(1).mean()
     t_c = torch.sigmoid(teacher["center"].float())
-    center = (F.binary_cross_entropy_with_logits(out["center"].float(), t_c, reduction="none") * (1 + 20 * t_c)).mean()
+    center = (
+        F.binary_cross_entropy_with_logits(out["center"].float(), t_c, reduction="none") * (1 + 20 * t_c)
+    ).mean()
     fg = 1 - t_p[:, :1]
-    offset = ((out["offset"].float() - teacher["offset"].float()).abs() * fg).sum() / (2 * fg.sum()).clamp(min=1)
+    offset = ((out["offset"].float() - teacher["offset"].float()).abs() * fg).sum() / (2 * fg.sum()).clamp(
+        min=1
+    )
     return {"kd_semantic": kl, "kd_center": center, "kd_offset": offset}
 
 
@@ -191,7 +213,9 @@ def _collate(samples: list[dict[str, Any]]) -> dict[str, Any]:
 
 
 def _batches(dataset, order: np.ndarray, batch_size: int):
-    for s in range(0, len(order) - batch_size + 1, batch_size):  # drop the ragged last batch: BN dislikes tiny ones
+    for s in range(
+        0, len(order) - batch_size + 1, batch_size
+    ):  # drop the ragged last batch: BN dislikes tiny ones
         yield _collate([dataset[int(i)] for i in order[s : s + batch_size]])
 
 
@@ -211,7 +235,12 @@ def _plot(log_path: Path, png: Path) -> None:
             ax.plot(x, [r[key] for r in steps], label=key)
         ax.plot(x, [r["center"] * r.get("center_weight", 1) for r in steps], label="centre (weighted)")
         if "kd_semantic" in steps[-1]:  # a distilling run (--teacher): how far from the teacher
-            ax.plot(x, [r.get("kd_semantic", float("nan")) for r in steps], "--", label="semantic KL to the teacher")
+            ax.plot(
+                x,
+                [r.get("kd_semantic", float("nan")) for r in steps],
+                "--",
+                label="semantic KL to the teacher",
+            )
         ax.legend(loc="upper left")  # a run shorter than one log interval has no step rows
     ax.set_yscale("log")
     ax.set_xlabel("step")
@@ -241,9 +270,17 @@ def train(
     validation set, else checkpoint.pt)."""
     import torch
 
+    from smartx.perception.segmentation.model import (
+        UNetSegmenter,
+        build_model,
+        count_parameters,
+        make_checkpoint,
+        normalise,
+        read_checkpoint,
+        save_checkpoint,
+    )
     from smartx.training.dataset import AugmentConfig, SegDataset, TargetConfig, load_coco
     from smartx.training.eval_seg import evaluate_segmenter
-    from smartx.perception.segmentation.model import UNetSegmenter, build_model, count_parameters, make_checkpoint, normalise, read_checkpoint, save_checkpoint
 
     if config.device.startswith("cuda") and not torch.cuda.is_available():
         raise SmartxError("--device cuda asked for, but torch sees no CUDA device")
@@ -263,7 +300,9 @@ def train(
             raise SmartxError(f"--teacher: {e}") from None
         hp = teacher_ckpt.get("hyper_params", {})
         if (hp.get("encoder", "unet"), bool(hp.get("depth", False))) != (config.encoder, config.depth):
-            raise SmartxError(f"--teacher {config.teacher} is encoder {hp.get('encoder', 'unet')} with depth {hp.get('depth', False)}; the student is {config.encoder} with depth {config.depth}")
+            raise SmartxError(
+                f"--teacher {config.teacher} is encoder {hp.get('encoder', 'unet')} with depth {hp.get('depth', False)}; the student is {config.encoder} with depth {config.depth}"
+            )
 
     from smartx.core.host import one_blas_thread
 
@@ -275,8 +314,22 @@ def train(
         from smartx.perception.segmentation.lite import imagenet_weights_path
 
         weights = imagenet_weights_path()
-    target = TargetConfig(config.input_width, config.input_height, stride=config.stem, offset_balance=config.offset_balance, centre=config.centre)
-    train_set = SegDataset(data, target, AugmentConfig(height_noise_mm=config.depth_noise_mm), seed=config.seed, progress=progress, depth=config.depth, crop=config.crop)
+    target = TargetConfig(
+        config.input_width,
+        config.input_height,
+        stride=config.stem,
+        offset_balance=config.offset_balance,
+        centre=config.centre,
+    )
+    train_set = SegDataset(
+        data,
+        target,
+        AugmentConfig(height_noise_mm=config.depth_noise_mm),
+        seed=config.seed,
+        progress=progress,
+        depth=config.depth,
+        crop=config.crop,
+    )
     if len(train_set) < config.batch_size:
         raise SmartxError(f"{data} has {len(train_set)} images, fewer than one batch of {config.batch_size}")
     device = torch.device(config.device)
@@ -285,34 +338,56 @@ def train(
         model.load_imagenet(weights)
     teacher = None
     if teacher_ckpt is not None:
-        teacher = _teacher(teacher_ckpt, config.teacher, model).to(device).to(memory_format=torch.channels_last)
+        teacher = (
+            _teacher(teacher_ckpt, config.teacher, model).to(device).to(memory_format=torch.channels_last)
+        )
     model = model.to(device)
     model = model.to(memory_format=torch.channels_last)
-    opt = torch.optim.AdamW([p for p in model.parameters() if p.requires_grad], lr=config.lr, weight_decay=config.weight_decay)
+    opt = torch.optim.AdamW(
+        [p for p in model.parameters() if p.requires_grad], lr=config.lr, weight_decay=config.weight_decay
+    )
     use_bf16 = device.type == "cuda" or _native_bf16()
     semantic_weights = None
     if config.class_balance:
-        semantic_weights = torch.from_numpy(class_weights(train_set.class_pixel_counts(), config.class_balance)).to(device)
+        semantic_weights = torch.from_numpy(
+            class_weights(train_set.class_pixel_counts(), config.class_balance)
+        ).to(device)
 
-    state = {"epoch": 0, "step": 0, "batch": 0, "elapsed": 0.0, "best_ap50": -1.0}  # batch: done in this epoch
+    state = {
+        "epoch": 0,
+        "step": 0,
+        "batch": 0,
+        "elapsed": 0.0,
+        "best_ap50": -1.0,
+    }  # batch: done in this epoch
     if resume:
         old = read_checkpoint(ckpt_path)  # data only: a crafted checkpoint.pt runs nothing (#18)
         if not isinstance(old.get("optimizer"), dict) or not isinstance(old.get("train_state"), dict):
-            raise SmartxError(f"--resume: {ckpt_path} has no optimiser state (a shipped best.pt?); resume needs the run's own checkpoint.pt")
+            raise SmartxError(
+                f"--resume: {ckpt_path} has no optimiser state (a shipped best.pt?); resume needs the run's own checkpoint.pt"
+            )
         made = old.get("metadata", {}).get("config", {})
         if (made.get("encoder", "unet"), made.get("depth", False)) != (config.encoder, config.depth):
-            raise SmartxError(f"--resume: {ckpt_path} is encoder {made.get('encoder', 'unet')} with depth {made.get('depth', False)}; pass the same --encoder and --depth")
+            raise SmartxError(
+                f"--resume: {ckpt_path} is encoder {made.get('encoder', 'unet')} with depth {made.get('depth', False)}; pass the same --encoder and --depth"
+            )
         if (made.get("head", "full"), made.get("teacher") is None) != (config.head, config.teacher is None):
-            raise SmartxError(f"--resume: {ckpt_path} is head {made.get('head', 'full')} with teacher {made.get('teacher')}; pass the same --head and --teacher")
+            raise SmartxError(
+                f"--resume: {ckpt_path} is head {made.get('head', 'full')} with teacher {made.get('teacher')}; pass the same --head and --teacher"
+            )
         try:
             model.load_state_dict(old["state_dict"])
             opt.load_state_dict(old["optimizer"])
         except (KeyError, RuntimeError, ValueError) as e:
-            raise SmartxError(f"--resume: {ckpt_path} does not fit this model and optimiser ({str(e).splitlines()[0]})") from None
+            raise SmartxError(
+                f"--resume: {ckpt_path} does not fit this model and optimiser ({str(e).splitlines()[0]})"
+            ) from None
         state.update(old["train_state"])
         saved = old.get("metadata", {}).get("config", {})
         if saved.get("seed") != config.seed or saved.get("batch_size") != config.batch_size:
-            raise SmartxError(f"--resume: {ckpt_path} was trained with seed {saved.get('seed')} and batch size {saved.get('batch_size')}; pass the same")
+            raise SmartxError(
+                f"--resume: {ckpt_path} was trained with seed {saved.get('seed')} and batch size {saved.get('batch_size')}; pass the same"
+            )
     steps_per_epoch = len(train_set) // config.batch_size
     total_steps = config.epochs * steps_per_epoch
     budget = config.minutes * 60 if config.minutes else None
@@ -331,10 +406,18 @@ def train(
         "bf16": use_bf16,
     }
     if teacher is not None:  # the student's training time and steps are the teacher's plus its own
-        meta_base["teacher"] = {k: teacher_ckpt.get("metadata", {}).get(k) for k in ("steps", "train_seconds", "train_data")}
+        meta_base["teacher"] = {
+            k: teacher_ckpt.get("metadata", {}).get(k) for k in ("steps", "train_seconds", "train_data")
+        }
 
     def checkpoint(kind: str) -> dict[str, Any]:
-        meta = {**meta_base, "epochs": state["epoch"], "steps": state["step"], "train_seconds": round(state["elapsed"], 1), "saved": kind}
+        meta = {
+            **meta_base,
+            "epochs": state["epoch"],
+            "steps": state["step"],
+            "train_seconds": round(state["elapsed"], 1),
+            "saved": kind,
+        }
         return make_checkpoint(model, meta, {"optimizer": opt.state_dict(), "train_state": dict(state)})
 
     def log(row: dict[str, Any]) -> None:
@@ -358,7 +441,14 @@ def train(
             model.train()
 
     if semantic_weights is not None:  # the log says which loss each step ran under
-        log({"kind": "class_weights", "step": state["step"], "power": config.class_balance, "weights": [round(float(v), 3) for v in semantic_weights]})
+        log(
+            {
+                "kind": "class_weights",
+                "step": state["step"],
+                "power": config.class_balance,
+                "weights": [round(float(v), 3) for v in semantic_weights],
+            }
+        )
     bar = None
     if progress:
         from smartx.training.dataset import _progress
@@ -371,7 +461,9 @@ def train(
     try:
         while state["epoch"] < config.epochs and progress_fraction() < 1.0:
             train_set.set_epoch(state["epoch"])
-            order = np.random.default_rng(np.random.SeedSequence([config.seed, state["epoch"]])).permutation(len(train_set))
+            order = np.random.default_rng(np.random.SeedSequence([config.seed, state["epoch"]])).permutation(
+                len(train_set)
+            )
             model.train()
             if teacher is not None:  # only the tail learns: the rest keeps the teacher's norms
                 model.eval()
@@ -386,7 +478,9 @@ def train(
                 for g in opt.param_groups:
                     g["lr"] = lr
                 batch = {k: v.to(device) for k, v in batch.items()}
-                x = normalise(batch["image"], batch.get("height")).contiguous(memory_format=torch.channels_last)
+                x = normalise(batch["image"], batch.get("height")).contiguous(
+                    memory_format=torch.channels_last
+                )
                 with torch.autocast(device.type, dtype=torch.bfloat16, enabled=use_bf16):
                     if teacher is None:
                         outputs = model(x)
@@ -398,7 +492,12 @@ def train(
                 parts = losses(outputs, batch, config, semantic_weights)
                 if teacher is not None:
                     kd = distillation_losses(outputs, taught)
-                    total = kd["kd_semantic"] + KD_CENTER_WEIGHT * kd["kd_center"] + kd["kd_offset"] + KD_LABEL_WEIGHT * parts["loss"]
+                    total = (
+                        kd["kd_semantic"]
+                        + KD_CENTER_WEIGHT * kd["kd_center"]
+                        + kd["kd_offset"]
+                        + KD_LABEL_WEIGHT * parts["loss"]
+                    )
                     parts = {**parts, **kd, "loss": total}
                 opt.zero_grad(set_to_none=True)
                 parts["loss"].backward()
@@ -411,24 +510,54 @@ def train(
                 tick = now
                 values = {k: float(v.detach()) for k, v in parts.items()}
                 if not math.isfinite(values["loss"]):
-                    raise SmartxError(f"training diverged at step {state['step']} (loss {values['loss']}); lower --lr")
+                    raise SmartxError(
+                        f"training diverged at step {state['step']} (loss {values['loss']}); lower --lr"
+                    )
                 for k, v in values.items():
                     sums[k] = sums.get(k, 0.0) + v
                 n += 1
                 if state["step"] % config.log_every == 0:
-                    log({"kind": "step", "step": state["step"], "epoch": state["epoch"], "lr": lr, "elapsed": round(state["elapsed"], 1), "center_weight": config.center_weight, **values})
+                    log(
+                        {
+                            "kind": "step",
+                            "step": state["step"],
+                            "epoch": state["epoch"],
+                            "lr": lr,
+                            "elapsed": round(state["elapsed"], 1),
+                            "center_weight": config.center_weight,
+                            **values,
+                        }
+                    )
                 if bar:
-                    bar.update(task, completed=int(1000 * min(1.0, progress_fraction())), description=f"training e{state['epoch']} loss {values['loss']:.3f}")
+                    bar.update(
+                        task,
+                        completed=int(1000 * min(1.0, progress_fraction())),
+                        description=f"training e{state['epoch']} loss {values['loss']:.3f}",
+                    )
                 if progress_fraction() >= 1.0:
                     break
             state["epoch"] += 1
             state["batch"] = 0
-            row = {"kind": "epoch", "epoch": state["epoch"], "step": state["step"], "elapsed": round(state["elapsed"], 1), **{k: v / max(1, n) for k, v in sums.items()}}
+            row = {
+                "kind": "epoch",
+                "epoch": state["epoch"],
+                "step": state["step"],
+                "elapsed": round(state["elapsed"], 1),
+                **{k: v / max(1, n) for k, v in sums.items()},
+            }
             last = state["epoch"] >= config.epochs or progress_fraction() >= 1.0
             if val is not None and (state["epoch"] % config.val_every == 0 or last):
                 t0 = time.perf_counter()
                 res = validate(None if last else config.val_images)
-                row.update({"val_ap50": res["ap50"], "val_ap": res["ap"], "val_count_f1": res["count_f1"], "val_images": res["images"], "val_seconds": round(time.perf_counter() - t0, 1)})
+                row.update(
+                    {
+                        "val_ap50": res["ap50"],
+                        "val_ap": res["ap"],
+                        "val_count_f1": res["count_f1"],
+                        "val_images": res["images"],
+                        "val_seconds": round(time.perf_counter() - t0, 1),
+                    }
+                )
                 chosen_by = res["ap50"]
                 if last and config.val_images is not None and res["images"] > config.val_images:
                     # best.pt is chosen on the views every earlier epoch was scored on
@@ -445,7 +574,14 @@ def train(
     except KeyboardInterrupt:
         interrupted = True
         save_checkpoint(checkpoint("interrupted"), ckpt_path)
-        log({"kind": "interrupted", "epoch": state["epoch"], "step": state["step"], "elapsed": round(state["elapsed"], 1)})
+        log(
+            {
+                "kind": "interrupted",
+                "epoch": state["epoch"],
+                "step": state["step"],
+                "elapsed": round(state["elapsed"], 1),
+            }
+        )
     finally:
         if bar:
             bar.stop()

@@ -8,8 +8,8 @@ import cv2
 import numpy as np
 
 from smartx.sim.camera import TopDownGrid, view_points
-from smartx.viz.render import write_png
 from smartx.sim.scene import Observation
+from smartx.viz.render import write_png
 
 PANEL_H = 500
 

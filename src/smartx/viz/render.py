@@ -44,7 +44,9 @@ def colour_depth(depth: np.ndarray) -> np.ndarray:
 
 def colour_heights(hm: np.ndarray, top: float | None = None) -> np.ndarray:
     top = top or max(float(hm.max()), 1e-3)
-    img = cv2.applyColorMap((255 * np.clip(hm / top, 0, 1)).astype(np.uint8), cv2.COLORMAP_VIRIDIS)[..., ::-1].copy()
+    img = cv2.applyColorMap((255 * np.clip(hm / top, 0, 1)).astype(np.uint8), cv2.COLORMAP_VIRIDIS)[
+        ..., ::-1
+    ].copy()
     img[hm <= 0] = 30
     return img
 
@@ -58,10 +60,21 @@ def view_images(view: View) -> dict[str, np.ndarray]:
     return {"rgb": view.rgb, "depth": colour_depth(view.depth), "ids": colour_ids(view.seg)}
 
 
-PREVIEWS = ("depth", "ids")  # for people; frames.py writes rgb with the frames (ids are ground truth: recognise never reads them)
+PREVIEWS = (
+    "depth",
+    "ids",
+)  # for people; frames.py writes rgb with the frames (ids are ground truth: recognise never reads them)
 
 
-def render_scene_pngs(spec: SceneSpec, out: Path, backend: str, config: BackendConfig, rig_cfg: RigConfig, ycb_root=None, objects: str = "ycb") -> list[Path]:
+def render_scene_pngs(
+    spec: SceneSpec,
+    out: Path,
+    backend: str,
+    config: BackendConfig,
+    rig_cfg: RigConfig,
+    ycb_root=None,
+    objects: str = "ycb",
+) -> list[Path]:
     """Render ``spec`` and write the frames and preview PNGs into ``out``, all or nothing."""
     from smartx.catalogue.classes import check_scene_objects, resolve_catalogue
     from smartx.sim.frames import write_frames
@@ -86,7 +99,9 @@ def render_scene_pngs(spec: SceneSpec, out: Path, backend: str, config: BackendC
         hm = height_map(obs.views, TopDownGrid())
         write_png(tmp / "heightmap.png", colour_heights(hm))
         names.append("heightmap.png")
-        sheet = np.concatenate([np.concatenate(list(view_images(v).values()), axis=1) for v in obs.views], axis=0)
+        sheet = np.concatenate(
+            [np.concatenate(list(view_images(v).values()), axis=1) for v in obs.views], axis=0
+        )
         write_png(tmp / "overview.png", cv2.resize(sheet, None, fx=0.5, fy=0.5, interpolation=cv2.INTER_AREA))
         names.append("overview.png")
         for n in names:

@@ -7,21 +7,23 @@ from typing import TYPE_CHECKING, Protocol, runtime_checkable
 
 import numpy as np
 
-from smartx.sim.camera import TopDownGrid
 from smartx.core.errors import SmartxError
+from smartx.sim.camera import TopDownGrid
 from smartx.sim.scene import Observation, Push, Workspace
 
 if TYPE_CHECKING:  # keeps `import smartx.decision.strategies` free of cv2 and scipy
     from smartx.perception.recognition.fusion import Recognition
-    from smartx.perception.segmentation.base import Instances
     from smartx.perception.recognition.uncertainty import UncertaintyMap
+    from smartx.perception.segmentation.base import Instances
 
 
 @dataclass(frozen=True)
 class StrategyConfig:
     """Settings shared by every strategy (distances in metres, windows in grid cells)."""
 
-    threshold: float = 0.8  # stop when the peak gripper-window uncertainty falls below this (uncertainty.py: scale)
+    threshold: float = (
+        0.8  # stop when the peak gripper-window uncertainty falls below this (uncertainty.py: scale)
+    )
     max_steps: int = 20  # the paper's cap on exploration steps
     budget: int | None = None  # push exactly this many times (ignoring both stop rules); None: they decide
     # Stop once the recognised counts settle: fewer than ``stop_changes`` objects gained or
@@ -69,8 +71,12 @@ class StrategyConfig:
             raise SmartxError("max_steps and budget must be >= 0")
         if self.stop_changes < 0 or self.stop_window < 1:
             raise SmartxError("stop_changes must be >= 0 and stop_window >= 1")
-        if not (0.0 <= self.futile_drop <= 1.0 and 0.0 <= self.futile_weight <= 1.0 and self.futile_radius_m > 0):
-            raise SmartxError("futile_drop and futile_weight must lie in [0, 1] and futile_radius_m be positive")
+        if not (
+            0.0 <= self.futile_drop <= 1.0 and 0.0 <= self.futile_weight <= 1.0 and self.futile_radius_m > 0
+        ):
+            raise SmartxError(
+                "futile_drop and futile_weight must lie in [0, 1] and futile_radius_m be positive"
+            )
         if self.stack_gain < 0 or self.stack_height <= 0:
             raise SmartxError("stack_gain must be >= 0 and stack_height positive")
         if self.gripper_px < 1 or self.window_m <= 0 or self.push_distance <= 0 or self.height_unit <= 0:
@@ -112,12 +118,16 @@ class Decision:
 
     push: Push | None
     reason: str
-    window: tuple[int, int, int, int] | None = None  # where starts were searched (row0, col0, row1, col1), exclusive
+    window: tuple[int, int, int, int] | None = (
+        None  # where starts were searched (row0, col0, row1, col1), exclusive
+    )
     start_cell: tuple[int, int] | None = None
     target_cell: tuple[int, int] | None = None
     peak_uncertainty: float | None = None  # the value the stop rule compared
     scores: dict[str, float] = field(default_factory=dict)  # informativeness, validity, ... at the start
-    avoided: tuple[tuple[int, int, int], ...] = ()  # (row, col, radius) in cells: regions down-weighted (smart's memory)
+    avoided: tuple[
+        tuple[int, int, int], ...
+    ] = ()  # (row, col, radius) in cells: regions down-weighted (smart's memory)
 
     @property
     def stop(self) -> bool:

@@ -6,7 +6,14 @@ import math
 
 import numpy as np
 
-from smartx.decision.strategies.base import Decision, StepContext, StrategyConfig, budget_stop, cell_push, peak_of
+from smartx.decision.strategies.base import (
+    Decision,
+    StepContext,
+    StrategyConfig,
+    budget_stop,
+    cell_push,
+    peak_of,
+)
 
 
 class NoPush:
@@ -42,12 +49,21 @@ class RandomPush:
             return Decision(None, stop, peak_uncertainty=peak)
         cells = np.flatnonzero(_occupied(ctx, self.config))
         if len(cells) == 0:
-            return Decision(None, f"no free cell higher than {self.config.occupied_height} m to push", peak_uncertainty=peak)
+            return Decision(
+                None,
+                f"no free cell higher than {self.config.occupied_height} m to push",
+                peak_uncertainty=peak,
+            )
         start = np.unravel_index(int(cells[ctx.rng.integers(len(cells))]), ctx.grid.shape)
         start = (int(start[0]), int(start[1]))
         angle = float(ctx.rng.uniform(0.0, 2.0 * math.pi))
         push = cell_push(ctx, start, angle, self.config.push_distance)
-        return Decision(push, "random start on an occupied cell, random direction", start_cell=start, peak_uncertainty=peak)
+        return Decision(
+            push,
+            "random start on an occupied cell, random direction",
+            start_cell=start,
+            peak_uncertainty=peak,
+        )
 
 
 class SceRandomPush:
@@ -69,7 +85,9 @@ class SceRandomPush:
             return Decision(None, stop, peak_uncertainty=peak)
         occupied = _occupied(ctx, cfg)
         if not occupied.any():
-            return Decision(None, f"no free cell higher than {cfg.occupied_height} m to push", peak_uncertainty=peak)
+            return Decision(
+                None, f"no free cell higher than {cfg.occupied_height} m to push", peak_uncertainty=peak
+            )
         v = validity(ctx.height_map, cfg.gripper_px)
         best = float(v[occupied].max())
         # Many cells tie on a flat object: pick among them so the pushes are not all one corner.

@@ -27,4 +27,6 @@ def check_strategy(name: str) -> None:
 
         load_policy(name)
     elif name not in available("strategy"):
-        raise SmartxError(f"unknown strategy {name!r}; available: {', '.join(available('strategy'))}, or policy:MODULE:FUNCTION")
+        raise SmartxError(
+            f"unknown strategy {name!r}; available: {', '.join(available('strategy'))}, or policy:MODULE:FUNCTION"
+        )

@@ -10,15 +10,24 @@ import numpy as np
 from scipy.ndimage import maximum_filter
 
 from smartx.core.errors import SmartxError
+from smartx.decision.strategies.base import (
+    Decision,
+    StepContext,
+    StrategyConfig,
+    angle_between,
+    budget_stop,
+    cell_push,
+)
 from smartx.perception.recognition.uncertainty import best_square, box_mean
-from smartx.decision.strategies.base import Decision, StepContext, StrategyConfig, angle_between, budget_stop, cell_push
 
 
 def validity(height_map: np.ndarray, size: int, unit: float = 1.0) -> np.ndarray:
     """Eq. 7: minus the highest surface under the size x size window at each cell, in
     units of ``unit`` metres. Same window alignment as ``uncertainty.box_mean``; outside
     the grid counts as table."""
-    return -maximum_filter(height_map.astype(np.float32), size=size, mode="constant", cval=0.0) / np.float32(unit)
+    return -maximum_filter(height_map.astype(np.float32), size=size, mode="constant", cval=0.0) / np.float32(
+        unit
+    )
 
 
 def push_distance(ctx: StepContext, config: StrategyConfig, start: tuple[float, float]) -> float:
@@ -39,7 +48,9 @@ class PushMemory:
 
     def __init__(self, config: StrategyConfig) -> None:
         self.config = config
-        self.asked: tuple[int, object, tuple[int, int], float] | None = None  # (step, push, target, informativeness there)
+        self.asked: tuple[int, object, tuple[int, int], float] | None = (
+            None  # (step, push, target, informativeness there)
+        )
         self.futile: list[tuple[int, int]] = []
 
     def _radius(self, grid) -> float:
@@ -64,7 +75,12 @@ class PushMemory:
         made = ctx.previous_pushes[-1] if ctx.previous_pushes else None
         # ours if asked at the previous look and it started where we asked, in our
         # direction (the edge rule may shorten it)
-        if asked is not None and made is not None and asked[0] == ctx.step - 1 and (made.start, made.angle) == (asked[1].start, asked[1].angle):
+        if (
+            asked is not None
+            and made is not None
+            and asked[0] == ctx.step - 1
+            and (made.start, made.angle) == (asked[1].start, asked[1].angle)
+        ):
             _, _, target, before = asked
             if float(informativeness[disc(target)].max()) >= (1.0 - cfg.futile_drop) * before:
                 self.futile.append(target)
@@ -134,7 +150,12 @@ class SmartExplorer:
             found = self._best_start(informativeness, ctx.height_map, free, (0, 0, rows, cols), g)
             note = " (search square blocked; whole grid searched)"
         if found is None:
-            return Decision(None, "every start cell is blocked by failed pushes", window=(r0, c0, r1, c1), peak_uncertainty=peak)
+            return Decision(
+                None,
+                "every start cell is blocked by failed pushes",
+                window=(r0, c0, r1, c1),
+                peak_uncertainty=peak,
+            )
         start, v = found
 
         gap = math.hypot(start[0] - target[0], start[1] - target[1])
@@ -158,11 +179,18 @@ class SmartExplorer:
             start_cell=start,
             target_cell=target,
             peak_uncertainty=peak,
-            scores={"informativeness": i, "validity": v, "max_height_m": -v * cfg.height_unit, "score": i + cfg.eta * v},
+            scores={
+                "informativeness": i,
+                "validity": v,
+                "max_height_m": -v * cfg.height_unit,
+                "score": i + cfg.eta * v,
+            },
             avoided=self.memory.avoided(ctx.grid),
         )
 
-    def _reach(self, ctx: StepContext, target: tuple[int, int], g: int) -> tuple[np.ndarray, tuple[int, int, int, int]]:
+    def _reach(
+        self, ctx: StepContext, target: tuple[int, int], g: int
+    ) -> tuple[np.ndarray, tuple[int, int, int, int]]:
         """Cells from which a push of the constant distance passes over the target's
         centre, yet a gripper width away from it so the direction means something; and
         the box around them."""
@@ -171,18 +199,30 @@ class SmartExplorer:
         d2 = (r - target[0]) ** 2 + (c - target[1]) ** 2
         reach = self.config.push_distance / ctx.grid.resolution
         k = math.ceil(reach)
-        box = (max(0, target[0] - k), max(0, target[1] - k), min(rows, target[0] + k + 1), min(cols, target[1] + k + 1))
+        box = (
+            max(0, target[0] - k),
+            max(0, target[1] - k),
+            min(rows, target[0] + k + 1),
+            min(cols, target[1] + k + 1),
+        )
         return (d2 >= g * g) & (d2 <= reach * reach), box
 
     def _best_start(
-        self, informativeness: np.ndarray, height_map: np.ndarray, free: np.ndarray, box: tuple[int, int, int, int], g: int
+        self,
+        informativeness: np.ndarray,
+        height_map: np.ndarray,
+        free: np.ndarray,
+        box: tuple[int, int, int, int],
+        g: int,
     ) -> tuple[tuple[int, int], float] | None:
         """argmax of I + eta V (eq. 8) over the free cells of ``box``, and V there."""
         r0, c0, r1, c1 = box
         rows, cols = height_map.shape
         # Pad the crop by a gripper so windows at its edge see the real heights around them.
         pr0, pc0, pr1, pc1 = max(0, r0 - g), max(0, c0 - g), min(rows, r1 + g), min(cols, c1 + g)
-        v = validity(height_map[pr0:pr1, pc0:pc1], g, self.config.height_unit)[r0 - pr0 : r1 - pr0, c0 - pc0 : c1 - pc0]
+        v = validity(height_map[pr0:pr1, pc0:pc1], g, self.config.height_unit)[
+            r0 - pr0 : r1 - pr0, c0 - pc0 : c1 - pc0
+        ]
         score = informativeness[r0:r1, c0:c1] + np.float32(self.config.eta) * v
         score = np.where(free[r0:r1, c0:c1], score, -np.inf)
         k = int(np.argmax(score))

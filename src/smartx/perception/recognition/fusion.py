@@ -44,19 +44,20 @@ Only the segmenter's output and the depth images are used, never ``View.seg``.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from functools import cache
-from typing import ClassVar, Sequence
+from typing import ClassVar
 
 import cv2
 import numpy as np
 from scipy.spatial import cKDTree
 
-from smartx.sim.camera import pixels_to_world, project
 from smartx.catalogue.classes import NUM_CLASSES, class_by_index
 from smartx.core.errors import SmartxError
-from smartx.sim.scene import View, Workspace
 from smartx.perception.segmentation.base import SCORE_THRESHOLD, Instances
+from smartx.sim.camera import pixels_to_world, project
+from smartx.sim.scene import View, Workspace
 
 MERGE_H_HELP = (
     "merge threshold h in metres (default 0.018): two partitions (of one class, with --fusion paper) are one object when their "
@@ -96,19 +97,33 @@ class RecognitionConfig:
     min_points: int = 10  # voxels; fewer is a sliver or a false detection
     min_score: float = SCORE_THRESHOLD  # the paper's 0.35; a no-op when the segmenter already applied it
     max_query: int | None = 256  # points per directed query (strided subset); None: all
-    v2_max_query: int | None = 64  # the same for v2, which compares every nearby pair, not only same-class ones
+    v2_max_query: int | None = (
+        64  # the same for v2, which compares every nearby pair, not only same-class ones
+    )
     max_rounds: int = 100
     fusion: str = "v2"  # v2 | paper (see the module docstring)
-    vote: str = "sum"  # v2's class vote: sum (score-weighted probabilities) | log (score-weighted log-probabilities)
-    size_tolerance: float = 1.25  # v2: each sorted extent of a fused object may exceed its class's by this factor ...
+    vote: str = (
+        "sum"  # v2's class vote: sum (score-weighted probabilities) | log (score-weighted log-probabilities)
+    )
+    size_tolerance: float = (
+        1.25  # v2: each sorted extent of a fused object may exceed its class's by this factor ...
+    )
     size_margin: float = 0.015  # ... plus this many metres (partial views, bled masks, tilted poses)
     min_single_score: float = 0.4  # v2: an object seen by one view only counts from this score up
-    cross_h: float = 0.08  # v2: metres; objects of different classes join only if both directed distances are below this
+    cross_h: float = (
+        0.08  # v2: metres; objects of different classes join only if both directed distances are below this
+    )
     overlap_h: float = 0.035  # v2: metres; same-class objects up to this Chamfer distance join if ...
-    min_overlap: float = 0.15  # ... this fraction of the nearer one's points lies within ``contact`` of the other
+    min_overlap: float = (
+        0.15  # ... this fraction of the nearer one's points lies within ``contact`` of the other
+    )
     contact: float = 0.01  # metres
-    seen_elsewhere: float = 0.7  # v2: ... nor when this fraction of its points lay open to another view's camera (1: off)
-    visibility_tol: float = 0.01  # metres: a point is open to a view whose depth there reaches this close to it
+    seen_elsewhere: float = (
+        0.7  # v2: ... nor when this fraction of its points lay open to another view's camera (1: off)
+    )
+    visibility_tol: float = (
+        0.01  # metres: a point is open to a view whose depth there reaches this close to it
+    )
 
     HELP: ClassVar[dict[str, str]] = {
         "h": MERGE_H_HELP,
@@ -199,7 +214,9 @@ class _Part:
     members: list[tuple[int, int]]
     labels: list[int] = field(default_factory=list)  # each member's own label (v2's same-view guard)
     logv: np.ndarray | None = None  # score-weighted sum of log class probabilities (v2, vote "log")
-    pieces: list[np.ndarray] = field(default_factory=list)  # each member's own points, in ``members`` order (v2)
+    pieces: list[np.ndarray] = field(
+        default_factory=list
+    )  # each member's own points, in ``members`` order (v2)
     lo: np.ndarray = field(init=False)
     hi: np.ndarray = field(init=False)
     _tree: cKDTree | None = field(default=None, init=False)
@@ -237,10 +254,14 @@ def voxel_downsample(points: np.ndarray, voxel: float) -> np.ndarray:
         counts = np.bincount(flat, minlength=n_bins)
         occupied = np.flatnonzero(counts)
         counts = counts[occupied]
-        out = np.stack([np.bincount(flat, weights=points[:, d], minlength=n_bins)[occupied] for d in range(3)], axis=1)
+        out = np.stack(
+            [np.bincount(flat, weights=points[:, d], minlength=n_bins)[occupied] for d in range(3)], axis=1
+        )
     else:
         _, inverse, counts = np.unique(flat, return_inverse=True, return_counts=True)
-        out = np.stack([np.bincount(inverse, weights=points[:, d], minlength=len(counts)) for d in range(3)], axis=1)
+        out = np.stack(
+            [np.bincount(inverse, weights=points[:, d], minlength=len(counts)) for d in range(3)], axis=1
+        )
     return (out / counts[:, None]).astype(np.float32)
 
 
@@ -274,7 +295,7 @@ def _box_bound(src: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> float:
     return float(np.linalg.norm(src - np.clip(src, lo, hi), axis=1).mean())
 
 
-def _closer_than(a: "_Part", b: "_Part", h: float, max_query: int | None) -> bool:
+def _closer_than(a: _Part, b: _Part, h: float, max_query: int | None) -> bool:
     """chamfer(a, b) < h, querying the smaller set first: it is the one usually explained
     by the other, and a hit there spares the second query."""
     if len(a.points) > len(b.points):
@@ -332,10 +353,16 @@ def lift_instances(
         mu += x0
         # flat indices, np.take/np.compress and per-column tests: a (row, col) gather, fancy
         # or boolean indexing and a 2-D all(axis=1) each cost several times more
-        p = lift_pixels(view, mv, mu) if points is None else np.take(points.reshape(-1, 3), mv * w + mu, axis=0)
+        p = (
+            lift_pixels(view, mv, mu)
+            if points is None
+            else np.take(points.reshape(-1, 3), mv * w + mu, axis=0)
+        )
         x, y, z = p[:, 0], p[:, 1], p[:, 2]
         keep = (
-            np.isfinite(x) & np.isfinite(y) & np.isfinite(z)
+            np.isfinite(x)
+            & np.isfinite(y)
+            & np.isfinite(z)
             & (z > config.table_z)
             & (np.abs(x) <= workspace.size_x / 2)
             & (np.abs(y) <= workspace.size_y / 2)
@@ -350,7 +377,10 @@ def lift_instances(
 
 def _merge(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[list[_Part], int]:
     """Paper eq. 1: merge same-class objects closer than h until no object grows."""
-    objs = [_Part(p.points, p.label, p.score * p.class_probs, p.score, [(p.view, p.index)], [p.label]) for p in parts]
+    objs = [
+        _Part(p.points, p.label, p.score * p.class_probs, p.score, [(p.view, p.index)], [p.label])
+        for p in parts
+    ]
     dirty = np.ones(len(objs), bool)
     rounds = 0
     h = config.h
@@ -369,7 +399,7 @@ def _merge(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[list[
         parent = np.arange(n)
 
         def root(x: int) -> int:
-            return _find(parent, x)
+            return _find(parent, x)  # noqa: B023 (called only in this pass of the loop)
 
         merged_any = False
         for i, j in zip(ii.tolist(), jj.tolist()):
@@ -427,7 +457,9 @@ def _box_bounds(q: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     return np.sqrt((d * d).sum(axis=2)).mean(axis=1)
 
 
-def _association(a: "_Part", b: "_Part", config: RecognitionConfig, qa: np.ndarray, qb: np.ndarray, ba: float, bb: float) -> float:
+def _association(
+    a: _Part, b: _Part, config: RecognitionConfig, qa: np.ndarray, qb: np.ndarray, ba: float, bb: float
+) -> float:
     """v2's association distance between a and b (``qa``, ``qb``: their query subsets;
     ``ba``, ``bb``: the box bounds of qa against b's box and qb against a's): the Chamfer
     distance, for two objects of one class below h or below ``overlap_h`` when they touch
@@ -475,14 +507,17 @@ def _voted(vec: np.ndarray, logv: np.ndarray | None, vote: str) -> int:
     return 1 + int(np.argmax(_vote(vec, logv, vote)[1:]))
 
 
-def _labels_clash(a: "_Part", b: "_Part", shared: set[int] | None = None) -> bool:
+def _labels_clash(a: _Part, b: _Part, shared: set[int] | None = None) -> bool:
     """Whether a and b hold partitions of one view with different labels (two objects)."""
     if shared is None:
         shared = {v for v, _ in a.members} & {v for v, _ in b.members}
-    return bool(shared) and len({lab for (v, _), lab in zip(a.members + b.members, a.labels + b.labels) if v in shared}) > 1
+    return (
+        bool(shared)
+        and len({lab for (v, _), lab in zip(a.members + b.members, a.labels + b.labels) if v in shared}) > 1
+    )
 
 
-def _joinable(a: "_Part", b: "_Part", config: RecognitionConfig) -> bool:
+def _joinable(a: _Part, b: _Part, config: RecognitionConfig) -> bool:
     """v2's guard against joining two objects that merely touch: two partitions of one
     view are two objects unless they look like one mask split in two (the segmenter gave
     them the same label, and that view's pieces of the two together fit that class's size)."""
@@ -495,7 +530,9 @@ def _joinable(a: "_Part", b: "_Part", config: RecognitionConfig) -> bool:
     # The shared view's own pieces, not the whole union: another view's bled mask can make
     # an object overrun its class already, and a piece of it should still join.
     own = [p for (v, _), p in zip(a.members + b.members, a.pieces + b.pieces) if v in shared]
-    return fits_class(np.concatenate(own or [a.points, b.points]), _voted(a.vec + b.vec, logv, config.vote), config)
+    return fits_class(
+        np.concatenate(own or [a.points, b.points]), _voted(a.vec + b.vec, logv, config.vote), config
+    )
 
 
 def _find(parent, x: int) -> int:
@@ -506,19 +543,23 @@ def _find(parent, x: int) -> int:
     return x
 
 
-def _regroup(objs: list["_Part"], root, voxel: float, vote: str | None = None) -> tuple[list["_Part"], np.ndarray]:
+def _regroup(
+    objs: list[_Part], root, voxel: float, vote: str | None = None
+) -> tuple[list[_Part], np.ndarray]:
     """One object per union-find root; the merged ones are marked to be compared again."""
     groups: dict[int, list[int]] = {}
     for k in range(len(objs)):
         groups.setdefault(root(k), []).append(k)
     new_objs, dirty = [], []
     for members in groups.values():
-        new_objs.append(objs[members[0]] if len(members) == 1 else _combine([objs[k] for k in members], voxel, vote))
+        new_objs.append(
+            objs[members[0]] if len(members) == 1 else _combine([objs[k] for k in members], voxel, vote)
+        )
         dirty.append(len(members) > 1)
     return new_objs, np.array(dirty)
 
 
-def _combine(group: list["_Part"], voxel: float, vote: str | None = None) -> "_Part":
+def _combine(group: list[_Part], voxel: float, vote: str | None = None) -> _Part:
     """One object from a group; its class is the first member's (paper: all agree) or,
     with ``vote``, the group's voted class."""
     pts = voxel_downsample(np.concatenate([g.points for g in group]), voxel)
@@ -529,7 +570,13 @@ def _combine(group: list["_Part"], voxel: float, vote: str | None = None) -> "_P
     order = sorted(range(len(members)), key=members.__getitem__)
     cls = group[0].cls if vote is None else _voted(vec, logv, vote)
     return _Part(
-        pts, cls, vec, max(g.score for g in group), [members[k][0] for k in order], [members[k][1] for k in order], logv,
+        pts,
+        cls,
+        vec,
+        max(g.score for g in group),
+        [members[k][0] for k in order],
+        [members[k][1] for k in order],
+        logv,
         [pieces[k] for k in order] if len(pieces) == len(members) else [],
     )
 
@@ -539,7 +586,16 @@ def _merge_v2(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[li
     against the guards on the two groups as they stand, until no object grows."""
     eps = 1e-6
     objs = [
-        _Part(p.points, p.label, p.score * p.class_probs, p.score, [(p.view, p.index)], [p.label], p.score * np.log(p.class_probs + eps), [p.points])
+        _Part(
+            p.points,
+            p.label,
+            p.score * p.class_probs,
+            p.score,
+            [(p.view, p.index)],
+            [p.label],
+            p.score * np.log(p.class_probs + eps),
+            [p.points],
+        )
         for p in parts
     ]
     dirty = np.ones(len(objs), bool)
@@ -575,7 +631,7 @@ def _merge_v2(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[li
         state: dict[int, _Part] = {}  # root -> the group as it stands (members, labels, points, votes)
 
         def root(x: int) -> int:
-            return _find(parent, x)
+            return _find(parent, x)  # noqa: B023 (called only in this pass of the loop)
 
         merged_any = False
         for _, i, j in pairs:
@@ -587,7 +643,16 @@ def _merge_v2(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[li
                 continue
             keep, gone = min(ri, rj), max(ri, rj)
             parent[gone] = keep
-            state[keep] = _Part(np.concatenate([a.points, b.points]), a.cls, a.vec + b.vec, max(a.score, b.score), a.members + b.members, a.labels + b.labels, None if a.logv is None or b.logv is None else a.logv + b.logv, a.pieces + b.pieces)
+            state[keep] = _Part(
+                np.concatenate([a.points, b.points]),
+                a.cls,
+                a.vec + b.vec,
+                max(a.score, b.score),
+                a.members + b.members,
+                a.labels + b.labels,
+                None if a.logv is None or b.logv is None else a.logv + b.logv,
+                a.pieces + b.pieces,
+            )
             state.pop(gone, None)
             merged_any = True
         if not merged_any:
@@ -609,7 +674,7 @@ def _open_to(points: np.ndarray, view: View, tol: float) -> tuple[int, int]:
     return int(inside.sum()), int((np.isfinite(d) & (d >= z[inside] - tol)).sum())
 
 
-def _seen_by_another_view(obj: "RecognisedObject", views: Sequence[View], config: RecognitionConfig) -> bool:
+def _seen_by_another_view(obj: RecognisedObject, views: Sequence[View], config: RecognitionConfig) -> bool:
     """Whether another view than the one that saw ``obj`` had a clear line to at least
     ``seen_elsewhere`` of its points (and 5 of them in its image): that view should have
     found it there, so one view's detection alone is not enough."""
@@ -622,7 +687,12 @@ def _seen_by_another_view(obj: "RecognisedObject", views: Sequence[View], config
     return False
 
 
-def merge(partitions: Sequence[Partition], config: RecognitionConfig = RecognitionConfig(), dropped: int = 0, views: Sequence[View] | None = None) -> Recognition:
+def merge(
+    partitions: Sequence[Partition],
+    config: RecognitionConfig = RecognitionConfig(),
+    dropped: int = 0,
+    views: Sequence[View] | None = None,
+) -> Recognition:
     """Objects and counts per class from partitions (``config.fusion``: v2 or paper eq. 1);
     with the ``views`` they came from, v2 also checks a single view's object against the
     others (``seen_elsewhere``)."""
@@ -635,11 +705,22 @@ def merge(partitions: Sequence[Partition], config: RecognitionConfig = Recogniti
         # The fused class distribution; background (column 0) never wins the vote.
         dist = _vote(o.vec, o.logv, config.vote if config.fusion == "v2" else "sum")
         index = 1 + int(np.argmax(dist[1:]))
-        r = RecognisedObject(class_by_index(index).name, o.points, o.score, tuple(o.members), index, dist, tuple(o.labels))
+        r = RecognisedObject(
+            class_by_index(index).name, o.points, o.score, tuple(o.members), index, dist, tuple(o.labels)
+        )
         # One view's weak detection is not enough evidence that an object is there, nor a
         # confident one where another view looked and found nothing to join it (v2).
-        weak = config.fusion == "v2" and r.views == 1 and (
-            o.score < config.min_single_score or (views is not None and config.seen_elsewhere < 1 and _seen_by_another_view(r, views, config))
+        weak = (
+            config.fusion == "v2"
+            and r.views == 1
+            and (
+                o.score < config.min_single_score
+                or (
+                    views is not None
+                    and config.seen_elsewhere < 1
+                    and _seen_by_another_view(r, views, config)
+                )
+            )
         )
         (unconfirmed if weak else recognised).append(r)
     recognised.sort(key=lambda r: (r.class_name, r.members))
@@ -647,7 +728,9 @@ def merge(partitions: Sequence[Partition], config: RecognitionConfig = Recogniti
     counts: dict[str, int] = {}
     for r in recognised:
         counts[r.class_name] = counts.get(r.class_name, 0) + 1
-    return Recognition(tuple(recognised), dict(sorted(counts.items())), len(partitions), dropped, rounds, tuple(unconfirmed))
+    return Recognition(
+        tuple(recognised), dict(sorted(counts.items())), len(partitions), dropped, rounds, tuple(unconfirmed)
+    )
 
 
 def lift(

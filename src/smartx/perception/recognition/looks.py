@@ -12,7 +12,10 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
 
-COMBINES = ("median", "last")  # median: the lower median of each class's counts over the looks; last: the last look's
+COMBINES = (
+    "median",
+    "last",
+)  # median: the lower median of each class's counts over the looks; last: the last look's
 
 
 def combine_counts(looks: Sequence[Mapping[str, int]], rule: str = "median") -> dict[str, int]:
@@ -49,4 +52,6 @@ def count_changes(step_counts: list[dict[str, int]], window: int) -> list[float]
     diffs = [0.0]
     for a, b in zip(step_counts, step_counts[1:]):
         diffs.append(float(sum(abs(a.get(c, 0) - b.get(c, 0)) for c in set(a) | set(b))))
-    return [float("inf") if i < window else sum(diffs[i - window + 1 : i + 1]) for i in range(len(step_counts))]
+    return [
+        float("inf") if i < window else sum(diffs[i - window + 1 : i + 1]) for i in range(len(step_counts))
+    ]

@@ -48,19 +48,18 @@ every detection sure", and thresholds of 1-2 stop earlier.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
 import numpy as np
 from scipy.ndimage import uniform_filter
 from scipy.special import entr
 
-from smartx.sim.camera import TopDownGrid
 from smartx.core.errors import SmartxError
 from smartx.perception.recognition.fusion import lift_pixels
-from smartx.sim.scene import View
 from smartx.perception.segmentation.base import Instances
-
+from smartx.sim.camera import TopDownGrid
+from smartx.sim.scene import View
 
 NORMALISATIONS = ("mean", "footprint", "none")
 
@@ -74,7 +73,9 @@ class UncertaintyConfig:
         if not (np.isfinite(self.lam) and self.lam >= 0):
             raise SmartxError(f"lambda must be a non-negative number, got {self.lam}")
         if self.normalise not in NORMALISATIONS:
-            raise SmartxError(f"unknown uncertainty normalisation {self.normalise!r}; use one of {', '.join(NORMALISATIONS)}")
+            raise SmartxError(
+                f"unknown uncertainty normalisation {self.normalise!r}; use one of {', '.join(NORMALISATIONS)}"
+            )
 
 
 @dataclass(frozen=True, eq=False)
@@ -157,7 +158,9 @@ def pixel_entropy(instances: Instances, shape: tuple[int, int]) -> np.ndarray:
             continue
         f = np.clip(instances.fg_probs[t, y0:y1, x0:x1], 0.0, 1.0)
         e = entr(f) + entr(1.0 - f) + np.float32(class_h[t])
-        u[y0:y1, x0:x1] += np.nan_to_num(e, nan=np.float32(np.log(2) + class_h[t]), copy=False)  # NaN fg: a coin toss
+        u[y0:y1, x0:x1] += np.nan_to_num(
+            e, nan=np.float32(np.log(2) + class_h[t]), copy=False
+        )  # NaN fg: a coin toss
     return u
 
 
@@ -212,7 +215,11 @@ def uncertainty_map(
         if len(idx) == 0:
             continue
         z = np.take(view.depth, idx).astype(np.float32)
-        p = lift_pixels(view, *np.divmod(idx, shape[1]), z) if points is None else np.take(points[k].reshape(-1, 3), idx, axis=0)
+        p = (
+            lift_pixels(view, *np.divmod(idx, shape[1]), z)
+            if points is None
+            else np.take(points[k].reshape(-1, 3), idx, axis=0)
+        )
         r, c, inside = grid.cells(p[:, :2])
         cell = np.compress(inside, r * cols + c)
         ua = np.compress(inside, np.take(u, idx)).astype(np.float64)

@@ -34,7 +34,7 @@ class Instances:
         return 1 + np.argmax(self.class_probs[:, 1:], axis=1)
 
     @staticmethod
-    def empty(height: int, width: int) -> "Instances":
+    def empty(height: int, width: int) -> Instances:
         return Instances(
             masks=np.zeros((0, height, width), bool),
             class_probs=np.zeros((0, NUM_CLASSES + 1), np.float32),
@@ -43,8 +43,10 @@ class Instances:
             fg_probs=np.zeros((0, height, width), np.float32),
         )
 
-    def select(self, keep: np.ndarray) -> "Instances":
-        return Instances(self.masks[keep], self.class_probs[keep], self.scores[keep], self.boxes[keep], self.fg_probs[keep])
+    def select(self, keep: np.ndarray) -> Instances:
+        return Instances(
+            self.masks[keep], self.class_probs[keep], self.scores[keep], self.boxes[keep], self.fg_probs[keep]
+        )
 
 
 def mask_boxes(masks: np.ndarray) -> np.ndarray:

@@ -33,8 +33,8 @@ from torch import nn
 
 from smartx.catalogue.classes import NUM_CLASSES, class_names
 from smartx.core.errors import SmartxError
-from smartx.sim.scene import Observation
 from smartx.perception.segmentation.base import SCORE_THRESHOLD, Instances, mask_boxes
+from smartx.sim.scene import Observation
 
 FORMAT_VERSION = 1
 ARCHITECTURES = {"unet": "unet-panoptic-v1", "lite0": "lite0-panoptic-v2"}  # encoder -> checkpoint name
@@ -54,7 +54,9 @@ class ModelConfig:
     num_classes: int = NUM_CLASSES + 1
     encoder: str = "unet"  # unet (from scratch) | lite0 (EfficientNet-Lite0)
     depth: bool = False  # a 4th input channel: height above the table
-    head: str = "full"  # lite0's stride-2 tail: full (3x3 convolutions) | light (depthwise-separable, lite.py)
+    head: str = (
+        "full"  # lite0's stride-2 tail: full (3x3 convolutions) | light (depthwise-separable, lite.py)
+    )
 
     @property
     def output_size(self) -> tuple[int, int]:
@@ -97,7 +99,9 @@ class PostConfig:
     # score = peak * conf ("product") or its square root ("geometric"); conf is the
     # instance's top class probability among the foreground classes.
     score_mode: str = "geometric"
-    max_vote_distance: float | None = 12.0  # output pixels; votes landing farther from every centre stay unassigned
+    max_vote_distance: float | None = (
+        12.0  # output pixels; votes landing farther from every centre stay unassigned
+    )
     # Squared output pixels added to a pixel's vote distance to a centre, times (1 - the
     # pixel's probability of that centre's class): a thin object's pixels beside a big
     # one keep to their own centre where the offsets blur across the edge. 0: the votes
@@ -129,11 +133,19 @@ class PanopticUNet(nn.Module):
         super().__init__()
         w = config.widths
         self.config = config
-        self.enc = nn.ModuleList([_block(3 * config.stem**2, w[0])] + [_block(w[i - 1], w[i]) for i in range(1, len(w))])
+        self.enc = nn.ModuleList(
+            [_block(3 * config.stem**2, w[0])] + [_block(w[i - 1], w[i]) for i in range(1, len(w))]
+        )
         self.dec = nn.ModuleList([_block(w[i + 1] + w[i], w[i]) for i in range(len(w) - 1)])
         hidden = 32
-        self.sem_head = nn.Sequential(nn.Conv2d(w[0], hidden, 3, padding=1), nn.ReLU(inplace=True), nn.Conv2d(hidden, config.num_classes, 1))
-        self.inst_head = nn.Sequential(nn.Conv2d(w[0], hidden, 3, padding=1), nn.ReLU(inplace=True), nn.Conv2d(hidden, 3, 1))
+        self.sem_head = nn.Sequential(
+            nn.Conv2d(w[0], hidden, 3, padding=1),
+            nn.ReLU(inplace=True),
+            nn.Conv2d(hidden, config.num_classes, 1),
+        )
+        self.inst_head = nn.Sequential(
+            nn.Conv2d(w[0], hidden, 3, padding=1), nn.ReLU(inplace=True), nn.Conv2d(hidden, 3, 1)
+        )
         # Heatmap starts at sigmoid(-4) ~ 0.02 everywhere (CenterNet's prior): no false peaks.
         with torch.no_grad():
             self.inst_head[-1].weight.normal_(std=1e-3)
@@ -181,7 +193,11 @@ def fuse_for_inference(model: nn.Module) -> nn.Module:
             fused = []
             j = 0
             while j < len(layers):
-                if isinstance(layers[j], nn.Conv2d) and j + 1 < len(layers) and isinstance(layers[j + 1], nn.BatchNorm2d):
+                if (
+                    isinstance(layers[j], nn.Conv2d)
+                    and j + 1 < len(layers)
+                    and isinstance(layers[j + 1], nn.BatchNorm2d)
+                ):
                     fused.append(fuse_conv_bn_eval(layers[j], layers[j + 1]))
                     j += 2
                 else:
@@ -209,12 +225,23 @@ def normalise(rgb: torch.Tensor, height: torch.Tensor | None = None) -> torch.Te
 # ---------------------------------------------------------------- checkpoints
 
 
-def make_checkpoint(model: PanopticUNet, metadata: dict[str, Any], extra: dict[str, Any] | None = None) -> dict[str, Any]:
+def make_checkpoint(
+    model: PanopticUNet, metadata: dict[str, Any], extra: dict[str, Any] | None = None
+) -> dict[str, Any]:
     c = model.config
     ckpt = {
         "format_version": FORMAT_VERSION,
         "architecture": c.architecture,
-        "hyper_params": {"widths": list(c.widths), "stem": c.stem, "offset_scale": OFFSET_SCALE, "mean": MEAN, "std": STD, "encoder": c.encoder, "depth": c.depth, "head": c.head},
+        "hyper_params": {
+            "widths": list(c.widths),
+            "stem": c.stem,
+            "offset_scale": OFFSET_SCALE,
+            "mean": MEAN,
+            "std": STD,
+            "encoder": c.encoder,
+            "depth": c.depth,
+            "head": c.head,
+        },
         "class_names": ["background", *class_names()],
         "input_size": [c.input_width, c.input_height],
         "state_dict": {k: v.detach().cpu() for k, v in model.state_dict().items()},
@@ -251,22 +278,32 @@ def read_checkpoint(path: str | Path) -> dict[str, Any]:
     except pickle.UnpicklingError as e:
         found = re.search(r"GLOBAL ([\w.]+)", str(e))  # what the file asked to import or call
         if found:
-            raise SmartxError(f"checkpoint {path} holds code or objects other than tensors and plain data ({found.group(1)}); smartx loads checkpoints as data only and refuses it") from None
+            raise SmartxError(
+                f"checkpoint {path} holds code or objects other than tensors and plain data ({found.group(1)}); smartx loads checkpoints as data only and refuses it"
+            ) from None
         raise SmartxError(f"checkpoint {path} is not a readable torch file (UnpicklingError)") from None
     except Exception as e:  # torch raises many types for a corrupt or foreign file
         raise SmartxError(f"checkpoint {path} is not a readable torch file ({type(e).__name__})") from None
     if not isinstance(ckpt, dict) or "format_version" not in ckpt:
         raise SmartxError(f"checkpoint {path} is not a smartx segmenter checkpoint (no format_version)")
     if ckpt["format_version"] != FORMAT_VERSION:
-        raise SmartxError(f"checkpoint {path} has format version {ckpt['format_version']}; this smartx reads version {FORMAT_VERSION}")
+        raise SmartxError(
+            f"checkpoint {path} has format version {ckpt['format_version']}; this smartx reads version {FORMAT_VERSION}"
+        )
     if ckpt.get("architecture") not in ARCHITECTURES.values():
-        raise SmartxError(f"checkpoint {path} is architecture {ckpt.get('architecture')!r}; this smartx builds {' or '.join(map(repr, ARCHITECTURES.values()))}")
+        raise SmartxError(
+            f"checkpoint {path} is architecture {ckpt.get('architecture')!r}; this smartx builds {' or '.join(map(repr, ARCHITECTURES.values()))}"
+        )
     names = list(ckpt.get("class_names", []))
     expected = ["background", *class_names()]
     if len(names) != len(expected):
-        raise SmartxError(f"checkpoint {path} has {len(names)} classes; the catalogue has {len(expected)} (with background)")
+        raise SmartxError(
+            f"checkpoint {path} has {len(names)} classes; the catalogue has {len(expected)} (with background)"
+        )
     if names != expected:
-        raise SmartxError(f"checkpoint {path} was trained on other class names (first difference: {next(a for a, b in zip(names, expected) if a != b)!r})")
+        raise SmartxError(
+            f"checkpoint {path} was trained on other class names (first difference: {next(a for a, b in zip(names, expected) if a != b)!r})"
+        )
     return ckpt
 
 
@@ -275,7 +312,15 @@ def model_from_checkpoint(ckpt: dict[str, Any], source: str = "checkpoint") -> P
     w, h = ckpt.get("input_size", (384, 288))
     try:
         encoder = {v: k for k, v in ARCHITECTURES.items()}[ckpt["architecture"]]
-        config = ModelConfig(widths=tuple(hp["widths"]), input_width=int(w), input_height=int(h), stem=int(hp["stem"]), encoder=encoder, depth=bool(hp.get("depth", False)), head=str(hp.get("head", "full")))
+        config = ModelConfig(
+            widths=tuple(hp["widths"]),
+            input_width=int(w),
+            input_height=int(h),
+            stem=int(hp["stem"]),
+            encoder=encoder,
+            depth=bool(hp.get("depth", False)),
+            head=str(hp.get("head", "full")),
+        )
     except (KeyError, TypeError, ValueError) as e:
         raise SmartxError(f"{source}: malformed hyper-parameters ({type(e).__name__}: {e})") from None
     except SmartxError as e:
@@ -284,7 +329,9 @@ def model_from_checkpoint(ckpt: dict[str, Any], source: str = "checkpoint") -> P
     try:
         model.load_state_dict(ckpt["state_dict"])
     except (RuntimeError, KeyError) as e:
-        raise SmartxError(f"{source}: weights do not fit the architecture ({str(e).splitlines()[0]})") from None
+        raise SmartxError(
+            f"{source}: weights do not fit the architecture ({str(e).splitlines()[0]})"
+        ) from None
     return model
 
 
@@ -349,7 +396,11 @@ def group_instances(
 
 
 def instances_from_outputs(
-    sem_prob: torch.Tensor, center: torch.Tensor, offset: torch.Tensor, out_hw: tuple[int, int], post: PostConfig = PostConfig()
+    sem_prob: torch.Tensor,
+    center: torch.Tensor,
+    offset: torch.Tensor,
+    out_hw: tuple[int, int],
+    post: PostConfig = PostConfig(),
 ) -> Instances:
     """Group at network resolution, then return masks and foreground probabilities at ``out_hw``."""
     ids, peaks, probs = group_instances(sem_prob, center, offset, post)
@@ -371,7 +422,9 @@ def instances_from_outputs(
     import cv2
 
     big_ids = cv2.resize(ids, (W, H), interpolation=cv2.INTER_NEAREST)
-    fg_full = cv2.resize((1.0 - sem_prob[0].detach().cpu().numpy()).astype(np.float32), (W, H), interpolation=cv2.INTER_LINEAR)
+    fg_full = cv2.resize(
+        (1.0 - sem_prob[0].detach().cpu().numpy()).astype(np.float32), (W, H), interpolation=cv2.INTER_LINEAR
+    )
     masks = np.zeros((len(kept_ids), H, W), bool)
     fg = np.zeros((len(kept_ids), H, W), np.float32)
     boxes = np.zeros((len(kept_ids), 4), np.int32)
@@ -405,7 +458,14 @@ class UNetSegmenter:
     name = "unet"
     uses_ground_truth = False
 
-    def __init__(self, checkpoint: str | Path, device: str = "cpu", score_threshold: float = SCORE_THRESHOLD, input_size: tuple[int, int] | None = None, class_penalty: float | None = None):
+    def __init__(
+        self,
+        checkpoint: str | Path,
+        device: str = "cpu",
+        score_threshold: float = SCORE_THRESHOLD,
+        input_size: tuple[int, int] | None = None,
+        class_penalty: float | None = None,
+    ):
         """``input_size`` (width, height): resize views to this instead of the size the
         checkpoint was trained at (the network is fully convolutional; thin objects gain
         from a larger one, at a cost in time)."""
@@ -413,7 +473,9 @@ class UNetSegmenter:
             raise SmartxError("--device cuda asked for, but torch sees no CUDA device")
         model, ckpt = load_model(checkpoint)
         if input_size is not None:
-            model.config = replace(model.config, input_width=int(input_size[0]), input_height=int(input_size[1]))
+            model.config = replace(
+                model.config, input_width=int(input_size[0]), input_height=int(input_size[1])
+            )
         self.parameters = count_parameters(model)
         post = PostConfig(score_threshold=float(score_threshold))
         if class_penalty is not None:
@@ -421,14 +483,30 @@ class UNetSegmenter:
         self._setup(fuse_for_inference(model), ckpt, str(checkpoint), device, post, for_inference=True)
 
     @classmethod
-    def from_model(cls, model: PanopticUNet, ckpt: dict[str, Any], device: str = "cpu", score_threshold: float = SCORE_THRESHOLD) -> "UNetSegmenter":
+    def from_model(
+        cls,
+        model: PanopticUNet,
+        ckpt: dict[str, Any],
+        device: str = "cpu",
+        score_threshold: float = SCORE_THRESHOLD,
+    ) -> UNetSegmenter:
         """Wrap a network in memory (validation during training) without a file."""
         self = cls.__new__(cls)
         self.parameters = count_parameters(model)
-        self._setup(model, ckpt, "(in memory)", device, PostConfig(score_threshold=float(score_threshold)))  # unfused: training goes on with it
+        self._setup(
+            model, ckpt, "(in memory)", device, PostConfig(score_threshold=float(score_threshold))
+        )  # unfused: training goes on with it
         return self
 
-    def _setup(self, model: PanopticUNet, ckpt: dict[str, Any], source: str, device: str, post: PostConfig, for_inference: bool = False) -> None:
+    def _setup(
+        self,
+        model: PanopticUNet,
+        ckpt: dict[str, Any],
+        source: str,
+        device: str,
+        post: PostConfig,
+        for_inference: bool = False,
+    ) -> None:
         from smartx.core.host import one_blas_thread
 
         one_blas_thread()  # its spinning pool would slow every forward after a grouping
@@ -441,7 +519,12 @@ class UNetSegmenter:
         # bf16 on a CPU with native bf16 (AVX512-BF16/AMX) halves the forward time.
         self.autocast = self.device.type == "cuda" or _cpu_has_bf16()
         self.input_dtype = torch.float32
-        if for_inference and self.device.type == "cpu" and model.config.encoder == "lite0" and torch.backends.mkldnn.is_available():
+        if (
+            for_inference
+            and self.device.type == "cpu"
+            and model.config.encoder == "lite0"
+            and torch.backends.mkldnn.is_available()
+        ):
             from smartx.perception.segmentation.lite import pointwise_kernels
 
             # The same numbers as autocast (every convolution in bf16) with each activation
@@ -451,7 +534,11 @@ class UNetSegmenter:
             fast = pointwise_kernels(copy.deepcopy(self.model), dtype)
             try:
                 with torch.inference_mode():
-                    fast(torch.zeros(1, model.config.in_channels, 64, 64, dtype=dtype).contiguous(memory_format=torch.channels_last))
+                    fast(
+                        torch.zeros(1, model.config.in_channels, 64, 64, dtype=dtype).contiguous(
+                            memory_format=torch.channels_last
+                        )
+                    )
             except (RuntimeError, NotImplementedError):
                 pass
             else:
@@ -463,7 +550,9 @@ class UNetSegmenter:
 
     def _check(self, rgb: np.ndarray, name: str) -> None:
         if not isinstance(rgb, np.ndarray) or rgb.ndim != 3 or rgb.shape[2] != 3:
-            raise SmartxError(f"view {name}: rgb must be an (H, W, 3) array, got shape {getattr(rgb, 'shape', None)}")
+            raise SmartxError(
+                f"view {name}: rgb must be an (H, W, 3) array, got shape {getattr(rgb, 'shape', None)}"
+            )
         if rgb.dtype != np.uint8:
             raise SmartxError(f"view {name}: rgb must be uint8, got {rgb.dtype}")
         if rgb.shape[0] < 16 or rgb.shape[1] < 16:
@@ -474,7 +563,9 @@ class UNetSegmenter:
         return self.model.config.depth
 
     @torch.inference_mode()
-    def predict(self, rgbs: list[np.ndarray], names: list[str] | None = None, heights: list[np.ndarray] | None = None) -> list[Instances]:
+    def predict(
+        self, rgbs: list[np.ndarray], names: list[str] | None = None, heights: list[np.ndarray] | None = None
+    ) -> list[Instances]:
         """Instances of each view; an RGB-D model also needs each view's ``heights``
         (``lite.height_channel`` at the view's size)."""
         import cv2
@@ -490,7 +581,9 @@ class UNetSegmenter:
         batch = np.stack([cv2.resize(r, (w, h), interpolation=cv2.INTER_AREA) for r in rgbs])
         height = None
         if self.uses_depth:
-            height = torch.from_numpy(np.stack([cv2.resize(z, (w, h), interpolation=cv2.INTER_AREA) for z in heights]))[:, None].to(self.device)
+            height = torch.from_numpy(
+                np.stack([cv2.resize(z, (w, h), interpolation=cv2.INTER_AREA) for z in heights])
+            )[:, None].to(self.device)
         x = normalise(torch.from_numpy(batch).permute(0, 3, 1, 2).to(self.device), height)
         x = x.to(self.input_dtype).contiguous(memory_format=torch.channels_last)
         # On a CPU one view at a time: one view's activations stay in the caches, five
@@ -499,11 +592,16 @@ class UNetSegmenter:
         for batch in x.split(1) if self.device.type == "cpu" else (x,):
             with torch.autocast(self.device.type, dtype=torch.bfloat16, enabled=self.autocast):
                 out = self.model(batch)
-            sem = torch.softmax(out["semantic"].float(), 1).contiguous().cpu()  # NCHW now: the numpy views below need no copy
+            sem = (
+                torch.softmax(out["semantic"].float(), 1).contiguous().cpu()
+            )  # NCHW now: the numpy views below need no copy
             cen = torch.sigmoid(out["center"].float()).cpu()
             off = (out["offset"].float() * OFFSET_SCALE).cpu()
             outputs += zip(sem, cen, off)
-        return [instances_from_outputs(sem, cen, off, rgb.shape[:2], self.post) for (sem, cen, off), rgb in zip(outputs, rgbs)]
+        return [
+            instances_from_outputs(sem, cen, off, rgb.shape[:2], self.post)
+            for (sem, cen, off), rgb in zip(outputs, rgbs)
+        ]
 
     def segment(self, observation: Observation) -> list[Instances]:
         views = observation.views
@@ -515,7 +613,9 @@ class UNetSegmenter:
         return {
             "name": self.name,
             "uses_ground_truth": False,
-            "description": ("EfficientNet-Lite0 encoder, " if self.model.config.encoder == "lite0" else "U-Net ")
+            "description": (
+                "EfficientNet-Lite0 encoder, " if self.model.config.encoder == "lite0" else "U-Net "
+            )
             + ("on RGB-D, " if self.uses_depth else "")
             + "with semantic, centre and offset heads (Panoptic-DeepLab grouping)",
             "checkpoint": self.checkpoint,
@@ -574,9 +674,17 @@ def create(
     busy processes one thread is several times faster than two (no spinning at barriers).
     """
     if options:
-        raise SmartxError(f"unknown unet segmenter option(s): {', '.join(sorted(options))} (known: checkpoint, device, score_threshold, threads, input_size, class_penalty)")
+        raise SmartxError(
+            f"unknown unet segmenter option(s): {', '.join(sorted(options))} (known: checkpoint, device, score_threshold, threads, input_size, class_penalty)"
+        )
     set_threads(threads)
-    return UNetSegmenter(checkpoint or default_checkpoint(), device=device, score_threshold=score_threshold, input_size=input_size, class_penalty=class_penalty)
+    return UNetSegmenter(
+        checkpoint or default_checkpoint(),
+        device=device,
+        score_threshold=score_threshold,
+        input_size=input_size,
+        class_penalty=class_penalty,
+    )
 
 
 def benchmark(segmenter: UNetSegmenter, rgbs: list[np.ndarray], repeats: int = 3) -> dict[str, float]:
@@ -590,7 +698,20 @@ def benchmark(segmenter: UNetSegmenter, rgbs: list[np.ndarray], repeats: int = 3
             t = time.perf_counter()
             segmenter.predict([rgb])
             times.append(time.perf_counter() - t)
-    return {"median_ms": 1000 * float(np.median(times)), "p90_ms": 1000 * float(np.percentile(times, 90)), "views": len(times)}
+    return {
+        "median_ms": 1000 * float(np.median(times)),
+        "p90_ms": 1000 * float(np.percentile(times, 90)),
+        "views": len(times),
+    }
 
 
-__all__ = ["ModelConfig", "PostConfig", "PanopticUNet", "UNetSegmenter", "create", "load_model", "save_checkpoint", "make_checkpoint"]
+__all__ = [
+    "ModelConfig",
+    "PostConfig",
+    "PanopticUNet",
+    "UNetSegmenter",
+    "create",
+    "load_model",
+    "save_checkpoint",
+    "make_checkpoint",
+]

@@ -32,8 +32,8 @@ import numpy as np
 
 from smartx.catalogue.classes import NUM_CLASSES, class_by_name
 from smartx.core.errors import SmartxError
-from smartx.sim.scene import Observation, View
 from smartx.perception.segmentation.base import SCORE_THRESHOLD, Instances
+from smartx.sim.scene import Observation, View
 
 
 @dataclass(frozen=True)
@@ -108,7 +108,14 @@ class OracleSegmenter:
         f = 0.5 * (view.intrinsics.fx + view.intrinsics.fy)
         return float(0.8 * face * (f / np.median(z)) ** 2)
 
-    def _view(self, view: View, areas: dict[int, int], largest: dict[int, int], classes: dict[int, str], rng: np.random.Generator) -> Instances:
+    def _view(
+        self,
+        view: View,
+        areas: dict[int, int],
+        largest: dict[int, int],
+        classes: dict[int, str],
+        rng: np.random.Generator,
+    ) -> Instances:
         nz = self.noise
         H, W = view.seg.shape
         masks, probs, scores, boxes, fgs = [], [], [], [], []
@@ -119,12 +126,21 @@ class OracleSegmenter:
             true = class_by_name(classes[obj]).index
             # Draws happen for every object whatever the outcome: one object's fate never
             # shifts another's random stream.
-            u_detect, u_confuse, conf_noise, alt_draw = rng.random(), rng.random(), rng.normal(0, 0.05), int(rng.integers(1, NUM_CLASSES))
+            u_detect, u_confuse, conf_noise, alt_draw = (
+                rng.random(),
+                rng.random(),
+                rng.normal(0, 0.05),
+                int(rng.integers(1, NUM_CLASSES)),
+            )
             edge_seed = int(rng.integers(0, 2**31))
             m = view.seg == obj
             full = max(largest.get(obj, area), self._typical_area(view, m, classes[obj]))
             vis = float(np.clip(area / max(full, 1.0), 0.0, 1.0))
-            p_detect = 0.0 if area < nz.min_area else float(1.0 / (1.0 + np.exp(-(vis - nz.visible_mid) / nz.visible_width)))
+            p_detect = (
+                0.0
+                if area < nz.min_area
+                else float(1.0 / (1.0 + np.exp(-(vis - nz.visible_mid) / nz.visible_width)))
+            )
             if u_detect >= p_detect:
                 continue
             seen = min(1.0, vis / nz.full_visibility)
@@ -153,9 +169,17 @@ class OracleSegmenter:
             fgs.append(fg)
         if not masks:
             return Instances.empty(H, W)
-        return Instances(np.stack(masks), np.stack(probs), np.array(scores, np.float32), np.array(boxes, np.int32), np.stack(fgs))
+        return Instances(
+            np.stack(masks),
+            np.stack(probs),
+            np.array(scores, np.float32),
+            np.array(boxes, np.int32),
+            np.stack(fgs),
+        )
 
-    def _edges(self, m: np.ndarray, vis: float, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def _edges(
+        self, m: np.ndarray, vis: float, rng: np.random.Generator
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Foreground probability with a soft, noisy edge; the mask is where it exceeds 0.5."""
         import cv2
 

@@ -27,7 +27,9 @@ class Explained:
 
 def checkpoint_for(name: str, catalogue: Catalogue, model: str | Path | None = None) -> Path | None:
     """The checkpoint ``open_segmenter`` would load for these arguments; None: the oracle."""
-    if name == "oracle" or (name == "auto" and (catalogue.object_set != "ycb" or (model is None and not SHIPPED_MODEL.exists()))):
+    if name == "oracle" or (
+        name == "auto" and (catalogue.object_set != "ycb" or (model is None and not SHIPPED_MODEL.exists()))
+    ):
         return None
     return Path(model) if model else SHIPPED_MODEL
 
@@ -38,8 +40,14 @@ def open_segmenter(name: str, catalogue: Catalogue, model: str | Path | None = N
     if name == "auto":
         checkpoint = checkpoint_for(name, catalogue, model)
         if checkpoint is not None:
-            return Explained(load("segmenter", "unet")(checkpoint=checkpoint), "auto: YCB objects -> trained model")
-        why = "proxy objects, which the trained model has never seen" if catalogue.object_set != "ycb" else f"no model at {SHIPPED_MODEL}"
+            return Explained(
+                load("segmenter", "unet")(checkpoint=checkpoint), "auto: YCB objects -> trained model"
+            )
+        why = (
+            "proxy objects, which the trained model has never seen"
+            if catalogue.object_set != "ycb"
+            else f"no model at {SHIPPED_MODEL}"
+        )
         return Explained(load("segmenter", "oracle")(seed=seed), f"auto: {why} -> oracle")
     if name not in available("segmenter"):
         raise SmartxError(f"unknown segmenter {name!r}; available: auto, {', '.join(available('segmenter'))}")
