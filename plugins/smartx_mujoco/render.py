@@ -37,7 +37,7 @@ def _borrowed(gl) -> Iterator[None]:
     try:
         yield
     finally:
-        if prev is not None and prev[3]:
+        if egl is not None and prev is not None and prev[3]:  # prev is only set with egl
             egl.eglMakeCurrent(*prev)
 
 

@@ -123,6 +123,7 @@ class MujocoScene:
     def _index(self) -> None:
         """Per live object: qpos and dof addresses; geom id -> object id for the id images."""
         m = self.model
+        assert m is not None  # _compile has just built it
         self._qadr, self._dadr = {}, {}
         geom_to_object = np.full(m.ngeom, -1, np.int32)
         for oid in self._classes:
@@ -187,6 +188,7 @@ class MujocoScene:
     def _settle(self, rest_steps: int) -> int:
         """Step until every object has been still for ``rest_steps`` steps in a row, or the cap."""
         limit, cap, steps, still = self.config.settle_velocity, self.config.settle_max_steps, 0, 0
+        assert self.model is not None  # compiled in __init__ and on every load
         opt = self.model.opt
         try:
             while steps < cap:
@@ -206,6 +208,7 @@ class MujocoScene:
         """Every object still on or above the table slower than ``limit``, linearly and angularly."""
         if not len(self._dofs):
             return True
+        assert self.data is not None  # compiled in __init__ and on every load
         v = self.data.qvel[self._dofs].reshape(-1, 2, 3)
         on_table = self.data.qpos[self._zadr] > FALLEN_Z
         return bool((np.linalg.norm(v[on_table], axis=2) < limit).all())
@@ -221,9 +224,11 @@ class MujocoScene:
 
     def object_states(self) -> tuple[ObjectState, ...]:
         states = []
+        assert self.data is not None  # compiled in __init__ and on every load
         for oid, name in self._classes.items():
             q = self.data.qpos[self._qadr[oid] : self._qadr[oid] + 7]
-            states.append(ObjectState(oid, name, tuple(float(v) for v in q[:3]), M.wxyz_to_xyzw(q[3:])))
+            position = (float(q[0]), float(q[1]), float(q[2]))
+            states.append(ObjectState(oid, name, position, M.wxyz_to_xyzw(q[3:])))
         return tuple(states)
 
     def observe(self, rig, lighting: Lighting | None = None) -> Observation:
@@ -268,7 +273,7 @@ class MujocoScene:
             return PushResult(False, reason)
         if self._robot is not None:
             tool.teleport(np.array([*push.start, approach]), push.angle)
-            if tool.touching_objects(self._geom_to_object):
+            if self._robot.touching_objects(self._geom_to_object):  # the bound ur5 is the tool
                 tool.park()
                 mujoco.mj_forward(self.model, self.data)
                 return PushResult(

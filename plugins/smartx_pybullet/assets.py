@@ -7,14 +7,13 @@ then a single ``createMultiBody`` call.
 
 from __future__ import annotations
 
-import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from smartx.catalogue.classes import Catalogue, ObjectGeometry, cache_dir
+from smartx.core.files import write_atomic
 
 from .client import pybullet
 
@@ -147,13 +146,5 @@ def table_mesh(size_x: float, size_y: float, thickness: float, cell: float = 0.0
         ]
         v, nn = base + 4 * k + 1, k + 2
         lines += [f"f {v}//{nn} {v + 3}//{nn} {v + 2}//{nn}", f"f {v}//{nn} {v + 2}//{nn} {v + 1}//{nn}"]
-    _write_atomic(path, "\n".join(lines) + "\n")
+    write_atomic(path, "\n".join(lines) + "\n")
     return path
-
-
-def _write_atomic(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
-    with os.fdopen(fd, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)

@@ -29,7 +29,7 @@ from smartx.sim.scene import (
 from .assets import ShapeLibrary, object_dynamics, table_mesh
 from .client import connect, pybullet, quiet
 from .render import Renderer, close_renderer, open_renderer, render_view
-from .robots import PARK, WARM_STARTING, make_robot
+from .robots import PARK, WARM_STARTING, FloatingGripper, make_robot
 
 TABLE_THICKNESS = 0.05
 TABLE_RGBA = (0.78, 0.74, 0.66, 1.0)
@@ -138,7 +138,7 @@ class PyBulletScene:
         self.remove_objects(list(self._bodies))
         self.set_walls(None)
         self._build_table(spec.workspace, anew=True)
-        if hasattr(self.robot, "renew"):
+        if isinstance(self.robot, FloatingGripper):  # the one robot that carries state to renew
             self.robot.renew()
         self.robot.park()
         self._lowest_ids_first()

@@ -1,6 +1,11 @@
 """smartx: recognise every object in dense clutter by looking and pushing (Smart Explorer)."""
 
+from typing import TYPE_CHECKING
+
 from smartx.core.version import __version__
+
+if TYPE_CHECKING:  # what __getattr__ returns, for checkers; at run time nothing is imported here
+    from smartx.episode.explorer import Explorer, StepRecord
 
 __all__ = ["Explorer", "StepRecord", "__version__"]
 

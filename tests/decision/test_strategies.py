@@ -310,15 +310,12 @@ def test_counts_settled_stop_rule_stops_where_its_replay_says():
         StrategyConfig(stop_changes=-1)
 
 
-def test_the_stop_changes_help_states_the_defaults():
-    # explore_cli writes StrategyConfig's numbers out (importing it would slow `smartx --help`)
+def test_the_stop_changes_help_states_the_window():
+    # the default itself is the option's (tests/cli/test_config.py checks it is StrategyConfig's)
     from smartx.cli.explore import StopChanges
 
     text = StopChanges.__metadata__[0].help
-    assert (
-        f"over the last {StrategyConfig.stop_window} pushes" in text
-        and f"default: {StrategyConfig.stop_changes})" in text
-    )
+    assert f"over the last {StrategyConfig.stop_window} pushes" in text
 
 
 def two_peaks():

@@ -76,6 +76,29 @@ def test_another_config_is_refused_in_the_same_folder(tmp_path):
         run_sweep(scenes, tmp_path / "out", plan, replace(BASE, lam=0.3), None, objects="proxy")
 
 
+def test_the_sweep_file_and_resolved_options_are_kept_beside_the_results(tmp_path):
+    import json
+    from dataclasses import replace
+
+    from smartx.core.errors import SmartxError
+    from smartx.evaluation.config import SweepOptions, config_files
+
+    scenes = _scenes(tmp_path / "scenes")
+    out = tmp_path / "out"
+    options = SweepOptions(scenes=scenes, strategies=("none",), cameras=(1,), max_steps=1, out=out)
+    text = 'strategies = ["none"]\ncameras = [1]\n'
+    plan = SweepPlan(strategies=("none",), cameras=(1,))
+    run_sweep(scenes, out, plan, BASE, None, objects="proxy", files=config_files(options, text))
+    assert (out / "sweep.toml").read_text() == text
+    resolved = json.loads((out / "config.json").read_text())
+    assert resolved["cameras"] == [1] and resolved["scenes"] == str(scenes) and resolved["schema"] == 1
+    # a resumed run under another resolved config is refused and leaves both files as they were
+    other = config_files(replace(options, max_steps=2), None)
+    with pytest.raises(SmartxError, match="another config"):
+        run_sweep(scenes, out, plan, replace(BASE, max_steps=2), None, objects="proxy", files=other)
+    assert json.loads((out / "config.json").read_text()) == resolved
+
+
 def test_bad_scene_files_are_all_named_before_anything_runs(tmp_path):
     from smartx.core.errors import SmartxError
 

@@ -285,3 +285,14 @@ def test_errors_by_kind_are_summed_per_strategy_after_each_push(tmp_path):
     ]
     assert "Errors by kind after k pushes" in (tmp_path / "summary.md").read_text()
     assert (tmp_path / "breakdown_steps.png").stat().st_size > 1000
+
+
+def test_reports_order_and_group_the_levels_the_generator_knows():
+    from smartx.evaluation import per_scene, report
+    from smartx.scoring.anytime import in_level
+    from smartx.sim.generate import LEVELS, RANDOM_LEVELS
+    from smartx.training.dataset import ALL_LEVELS
+
+    assert report.LEVEL_ORDER == list(LEVELS) == list(ALL_LEVELS) == per_scene.LEVEL_ORDER[:-1]
+    assert RANDOM_LEVELS == ("easy", "normal", "hard")  # challenging is arranged, not dropped at random
+    assert [lv for lv in LEVELS if in_level({"level": lv}, "random clutters")] == list(RANDOM_LEVELS)

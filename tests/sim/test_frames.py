@@ -16,8 +16,9 @@ import pytest
 from smartx.core.errors import SmartxError
 from smartx.scoring.metrics import score_counts
 from smartx.sim.camera import CameraRig, RigConfig
-from smartx.sim.frames import FRAMES_FILE, depth_to_mm, read_frames, write_frames
+from smartx.sim.frames import FRAMES_FILE, depth_to_mm, mm_to_depth, read_frames, write_frames
 from smartx.sim.scene import View, Workspace
+from smartx.training.dataset import observations
 
 SEED = 5
 
@@ -106,6 +107,26 @@ def test_depth_in_metres_from_npy_and_rgba(tmp_path):
 def test_depth_to_mm_marks_what_16_bits_cannot_hold():
     mm = depth_to_mm(np.array([[0.0, -1.0, np.inf, np.nan, 0.0004, 1.2344, 70.0]], np.float32))
     assert mm.tolist() == [[0, 0, 0, 0, 0, 1234, 0]]
+
+
+def test_depth_in_millimetres_round_trips_to_the_nearest_millimetre_and_none_stays_none():
+    depth = np.array([[0.0, np.inf, 0.05, 0.5556, 2.9999, 65.535]], np.float32)
+    back = mm_to_depth(depth_to_mm(depth))
+    assert back.dtype == np.float32 and np.isinf(back[0, :2]).all()
+    assert np.abs(back[0, 2:] - depth[0, 2:]).max() <= 0.0005
+
+
+def test_segmenter_datasets_store_depth_as_frames_folders_do(tmp_path):
+    from smartx.training.dataset import synthetic_observation, write_synthetic_dataset
+
+    write_synthetic_dataset(tmp_path / "d", scenes=1, seed=2, objects=3, width=64, height=48, min_area=10)
+    original = synthetic_observation(np.random.default_rng(2), 3, 64, 48)  # the dataset's scene 0
+    images, read_back = next(observations(tmp_path / "d"))
+    for im, view, back in zip(images, original.views, read_back.views):
+        png = cv2.imread(str(tmp_path / "d" / im["depth_file"]), cv2.IMREAD_UNCHANGED)
+        assert png.dtype == np.uint16 and (png > 0).any()
+        assert np.array_equal(png, depth_to_mm(view.depth))
+        assert np.array_equal(back.depth, mm_to_depth(png))
 
 
 def _edit(folder: Path, fn) -> None:

@@ -214,3 +214,19 @@ def test_parked_ur5_shows_in_no_pixel(ur5_scene, tilt):
                 assert np.array_equal(np.isfinite(a.depth), np.isfinite(b.depth)), a.name
                 fin = np.isfinite(a.depth)
                 assert np.abs(a.depth[fin] - b.depth[fin]).max() < 1e-4, a.name
+
+
+def test_the_table_mesh_in_the_cache_gets_the_mode_open_would_give(tmp_path, monkeypatch):
+    import os
+
+    from smartx_pybullet.assets import table_mesh
+
+    monkeypatch.setenv("SMARTX_CACHE", str(tmp_path))
+    old = os.umask(0o022)
+    try:
+        path = table_mesh(0.31, 0.23, 0.02)  # a size no other test caches
+    finally:
+        os.umask(old)
+    assert path.is_relative_to(tmp_path) and path.read_text().startswith("v ")
+    assert path.stat().st_mode & 0o777 == 0o644  # not mkstemp's 0o600
+    assert not list(path.parent.glob("*.tmp"))

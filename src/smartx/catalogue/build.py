@@ -17,10 +17,9 @@ from smartx.catalogue.ycb_subset import (
     RAW_FILES,
     VISUAL_FACES,
     derive_object,
-    sha256_file,
 )
 from smartx.core.errors import SmartxError
-from smartx.core.files import write_atomic
+from smartx.core.files import file_sha256, write_atomic
 
 
 def build_subset(root: Path, out: Path, on_class: Callable[[str], None] | None = None) -> Path:
@@ -46,7 +45,7 @@ def build_subset(root: Path, out: Path, on_class: Callable[[str], None] | None =
         derive_object(src, out / c.folder)
         for name in RAW_FILES:
             if (src / name).exists():
-                sources[f"{c.folder}/google_16k/{name}"] = sha256_file(src / name)
+                sources[f"{c.folder}/google_16k/{name}"] = file_sha256(src / name)
         if on_class:
             on_class(c.name)
     csv_src = load_classes_csv()
@@ -60,7 +59,7 @@ def build_subset(root: Path, out: Path, on_class: Callable[[str], None] | None =
         "derive_version": DERIVE_VERSION,
         "visual_faces": VISUAL_FACES,
         "licence": "CC-BY-4.0 (YCB Object and Model Set; see ATTRIBUTION.md)",
-        "files": {f: {"sha256": sha256_file(out / f), "bytes": (out / f).stat().st_size} for f in files},
+        "files": {f: {"sha256": file_sha256(out / f), "bytes": (out / f).stat().st_size} for f in files},
         "sources": sources,
     }
     write_atomic(out / MANIFEST, json.dumps(manifest, indent=1, sort_keys=True) + "\n")

@@ -23,6 +23,7 @@ import os
 from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
+from typing import cast
 
 import numpy as np
 
@@ -73,7 +74,8 @@ class ObjectClass:
 
 def _hex_rgb(text: str) -> tuple[float, float, float]:
     text = text.lstrip("#")
-    return tuple(int(text[i : i + 2], 16) / 255.0 for i in (0, 2, 4))  # type: ignore[return-value]
+    r, g, b = (int(text[i : i + 2], 16) / 255.0 for i in (0, 2, 4))
+    return (r, g, b)
 
 
 def load_classes_csv() -> Path:
@@ -240,8 +242,8 @@ def check_scene_objects(cat: Catalogue, object_set: str, where: str) -> None:
 def _geometry(cat: Catalogue, name: str) -> ObjectGeometry:
     c = class_by_name(name)
     if cat.object_set == "proxy":
-        half = tuple(e / 2 for e in c.extents)
-        return ObjectGeometry(c, (*c.rgb, 1.0), half, primitive=c.proxy_shape)  # type: ignore[arg-type]
+        x, y, z = c.extents
+        return ObjectGeometry(c, (*c.rgb, 1.0), (x / 2, y / 2, z / 2), primitive=c.proxy_shape)
     return _subset_geometry(c) if cat.ycb_root is None else _ycb_geometry(cat.ycb_root, c)
 
 
@@ -296,8 +298,9 @@ def _derived_geometry(c: ObjectClass, folder: Path) -> ObjectGeometry:
     texture = folder / "texture_map.png"
     return ObjectGeometry(
         c,
-        (*c.rgb, 1.0),  # type: ignore[arg-type]
-        tuple(float(v) for v in meta["half_extents"]),  # type: ignore[arg-type]
+        (*c.rgb, 1.0),
+        # derive_object writes three half extents
+        cast(tuple[float, float, float], tuple(float(v) for v in meta["half_extents"])),
         visual_mesh=folder / "visual.obj",
         texture=texture if texture.exists() else None,
         collision_file=folder / "collision.obj",

@@ -21,16 +21,17 @@ checks a folder against its manifest and names any damaged file.
 
 from __future__ import annotations
 
-import hashlib
 import json
 import shutil
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
+from typing import cast
 
 import numpy as np
 
 from smartx.core.errors import SmartxError
+from smartx.core.files import file_sha256
 
 VISUAL_FACES = 2000  # decimation target: renders ~3x faster, looks nearly the same
 DERIVE_VERSION = 2  # bump when derived files change; part of cache keys and the manifest
@@ -72,14 +73,6 @@ class Damage:
     problem: str  # missing | size | sha256
 
 
-def sha256_file(path: Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
-
-
 # ---------------------------------------------------------------- one object
 
 
@@ -92,7 +85,7 @@ def derive_object(src: Path, out: Path) -> None:
     import trimesh
 
     try:
-        mesh = trimesh.load(src / "textured.obj", force="mesh", process=False)
+        mesh = cast(trimesh.Trimesh, trimesh.load(src / "textured.obj", force="mesh", process=False))
         verts = np.asarray(mesh.vertices, dtype=np.float64)
         faces = np.asarray(mesh.faces)
     except Exception as e:  # a truncated or malformed OBJ
@@ -145,10 +138,14 @@ def _decimate(verts, faces, uv, target):
         return verts, faces, uv
     import fast_simplification
 
-    new_v, new_f = fast_simplification.simplify(verts, faces, target_reduction=1 - target / len(faces))
+    # without return_collapses it returns the two arrays only
+    new_v, new_f = cast(
+        tuple[np.ndarray, np.ndarray],
+        fast_simplification.simplify(verts, faces, target_reduction=1 - target / len(faces)),
+    )
     new_uv = None
     if uv is not None and len(uv) == len(verts):
-        from scipy.spatial import cKDTree
+        from scipy.spatial import cKDTree  # pyright: ignore[reportAttributeAccessIssue]  (compiled, no stub)
 
         # Decimation moves vertices; each keeps the UV of the nearest original vertex.
         _, idx = cKDTree(verts).query(new_v)
@@ -254,7 +251,7 @@ def verify_files(folder: Path, expected: dict[str, dict], names: list[str] | Non
             damaged.append(Damage(rel, "missing"))
         elif "bytes" in entry and path.stat().st_size != entry["bytes"]:
             damaged.append(Damage(rel, "size"))
-        elif sha256_file(path) != entry["sha256"]:
+        elif file_sha256(path) != entry["sha256"]:
             damaged.append(Damage(rel, "sha256"))
     return damaged
 

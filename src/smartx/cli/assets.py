@@ -42,7 +42,7 @@ def assets_fetch(
 ) -> None:
     """Download, verify and unpack the YCB google_16k meshes (resumable; for --ycb-root / SMARTX_YCB_ROOT)."""
     from rich.console import Console
-    from rich.progress import BarColumn, DownloadColumn, Progress, TextColumn, TransferSpeedColumn
+    from rich.progress import BarColumn, DownloadColumn, Progress, TaskID, TextColumn, TransferSpeedColumn
 
     from smartx.catalogue.classes import class_by_name
     from smartx.catalogue.fetch import check_base_url, default_root, fetch_ycb, read_sha256_file
@@ -68,7 +68,7 @@ def assets_fetch(
     done: list = []
     columns = (TextColumn("{task.description}"), BarColumn(), DownloadColumn(), TransferSpeedColumn())
     with Progress(*columns, console=console, transient=True) as progress:
-        tasks: dict[str, int] = {}
+        tasks: dict[str, TaskID] = {}
 
         def on_progress(folder: str, got: int, total: int | None) -> None:
             if folder not in tasks:

@@ -1,4 +1,5 @@
-"""``smartx evaluate``: a thin shell over evaluate.run_sweep and report.write_report."""
+"""``smartx evaluate``: a thin shell over evaluation.config (options -> plan), run_sweep
+and report.write_report; it keeps the progress display and the printing."""
 
 from __future__ import annotations
 
@@ -7,193 +8,107 @@ from typing import Annotated
 
 import typer
 
-from smartx.cli.explore import Combine, MaxSteps, MergeH, Model, Segmenter, StopChanges, episode_config
+from smartx.cli.explore import Combine, MaxSteps, MergeH, Model, Segmenter, StopChanges
 from smartx.cli.options import Backend, ImageSize, Objects, Renderer, Robot, RobotRoot, Tilt, YcbRoot
 from smartx.core.errors import SmartxError
+from smartx.evaluation.config import SweepOptions, list_text
 
-
-def _floats(text: str, option: str) -> tuple[float, ...]:
-    try:
-        return tuple(float(t) for t in text.split(",") if t.strip())
-    except ValueError:
-        raise SmartxError(f"{option} must be comma-separated numbers, got {text!r}") from None
-
-
-def _ints(text: str, option: str) -> tuple[int, ...]:
-    try:
-        return tuple(int(t) for t in text.split(",") if t.strip())
-    except ValueError:
-        raise SmartxError(f"{option} must be comma-separated integers, got {text!r}") from None
+D = SweepOptions  # every default below is this record's field
 
 
 def evaluate(
-    scenes: Annotated[Path | None, typer.Option(help="Folder of scene files (searched recursively).")] = None,
-    strategies: Annotated[
-        str, typer.Option(help="Comma-separated strategies.")
-    ] = "none,random,sce-random,smart",
+    ctx: typer.Context,
+    scenes: Annotated[
+        Path | None, typer.Option(help="Folder of scene files (searched recursively).")
+    ] = D.scenes,
+    strategies: Annotated[str, typer.Option(help="Comma-separated strategies.")] = list_text(D.strategies),
     thresholds: Annotated[
         str,
         typer.Option(
             help="Comma-separated stop thresholds (one setting each); 0 never stops on uncertainty: with --stop-changes 0 smart runs to --max-steps and the anytime curves cover every budget."
         ),
-    ] = "0.6",
+    ] = list_text(D.thresholds),
     budgets: Annotated[
         str | None,
         typer.Option(
             help="Fixed push budgets for random/sce-random; default: smart's mean pushes at each threshold."
         ),
-    ] = None,
-    cameras: Annotated[str, typer.Option(help="Comma-separated camera counts (Table II ablation).")] = "5",
-    workers: Annotated[int, typer.Option(help="Episodes in parallel (processes).")] = 1,
-    executor: Annotated[str, typer.Option(help="local or ray.")] = "local",
+    ] = None if D.budgets is None else list_text(D.budgets),
+    cameras: Annotated[
+        str, typer.Option(help="Comma-separated camera counts (Table II ablation).")
+    ] = list_text(D.cameras),
+    workers: Annotated[int, typer.Option(help="Episodes in parallel (processes).")] = D.workers,
+    executor: Annotated[str, typer.Option(help="local or ray.")] = D.executor,
     ray_address: Annotated[
         str | None, typer.Option(help="Ray cluster address (default: start a local Ray).")
-    ] = None,
-    out: Annotated[Path, typer.Option(help="Output folder: results.jsonl, summary.csv/.md, plots.")] = Path(
-        "results/main"
-    ),
+    ] = D.ray_address,
+    out: Annotated[
+        Path, typer.Option(help="Output folder: results.jsonl, summary.csv/.md, plots, config.json.")
+    ] = D.out,
     report_only: Annotated[
         bool, typer.Option(help="Only re-render tables and plots from results.jsonl.")
-    ] = False,
+    ] = D.report_only,
     allow_mixed: Annotated[
         bool, typer.Option(help="Allow records of different configs in one results file.")
-    ] = False,
-    max_steps: MaxSteps = 20,
-    segmenter: Segmenter = "auto",
-    model: Model = None,
+    ] = D.allow_mixed,
+    max_steps: MaxSteps = D.max_steps,
+    segmenter: Segmenter = D.segmenter,
+    model: Model = D.model,
     seed: Annotated[
         int, typer.Option(help="Base seed; each episode's seed derives from it, the scene and the setting.")
-    ] = 0,
-    backend: Backend = "pybullet",
-    robot: Robot = "gripper",
-    robot_root: RobotRoot = None,
-    renderer: Renderer = "auto",
-    tilt: Tilt = 30.0,
-    image_size: ImageSize = "640x480",
-    ycb_root: YcbRoot = None,
-    objects: Objects = "ycb",
-    merge_h: MergeH = None,
-    stop_changes: StopChanges = None,
-    combine: Combine = "median",
+    ] = D.seed,
+    backend: Backend = D.backend,
+    robot: Robot = D.robot,
+    robot_root: RobotRoot = D.robot_root,
+    renderer: Renderer = D.renderer,
+    tilt: Tilt = D.tilt,
+    image_size: ImageSize = D.image_size,
+    ycb_root: YcbRoot = D.ycb_root,
+    objects: Objects = D.objects,
+    merge_h: MergeH = D.merge_h,
+    stop_changes: StopChanges = D.stop_changes,
+    combine: Combine = D.combine,
     fusion: Annotated[
         str,
         typer.Option(
             help="Comma-separated recognition fusion rules run side by side: v2 (the default; geometry first, then a class vote) and/or paper (eq. 1). Settings of a rule other than v2 carry fusion=<rule>."
         ),
-    ] = "v2",
+    ] = list_text(D.fusion),
+    config: Annotated[
+        Path | None,
+        typer.Option(
+            "--config",
+            help="A sweep file (TOML) whose keys are these options' names (max_steps or max-steps; lists as arrays); options given here override it. It is copied to --out as sweep.toml, beside config.json (every option's final value).",
+        ),
+    ] = None,
 ) -> None:
     """Run every (scene, strategy, setting) episode and report the paper's tables and plots."""
     from rich.console import Console
-    from rich.progress import (
-        BarColumn,
-        MofNCompleteColumn,
-        Progress,
-        TextColumn,
-        TimeElapsedColumn,
-        TimeRemainingColumn,
-    )
 
-    from smartx.core.checks import check_output_dir, check_seed
-    from smartx.core.errors import Interrupted
+    from smartx.evaluation.config import check_options, config_files, plan_sweep, resolve_options
     from smartx.evaluation.report import write_report
-    from smartx.evaluation.sweep import SweepPlan, report_records, run_sweep
+    from smartx.evaluation.sweep import report_records
 
+    cli = {k: v for k, v in ctx.params.items() if k != "config"}
+    # by name: typer vendors its own click, whose ParameterSource is not click's
+    given = {
+        k for k in cli if getattr(ctx.get_parameter_source(k), "name", "") in ("COMMANDLINE", "ENVIRONMENT")
+    }
+    options, sweep_text = resolve_options(cli, given, config)
+    check_options(options)
     console = Console()
-    if executor not in ("local", "ray"):
-        raise SmartxError(f"--executor must be local or ray, got {executor!r}")
-    if workers < 1:
-        raise SmartxError(f"--workers must be at least 1, got {workers}")
-    check_seed(seed)
-    check_output_dir(out)
-    results = out / "results.jsonl"
-    if report_only and not results.exists():
+    results = options.out / "results.jsonl"
+    if options.report_only and not results.exists():
         raise SmartxError(f"--report-only: {results} does not exist")
-    if not report_only:
-        if scenes is None:
-            raise SmartxError("--scenes is required (or --report-only)")
-        threshold_list = _floats(thresholds, "--thresholds")
-        cams = _ints(cameras, "--cameras")
-        if not threshold_list or any(not 0 <= t < 100 for t in threshold_list):
-            raise SmartxError(
-                f"--thresholds must be numbers in [0, 100) (0: run to --max-steps), got {thresholds!r}"
-            )
-        if any(not 1 <= c <= 5 for c in cams):
-            raise SmartxError(f"--cameras must be in 1..5, got {cameras!r}")
-        fusions = tuple(dict.fromkeys(f.strip() for f in fusion.split(",") if f.strip()))
-        from smartx.perception.recognition.fusion import FUSIONS
-
-        if not fusions or any(f not in FUSIONS for f in fusions):
-            raise SmartxError(
-                f"--fusion must be a comma-separated list of {', '.join(FUSIONS)}, got {fusion!r}"
-            )
-        plan = SweepPlan(
-            tuple(s for s in strategies.split(",") if s),
-            threshold_list,
-            cams,
-            _ints(budgets, "--budgets") if budgets else None,
-            fusions,
-        )
-        base = episode_config(
-            "smart",
-            threshold_list[0],
-            max_steps,
-            None,
-            segmenter,
-            model,
-            seed,
-            backend,
-            robot,
-            robot_root,
-            renderer,
-            5,
-            tilt,
-            image_size,
-            merge_h,
-            pictures=False,
-            stop_changes=stop_changes,
-            combine=combine,
-        )
-        columns = (
-            TextColumn("[bold]episodes"),
-            BarColumn(),
-            MofNCompleteColumn(),
-            TextColumn("{task.fields[last]}"),
-            TimeElapsedColumn(),
-            TimeRemainingColumn(),
-        )
-        with Progress(*columns, console=console) as progress:
-            task = progress.add_task("episodes", total=None, last="")
-
-            def done(rec):
-                last = "" if rec is None else f"{rec['strategy']} {rec['setting']} {rec['status']}"
-                progress.update(task, advance=1, last=last)
-
-            try:
-                run_sweep(
-                    scenes,
-                    out,
-                    plan,
-                    base,
-                    str(ycb_root) if ycb_root else None,
-                    workers,
-                    executor,
-                    ray_address,
-                    allow_mixed,
-                    on_total=lambda n: progress.update(task, total=n),
-                    on_done=done,
-                    objects=objects,
-                )
-            except KeyboardInterrupt:  # Ctrl-C or SIGTERM: finished episodes are on record
-                progress.stop()
-                raise Interrupted(
-                    f"interrupted: finished episodes are kept in {results}; rerun the same command to resume (the episodes in flight run again)"
-                ) from None
-    records, meta = report_records(out)
-    rows, comps = write_report(records, out, meta)
+    if not options.report_only:
+        plan, base = plan_sweep(options)
+        _run(options, plan, base, config_files(options, sweep_text), console)
+    records, meta = report_records(options.out)
+    rows, comps = write_report(records, options.out, meta)
     _print_summary(rows, comps, console)
     failed = [r for r in records if r["status"] != "ok"]
     console.print(
-        f"{len(records)} episodes ({len(failed)} failed); wrote {out}/summary.csv, summary.md and plots"
+        f"{len(records)} episodes ({len(failed)} failed); wrote {options.out}/summary.csv, summary.md and plots"
     )
     if failed:
         first = failed[0]
@@ -203,6 +118,58 @@ def evaluate(
             markup=False,
         )
         raise typer.Exit(1)
+
+
+def _run(options, plan, base, files: dict[str, str], console) -> None:
+    """The sweep, with a progress bar; Ctrl-C keeps the finished episodes."""
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
+
+    from smartx.core.errors import Interrupted
+    from smartx.evaluation.sweep import run_sweep
+
+    columns = (
+        TextColumn("[bold]episodes"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TextColumn("{task.fields[last]}"),
+        TimeElapsedColumn(),
+        TimeRemainingColumn(),
+    )
+    with Progress(*columns, console=console) as progress:
+        task = progress.add_task("episodes", total=None, last="")
+
+        def done(rec):
+            last = "" if rec is None else f"{rec['strategy']} {rec['setting']} {rec['status']}"
+            progress.update(task, advance=1, last=last)
+
+        try:
+            run_sweep(
+                options.scenes,
+                options.out,
+                plan,
+                base,
+                str(options.ycb_root) if options.ycb_root else None,
+                options.workers,
+                options.executor,
+                options.ray_address,
+                options.allow_mixed,
+                on_total=lambda n: progress.update(task, total=n),
+                on_done=done,
+                objects=options.objects,
+                files=files,
+            )
+        except KeyboardInterrupt:  # Ctrl-C or SIGTERM: finished episodes are on record
+            progress.stop()
+            raise Interrupted(
+                f"interrupted: finished episodes are kept in {options.out / 'results.jsonl'}; rerun the same command to resume (the episodes in flight run again)"
+            ) from None
 
 
 def _print_summary(rows, comps, console) -> None:

@@ -8,6 +8,7 @@ from typing import Annotated
 import typer
 
 from smartx.cli.options import (
+    IMAGE_SIZE,
     Backend,
     Cameras,
     ImageSize,
@@ -17,10 +18,11 @@ from smartx.cli.options import (
     RobotRoot,
     Tilt,
     YcbRoot,
-    backend_config,
-    rig_config,
 )
-from smartx.core.errors import SmartxError
+from smartx.decision.strategies.base import StrategyConfig
+from smartx.episode.loop import EpisodeConfig
+from smartx.sim.camera import RigConfig
+from smartx.sim.scene import BackendConfig
 
 Strategy = Annotated[
     str,
@@ -65,70 +67,11 @@ Combine = Annotated[
     ),
 ]
 StopChanges = Annotated[
-    int | None,
-    # the numbers are StrategyConfig's (stop_window, stop_changes), written out: importing it costs `smartx --help` 0.18 s
+    int,
     typer.Option(
-        help="Stop once fewer than this many objects changed in the recognised counts over the last 3 pushes (0: off; default: 7)."
+        help=f"Stop once fewer than this many objects changed in the recognised counts over the last {StrategyConfig.stop_window} pushes (0: off)."
     ),
 ]
-
-
-def episode_config(
-    strategy,
-    threshold,
-    max_steps,
-    budget,
-    segmenter,
-    model,
-    seed,
-    backend,
-    robot,
-    robot_root,
-    renderer,
-    cameras,
-    tilt,
-    image_size,
-    merge_h,
-    pictures=True,
-    fusion="v2",
-    stop_changes=None,
-    combine="median",
-):
-    from smartx.core.plugins import available
-    from smartx.decision.strategies.registry import check_strategy
-    from smartx.episode.loop import EpisodeConfig
-
-    check_strategy(strategy)
-    if segmenter not in ("auto", *available("segmenter")):
-        raise SmartxError(
-            f"unknown segmenter {segmenter!r}; available: auto, {', '.join(available('segmenter'))}"
-        )
-    if backend not in available("backend"):  # before any output folder is made (#16)
-        raise SmartxError(f"unknown backend {backend!r}; available: {', '.join(available('backend'))}")
-    from smartx.core.checks import check_seed
-
-    check_seed(seed)
-    if model is not None and not Path(model).is_file():
-        raise SmartxError(f"--model {model} does not exist")
-    if merge_h is not None and not 0 < merge_h < 1:  # also refuses nan and inf
-        raise SmartxError(f"--merge-h must be in (0, 1) metres, got {merge_h}")
-    return EpisodeConfig(
-        strategy=strategy,
-        threshold=threshold,
-        max_steps=max_steps,
-        budget=budget,
-        segmenter=segmenter,
-        model=str(model) if model else None,
-        seed=seed,
-        backend=backend,
-        backend_config=backend_config(robot, renderer, robot_root),
-        rig=rig_config(cameras, tilt, image_size),
-        merge_h=merge_h,
-        pictures=pictures,
-        fusion=fusion,
-        combine=combine,
-        stop_changes=EpisodeConfig.stop_changes if stop_changes is None else stop_changes,
-    )
 
 
 def show_episode(episode: dict, console) -> None:
@@ -182,59 +125,64 @@ def show_breakdown(episode: dict, console) -> None:
 
 def explore(
     scene_file: Annotated[Path, typer.Argument(help="A SceneSpec JSON file (smartx generate-scenes).")],
-    strategy: Strategy = "smart",
-    threshold: Threshold = 0.6,
-    max_steps: MaxSteps = 20,
-    budget: Annotated[int | None, typer.Option(help="Fixed number of pushes (random, sce-random).")] = None,
-    segmenter: Segmenter = "auto",
+    strategy: Strategy = EpisodeConfig.strategy,
+    threshold: Threshold = EpisodeConfig.threshold,
+    max_steps: MaxSteps = EpisodeConfig.max_steps,
+    budget: Annotated[
+        int | None, typer.Option(help="Fixed number of pushes (random, sce-random).")
+    ] = EpisodeConfig.budget,
+    segmenter: Segmenter = EpisodeConfig.segmenter,
     model: Model = None,
-    seed: Annotated[int, typer.Option(help="Episode seed (random directions, baselines, oracle noise).")] = 0,
+    seed: Annotated[
+        int, typer.Option(help="Episode seed (random directions, baselines, oracle noise).")
+    ] = EpisodeConfig.seed,
     out: Annotated[Path, typer.Option(help="Folder for episode.json and the step pictures.")] = Path(
         "runs/episode"
     ),
-    backend: Backend = "pybullet",
-    robot: Robot = "gripper",
+    backend: Backend = EpisodeConfig.backend,
+    robot: Robot = BackendConfig.robot,
     robot_root: RobotRoot = None,
-    renderer: Renderer = "auto",
-    cameras: Cameras = 5,
-    tilt: Tilt = 30.0,
-    image_size: ImageSize = "640x480",
+    renderer: Renderer = BackendConfig.renderer,
+    cameras: Cameras = RigConfig.cameras,
+    tilt: Tilt = RigConfig.tilt_deg,
+    image_size: ImageSize = IMAGE_SIZE,
     ycb_root: YcbRoot = None,
     objects: Objects = "ycb",
-    merge_h: MergeH = None,
-    fusion: Fusion = "v2",
-    combine: Combine = "median",
-    stop_changes: StopChanges = None,
-    pictures: Annotated[bool, typer.Option(help="Write one picture per step.")] = True,
+    merge_h: MergeH = EpisodeConfig.merge_h,
+    fusion: Fusion = EpisodeConfig.fusion,
+    combine: Combine = EpisodeConfig.combine,
+    stop_changes: StopChanges = EpisodeConfig.stop_changes,
+    pictures: Annotated[bool, typer.Option(help="Write one picture per step.")] = EpisodeConfig.pictures,
 ) -> None:
     """Explore one clutter: observe, segment, recognise, push where uncertainty is highest, repeat."""
     from rich.console import Console
 
     from smartx.catalogue.classes import resolve_catalogue
     from smartx.episode.loop import run_episode
+    from smartx.episode.options import episode_config
     from smartx.sim.scene import SceneSpec
 
     spec = SceneSpec.load(scene_file)
     cfg = episode_config(
-        strategy,
-        threshold,
-        max_steps,
-        budget,
-        segmenter,
-        model,
-        seed,
-        backend,
-        robot,
-        robot_root,
-        renderer,
-        cameras,
-        tilt,
-        image_size,
-        merge_h,
-        pictures,
-        fusion,
-        stop_changes,
-        combine,
+        strategy=strategy,
+        threshold=threshold,
+        max_steps=max_steps,
+        budget=budget,
+        segmenter=segmenter,
+        model=model,
+        seed=seed,
+        backend=backend,
+        robot=robot,
+        robot_root=robot_root,
+        renderer=renderer,
+        cameras=cameras,
+        tilt=tilt,
+        image_size=image_size,
+        merge_h=merge_h,
+        pictures=pictures,
+        fusion=fusion,
+        stop_changes=stop_changes,
+        combine=combine,
     )
     from smartx.core.checks import check_cache, check_output_dir
 
@@ -260,7 +208,7 @@ def demo(
     out: Annotated[Path, typer.Option(help="Folder for the scene, episode.json and pictures.")] = Path(
         "runs/demo"
     ),
-    seed: Annotated[int, typer.Option(help="Scene seed.")] = 0,
+    seed: Annotated[int, typer.Option(help="Scene seed.")] = EpisodeConfig.seed,
     ycb_root: YcbRoot = None,
     objects: Objects = "ycb",
 ) -> None:
@@ -271,8 +219,9 @@ def demo(
     from smartx.core.checks import check_cache, check_output_dir, check_seed
     from smartx.core.files import write_atomic
     from smartx.episode.loop import run_episode
+    from smartx.episode.options import episode_config
     from smartx.sim.generate import generate_scene
-    from smartx.sim.scene import BackendConfig, SceneSpec, open_scene
+    from smartx.sim.scene import SceneSpec, open_scene
 
     check_seed(seed)
     check_output_dir(out)
@@ -285,27 +234,11 @@ def demo(
     else:
         with (
             console.status("generating a hard clutter..."),
-            open_scene("pybullet", BackendConfig(), cat) as scene,
+            open_scene(EpisodeConfig.backend, BackendConfig(), cat) as scene,
         ):
             spec = generate_scene(scene, "hard", seed, object_set=cat.object_set)
         write_atomic(scene_path, spec.to_json())
-    cfg = episode_config(
-        "smart",
-        0.6,
-        20,
-        None,
-        "auto",
-        None,
-        seed,
-        "pybullet",
-        "gripper",
-        None,
-        "auto",
-        5,
-        30.0,
-        "640x480",
-        None,
-    )
+    cfg = episode_config(seed=seed)  # every other knob at its config's default, as `smartx explore`'s
     with console.status("exploring...") as status:
         episode = run_episode(
             spec,

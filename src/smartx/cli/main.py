@@ -1,7 +1,8 @@
 """The ``smartx`` command line: thin shells over library functions.
 
-Heavy modules (pybullet, mujoco, torch, numpy) are imported inside commands so that
-``smartx --help`` stays fast.
+Heavy modules (pybullet, mujoco, torch, cv2, scipy) are imported inside commands so that
+``smartx --help`` stays fast; the config dataclasses are imported at load, because every
+option's default is its config field's (tests/cli/test_config.py).
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ from typing import Annotated
 import typer
 
 from smartx.cli.options import (
+    IMAGE_SIZE,
     Backend,
     Cameras,
     ImageSize,
@@ -26,6 +28,9 @@ from smartx.cli.options import (
 )
 from smartx.core.checks import check_cache, check_output_dir, check_output_file, check_seed
 from smartx.core.errors import SmartxError
+from smartx.episode.loop import EpisodeConfig
+from smartx.sim.camera import RigConfig
+from smartx.sim.scene import BackendConfig
 
 app = typer.Typer(
     help="Smart Explorer: recognise every object in dense clutter by looking with several RGB-D cameras and pushing where recognition is least certain.",
@@ -105,7 +110,7 @@ def generate_scenes_cmd(
     count: Annotated[int, typer.Option(help="Number of scenes.")] = 10,
     seed: Annotated[int, typer.Option(help="Batch seed; scene i gets a seed derived from (seed, i).")] = 0,
     out: Annotated[Path, typer.Option(help="Output folder for scene_NNNN.json.")] = Path("scenes"),
-    backend: Backend = "pybullet",
+    backend: Backend = EpisodeConfig.backend,
     ycb_root: YcbRoot = None,
     objects: Objects = "ycb",
 ) -> None:
@@ -144,13 +149,13 @@ def generate_scenes_cmd(
 def render_cmd(
     scene_file: Annotated[Path, typer.Argument(help="A SceneSpec JSON file.")],
     out: Annotated[Path, typer.Option(help="Folder for the PNGs.")] = Path("views"),
-    backend: Backend = "pybullet",
+    backend: Backend = EpisodeConfig.backend,
     ycb_root: YcbRoot = None,
     objects: Objects = "ycb",
-    renderer: Renderer = "auto",
-    cameras: Cameras = 5,
-    tilt: Tilt = 30.0,
-    image_size: ImageSize = "640x480",
+    renderer: Renderer = BackendConfig.renderer,
+    cameras: Cameras = RigConfig.cameras,
+    tilt: Tilt = RigConfig.tilt_deg,
+    image_size: ImageSize = IMAGE_SIZE,
 ) -> None:
     """Render every view's RGB, depth and instance ids, and the height map, as PNGs, with frames.json (what smartx recognise reads)."""
     from smartx.sim.scene import SceneSpec
@@ -168,7 +173,7 @@ def render_cmd(
 def bench_cmd(
     backend: Annotated[
         str, typer.Option(help="Comma-separated backends, measured side by side.")
-    ] = "pybullet",
+    ] = EpisodeConfig.backend,
     repeats: Annotated[int, typer.Option(help="Runs per measurement; the median is reported.")] = 3,
     robots: Annotated[str, typer.Option(help="Comma-separated robots to time pushes with.")] = "gripper,ur5",
     ycb_root: YcbRoot = None,
@@ -180,7 +185,7 @@ def bench_cmd(
     ] = True,
     segmenter: Annotated[
         str, typer.Option(help="Segmenter for the step timings (auto: the shipped model with YCB objects).")
-    ] = "auto",
+    ] = EpisodeConfig.segmenter,
     model: Annotated[Path | None, typer.Option(help="Checkpoint for --segmenter unet.")] = None,
     compare: Annotated[
         str | None,
@@ -266,7 +271,7 @@ def bench_cmd(
 
 
 def _register_subsystems() -> None:
-    """Commands that live beside their subsystem (each module imports only typer at load)."""
+    """Commands that live beside their subsystem (each imports only typer and configs at load)."""
     from smartx.cli import assets as fetch_cli
     from smartx.cli import evaluate as evaluate_cli
     from smartx.cli import explore as explore_cli

@@ -1,4 +1,9 @@
-"""Options shared by several commands, and turning them into config objects."""
+"""Options shared by several commands; their defaults are the configs' fields.
+
+The configs are imported here, at ``smartx --help`` time, so that each default lives in
+one place (the dataclass of its layer); tests/cli/test_config.py checks every option's
+default against its field.
+"""
 
 from __future__ import annotations
 
@@ -6,6 +11,11 @@ from pathlib import Path
 from typing import Annotated
 
 import typer
+
+# the option parsers live beside EpisodeConfig (a sweep file uses them too); re-exported
+from smartx.episode.options import IMAGE_SIZE, backend_config, rig_config
+
+__all__ = ["IMAGE_SIZE", "backend_config", "rig_config"]
 
 Backend = Annotated[
     str,
@@ -43,30 +53,3 @@ Tilt = Annotated[
     typer.Option("--tilt", help="Side-camera tilt from vertical, degrees (authors' code 30; paper text 60)."),
 ]
 ImageSize = Annotated[str, typer.Option("--image-size", help="640x480 or 1440x1024 (the paper's).")]
-
-
-def rig_config(cameras: int = 5, tilt: float = 30.0, image_size: str = "640x480"):
-    from smartx.core.errors import SmartxError
-    from smartx.sim.camera import IMAGE_SIZES, RigConfig
-
-    if image_size not in IMAGE_SIZES:
-        raise SmartxError(f"--image-size must be one of {', '.join(IMAGE_SIZES)}, got {image_size!r}")
-    if not 0 <= tilt < 80:
-        raise SmartxError(f"--tilt must be in [0, 80) degrees, got {tilt}")
-    w, h = IMAGE_SIZES[image_size]
-    return RigConfig(cameras=cameras, tilt_deg=tilt, width=w, height=h)
-
-
-def backend_config(robot: str = "gripper", renderer: str = "auto", robot_root: Path | None = None):
-    import os
-
-    from smartx.core.errors import SmartxError
-    from smartx.sim.pushing import check_robot
-    from smartx.sim.scene import BackendConfig
-
-    try:
-        check_robot(robot)
-    except SmartxError as e:
-        raise SmartxError(f"--robot: {e}") from None
-    root = robot_root or os.environ.get("SMARTX_ROBOT_ROOT")
-    return BackendConfig(robot=robot, renderer=renderer, robot_root=Path(root) if root else None)

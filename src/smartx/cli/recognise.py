@@ -8,6 +8,8 @@ from typing import Annotated
 import typer
 
 from smartx.core.errors import SmartxError
+from smartx.decision.strategies.base import StrategyConfig
+from smartx.episode.loop import EpisodeConfig
 
 OUT_JSON = "recognition.json"
 OUT_PICTURE = "uncertainty.png"
@@ -28,31 +30,31 @@ def recognise_frames_cmd(
         typer.Option(
             help="Push strategy (entry point group smartx.strategies): smart, smart-paper, smart-stack, smart-memory, sce-random, random, none."
         ),
-    ] = "smart",
+    ] = EpisodeConfig.strategy,
     threshold: Annotated[
         float,
         typer.Option(help="Propose no push when the peak uncertainty is below this (0: always propose one)."),
-    ] = 0.0,
+    ] = 0.0,  # unlike an episode's StrategyConfig.threshold: frames ask for the next push, so one is proposed
     segmenter: Annotated[
         str,
         typer.Option(
             help="auto (the shipped model) or unet; the oracle needs a simulator's ground truth, which frames do not have."
         ),
-    ] = "auto",
+    ] = EpisodeConfig.segmenter,
     model: Annotated[
         Path | None,
         typer.Option(help="Segmenter checkpoint for --segmenter unet [default: the shipped one]."),
     ] = None,
     seed: Annotated[
         int, typer.Option(help="Seed of the strategy's random choices (as an episode's --seed).")
-    ] = 0,
+    ] = StrategyConfig.seed,
     merge_h: Annotated[
         float | None,
         typer.Option("--merge-h", help="Merge threshold h in metres (recognition's default when not given)."),
-    ] = None,
+    ] = EpisodeConfig.merge_h,
     fusion: Annotated[
         str, typer.Option(help="How partitions become objects: v2 (the default) or paper (eq. 1).")
-    ] = "v2",
+    ] = EpisodeConfig.fusion,
 ) -> None:
     """Recognise every object in recorded RGB-D frames: counts per class, the uncertainty map, the next push."""
     import json
@@ -97,7 +99,6 @@ def recognise_frames_cmd(
 
     from smartx.catalogue.classes import resolve_catalogue
     from smartx.decision.propose import proposal_dict, propose
-    from smartx.decision.strategies.base import StrategyConfig
     from smartx.decision.strategies.registry import create_strategy
     from smartx.perception.segmentation.registry import open_segmenter
 

@@ -9,7 +9,6 @@ devices are refused before anything is written, and the archive lands all at onc
 
 from __future__ import annotations
 
-import hashlib
 import os
 import re
 import shutil
@@ -20,6 +19,7 @@ import zipfile
 from pathlib import Path, PureWindowsPath
 
 from smartx.core.errors import SmartxError
+from smartx.core.files import file_sha256
 
 
 def _name_problem(name: object) -> str | None:
@@ -49,14 +49,6 @@ def resolve_inside(folder: str | Path, name: object, what: str = "file name") ->
         else:
             return path
     raise SmartxError(f"{what} {name!r} {problem}; refused")
-
-
-def file_sha256(path: str | Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
 
 
 def safe_extract(archive: str | Path, dest: str | Path, *, sha256: str | None) -> Path:

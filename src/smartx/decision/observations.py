@@ -24,6 +24,7 @@ def observation_of(
         }
     }
     if maps:
+        assert uncertainty is not None and height is not None, "the maps are made from both"
         obs["uncertainty"] = np.clip(np.nan_to_num(uncertainty, nan=0.0), 0.0, U_MAX).astype(np.float32)
         obs["height"] = np.clip(np.nan_to_num(height, nan=0.0), H_MIN, H_MAX).astype(np.float32)
     return obs

@@ -157,6 +157,7 @@ def choose_push(
         failures.append((decision.push, failure))
         blocked = blocked | disc(p.grid, decision.push.start, 0.03)
     else:
+        assert decision is not None, "tries must be at least 1"
         what = "no executable push" if execute is not None else "no push the table's edge allows"
         decision = replace(decision, push=None, reason=f"{what} after {tries} tries")
     return Choice(decision, tuple(failures))
@@ -200,20 +201,6 @@ def disc(grid: TopDownGrid, xy: tuple[float, float], radius: float) -> np.ndarra
     return (rr - r[0]) ** 2 + (cc - c[0]) ** 2 <= (radius / grid.resolution) ** 2
 
 
-def push_dict(push: Push | None) -> dict[str, Any] | None:
-    """A push in the table frame (metres, radians from +x towards +y), as JSON."""
-    if push is None:
-        return None
-    return {
-        "start": [round(v, 5) for v in push.start],
-        "direction": [round(v, 6) for v in push.direction],
-        "angle": round(push.angle, 6),
-        "distance": round(push.distance, 5),
-        "end": [round(v, 5) for v in push.end],
-        "height": round(push.height, 5),
-    }
-
-
 def proposal_dict(p: Proposal, segmenter_description: dict, strategy: str) -> dict[str, Any]:
     d = p.decision
     return {
@@ -234,7 +221,7 @@ def proposal_dict(p: Proposal, segmenter_description: dict, strategy: str) -> di
         ),
         "max_cell_uncertainty": float(p.uncertainty.total.max()),
         "strategy": strategy,
-        "push": push_dict(d.push),
+        "push": d.push.to_dict(rounded=True) if d.push is not None else None,
         "reason": d.reason,
         "frame": "table: metres, x and y on the table top (z = 0), origin at the workspace centre",
         "segmenter": segmenter_description,

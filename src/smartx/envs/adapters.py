@@ -6,12 +6,10 @@ round, ``smartx.decision.policy.PolicyStrategy`` runs a policy wherever a strate
 
 from __future__ import annotations
 
-from typing import Any
-
 import numpy as np
 
 from smartx.decision.actions import action_of
-from smartx.decision.strategies.base import Decision, StepContext, StrategyConfig
+from smartx.decision.strategies.base import Decision, StepContext, Strategy, StrategyConfig
 from smartx.decision.strategies.registry import create_strategy
 
 
@@ -21,7 +19,7 @@ class StrategyPolicy:
     ``info["blocked"]`` (the starts the env refused), with its own generator seeded by ``seed`` (as an episode's)."""
 
     def __init__(
-        self, strategy: str | Any = "smart", config: StrategyConfig | None = None, seed: int = 0
+        self, strategy: str | Strategy = "smart", config: StrategyConfig | None = None, seed: int = 0
     ) -> None:
         self.config = config or StrategyConfig(seed=seed)
         self.strategy = create_strategy(strategy, self.config) if isinstance(strategy, str) else strategy

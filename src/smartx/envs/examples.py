@@ -23,7 +23,7 @@ def through_peak(observation: dict, info: dict) -> np.ndarray:
     row, col = np.unravel_index(int(np.argmax(u)), u.shape)
     if u[row, col] < 1.5:
         return action_of(None)
-    x, y = GRID.cell_centre(row, col)
+    x, y = GRID.cell_centre(int(row), int(col))
     angle = math.atan2(y, x) if math.hypot(x, y) > 1e-6 else 0.0
     start = (x - 0.05 * math.cos(angle), y - 0.05 * math.sin(angle))
     return action_of(Push(start=start, angle=angle, distance=0.1))

@@ -27,9 +27,9 @@ from smartx.decision.actions import SIZE, push_of
 from smartx.decision.observations import H_MAX, H_MIN, U_MAX, observation_of
 from smartx.decision.propose import MAX_PUSH_RETRIES, disc
 from smartx.episode.loop import EpisodeConfig
+from smartx.sim.generate import LEVELS
 from smartx.sim.scene import SceneSpec
 
-LEVELS = ("easy", "normal", "hard", "challenging")
 REWARDS = ("f1", "uncertainty")
 
 
@@ -75,7 +75,7 @@ class PushExploreEnv(gym.Env):
         self.grid = TopDownGrid()
         rig = CameraRig.build(self.config.rig)
         self._far = self.config.rig.far
-        views = {
+        views: dict[str, spaces.Space] = {
             cam.name: spaces.Dict(
                 {
                     "rgb": spaces.Box(0, 255, (cam.intrinsics.height, cam.intrinsics.width, 3), np.uint8),
@@ -200,11 +200,13 @@ class PushExploreEnv(gym.Env):
     def _score(self, look) -> float:
         from smartx.scoring.metrics import score_counts
 
+        assert self.explorer is not None  # reset made it
         return float(
             score_counts(look.counts, self.explorer.ground_truth).f1
         )  # SCORING ONLY: reward and info
 
     def _info(self, look, record) -> dict[str, Any]:
+        assert self.explorer is not None  # reset made it
         return {
             "perception": look,  # what the views say: a strategy's input (StrategyPolicy)
             "pushes": tuple(self.explorer.pushes),

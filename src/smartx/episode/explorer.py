@@ -13,7 +13,7 @@ objects' true classes); what a strategy sees is the ``Perception``, made from th
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -23,6 +23,7 @@ from smartx.core.errors import SmartxError
 from smartx.core.timer import Timer
 from smartx.core.version import __version__
 from smartx.decision.propose import Perception, choose_push, perceive
+from smartx.episode.records import EpisodeRecord, EpisodeScore, SceneInfo, StepRecord
 from smartx.perception.recognition.looks import combine_counts
 from smartx.sim.camera import CameraRig, TopDownGrid
 from smartx.sim.pushing import EdgeRule
@@ -39,40 +40,6 @@ class _Decide:
 
 
 DECIDE = _Decide()
-
-
-@dataclass(frozen=True)
-class StepRecord:
-    """One step as ``episode.json`` records it: what was recognised before the push, the push."""
-
-    step: int  # pushes executed before this step
-    counts: dict[
-        str, int
-    ]  # the episode's answer after this look: every look so far, combined (config.combine)
-    look_counts: dict[str, int]  # what this look alone recognised
-    objects_recognised: int
-    ground_truth: dict[str, int]  # SCORING ONLY: the clutter the episode started with
-    objects_lost: int  # objects off the table when this step looked
-    breakdown: dict[str, int]  # SCORING ONLY: the kinds of error (breakdown.KINDS)
-    unconfirmed: int
-    objects: list[dict[str, Any]]
-    max_uncertainty: float  # the stop rule's quantity: the highest gripper-window mean of U
-    max_cell_uncertainty: float
-    # candidates for other stop rules, scored afterwards from the records:
-    # the map's integral (m^2 x scale) and its mean over occupied cells
-    uncertainty_total: float
-    uncertainty_mean_occupied: float
-    push: dict[str, Any] | None  # the push executed, None: the step stopped
-    reason: str
-    failed_pushes: list[dict[str, Any]]
-    timings: dict[str, float] = field(compare=False)
-    picture: str | None = None
-
-    def to_dict(self) -> dict[str, Any]:
-        d = {k: getattr(self, k) for k in self.__dataclass_fields__}
-        if d["picture"] is None:  # records without pictures have no such key
-            del d["picture"]
-        return d
 
 
 class Explorer:
@@ -238,10 +205,10 @@ class Explorer:
             max_cell_uncertainty=float(unc.total.max()),
             uncertainty_total=float(unc.total.sum() * self.grid.resolution**2),
             uncertainty_mean_occupied=float(unc.total[occupied].mean()) if occupied.any() else 0.0,
-            push=_push_dict(executed) if executed else None,
+            push=executed.to_dict() if executed else None,
             reason=decision.reason,
             failed_pushes=[
-                {"push": _push_dict(p), "reason": why} for p, why in (choice.failures if choice else ())
+                {"push": p.to_dict(), "reason": why} for p, why in (choice.failures if choice else ())
             ],
             timings=timer.rounded(),
         )
@@ -273,6 +240,7 @@ class Explorer:
     def _execute(self, push: Push) -> str | None:
         from smartx.sim.pushing import remove_fallen
 
+        assert self.scene is not None  # step() runs after reset(), which opened it
         with self._timer("push_settle"):
             result = self.scene.push(push)
         if not result.executed:
@@ -287,48 +255,54 @@ class Explorer:
         return None
 
     def episode(self) -> dict[str, Any]:
+        """The episode record as ``episode.json`` holds it (``episode_record().to_dict()``)."""
+        return self.episode_record().to_dict()
+
+    def episode_record(self) -> EpisodeRecord:
         """The episode record (``episode.json``): its result is the last step's counts
         (every look, combined by ``config.combine``)."""
         from smartx.scoring.metrics import score_counts
 
         if not self.records:
             raise SmartxError("Explorer.episode() before any step")
+        if self.scene is None:
+            raise SmartxError("Explorer.episode() before reset() or after close()")
         final = self.records[-1].counts
         score = score_counts(final, self.ground_truth)
         spec, config = self.spec, self.config
-        return {
-            "smartx_version": __version__,
-            "scene": {
-                "level": spec.level,
-                "seed": spec.seed,
-                "sha256": spec.sha256(),
-                "object_set": spec.object_set,
-                "settled_by": spec.backend,
-            },
-            "config": config.to_dict(),
-            "backend": config.backend,
-            "renderer": self.scene.renderer,
-            "object_set": self.catalogue.object_set,
-            "segmenter": self.segmenter.describe(),
-            "strategy": config.strategy,
-            "steps": [r.to_dict() for r in self.records],
-            "pushes": len(self.pushes),
-            "final_counts": final,
-            "ground_truth": self.ground_truth,
-            "ground_truth_on_table": ground_truth_counts(self.scene, spec.workspace),
-            "objects_lost": len(self.lost),
-            "lost_objects": list(self.lost),
-            "score": {
-                "tp": score.tp,
-                "fp": score.fp,
-                "fn": score.fn,
-                "precision": score.precision,
-                "recall": score.recall,
-                "f1": score.f1,
-            },
-            "breakdown": self.records[-1].breakdown,
-            "seconds": round(time.perf_counter() - self._t0, 3),
-        }
+        return EpisodeRecord(
+            smartx_version=__version__,
+            scene=SceneInfo(
+                level=spec.level,
+                seed=spec.seed,
+                sha256=spec.sha256(),
+                object_set=spec.object_set,
+                settled_by=spec.backend,
+            ),
+            config=_plain(config.to_dict()),
+            backend=config.backend,
+            renderer=self.scene.renderer,
+            object_set=self.catalogue.object_set,
+            segmenter=_plain(self.segmenter.describe()),
+            strategy=config.strategy,
+            steps=tuple(self.records),
+            pushes=len(self.pushes),
+            final_counts=final,
+            ground_truth=self.ground_truth,
+            ground_truth_on_table=ground_truth_counts(self.scene, spec.workspace),
+            objects_lost=len(self.lost),
+            lost_objects=list(self.lost),
+            score=EpisodeScore(
+                tp=score.tp,
+                fp=score.fp,
+                fn=score.fn,
+                precision=score.precision,
+                recall=score.recall,
+                f1=score.f1,
+            ),
+            breakdown=self.records[-1].breakdown,
+            seconds=round(time.perf_counter() - self._t0, 3),
+        )
 
     def close(self) -> None:
         if self.scene is not None:
@@ -354,13 +328,10 @@ class _Given:
         return self.decision
 
 
-def _push_dict(push: Push) -> dict[str, Any]:
-    """The push as executed, to the last bit: ``Push(start, angle, distance, height)`` from
-    these numbers replays the episode (rounded, a push sends the clutter elsewhere)."""
-    return {
-        "start": [float(v) for v in push.start],
-        "angle": float(push.angle),
-        "distance": float(push.distance),
-        "height": float(push.height),
-        "end": [round(v, 5) for v in push.end],
-    }
+def _plain(value: Any) -> Any:
+    """``value`` with its tuples as lists, as its JSON reads back: a record equals itself read back."""
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    return value

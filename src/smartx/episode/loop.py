@@ -10,7 +10,6 @@ The step itself is ``explorer.Explorer``'s; this module holds the config and the
 from __future__ import annotations
 
 import hashlib
-import json
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -24,13 +23,17 @@ from smartx.sim.scene import BackendConfig, SceneSpec
 
 @dataclass(frozen=True)
 class EpisodeConfig:
+    """One episode's settings. The stop knobs' defaults are the strategy layer's
+    (``StrategyConfig``), and the CLI's options take theirs from these fields, so the CLI,
+    ``Explorer``, the gym env and sweeps stop at the same point. ``to_dict()`` is the
+    record's ``config`` and what sweep keys hash: its keys and values must not move."""
+
     strategy: str = "smart"
-    threshold: float = 0.8  # on the window-mean uncertainty scale of uncertainty.py
-    max_steps: int = 20
-    budget: int | None = None  # fixed number of pushes (random baselines)
-    stop_changes: int = (
-        StrategyConfig.stop_changes
-    )  # stop once fewer objects than this changed over the last StrategyConfig.stop_window pushes (0: off)
+    threshold: float = StrategyConfig.threshold  # on the window-mean uncertainty scale of uncertainty.py
+    max_steps: int = StrategyConfig.max_steps
+    budget: int | None = StrategyConfig.budget  # fixed number of pushes (random baselines)
+    # stop once fewer objects than this changed over the last StrategyConfig.stop_window pushes (0: off)
+    stop_changes: int = StrategyConfig.stop_changes
     segmenter: str = "auto"  # auto: the shipped model with YCB objects, the oracle with proxies
     model: str | None = None  # checkpoint for the unet segmenter; None = the shipped one
     seed: int = 0
@@ -38,7 +41,10 @@ class EpisodeConfig:
     backend_config: BackendConfig = BackendConfig()
     rig: RigConfig = RigConfig()
     merge_h: float | None = None  # None = recognition's default
-    fusion: str = "v2"  # how partitions become objects: v2 | paper (recognition.FUSIONS)
+    # how partitions become objects: v2 | paper (recognition.FUSIONS). This and ``lam`` copy
+    # RecognitionConfig.fusion and UncertaintyConfig.lam (importing those loads scipy and cv2,
+    # which `smartx --help` cannot afford); tests/cli/test_config.py keeps them equal.
+    fusion: str = "v2"
     combine: str = (
         "median"  # the answer after each look from the looks so far: median | last (looks.COMBINES)
     )
@@ -46,7 +52,7 @@ class EpisodeConfig:
         None  # the segmenter's seed (oracle noise); None: ``seed``. Sweeps give every episode the user's seed
     )
     lam: float = 0.1  # disagreement weight (paper eq. 5)
-    eta: float = 0.5  # validity weight (paper eq. 8)
+    eta: float = StrategyConfig.eta  # validity weight (paper eq. 8)
     pictures: bool = True
 
     def __post_init__(self) -> None:
@@ -98,7 +104,8 @@ def run_episode(
     on_step: Callable[[int, dict], None] | None = None,
 ) -> dict[str, Any]:
     """Run one episode on ``spec``: steps until the strategy stops (or no push it chose could
-    be made); returns the episode record (and writes it under ``out``)."""
+    be made); returns the episode record as a dict, as ``episode.json`` holds it (and writes
+    that file under ``out``). ``records.EpisodeRecord.from_dict`` types it."""
     from smartx.episode.explorer import Explorer
 
     with Explorer(spec, config, catalogue=catalogue, segmenter=segmenter, out=out) as explorer:
@@ -109,9 +116,9 @@ def run_episode(
                 on_step(record.step, record.to_dict())
             if record.push is None:
                 break
-        episode = explorer.episode()
+        episode = explorer.episode_record()
     if out is not None:
         from smartx.core.files import write_atomic
 
-        write_atomic(out / "episode.json", json.dumps(episode, indent=1, sort_keys=True) + "\n")
-    return episode
+        write_atomic(out / "episode.json", episode.to_json())
+    return episode.to_dict()

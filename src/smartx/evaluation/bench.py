@@ -46,7 +46,7 @@ def peak_rss_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
 
-def _median(fn: Callable[[int], None], repeats: int) -> float:
+def _median(fn: Callable[[int], object], repeats: int) -> float:
     times = []
     for i in range(repeats):
         t = time.perf_counter()

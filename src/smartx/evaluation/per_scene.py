@@ -14,8 +14,9 @@ from dataclasses import dataclass
 from pathlib import Path, PurePath
 
 from smartx.scoring.metrics import CountScore
+from smartx.sim.generate import LEVELS
 
-LEVEL_ORDER = ["easy", "normal", "hard", "challenging", "custom"]
+LEVEL_ORDER = [*LEVELS, "custom"]
 
 
 @dataclass(frozen=True)

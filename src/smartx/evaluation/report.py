@@ -6,6 +6,7 @@ from __future__ import annotations
 import csv
 import io
 from collections import defaultdict
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -23,8 +24,9 @@ from smartx.scoring.anytime import (
     replay_stop_rules,
 )
 from smartx.scoring.metrics import CountScore
+from smartx.sim.generate import LEVELS
 
-LEVEL_ORDER = ["easy", "normal", "hard", "challenging"]
+LEVEL_ORDER = list(LEVELS)
 STRATEGY_ORDER = ["none", "random", "sce-random", "smart-paper", "smart", "smart-stack", "smart-memory"]
 NAMES = {
     "none": "Baseline",
@@ -245,7 +247,7 @@ def _prf(score: CountScore) -> list[str]:
 
 
 def summary_csv(rows: list[SummaryRow]) -> str:
-    out = [
+    out: list[list[str | int]] = [
         [
             "level",
             "strategy",
@@ -411,7 +413,7 @@ def _kinds_md(
     return lines + [""]
 
 
-def _breakdown_md(rows: list[BreakdownRow]) -> list[str]:
+def _breakdown_md(rows: Sequence[BreakdownRow]) -> list[str]:
     return _kinds_md(
         "Errors by kind at the last step (ground truth, scoring only: breakdown.py)",
         ["level", "method", "setting"],
@@ -421,7 +423,7 @@ def _breakdown_md(rows: list[BreakdownRow]) -> list[str]:
     )
 
 
-def _breakdown_by_push_md(rows: list[StepBreakdownRow]) -> list[str]:
+def _breakdown_by_push_md(rows: Sequence[StepBreakdownRow]) -> list[str]:
     return _kinds_md(
         "Errors by kind after k pushes, all scenes (each look on its own; breakdown_steps.csv, breakdown_steps.png)",
         ["method", "setting", "pushes"],
@@ -449,10 +451,10 @@ def summary_md(
     rows: list[SummaryRow],
     comps: list[dict],
     meta: dict,
-    curves: list[AnytimePoint] = (),
-    anytime_comps: list[dict] = (),
-    errors: list[BreakdownRow] = (),
-    step_errors: list[StepBreakdownRow] = (),
+    curves: Sequence[AnytimePoint] = (),
+    anytime_comps: Sequence[dict] = (),
+    errors: Sequence[BreakdownRow] = (),
+    step_errors: Sequence[StepBreakdownRow] = (),
 ) -> str:
     from smartx.core.host import describe
 
@@ -502,7 +504,7 @@ def summary_md(
     return "\n".join(lines) + "\n"
 
 
-def _anytime_md(curves: list[AnytimePoint], comps: list[dict]) -> list[str]:
+def _anytime_md(curves: Sequence[AnytimePoint], comps: Sequence[dict]) -> list[str]:
     """F1 (%) after at most k pushes, a column per k; then smart minus each fixed-budget baseline."""
     lines = ["### Anytime F1 (%): every episode cut after at most k pushes (anytime.csv)", ""]
     longest = max(p.budget for p in curves)
@@ -538,8 +540,8 @@ def plots(
     records: list[dict],
     rows: list[SummaryRow],
     out: Path,
-    curves: list[AnytimePoint] = (),
-    replays: list[ReplayPoint] = (),
+    curves: Sequence[AnytimePoint] = (),
+    replays: Sequence[ReplayPoint] = (),
 ) -> list[Path]:
     import matplotlib
 
@@ -547,91 +549,110 @@ def plots(
     import matplotlib.pyplot as plt
 
     written = []
-    # Fig. 6: precision and recall by level, one bar group per strategy (first setting of each)
     levels = [lv for lv in LEVEL_ORDER if any(r.level == lv for r in rows)]
     strategies = [s for s in STRATEGY_ORDER if any(r.strategy == s for r in rows)]
     if levels:
-        setting_of = {s: sorted({r.setting for r in rows if r.strategy == s})[0] for s in strategies}
-        fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
-        width = 0.8 / max(1, len(strategies))
-        for ax, metric in zip(axes, ("precision", "recall")):
-            for k, s in enumerate(strategies):
-                vals = [
-                    next(
-                        (
-                            getattr(r.score, metric)
-                            for r in rows
-                            if r.level == lv and r.strategy == s and r.setting == setting_of[s]
-                        ),
-                        np.nan,
-                    )
-                    for lv in levels
-                ]
-                ax.bar(
-                    np.arange(len(levels)) + k * width,
-                    np.array(vals) * 100,
-                    width,
-                    label=f"{NAMES.get(s, s)} ({setting_of[s]})",
-                )
-            ax.set_xticks(np.arange(len(levels)) + width * (len(strategies) - 1) / 2, levels)
-            ax.set_title(metric.capitalize())
-            ax.set_ylim(0, 100)
-            ax.grid(axis="y", alpha=0.3)
-        axes[0].set_ylabel("%")
-        axes[1].legend(fontsize=8, loc="lower right")
-        fig.tight_layout()
-        written.append(_save(fig, out / "fig6_precision_recall_by_level.png"))
-    # Fig. 8: per-scene P/R on the challenging set, no-push mean dashed
-    chal = [r for r in records if r["level"] == "challenging" and r["status"] == "ok"]
-    if chal:
-        from smartx.evaluation.per_scene import scene_labels
+        written += _precision_recall_by_level(rows, levels, strategies, out, plt)
+    written += _challenging_per_scene(records, out, plt)
+    written += _tradeoff_plots(rows, strategies, out, plt)
+    if curves:
+        written += _anytime_plots(curves, out, plt)
+    if replays:
+        written += _stop_rule_plots(curves, replays, out, plt)
+    return written
 
-        labels = scene_labels(chal)
-        scenes = sorted(
-            {r["scene"] for r in chal},
-            key=lambda sc: labels[next(r["scene_sha256"] for r in chal if r["scene"] == sc)],
-        )
-        smart_setting = sorted({r["setting"] for r in chal if r["strategy"] == "smart"} or ["-"])[0]
-        fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
-        for ax, metric in zip(axes, ("precision", "recall")):
-            for s, setting, style in (("smart", smart_setting, "o-"), ("random", smart_setting, "s-")):
-                vals = [
-                    next(
-                        (
-                            getattr(CountScore(r["tp"], r["fp"], r["fn"]), metric)
-                            for r in chal
-                            if r["scene"] == sc and r["strategy"] == s and r["setting"] == setting
-                        ),
-                        np.nan,
-                    )
-                    for sc in scenes
-                ]
-                if not np.all(np.isnan(vals)):
-                    ax.plot(
-                        range(1, len(scenes) + 1),
-                        np.array(vals) * 100,
-                        style,
-                        label=f"{NAMES[s]} ({setting})",
-                    )
-            base = [
-                getattr(CountScore(r["tp"], r["fp"], r["fn"]), metric)
-                for r in chal
-                if r["strategy"] == "none"
+
+def _precision_recall_by_level(
+    rows: list[SummaryRow], levels: list[str], strategies: list[str], out: Path, plt
+) -> list[Path]:
+    """Fig. 6: precision and recall by level, one bar group per strategy (first setting of each)."""
+    setting_of = {s: sorted({r.setting for r in rows if r.strategy == s})[0] for s in strategies}
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
+    width = 0.8 / max(1, len(strategies))
+    for ax, metric in zip(axes, ("precision", "recall")):
+        for k, s in enumerate(strategies):
+            vals = [
+                next(
+                    (
+                        getattr(r.score, metric)
+                        for r in rows
+                        if r.level == lv and r.strategy == s and r.setting == setting_of[s]
+                    ),
+                    np.nan,
+                )
+                for lv in levels
             ]
-            if base:
-                ax.axhline(100 * np.mean(base), ls="--", color="gray", label="no push (mean)")
-            ax.set_title(f"{metric.capitalize()}, challenging scenes")
-            names = [labels[next(r["scene_sha256"] for r in chal if r["scene"] == sc)] for sc in scenes]
-            ax.set_xticks(
-                range(1, len(scenes) + 1), names, rotation=60, ha="right", fontsize=7
-            )  # scenes by name, not by position
-            ax.set_ylim(0, 105)
-            ax.grid(alpha=0.3)
-        axes[0].set_ylabel("%")
-        axes[1].legend(fontsize=8)
-        fig.tight_layout()
-        written.append(_save(fig, out / "fig8_challenging_per_scene.png"))
-    # Accuracy-efficiency trade-off: F1 against mean motions, per strategy
+            ax.bar(
+                np.arange(len(levels)) + k * width,
+                np.array(vals) * 100,
+                width,
+                label=f"{NAMES.get(s, s)} ({setting_of[s]})",
+            )
+        ax.set_xticks(np.arange(len(levels)) + width * (len(strategies) - 1) / 2, levels)
+        ax.set_title(metric.capitalize())
+        ax.set_ylim(0, 100)
+        ax.grid(axis="y", alpha=0.3)
+    axes[0].set_ylabel("%")
+    axes[1].legend(fontsize=8, loc="lower right")
+    fig.tight_layout()
+    return [_save(fig, out / "fig6_precision_recall_by_level.png")]
+
+
+def _challenging_per_scene(records: list[dict], out: Path, plt) -> list[Path]:
+    """Fig. 8: per-scene precision and recall on the challenging set, the no-push mean dashed."""
+    chal = [r for r in records if r["level"] == "challenging" and r["status"] == "ok"]
+    if not chal:
+        return []
+    from smartx.evaluation.per_scene import scene_labels
+
+    labels = scene_labels(chal)
+    scenes = sorted(
+        {r["scene"] for r in chal},
+        key=lambda sc: labels[next(r["scene_sha256"] for r in chal if r["scene"] == sc)],
+    )
+    smart_setting = sorted({r["setting"] for r in chal if r["strategy"] == "smart"} or ["-"])[0]
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
+    for ax, metric in zip(axes, ("precision", "recall")):
+        for s, setting, style in (("smart", smart_setting, "o-"), ("random", smart_setting, "s-")):
+            vals = [
+                next(
+                    (
+                        getattr(CountScore(r["tp"], r["fp"], r["fn"]), metric)
+                        for r in chal
+                        if r["scene"] == sc and r["strategy"] == s and r["setting"] == setting
+                    ),
+                    np.nan,
+                )
+                for sc in scenes
+            ]
+            if not np.all(np.isnan(vals)):
+                ax.plot(
+                    range(1, len(scenes) + 1),
+                    np.array(vals) * 100,
+                    style,
+                    label=f"{NAMES[s]} ({setting})",
+                )
+        base = [
+            getattr(CountScore(r["tp"], r["fp"], r["fn"]), metric) for r in chal if r["strategy"] == "none"
+        ]
+        if base:
+            ax.axhline(100 * np.mean(base), ls="--", color="gray", label="no push (mean)")
+        ax.set_title(f"{metric.capitalize()}, challenging scenes")
+        names = [labels[next(r["scene_sha256"] for r in chal if r["scene"] == sc)] for sc in scenes]
+        ax.set_xticks(
+            range(1, len(scenes) + 1), names, rotation=60, ha="right", fontsize=7
+        )  # scenes by name, not by position
+        ax.set_ylim(0, 105)
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("%")
+    axes[1].legend(fontsize=8)
+    fig.tight_layout()
+    return [_save(fig, out / "fig8_challenging_per_scene.png")]
+
+
+def _tradeoff_plots(rows: list[SummaryRow], strategies: list[str], out: Path, plt) -> list[Path]:
+    """Accuracy-efficiency trade-off: F1 against mean motions, per strategy."""
+    written = []
     for level in ("random clutters", "challenging"):
         sel = [r for r in rows if r.level == level and "cameras=" not in r.setting]
         if not sel:
@@ -651,14 +672,10 @@ def plots(
                 out / f"tradeoff_{level.replace(' ', '_')}.png",
             )
         )
-    if curves:
-        written += _anytime_plots(curves, out, plt)
-    if replays:
-        written += _stop_rule_plots(curves, replays, out, plt)
     return written
 
 
-def _anytime_plots(curves: list[AnytimePoint], out: Path, plt) -> list[Path]:
+def _anytime_plots(curves: Sequence[AnytimePoint], out: Path, plt) -> list[Path]:
     written = []
     for level in ("random clutters", "challenging"):
         sel = [p for p in curves if p.level == level]
@@ -684,7 +701,9 @@ def _anytime_plots(curves: list[AnytimePoint], out: Path, plt) -> list[Path]:
     return written
 
 
-def _stop_rule_plots(curves: list[AnytimePoint], replays: list[ReplayPoint], out: Path, plt) -> list[Path]:
+def _stop_rule_plots(
+    curves: Sequence[AnytimePoint], replays: Sequence[ReplayPoint], out: Path, plt
+) -> list[Path]:
     """Smart's stop rules replayed (F1 against mean pushes as the threshold moves) beside
     the fixed-budget cuts: a rule is worth having where it lies above the cuts."""
     written = []

@@ -5,6 +5,9 @@ changes the episode; its ``fingerprint`` names the sweep config it belongs to (r
 one fingerprint share a table). A crash mid-write leaves at most a torn last line, which
 ``heal_tail`` removes before the next append; ``SweepLock`` keeps a second writer out;
 ``one_per_key`` keeps one record per key however the file came to hold several.
+
+A line is a ``SweepRow`` (``to_dict`` / ``from_dict``); readers take the lines as dicts, the
+same keys and values whatever the version. A line without ``schema_version`` is of the first.
 """
 
 from __future__ import annotations
@@ -13,28 +16,187 @@ import errno
 import fcntl
 import json
 import os
+from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import Any
 
 from smartx.core.errors import SmartxError
+from smartx.episode.records import EpisodeRecord, check_schema_version
+
+ROW_SCHEMA_VERSION = 1
+
+
+@dataclass(frozen=True)
+class Failure:
+    """What a failed row adds: the error and where it happened."""
+
+    error: str
+    traceback: str
+
+
+@dataclass(frozen=True)
+class Finished:
+    """What a finished (``ok``) row adds: the episode's result, every step's counts and truth
+    (any prefix of the episode can be scored), and what it ran on."""
+
+    scene_name: str | None  # the SceneSpec's label for reports (None: the file's name is used)
+    tp: int
+    fp: int
+    fn: int
+    motions: int  # pushes made
+    final_counts: dict[str, int]
+    ground_truth: dict[str, int]
+    objects_lost: int  # pushed off the table: misses in fn
+    max_uncertainty: list[float]  # per step
+    step_counts: list[dict[str, int]]  # the answer after each look (looks combined)
+    step_look_counts: list[dict[str, int]]  # each look alone: the counts stop rule's
+    step_truth: list[dict[str, int]]
+    # scoring only: the kinds of error (breakdown.KINDS) at the end and at every step
+    breakdown: dict[str, int]
+    step_breakdown: list[dict[str, int]]
+    step_uncertainty: dict[str, list[float]]  # uncertainty_total, uncertainty_mean_occupied per step
+    seconds: float
+    seed: int
+    config: dict[str, Any]
+    backend: str
+    renderer: str
+    object_set: str
+    segmenter: dict[str, Any]
+    model_sha256: str | None
+    smartx_version: str
+    host: dict[str, Any]
+
+    @staticmethod
+    def of(
+        episode: EpisodeRecord, *, scene_name: str | None, model_sha256: str | None, host: dict
+    ) -> Finished:
+        """The row's part of ``episode``: each field taken once, from the typed record."""
+        steps = episode.steps
+        return Finished(
+            scene_name=scene_name,
+            tp=episode.score.tp,
+            fp=episode.score.fp,
+            fn=episode.score.fn,
+            motions=episode.pushes,
+            final_counts=episode.final_counts,
+            ground_truth=episode.ground_truth,
+            objects_lost=episode.objects_lost,
+            max_uncertainty=[st.max_uncertainty for st in steps],
+            step_counts=[st.counts for st in steps],
+            step_look_counts=[st.look_counts for st in steps],
+            step_truth=[st.ground_truth for st in steps],
+            breakdown=episode.breakdown,
+            step_breakdown=[st.breakdown for st in steps],
+            step_uncertainty={
+                "uncertainty_total": [st.uncertainty_total for st in steps],
+                "uncertainty_mean_occupied": [st.uncertainty_mean_occupied for st in steps],
+            },
+            seconds=episode.seconds,
+            seed=episode.config["seed"],
+            config=episode.config,
+            backend=episode.backend,
+            renderer=episode.renderer,
+            object_set=episode.object_set,
+            segmenter=episode.segmenter,
+            model_sha256=model_sha256,
+            smartx_version=episode.smartx_version,
+            host=host,
+        )
+
+
+@dataclass(frozen=True)
+class SweepRow:
+    """One line of ``results.jsonl``: which episode (scene, strategy, setting, config), and
+    either its result (``finished``, status ``ok``) or why it failed (``failure``)."""
+
+    key: str
+    fingerprint: str
+    config_hash: str
+    scene: str  # the scene file's path
+    scene_sha256: str
+    level: str
+    strategy: str
+    setting: str
+    finished: Finished | None = None
+    failure: Failure | None = None
+    schema_version: int = ROW_SCHEMA_VERSION
+
+    def __post_init__(self) -> None:
+        if (self.finished is None) == (self.failure is None):
+            raise ValueError("a SweepRow is finished or failed, one of the two")
+
+    @property
+    def status(self) -> str:
+        return "ok" if self.finished is not None else "failed"
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON line's object: the row's fields flat, ``status`` beside them."""
+        d: dict[str, Any] = {f.name: getattr(self, f.name) for f in fields(self) if f.name in _ID}
+        d["status"] = self.status
+        part: Finished | Failure | None = self.finished or self.failure
+        assert part is not None  # __post_init__: one of the two
+        d.update({f.name: getattr(part, f.name) for f in fields(part)})
+        d["schema_version"] = self.schema_version
+        return d
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any], source: str = "results record") -> SweepRow:
+        """A line as ``to_dict`` wrote it. A line from an older smartx may lack fields added
+        since: they read as None (its dict, as ``read_records`` gives it, lacks them)."""
+        version = check_schema_version(data, ROW_SCHEMA_VERSION, source)
+        missing = [k for k in (*_ID, "status") if k not in data]
+        if missing:
+            raise SmartxError(f"{source}: no {', '.join(repr(k) for k in missing)}")
+
+        def read(kind: type) -> Any:
+            return kind(**{f.name: data.get(f.name) for f in fields(kind)})
+
+        ok = data["status"] == "ok"
+        return cls(
+            **{k: data[k] for k in _ID},
+            finished=read(Finished) if ok else None,
+            failure=None if ok else read(Failure),
+            schema_version=version,
+        )
+
+    def to_json(self) -> str:
+        """The line (without its newline)."""
+        return json.dumps(self.to_dict(), sort_keys=True)
+
+    @classmethod
+    def from_json(cls, text: str, source: str = "results record") -> SweepRow:
+        try:
+            data = json.loads(text)
+        except json.JSONDecodeError as e:
+            raise SmartxError(f"{source}: not valid JSON ({e.msg})") from None
+        if not isinstance(data, dict):
+            raise SmartxError(f"{source}: expected a JSON object")
+        return cls.from_dict(data, source)
+
+
+_ID = ("key", "fingerprint", "config_hash", "scene", "scene_sha256", "level", "strategy", "setting")
 
 
 def read_records(path: Path) -> list[dict[str, Any]]:
-    """Every complete record; a torn last line (a crash mid-write) is ignored."""
+    """Every complete record, as dicts; a torn last line (a crash mid-write) is ignored. A
+    record newer than this smartx reads is a one-line error naming the file and line."""
     if not path.exists():
         return []
     records = []
-    for line in path.read_bytes().decode("utf-8", errors="replace").splitlines():
+    for number, line in enumerate(path.read_bytes().decode("utf-8", errors="replace").splitlines(), 1):
         try:
             rec = json.loads(line)
         except json.JSONDecodeError:
             continue
         if isinstance(rec, dict) and "key" in rec:
+            check_schema_version(rec, ROW_SCHEMA_VERSION, f"{path} line {number}")
             records.append(rec)
     return records
 
 
-def append_record(path: Path, record: dict[str, Any]) -> None:
+def append_record(path: Path, record: SweepRow | dict[str, Any]) -> None:
+    if isinstance(record, SweepRow):
+        record = record.to_dict()
     line = json.dumps(record, sort_keys=True) + "\n"
     with open(path, "a") as f:  # one write of a whole line, flushed to disk
         f.write(line)

@@ -22,7 +22,18 @@ from smartx.core.errors import SmartxError
 from smartx.core.host import host
 from smartx.core.version import __version__
 from smartx.episode.loop import EpisodeConfig, episode_seed
-from smartx.evaluation.results import SweepLock, append_record, heal_tail, of_config, read_records
+from smartx.episode.records import EpisodeRecord
+from smartx.evaluation.config import SweepPlan  # defined beside the options it is planned from
+from smartx.evaluation.results import (
+    Failure,
+    Finished,
+    SweepLock,
+    SweepRow,
+    append_record,
+    heal_tail,
+    of_config,
+    read_records,
+)
 
 BUDGETED = ("random", "sce-random")
 
@@ -45,15 +56,6 @@ class Job:
         # the config hash too: a record made under another seed, step cap or model never
         # stands in for this episode
         return f"{self.scene_sha}|{self.strategy}|{self.setting}|{self.config_hash}"
-
-
-@dataclass(frozen=True)
-class SweepPlan:
-    strategies: tuple[str, ...]
-    thresholds: tuple[float, ...] = (0.6,)
-    cameras: tuple[int, ...] = (5,)
-    budgets: tuple[int, ...] | None = None  # None: match smart's mean pushes per setting
-    fusions: tuple[str, ...] = ("v2",)  # recognition rules run side by side (a setting each)
 
 
 def find_scenes(folder: Path) -> list[Path]:
@@ -117,22 +119,13 @@ _SEGMENTERS: dict[tuple, Any] = {}
 
 
 def run_job(job: Job) -> dict[str, Any]:
-    """One episode as a results record; failures are records too, never exceptions."""
+    """One episode as a results record (``SweepRow.to_dict()``); failures are records too,
+    never exceptions."""
     from smartx.catalogue.classes import resolve_catalogue
-    from smartx.episode.loop import run_episode
+    from smartx.episode import loop  # looked up at call time: tests swap run_episode
     from smartx.perception.segmentation.registry import checkpoint_for, open_segmenter
     from smartx.sim.scene import SceneSpec
 
-    base = {
-        "key": job.key,
-        "fingerprint": job.fingerprint,
-        "config_hash": job.config_hash,
-        "scene": job.scene_path,
-        "scene_sha256": job.scene_sha,
-        "level": job.level,
-        "strategy": job.strategy,
-        "setting": job.setting,
-    }
     try:
         spec = SceneSpec.load(job.scene_path)
         cat = resolve_catalogue(job.ycb_root, job.objects)
@@ -149,54 +142,36 @@ def run_job(job: Job) -> dict[str, Any]:
             _SEGMENTERS[cache_key] = open_segmenter(
                 job.config.segmenter, cat, model=job.config.model, seed=job.config.segmenter_seed
             )
-        episode = run_episode(spec, job.config, out=None, catalogue=cat, segmenter=_SEGMENTERS[cache_key])
+        episode = EpisodeRecord.from_dict(
+            loop.run_episode(spec, job.config, out=None, catalogue=cat, segmenter=_SEGMENTERS[cache_key])
+        )
     except SmartxError as e:
-        return {**base, "status": "failed", "error": str(e), "traceback": traceback.format_exc()}
+        return _row(job, failure=Failure(str(e), traceback.format_exc())).to_dict()
     except Exception as e:  # a crash in one episode must not end the sweep
-        return {
-            **base,
-            "status": "failed",
-            "error": f"{type(e).__name__}: {e}",
-            "traceback": traceback.format_exc(),
-        }
-    s = episode["score"]
-    return {
-        **base,
-        "status": "ok",
-        "scene_name": spec.name,  # the SceneSpec's label for reports (None: the file's name is used)
-        "tp": s["tp"],
-        "fp": s["fp"],
-        "fn": s["fn"],
-        "motions": episode["pushes"],
-        "final_counts": episode["final_counts"],
-        "ground_truth": episode["ground_truth"],
-        "objects_lost": episode["objects_lost"],  # pushed off the table: misses in fn
-        "max_uncertainty": [st["max_uncertainty"] for st in episode["steps"]],
-        # what each step counted and what was there: any prefix of the episode can be scored
-        "step_counts": [
-            st["counts"] for st in episode["steps"]
-        ],  # the answer after each look (looks combined)
-        "step_look_counts": [
-            st["look_counts"] for st in episode["steps"]
-        ],  # each look alone: the counts stop rule's
-        "step_truth": [st["ground_truth"] for st in episode["steps"]],
-        # scoring only: the kinds of error (breakdown.KINDS) at the end and at every step
-        "breakdown": episode["breakdown"],
-        "step_breakdown": [st["breakdown"] for st in episode["steps"]],
-        "step_uncertainty": {
-            k: [st[k] for st in episode["steps"]] for k in ("uncertainty_total", "uncertainty_mean_occupied")
-        },
-        "seconds": episode["seconds"],
-        "seed": job.config.seed,
-        "config": episode["config"],
-        "backend": episode["backend"],
-        "renderer": episode["renderer"],
-        "object_set": episode["object_set"],
-        "segmenter": episode["segmenter"],
-        "model_sha256": file_sha(episode["segmenter"].get("checkpoint")),
-        "smartx_version": __version__,
-        "host": host(),
-    }
+        return _row(job, failure=Failure(f"{type(e).__name__}: {e}", traceback.format_exc())).to_dict()
+    finished = Finished.of(
+        episode,
+        scene_name=spec.name,
+        model_sha256=file_sha(episode.segmenter.get("checkpoint")),
+        host=host(),
+    )
+    return _row(job, finished=finished).to_dict()
+
+
+def _row(job: Job, *, finished: Finished | None = None, failure: Failure | None = None) -> SweepRow:
+    """The results record of ``job``: which episode it is, and its result or its failure."""
+    return SweepRow(
+        key=job.key,
+        fingerprint=job.fingerprint,
+        config_hash=job.config_hash,
+        scene=job.scene_path,
+        scene_sha256=job.scene_sha,
+        level=job.level,
+        strategy=job.strategy,
+        setting=job.setting,
+        finished=finished,
+        failure=failure,
+    )
 
 
 # ---- running --------------------------------------------------------------------------
@@ -390,7 +365,7 @@ def _worker_init() -> None:
 def _execute_ray(jobs: list[Job], results: Path, address: str | None, on_done) -> None:
     if not address:
         # On Linux Ray swaps 127.0.0.1 for the machine's network address (and listens there)
-        # unless told it runs one machine only; it reads this once, at import (#18).
+        # unless told it runs one machine only; it reads this once, at import.
         os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")
     try:
         import ray
@@ -398,8 +373,8 @@ def _execute_ray(jobs: list[Job], results: Path, address: str | None, on_done) -
         raise SmartxError("--executor ray needs Ray: pip install 'smartx[ray]'") from None
     if not ray.is_initialized():
         # No --ray-address: a fresh instance of our own ("local", not whatever cluster is
-        # found), listening on the loopback only; Ray's dashboard stays off either way (#18).
-        where = (
+        # found), listening on the loopback only; Ray's dashboard stays off either way.
+        where: dict[str, Any] = (
             {"address": address}
             if address
             else {"address": "local", "_node_ip_address": "127.0.0.1", "dashboard_host": "127.0.0.1"}
@@ -467,11 +442,14 @@ def run_sweep(
     ray_address: str | None = None,
     allow_mixed: bool = False,
     on_total: Callable[[int], None] = lambda n: None,
-    on_done: Callable[[dict], None] = lambda r: None,
+    on_done: Callable[[dict | None], None] = lambda r: None,  # None: a job done before
     objects: str = "ycb",
+    files: dict[str, str] | None = None,
 ) -> list[dict]:
     """Run what ``results.jsonl`` lacks for this plan and config; returns this config's
-    records, one per key. Everything is checked before the first write."""
+    records, one per key. Everything is checked before the first write. ``files`` (name ->
+    text; ``config.config_files``: the sweep file and the resolved options) are written
+    next to ``sweep.json``."""
     from smartx.catalogue.classes import resolve_catalogue
     from smartx.core.checks import check_cache, check_output_dir
     from smartx.core.files import write_atomic
@@ -536,9 +514,13 @@ def run_sweep(
             "host": host(),
         }
         write_atomic(out / "sweep.json", json.dumps(meta, indent=1, default=str) + "\n")
+        for name, text in (files or {}).items():
+            write_atomic(out / name, text)
 
         done = {r["key"] for r in records if r["status"] == "ok"}  # failed ones run again
-        direct = [(t, c, None) for t in plan.thresholds for c in plan.cameras]
+        direct: list[tuple[float | None, int, int | None]] = [
+            (t, c, None) for t in plan.thresholds for c in plan.cameras
+        ]
         plain = [s for s in plan.strategies if s not in BUDGETED]
         budgeted = [s for s in plan.strategies if s in BUDGETED]
         jobs = make_jobs(scenes, plain, direct, base, ycb_root, objects, stamp, plan.fusions)

@@ -14,8 +14,7 @@ from dataclasses import dataclass
 
 from smartx.perception.recognition.looks import count_changes
 from smartx.scoring.metrics import CountScore, score_counts, total
-
-RANDOM_LEVELS = ("easy", "normal", "hard")
+from smartx.sim.generate import RANDOM_LEVELS
 
 
 def has_steps(record: dict) -> bool:

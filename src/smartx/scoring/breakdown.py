@@ -97,6 +97,11 @@ def visible_pixels(views: Sequence[View]) -> dict[int, float]:
     return out
 
 
+def _pair(m: Sequence[int]) -> tuple[int, int]:
+    """A (view, instance) member as the tuple ``member_pixels`` keys by (it may come as a list)."""
+    return (m[0], m[1])
+
+
 def breakdown(
     objects: Sequence[tuple[str, Sequence[tuple[int, int]]]],
     pixels: Mapping[tuple[int, int], Mapping[int, int]],
@@ -110,7 +115,7 @@ def breakdown(
     for _, members in objects:
         acc: dict[int, int] = {}
         for m in members:
-            for k, n in pixels.get(tuple(m), {}).items():
+            for k, n in pixels.get(_pair(m), {}).items():
                 acc[k] = acc.get(k, 0) + n
         per_obj.append(acc)
     owners, shares = [], []
@@ -138,9 +143,9 @@ def breakdown(
         if owners[j] < 0:
             continue
         for m in members:
-            acc = pixels.get(tuple(m), {})
-            total = sum(acc.values())
-            top = max(((n, k) for k, n in acc.items() if k in truth), default=(0, -1))
+            under = pixels.get(_pair(m), {})
+            total = sum(under.values())
+            top = max(((n, k) for k, n in under.items() if k in truth), default=(0, -1))
             if total and top[0] / total >= 0.5:
                 absorbed.add(top[1])
     for k in sorted(truth):
@@ -168,7 +173,7 @@ def breakdown(
             owners[j],
             truth.get(owners[j]),
             round(shares[j], 3),
-            tuple(tuple(m) for m in objects[j][1]),
+            tuple(_pair(m) for m in objects[j][1]),
         )
         for j in range(len(objects))
     )

@@ -25,6 +25,7 @@ import math
 import re
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TypeGuard
 
 import numpy as np
 
@@ -60,10 +61,18 @@ class Frames:
 
 def depth_to_mm(depth: np.ndarray) -> np.ndarray:
     """Metres (inf/NaN/<=0: no reading) to uint16 millimetres (0: no reading); what does not
-    fit 16 bits (> 65.5 m) is no reading too."""
+    fit 16 bits (> 65.5 m) is no reading too. The one depth encoding: frames folders and the
+    segmenter's dataset PNGs both use it (rendered depth stops at ``RigConfig.far``, 3 m)."""
     mm = np.where(np.isfinite(depth) & (depth > 0), np.round(depth * 1000.0), 0.0)
     mm[mm > 65535] = 0
     return mm.astype(np.uint16)
+
+
+def mm_to_depth(mm: np.ndarray) -> np.ndarray:
+    """``depth_to_mm``'s inverse: integer millimetres to float32 metres, 0 -> inf (no reading)."""
+    depth = mm.astype(np.float32) / 1000.0
+    depth[mm == 0] = np.inf
+    return depth
 
 
 def write_frames(
@@ -163,7 +172,7 @@ def read_frames(folder: str | Path) -> Frames:
     return Frames(tuple(views), workspace, folder)
 
 
-def _is_int(v) -> bool:
+def _is_int(v) -> TypeGuard[int]:
     return isinstance(v, int) and not isinstance(v, bool)
 
 
@@ -295,15 +304,13 @@ def _read_depth(file: Path, at: str, shape: tuple[int, int]) -> np.ndarray:
         _check_shape(depth, shape, file, at)
         depth = depth.astype(np.float32)
         valid = np.isfinite(depth) & (depth > 0)
-    else:
-        import cv2
+        return np.where(valid, depth, np.float32(np.inf)).astype(np.float32)  # smartx's "nothing here"
+    import cv2
 
-        img = _read_image(file, at, cv2.IMREAD_UNCHANGED)
-        if img.ndim != 2 or img.dtype != np.uint16:
-            raise SmartxError(
-                f"{at}: {file} must be a single-channel 16-bit PNG in millimetres, got {img.dtype} with {1 if img.ndim == 2 else img.shape[2]} channel(s)"
-            )
-        _check_shape(img, shape, file, at)
-        depth = img.astype(np.float32) / 1000.0
-        valid = img > 0
-    return np.where(valid, depth, np.float32(np.inf)).astype(np.float32)  # smartx's "nothing here"
+    img = _read_image(file, at, cv2.IMREAD_UNCHANGED)
+    if img.ndim != 2 or img.dtype != np.uint16:
+        raise SmartxError(
+            f"{at}: {file} must be a single-channel 16-bit PNG in millimetres, got {img.dtype} with {1 if img.ndim == 2 else img.shape[2]} channel(s)"
+        )
+    _check_shape(img, shape, file, at)
+    return mm_to_depth(img)

@@ -7,9 +7,8 @@ piles arranged for heavy occlusion: small objects first (they end up under the
 others), tall ones standing against them, the rest dropped on top.
 
 Temporary walls around the region are available (``wall_height > 0``) but off by
-default: 20 objects held in 0.2 m x 0.24 m stack 0.4-0.5 m high, and when the walls go
-the tower collapses and scatters (mean distance from the centre 0.2-0.3 m, objects
-leaving the table). Free drops onto the pile give denser piles (0.10-0.18 m).
+default: a walled tower collapses and scatters when the walls go, and free drops onto
+the pile give denser piles (docs/experiments/clutter-generation.md).
 """
 
 from __future__ import annotations
@@ -26,7 +25,8 @@ from smartx.core.errors import SmartxError
 from smartx.core.files import write_atomic
 from smartx.sim.scene import RemovedObject, Scene, SceneSpec, Workspace, spec_from_states
 
-LEVELS = {"easy": 10, "normal": 15, "hard": 20, "challenging": 20}
+LEVELS = {"easy": 10, "normal": 15, "hard": 20, "challenging": 20}  # objects; the order reports use
+RANDOM_LEVELS = tuple(level for level in LEVELS if level != "challenging")  # dropped at random, not arranged
 
 
 @dataclass(frozen=True)

@@ -17,8 +17,8 @@ import numpy as np
 
 from smartx.sim.scene import Push
 
-# m/s. Twice the speeds of before (0.2, 0.15, 0.4) halve a push's simulated steps; the
-# outcome over the Table I sweep is the same within noise (README, Performance).
+# m/s: fast, to keep a push's simulated steps few; the outcome over the Table I sweep is
+# the same within noise as at half these speeds (docs/experiments/pushing.md).
 DESCEND_SPEED = 0.4
 PUSH_SPEED = 0.25
 LIFT_SPEED = 0.8

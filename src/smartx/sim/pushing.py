@@ -43,6 +43,7 @@ class Robot(Tool, Protocol):
 
     def plan(self, push: Push, approach: float) -> str:
         """Why the push cannot be done ("" if it can), from the approach height down; changes nothing."""
+        ...
 
     def park(self) -> None:
         """Out of every camera's view."""
@@ -89,16 +90,15 @@ class EdgeRule:
     occupied_height: float = 0.01  # m: cells higher than this hold objects (the baselines' rule)
     min_distance: float = 0.02  # m: a push shortened below this is refused
     # m what the gripper sets moving may travel beyond it: boxes slide on, cans and balls
-    # roll (a cracker box 10 cm beyond a 10 cm push's chain went over in Table I hard 8)
+    # roll (the cases behind this and ``topple``: docs/experiments/pushing.md)
     slide: float = 0.05
     # degrees: what is pushed may be turned this far to either side of the push (a tilted
     # contact, a body pivoting on another); a pile pushed along an edge went over it
     spread: float = 45.0
     # times the highest surface at the front of what the push reaches (its last
     # ``topple_window``) where that is above ``topple_height``: what stands tall or lies on
-    # a pile there may topple or slide off it that much further (a cracker box lying on a
-    # pile, its top 17 cm up and 23 cm from the edge, fell off and over the edge after a
-    # 5 cm push; Table I hard 8). Lower fronts are objects lying on the table: ``slide``.
+    # a pile there may topple or slide off it that much further. Lower fronts are objects
+    # lying on the table: ``slide``.
     topple: float = 1.0
     topple_window: float = 0.05
     topple_height: float = 0.1

@@ -14,7 +14,7 @@ from collections import Counter
 from dataclasses import asdict, dataclass, field
 from functools import cache
 from pathlib import Path
-from typing import Any, Protocol, runtime_checkable
+from typing import Any, Literal, Protocol, overload, runtime_checkable
 
 import numpy as np
 
@@ -219,6 +219,10 @@ def _check_physics(data: dict, ws: Workspace, source: str) -> None:
                 )
 
 
+@overload
+def _vec(value: Any, n: Literal[3]) -> tuple[float, float, float]: ...
+@overload
+def _vec(value: Any, n: Literal[4]) -> tuple[float, float, float, float]: ...
 def _vec(value: Any, n: int) -> tuple[float, ...]:
     if len(value) != n:
         raise ValueError(f"expected {n} numbers, got {len(value)}")
@@ -252,9 +256,6 @@ class Intrinsics:
     fy: float
     cx: float  # pixel-index convention: the centre of pixel u is at u
     cy: float
-
-    def matrix(self) -> np.ndarray:
-        return np.array([[self.fx, 0, self.cx], [0, self.fy, self.cy], [0, 0, 1]], dtype=np.float64)
 
 
 @dataclass(frozen=True, eq=False)
@@ -311,6 +312,47 @@ class Push:
         dx, dy = self.direction
         return (self.start[0] + dx * self.distance, self.start[1] + dy * self.distance)
 
+    def to_dict(self, *, rounded: bool = False) -> dict[str, Any]:
+        """The push as JSON, in the table frame (metres, radians from +x towards +y).
+
+        Exact (episode records): the numbers as made, to the last bit, so ``from_dict``
+        gives this push back and replays the episode (rounded, a push sends the clutter
+        elsewhere); ``end`` is for reading only. ``rounded`` (``smartx recognise``'s
+        proposal, for people and robots): fewer digits and the unit ``direction``."""
+        end = [round(v, 5) for v in self.end]
+        if rounded:
+            return {
+                "start": [round(v, 5) for v in self.start],
+                "direction": [round(v, 6) for v in self.direction],
+                "angle": round(self.angle, 6),
+                "distance": round(self.distance, 5),
+                "end": end,
+                "height": round(self.height, 5),
+            }
+        return {
+            "start": [float(v) for v in self.start],
+            "angle": float(self.angle),
+            "distance": float(self.distance),
+            "height": float(self.height),
+            "end": end,
+        }
+
+    @staticmethod
+    def from_dict(data: dict[str, Any], source: str = "push") -> Push:
+        """The push ``to_dict`` wrote (``end`` and ``direction`` are derived, so not read);
+        no ``height``: the default."""
+        try:
+            x, y = data["start"]
+            height = {"height": float(data["height"])} if "height" in data else {}
+            return Push(
+                start=(float(x), float(y)),
+                angle=float(data["angle"]),
+                distance=float(data["distance"]),
+                **height,
+            )
+        except (KeyError, TypeError, ValueError) as e:
+            raise SmartxError(f"{source}: not a push ({type(e).__name__}: {e})") from None
+
 
 @dataclass(frozen=True)
 class PushResult:
@@ -346,6 +388,7 @@ class Scene(Protocol):
         quaternion: tuple[float, float, float, float],
     ) -> int:
         """Add one free object; returns its id (the next index)."""
+        ...
 
     def set_walls(self, region: tuple[float, float, float, float] | None, height: float = 0.3) -> None:
         """Temporary walls around (xmin, ymin, xmax, ymax); None removes them."""
@@ -355,17 +398,21 @@ class Scene(Protocol):
 
     def settle(self) -> int:
         """Step until every object is slower than the threshold (or the cap); returns steps."""
+        ...
 
     def remove_objects(self, ids: list[int]) -> None: ...
 
     def object_states(self) -> tuple[ObjectState, ...]:
         """Every object still in the scene."""
+        ...
 
     def observe(self, rig: Any, lighting: Lighting | None = None) -> Observation:
         """Render every camera of a ``camera.CameraRig`` (RGB, metric depth, object ids)."""
+        ...
 
     def push(self, push: Push) -> PushResult:
         """Execute a push and settle; an impossible push is reported, never raised."""
+        ...
 
     def close(self) -> None: ...
 

@@ -24,18 +24,20 @@ import math
 from collections.abc import Iterator
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, overload
 
 import numpy as np
 
 from smartx.catalogue.classes import NUM_CLASSES, class_by_name, class_names
 from smartx.core.errors import SmartxError
 from smartx.core.safe_io import resolve_inside
+from smartx.sim.frames import depth_to_mm, mm_to_depth
+from smartx.sim.generate import LEVELS
 from smartx.sim.scene import Intrinsics, Lighting, Observation, View
 
 ANNOTATIONS = "annotations.json"
 MANIFEST = "manifest.json"
-ALL_LEVELS = ("easy", "normal", "hard", "challenging")
+ALL_LEVELS = tuple(LEVELS)
 IGNORE = 255  # semantic label of pixels that carry no loss (crowd instances)
 DATASET_VERSION = 1
 
@@ -111,17 +113,6 @@ def _write_png(path: Path, array: np.ndarray) -> None:
     tmp.replace(path)
 
 
-def encode_depth(depth: np.ndarray) -> np.ndarray:
-    mm = np.where(np.isfinite(depth), np.round(depth * 1000.0), 0)
-    return np.clip(mm, 0, 65535).astype(np.uint16)
-
-
-def decode_depth(png: np.ndarray) -> np.ndarray:
-    d = png.astype(np.float32) / 1000.0
-    d[png == 0] = np.inf
-    return d
-
-
 def view_annotations(
     seg: np.ndarray, object_classes: dict[int, str], image_id: int, min_area: int
 ) -> list[dict[str, Any]]:
@@ -135,7 +126,7 @@ def view_annotations(
             continue
         m = np.asfortranarray(seg == obj)
         rle = mask_util.encode(m.astype(np.uint8))
-        rle["counts"] = rle["counts"].decode("ascii")
+        rle["counts"] = rle["counts"].decode("ascii")  # pyright: ignore[reportAttributeAccessIssue]  (bytes; pycocotools types it str)
         x, y, w, h = (float(v) for v in mask_util.toBbox(rle))
         anns.append(
             {
@@ -187,7 +178,7 @@ class CocoWriter:
         rel = f"images/{stem}.png"
         _write_png(self.root / rel, view.rgb)
         if view.depth is not None:
-            _write_png(self.root / "depth" / f"{stem}.png", encode_depth(view.depth))
+            _write_png(self.root / "depth" / f"{stem}.png", depth_to_mm(view.depth))
         self.images.append(image_entry(image_id, rel, view, depth_file=f"depth/{stem}.png", **extra))
         self.annotations.extend(view_annotations(view.seg, object_classes, image_id, min_area))
 
@@ -253,9 +244,8 @@ def make_dataset(
     writes the same files as an uninterrupted one.
     """
     from smartx.catalogue.classes import resolve_catalogue
-    from smartx.core.files import write_atomic
-    from smartx.sim.camera import CameraRig, RigConfig
-    from smartx.sim.generate import LEVELS, GeneratorSettings, generate_scene, scene_seed
+    from smartx.sim.camera import RigConfig
+    from smartx.sim.generate import GeneratorSettings
     from smartx.sim.scene import BackendConfig, open_scene
 
     levels = tuple(levels)
@@ -282,27 +272,14 @@ def make_dataset(
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     writer = CocoWriter(out)
-    done: set[int] = set()
     manifest_path = out / MANIFEST
-    if manifest_path.exists():
-        old = json.loads(manifest_path.read_text())
-        if old.get("config") != config.identity():
-            raise SmartxError(
-                f"{out} holds a dataset made with other settings (see {MANIFEST}); use another --out"
-            )
-        if (out / ANNOTATIONS).exists():
-            coco = json.loads((out / ANNOTATIONS).read_text())
-            writer.images, writer.annotations = coco["images"], coco["annotations"]
-            done = {im["scene"] for im in writer.images}
-    per_scene_images = config.cameras * config.renders_per_scene
+    done, written = _resume(out, config, writer)
     manifest: dict[str, Any] = {
         "dataset_version": DATASET_VERSION,
         "config": config.identity(),
         "catalogue": catalogue.describe(),
-        "scenes": {},
+        "scenes": written,
     }
-    if manifest_path.exists():
-        manifest["scenes"] = json.loads(manifest_path.read_text()).get("scenes", {})
     todo = [i for i in range(scenes) if i not in done]
     rig_config = RigConfig(cameras=cameras, width=width, height=height, tilt_deg=config.tilt_deg)
     with open_scene(backend, BackendConfig(renderer=renderer), catalogue) as scene:
@@ -320,38 +297,11 @@ def make_dataset(
             bar.start()
         try:
             for n, i in enumerate(todo):
-                level = levels[i % len(levels)]
-                s = scene_seed(seed, i)
-                spec = generate_scene(scene, level, s, settings, object_set=catalogue.object_set)
-                write_atomic(out / "scenes" / f"s{i:05d}.json", spec.to_json())
-                rng = np.random.default_rng(np.random.SeedSequence([seed, i, 0x5E6]))
-                for r in range(renders_per_scene):
-                    rig = CameraRig.build(rig_config, jitter=rng)
-                    obs = scene.observe(rig, random_lighting(rng))
-                    for k, view in enumerate(obs.views):
-                        image_id = i * per_scene_images + r * cameras + k + 1
-                        writer.add_view(
-                            image_id,
-                            f"s{i:05d}_r{r}_{view.name}",
-                            view,
-                            obs.object_classes,
-                            min_area,
-                            scene=i,
-                            render=r,
-                            level=level,
-                            scene_seed=s,
-                        )
-                manifest["scenes"][str(i)] = {
-                    "seed": s,
-                    "level": level,
-                    "objects": len(spec.objects),
-                    "removed": len(spec.removed),
-                    "spec_sha256": spec.sha256(),
-                }
+                manifest["scenes"][str(i)] = _write_scene(scene, writer, out, i, config, settings, rig_config)
                 if (n + 1) % config.batch == 0 or n + 1 == len(todo):
                     writer.save()
                     _atomic_json(manifest_path, manifest)
-                if bar:
+                if bar and task is not None:  # task is None only without a bar
                     bar.advance(task)
         finally:
             if bar:
@@ -360,6 +310,64 @@ def make_dataset(
         writer.save()
     _atomic_json(manifest_path, manifest)
     return out / ANNOTATIONS
+
+
+def _resume(out: Path, config: DatasetConfig, writer: CocoWriter) -> tuple[set[int], dict[str, Any]]:
+    """What an earlier run of the same settings left in ``out``: the scenes already written
+    (their images and annotations go back into ``writer``) and their manifest entries."""
+    manifest_path = out / MANIFEST
+    if not manifest_path.exists():
+        return set(), {}
+    old = json.loads(manifest_path.read_text())
+    if old.get("config") != config.identity():
+        raise SmartxError(
+            f"{out} holds a dataset made with other settings (see {MANIFEST}); use another --out"
+        )
+    done: set[int] = set()
+    if (out / ANNOTATIONS).exists():
+        coco = json.loads((out / ANNOTATIONS).read_text())
+        writer.images, writer.annotations = coco["images"], coco["annotations"]
+        done = {im["scene"] for im in writer.images}
+    return done, old.get("scenes", {})
+
+
+def _write_scene(
+    scene, writer: CocoWriter, out: Path, i: int, config: DatasetConfig, settings, rig_config
+) -> dict[str, Any]:
+    """Drop scene ``i``, write its SceneSpec and every render's views; returns its manifest entry."""
+    from smartx.core.files import write_atomic
+    from smartx.sim.camera import CameraRig
+    from smartx.sim.generate import generate_scene, scene_seed
+
+    level = config.levels[i % len(config.levels)]
+    s = scene_seed(config.seed, i)
+    spec = generate_scene(scene, level, s, settings, object_set=config.object_set)
+    write_atomic(out / "scenes" / f"s{i:05d}.json", spec.to_json())
+    rng = np.random.default_rng(np.random.SeedSequence([config.seed, i, 0x5E6]))
+    per_scene_images = config.cameras * config.renders_per_scene
+    for r in range(config.renders_per_scene):
+        rig = CameraRig.build(rig_config, jitter=rng)
+        obs = scene.observe(rig, random_lighting(rng))
+        for k, view in enumerate(obs.views):
+            image_id = i * per_scene_images + r * config.cameras + k + 1
+            writer.add_view(
+                image_id,
+                f"s{i:05d}_r{r}_{view.name}",
+                view,
+                obs.object_classes,
+                config.min_area,
+                scene=i,
+                render=r,
+                level=level,
+                scene_seed=s,
+            )
+    return {
+        "seed": s,
+        "level": level,
+        "objects": len(spec.objects),
+        "removed": len(spec.removed),
+        "spec_sha256": spec.sha256(),
+    }
 
 
 # ---------------------------------------------------------------- reading
@@ -394,7 +402,7 @@ def load_coco(data: str | Path) -> tuple[dict[str, Any], Path]:
     expected = dict(enumerate(class_names(), start=1))
     if names != expected:
         raise SmartxError(f"{path}: categories differ from the catalogue's 27 classes")
-    for i, im in enumerate(coco["images"]):  # names from the file stay in its folder (#18)
+    for i, im in enumerate(coco["images"]):  # names from the file stay in its folder
         if not isinstance(im, dict):
             raise SmartxError(f"{path}: images[{i}] is not an object")
         resolve_inside(path.parent, im.get("file_name"), f"{path}: images[{i}].file_name")
@@ -456,7 +464,10 @@ def observations(data: str | Path) -> Iterator[tuple[list[dict[str, Any]], Obser
                 resolve_inside(root, im["depth_file"], "image depth_file") if im.get("depth_file") else None
             )
             if depth_path is not None and depth_path.exists():
-                depth = decode_depth(cv2.imread(str(depth_path), cv2.IMREAD_UNCHANGED))
+                png = cv2.imread(str(depth_path), cv2.IMREAD_UNCHANGED)
+                if png is None:
+                    raise SmartxError(f"cannot read depth image {depth_path}")
+                depth = mm_to_depth(png)
             fx, fy, cx, cy = im.get(
                 "intrinsics", [im["width"], im["width"], im["width"] / 2, im["height"] / 2]
             )
@@ -610,6 +621,18 @@ def make_targets(
     }
 
 
+@overload
+def augment(
+    rgb: np.ndarray,
+    ids: np.ndarray,
+    rng: np.random.Generator,
+    cfg: AugmentConfig = ...,
+    height: None = None,
+) -> tuple[np.ndarray, np.ndarray]: ...
+@overload
+def augment(
+    rgb: np.ndarray, ids: np.ndarray, rng: np.random.Generator, cfg: AugmentConfig, height: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]: ...
 def augment(
     rgb: np.ndarray,
     ids: np.ndarray,
@@ -681,7 +704,7 @@ def read_height(root: Path, image: dict[str, Any]) -> np.ndarray:
     if png is None:
         raise SmartxError(f"cannot read depth image {path}")
     fx, fy, cx, cy = image["intrinsics"]
-    return height_channel(decode_depth(png), fx, fy, cx, cy, np.asarray(image["T_world_cam"], np.float64))
+    return height_channel(mm_to_depth(png), fx, fy, cx, cy, np.asarray(image["T_world_cam"], np.float64))
 
 
 class SegDataset:

@@ -20,6 +20,7 @@ import contextlib
 import io
 import time
 from collections import Counter
+from collections.abc import Mapping
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -32,11 +33,11 @@ from smartx.scoring.metrics import CountScore, score_counts, total
 from smartx.training.dataset import load_coco, noisy_depth, observations
 
 
-def _rle(mask: np.ndarray) -> dict[str, Any]:
+def _rle(mask: np.ndarray) -> Mapping[str, Any]:
     from pycocotools import mask as mask_util
 
     rle = mask_util.encode(np.asfortranarray(mask.astype(np.uint8)))
-    rle["counts"] = rle["counts"].decode("ascii")
+    rle["counts"] = rle["counts"].decode("ascii")  # pyright: ignore[reportAttributeAccessIssue]  (bytes; pycocotools types it str)
     return rle
 
 
@@ -47,7 +48,11 @@ def coco_eval(coco_gt: dict[str, Any], detections: list[dict[str, Any]]) -> dict
 
     names = class_names()
     gt = COCO()
-    gt.dataset = {k: coco_gt[k] for k in ("images", "annotations", "categories")}
+    gt.dataset = {
+        "images": coco_gt["images"],
+        "annotations": coco_gt["annotations"],
+        "categories": coco_gt["categories"],
+    }
     with contextlib.redirect_stdout(io.StringIO()):  # pycocotools prints its progress
         gt.createIndex()
         if not detections:
@@ -61,9 +66,9 @@ def coco_eval(coco_gt: dict[str, Any], detections: list[dict[str, Any]]) -> dict
                     )
                 },
             }
-        dt = gt.loadRes(
-            [{k: d[k] for k in ("image_id", "category_id", "segmentation", "score")} for d in detections]
-        )  # loadRes writes into what it gets
+        dt = gt.loadRes(  # it takes a list of results too (pycocotools types it str); it writes into them
+            [{k: d[k] for k in ("image_id", "category_id", "segmentation", "score")} for d in detections]  # pyright: ignore[reportArgumentType]
+        )
         ev = COCOeval(gt, dt, iouType="segm")
         ev.evaluate()
         ev.accumulate()
@@ -150,10 +155,7 @@ def evaluate_segmenter(
     scores: list[CountScore] = []
     used_images: list[dict[str, Any]] = []
     seconds = 0.0
-    truths: dict[int, Counter] = {}
-    for a in coco["annotations"]:
-        if not a.get("iscrowd"):
-            truths.setdefault(a["image_id"], Counter())[names[a["category_id"] - 1]] += 1
+    truths = _true_counts(coco, names)
     bar = None
     if progress:
         from smartx.training.dataset import _progress
@@ -166,20 +168,7 @@ def evaluate_segmenter(
             if max_images is not None and len(used_images) >= max_images:
                 break
             if depth_noise_mm:
-                obs = replace(
-                    obs,
-                    views=tuple(
-                        replace(
-                            v,
-                            depth=noisy_depth(
-                                v.depth,
-                                depth_noise_mm / 1000,
-                                np.random.default_rng([noise_seed, int(im["id"])]),
-                            ),
-                        )
-                        for im, v in zip(images, obs.views)
-                    ),
-                )
+                obs = _with_depth_noise(obs, images, depth_noise_mm, noise_seed)
             t = time.perf_counter()
             per_view = segmenter.segment(obs)
             seconds += time.perf_counter() - t
@@ -203,15 +192,7 @@ def evaluate_segmenter(
     finally:
         if bar:
             bar.stop()
-    ids = {im["id"] for im in used_images}
-    gt = {
-        "images": used_images,
-        "annotations": [a for a in coco["annotations"] if a["image_id"] in ids],
-        "categories": coco["categories"],
-    }
-    result = coco_eval(gt, detections)
-    result["ap50_agnostic"] = coco_eval(*class_agnostic(gt, detections))["ap50"] if detections else 0.0
-    result["confusion"] = confusion_table(gt, detections)
+    result = _mask_scores(coco, used_images, detections)
     count = total(scores)
     describe = segmenter.describe() if hasattr(segmenter, "describe") else {}
     result.update(
@@ -230,4 +211,47 @@ def evaluate_segmenter(
             "depth_noise_mm": float(depth_noise_mm),
         }
     )
+    return result
+
+
+def _true_counts(coco: dict[str, Any], names) -> dict[int, Counter]:
+    """image id -> how many of each class it shows (crowd instances do not count)."""
+    truths: dict[int, Counter] = {}
+    for a in coco["annotations"]:
+        if not a.get("iscrowd"):
+            truths.setdefault(a["image_id"], Counter())[names[a["category_id"] - 1]] += 1
+    return truths
+
+
+def _with_depth_noise(obs, images: list[dict[str, Any]], depth_noise_mm: float, noise_seed: int):
+    """``obs`` with Gaussian noise on every view's depth, seeded by ``noise_seed`` and the image id."""
+    return replace(
+        obs,
+        views=tuple(
+            replace(
+                v,
+                depth=noisy_depth(
+                    v.depth,
+                    depth_noise_mm / 1000,
+                    np.random.default_rng([noise_seed, int(im["id"])]),
+                ),
+            )
+            for im, v in zip(images, obs.views)
+        ),
+    )
+
+
+def _mask_scores(
+    coco: dict[str, Any], used_images: list[dict[str, Any]], detections: list[dict[str, Any]]
+) -> dict[str, Any]:
+    """COCO mask AP (by class and class-agnostic) and the confusion table, on the views used."""
+    ids = {im["id"] for im in used_images}
+    gt = {
+        "images": used_images,
+        "annotations": [a for a in coco["annotations"] if a["image_id"] in ids],
+        "categories": coco["categories"],
+    }
+    result = coco_eval(gt, detections)
+    result["ap50_agnostic"] = coco_eval(*class_agnostic(gt, detections))["ap50"] if detections else 0.0
+    result["confusion"] = confusion_table(gt, detections)
     return result

@@ -24,107 +24,21 @@ import json
 import math
 import platform
 import time
-from dataclasses import asdict, dataclass, replace
+from dataclasses import asdict
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 
 from smartx.core.errors import SmartxError
+from smartx.training.config import TrainConfig
+
+if TYPE_CHECKING:
+    from smartx.perception.segmentation.lite import LitePanoptic
 
 CHECKPOINT = "checkpoint.pt"
 BEST = "best.pt"
 LOG = "log.jsonl"
-
-
-@dataclass(frozen=True)
-class TrainConfig:
-    epochs: int = 30
-    minutes: float | None = None  # wall-clock budget; the schedule stretches to fit it
-    batch_size: int = 8
-    lr: float = 3e-3
-    weight_decay: float = 1e-4
-    warmup: float = 0.04  # fraction of the run
-    seed: int = 0
-    device: str = "cpu"
-    input_width: int = 384
-    input_height: int = 288
-    stem: int = 2
-    widths: tuple[int, ...] = (16, 32, 64, 128, 192)
-    encoder: str = "unet"  # unet | lite0 (model.ARCHITECTURES)
-    depth: bool = False  # RGB-D input (lite0 only)
-    init: str = "random"  # random | imagenet (lite0 only: the packaged ImageNet weights)
-    depth_noise_mm: float = 0.0  # augmentation: max Gaussian noise on the height channel
-    class_balance: float = 0.0  # power of the class weights (class_weights); 0 is off
-    offset_balance: float = (
-        0.0  # power of the per-instance offset weights (TargetConfig.offset_balance); 0 is off
-    )
-    crop: tuple[int, int] | None = None  # (width, height): train on random windows of the input-size views
-    centre: str = "mass"  # where an instance's centre is (TargetConfig.centre): mass | inside
-    head: str = "full"  # lite0's stride-2 tail (ModelConfig.head)
-    teacher: str | None = None  # a lite0 checkpoint to distil into this head (module doc)
-    center_weight: float = 1.0
-    offset_weight: float = 1.0
-    val_every: int = 1  # epochs
-    val_images: int | None = 200  # cap per validation pass (the final one uses all)
-    log_every: int = 20  # steps
-
-    def __post_init__(self) -> None:
-        if self.epochs < 1:
-            raise SmartxError(f"--epochs must be at least 1, got {self.epochs}")
-        if self.minutes is not None and self.minutes <= 0:
-            raise SmartxError(f"--minutes must be positive, got {self.minutes}")
-        if self.batch_size < 1:
-            raise SmartxError(f"--batch-size must be at least 1, got {self.batch_size}")
-        if not self.lr > 0:
-            raise SmartxError(f"--lr must be positive, got {self.lr}")
-        if not self.depth_noise_mm >= 0:
-            raise SmartxError(f"--depth-noise-mm must be 0 or more, got {self.depth_noise_mm}")
-        if not 0 <= self.class_balance <= 1:
-            raise SmartxError(f"--class-balance must be in [0, 1], got {self.class_balance}")
-        if not 0 <= self.offset_balance <= 1:
-            raise SmartxError(f"--offset-balance must be in [0, 1], got {self.offset_balance}")
-        from smartx.training.dataset import CENTRES
-
-        if self.centre not in CENTRES:
-            raise SmartxError(f"--centre must be {' or '.join(CENTRES)}, got {self.centre!r}")
-        if self.depth_noise_mm and not self.depth:
-            raise SmartxError("--depth-noise-mm needs --depth (the noise goes on the height channel)")
-        if self.init not in ("random", "imagenet"):
-            raise SmartxError(f"--init must be random or imagenet, got {self.init!r}")
-        if self.init == "imagenet" and self.encoder != "lite0":
-            raise SmartxError(
-                "--init imagenet needs --encoder lite0 (ImageNet weights exist for that encoder only)"
-            )
-        if self.teacher is not None and self.encoder != "lite0":
-            raise SmartxError(
-                "--teacher needs --encoder lite0 (the student is the teacher below its stride-2 tail)"
-            )
-        if self.teacher is not None and self.init != "random":
-            raise SmartxError("--teacher gives the student its weights: leave --init at random")
-        if self.crop is not None:
-            cw, ch = self.crop
-            if not (0 < cw <= self.input_width and 0 < ch <= self.input_height):
-                raise SmartxError(
-                    f"--crop {cw}x{ch} must fit inside --input-size {self.input_width}x{self.input_height}"
-                )
-            try:  # the network's own size rule (divisible by its total stride)
-                replace(self.model_config(), input_width=cw, input_height=ch)
-            except SmartxError as e:
-                raise SmartxError(f"--crop: {e}") from None
-
-    def model_config(self):
-        from smartx.perception.segmentation.model import ModelConfig
-
-        return ModelConfig(
-            self.widths,
-            self.input_width,
-            self.input_height,
-            self.stem,
-            encoder=self.encoder,
-            depth=self.depth,
-            head=self.head,
-        )
 
 
 def schedule(progress: float, lr: float, warmup: float) -> float:
@@ -262,7 +176,7 @@ def train(
     data: str | Path | list[str | Path],
     out: str | Path,
     val: str | Path | None = None,
-    config: TrainConfig = TrainConfig(),
+    config: TrainConfig | None = None,
     resume: bool = False,
     progress: bool = True,
 ) -> Path:
@@ -270,39 +184,20 @@ def train(
     validation set, else checkpoint.pt)."""
     import torch
 
+    config = TrainConfig() if config is None else config
+
     from smartx.perception.segmentation.model import (
         UNetSegmenter,
         build_model,
-        count_parameters,
         make_checkpoint,
-        normalise,
-        read_checkpoint,
         save_checkpoint,
     )
-    from smartx.training.dataset import AugmentConfig, SegDataset, TargetConfig, load_coco
+    from smartx.training.dataset import AugmentConfig, SegDataset, TargetConfig
     from smartx.training.eval_seg import evaluate_segmenter
 
-    if config.device.startswith("cuda") and not torch.cuda.is_available():
-        raise SmartxError("--device cuda asked for, but torch sees no CUDA device")
     out = Path(out)
     ckpt_path, best_path, log_path = out / CHECKPOINT, out / BEST, out / LOG
-    if not resume and ckpt_path.exists():
-        raise SmartxError(f"{ckpt_path} exists; pass --resume to continue it or choose another --out")
-    if resume and not ckpt_path.exists():
-        raise SmartxError(f"--resume: no {ckpt_path} to continue")
-    if val is not None:
-        load_coco(val)  # fail now, not after the first epoch
-    teacher_ckpt = None
-    if config.teacher is not None:  # a bad teacher fails now, not after loading the data
-        try:
-            teacher_ckpt = read_checkpoint(config.teacher)
-        except SmartxError as e:
-            raise SmartxError(f"--teacher: {e}") from None
-        hp = teacher_ckpt.get("hyper_params", {})
-        if (hp.get("encoder", "unet"), bool(hp.get("depth", False))) != (config.encoder, config.depth):
-            raise SmartxError(
-                f"--teacher {config.teacher} is encoder {hp.get('encoder', 'unet')} with depth {hp.get('depth', False)}; the student is {config.encoder} with depth {config.depth}"
-            )
+    teacher_ckpt = _check_inputs(config, ckpt_path, val, resume)
 
     from smartx.core.host import one_blas_thread
 
@@ -335,14 +230,15 @@ def train(
     device = torch.device(config.device)
     model = build_model(model_config)
     if weights is not None:
-        model.load_imagenet(weights)
+        cast("LitePanoptic", model).load_imagenet(weights)  # --init imagenet is lite0's only
     teacher = None
     if teacher_ckpt is not None:
+        assert config.teacher is not None  # the teacher's checkpoint was read from it
         teacher = (
             _teacher(teacher_ckpt, config.teacher, model).to(device).to(memory_format=torch.channels_last)
         )
     model = model.to(device)
-    model = model.to(memory_format=torch.channels_last)
+    model = model.to(memory_format=torch.channels_last)  # pyright: ignore[reportCallIssue]  (torch's overloads omit it)
     opt = torch.optim.AdamW(
         [p for p in model.parameters() if p.requires_grad], lr=config.lr, weight_decay=config.weight_decay
     )
@@ -361,54 +257,11 @@ def train(
         "best_ap50": -1.0,
     }  # batch: done in this epoch
     if resume:
-        old = read_checkpoint(ckpt_path)  # data only: a crafted checkpoint.pt runs nothing (#18)
-        if not isinstance(old.get("optimizer"), dict) or not isinstance(old.get("train_state"), dict):
-            raise SmartxError(
-                f"--resume: {ckpt_path} has no optimiser state (a shipped best.pt?); resume needs the run's own checkpoint.pt"
-            )
-        made = old.get("metadata", {}).get("config", {})
-        if (made.get("encoder", "unet"), made.get("depth", False)) != (config.encoder, config.depth):
-            raise SmartxError(
-                f"--resume: {ckpt_path} is encoder {made.get('encoder', 'unet')} with depth {made.get('depth', False)}; pass the same --encoder and --depth"
-            )
-        if (made.get("head", "full"), made.get("teacher") is None) != (config.head, config.teacher is None):
-            raise SmartxError(
-                f"--resume: {ckpt_path} is head {made.get('head', 'full')} with teacher {made.get('teacher')}; pass the same --head and --teacher"
-            )
-        try:
-            model.load_state_dict(old["state_dict"])
-            opt.load_state_dict(old["optimizer"])
-        except (KeyError, RuntimeError, ValueError) as e:
-            raise SmartxError(
-                f"--resume: {ckpt_path} does not fit this model and optimiser ({str(e).splitlines()[0]})"
-            ) from None
-        state.update(old["train_state"])
-        saved = old.get("metadata", {}).get("config", {})
-        if saved.get("seed") != config.seed or saved.get("batch_size") != config.batch_size:
-            raise SmartxError(
-                f"--resume: {ckpt_path} was trained with seed {saved.get('seed')} and batch size {saved.get('batch_size')}; pass the same"
-            )
+        state.update(_restored_state(ckpt_path, model, opt, config))
     steps_per_epoch = len(train_set) // config.batch_size
     total_steps = config.epochs * steps_per_epoch
     budget = config.minutes * 60 if config.minutes else None
-    folders = list(data) if isinstance(data, (list, tuple)) else [data]
-    infos = [load_coco(d)[0].get("info", {}) for d in folders]
-    meta_base = {
-        "config": {**asdict(config), "widths": list(config.widths)},
-        "seed": config.seed,
-        "train_data": [str(Path(d)) for d in folders],
-        "train_images": len(train_set),
-        "train_info": infos,
-        "val_data": str(Path(val)) if val is not None else None,
-        "parameters": count_parameters(model),
-        "torch": torch.__version__,
-        "host": platform.machine(),
-        "bf16": use_bf16,
-    }
-    if teacher is not None:  # the student's training time and steps are the teacher's plus its own
-        meta_base["teacher"] = {
-            k: teacher_ckpt.get("metadata", {}).get(k) for k in ("steps", "train_seconds", "train_data")
-        }
+    meta_base = _run_metadata(config, data, val, train_set, model, use_bf16, teacher_ckpt)
 
     def checkpoint(kind: str) -> dict[str, Any]:
         meta = {
@@ -464,11 +317,7 @@ def train(
             order = np.random.default_rng(np.random.SeedSequence([config.seed, state["epoch"]])).permutation(
                 len(train_set)
             )
-            model.train()
-            if teacher is not None:  # only the tail learns: the rest keeps the teacher's norms
-                model.eval()
-                for m in model.tail_modules():
-                    m.train()
+            _set_train_mode(model, teacher)
             sums: dict[str, float] = {}
             n = 0
             # An interrupted epoch goes on where it stopped: no batch is seen twice or skipped.
@@ -477,32 +326,7 @@ def train(
                 lr = schedule(progress_fraction(), config.lr, config.warmup)
                 for g in opt.param_groups:
                     g["lr"] = lr
-                batch = {k: v.to(device) for k, v in batch.items()}
-                x = normalise(batch["image"], batch.get("height")).contiguous(
-                    memory_format=torch.channels_last
-                )
-                with torch.autocast(device.type, dtype=torch.bfloat16, enabled=use_bf16):
-                    if teacher is None:
-                        outputs = model(x)
-                    else:
-                        with torch.no_grad():
-                            z = model.features(x)  # the teacher's own, frozen
-                            taught = teacher.tail(z)
-                        outputs = model.tail(z)
-                parts = losses(outputs, batch, config, semantic_weights)
-                if teacher is not None:
-                    kd = distillation_losses(outputs, taught)
-                    total = (
-                        kd["kd_semantic"]
-                        + KD_CENTER_WEIGHT * kd["kd_center"]
-                        + kd["kd_offset"]
-                        + KD_LABEL_WEIGHT * parts["loss"]
-                    )
-                    parts = {**parts, **kd, "loss": total}
-                opt.zero_grad(set_to_none=True)
-                parts["loss"].backward()
-                torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
-                opt.step()
+                parts = _train_batch(model, teacher, opt, batch, config, device, use_bf16, semantic_weights)
                 state["step"] += 1
                 state["batch"] = state.get("batch", 0) + 1
                 now = time.perf_counter()  # wall clock: data loading and validation count too
@@ -547,22 +371,7 @@ def train(
             }
             last = state["epoch"] >= config.epochs or progress_fraction() >= 1.0
             if val is not None and (state["epoch"] % config.val_every == 0 or last):
-                t0 = time.perf_counter()
-                res = validate(None if last else config.val_images)
-                row.update(
-                    {
-                        "val_ap50": res["ap50"],
-                        "val_ap": res["ap"],
-                        "val_count_f1": res["count_f1"],
-                        "val_images": res["images"],
-                        "val_seconds": round(time.perf_counter() - t0, 1),
-                    }
-                )
-                chosen_by = res["ap50"]
-                if last and config.val_images is not None and res["images"] > config.val_images:
-                    # best.pt is chosen on the views every earlier epoch was scored on
-                    chosen_by = validate(config.val_images)["ap50"]
-                    row["val_ap50_selection"] = chosen_by
+                chosen_by = _validate_epoch(validate, config, last, row)
                 if chosen_by > state["best_ap50"]:
                     state["best_ap50"] = chosen_by
                     save_checkpoint(_weights_only(checkpoint("best")), best_path)
@@ -588,6 +397,164 @@ def train(
     if interrupted:
         raise KeyboardInterrupt(f"training interrupted; checkpoint saved to {ckpt_path} (--resume continues)")
     return best_path if best_path.exists() else ckpt_path
+
+
+def _check_inputs(config: TrainConfig, ckpt_path: Path, val: str | Path | None, resume: bool) -> Any:
+    """Refuse what would fail later (the device, the output folder, the validation set, the
+    teacher) before any data is loaded; returns the teacher's checkpoint, or None."""
+    import torch
+
+    from smartx.perception.segmentation.model import read_checkpoint
+    from smartx.training.dataset import load_coco
+
+    if config.device.startswith("cuda") and not torch.cuda.is_available():
+        raise SmartxError("--device cuda asked for, but torch sees no CUDA device")
+    if not resume and ckpt_path.exists():
+        raise SmartxError(f"{ckpt_path} exists; pass --resume to continue it or choose another --out")
+    if resume and not ckpt_path.exists():
+        raise SmartxError(f"--resume: no {ckpt_path} to continue")
+    if val is not None:
+        load_coco(val)  # fail now, not after the first epoch
+    if config.teacher is None:
+        return None
+    try:  # a bad teacher fails now, not after loading the data
+        teacher_ckpt = read_checkpoint(config.teacher)
+    except SmartxError as e:
+        raise SmartxError(f"--teacher: {e}") from None
+    hp = teacher_ckpt.get("hyper_params", {})
+    if (hp.get("encoder", "unet"), bool(hp.get("depth", False))) != (config.encoder, config.depth):
+        raise SmartxError(
+            f"--teacher {config.teacher} is encoder {hp.get('encoder', 'unet')} with depth {hp.get('depth', False)}; the student is {config.encoder} with depth {config.depth}"
+        )
+    return teacher_ckpt
+
+
+def _restored_state(ckpt_path: Path, model, opt, config: TrainConfig) -> dict[str, Any]:
+    """``--resume``: load the run's own checkpoint.pt into ``model`` and ``opt`` after checking
+    it was made with the same network and seed; returns its training state (epoch, step...)."""
+    from smartx.perception.segmentation.model import read_checkpoint
+
+    old = read_checkpoint(ckpt_path)  # data only: a crafted checkpoint.pt runs nothing
+    if not isinstance(old.get("optimizer"), dict) or not isinstance(old.get("train_state"), dict):
+        raise SmartxError(
+            f"--resume: {ckpt_path} has no optimiser state (a shipped best.pt?); resume needs the run's own checkpoint.pt"
+        )
+    made = old.get("metadata", {}).get("config", {})
+    if (made.get("encoder", "unet"), made.get("depth", False)) != (config.encoder, config.depth):
+        raise SmartxError(
+            f"--resume: {ckpt_path} is encoder {made.get('encoder', 'unet')} with depth {made.get('depth', False)}; pass the same --encoder and --depth"
+        )
+    if (made.get("head", "full"), made.get("teacher") is None) != (config.head, config.teacher is None):
+        raise SmartxError(
+            f"--resume: {ckpt_path} is head {made.get('head', 'full')} with teacher {made.get('teacher')}; pass the same --head and --teacher"
+        )
+    try:
+        model.load_state_dict(old["state_dict"])
+        opt.load_state_dict(old["optimizer"])
+    except (KeyError, RuntimeError, ValueError) as e:
+        raise SmartxError(
+            f"--resume: {ckpt_path} does not fit this model and optimiser ({str(e).splitlines()[0]})"
+        ) from None
+    if made.get("seed") != config.seed or made.get("batch_size") != config.batch_size:
+        raise SmartxError(
+            f"--resume: {ckpt_path} was trained with seed {made.get('seed')} and batch size {made.get('batch_size')}; pass the same"
+        )
+    return old["train_state"]
+
+
+def _run_metadata(
+    config: TrainConfig, data, val, train_set, model, use_bf16: bool, teacher_ckpt: Any
+) -> dict[str, Any]:
+    """What every checkpoint of the run records about how it was made."""
+    import torch
+
+    from smartx.perception.segmentation.model import count_parameters
+    from smartx.training.dataset import load_coco
+
+    folders = list(data) if isinstance(data, (list, tuple)) else [data]
+    infos = [load_coco(d)[0].get("info", {}) for d in folders]
+    meta = {
+        "config": {**asdict(config), "widths": list(config.widths)},
+        "seed": config.seed,
+        "train_data": [str(Path(d)) for d in folders],
+        "train_images": len(train_set),
+        "train_info": infos,
+        "val_data": str(Path(val)) if val is not None else None,
+        "parameters": count_parameters(model),
+        "torch": torch.__version__,
+        "host": platform.machine(),
+        "bf16": use_bf16,
+    }
+    if teacher_ckpt is not None:  # the student's training time and steps are the teacher's plus its own
+        meta["teacher"] = {
+            k: teacher_ckpt.get("metadata", {}).get(k) for k in ("steps", "train_seconds", "train_data")
+        }
+    return meta
+
+
+def _set_train_mode(model, teacher) -> None:
+    model.train()
+    if teacher is not None:  # only the tail learns: the rest keeps the teacher's norms
+        model.eval()
+        for m in model.tail_modules():
+            m.train()
+
+
+def _train_batch(
+    model, teacher, opt, batch: dict[str, Any], config: TrainConfig, device, use_bf16: bool, semantic_weights
+) -> dict[str, Any]:
+    """One optimiser step on ``batch``; returns its losses (tensors, ``loss`` the one stepped on)."""
+    import torch
+
+    from smartx.perception.segmentation.model import normalise
+
+    batch = {k: v.to(device) for k, v in batch.items()}
+    x = normalise(batch["image"], batch.get("height")).contiguous(memory_format=torch.channels_last)
+    with torch.autocast(device.type, dtype=torch.bfloat16, enabled=use_bf16):
+        if teacher is None:
+            outputs = model(x)
+        else:
+            with torch.no_grad():
+                z = model.features(x)  # the teacher's own, frozen
+                taught = teacher.tail(z)
+            outputs = model.tail(z)
+    parts = losses(outputs, batch, config, semantic_weights)
+    if teacher is not None:
+        kd = distillation_losses(outputs, taught)
+        total = (
+            kd["kd_semantic"]
+            + KD_CENTER_WEIGHT * kd["kd_center"]
+            + kd["kd_offset"]
+            + KD_LABEL_WEIGHT * parts["loss"]
+        )
+        parts = {**parts, **kd, "loss": total}
+    opt.zero_grad(set_to_none=True)
+    parts["loss"].backward()
+    torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
+    opt.step()
+    return parts
+
+
+def _validate_epoch(validate, config: TrainConfig, last: bool, row: dict[str, Any]) -> float:
+    """Score the epoch on the validation set into ``row``; returns the AP50 best.pt is chosen
+    by, always on the first ``val_images`` views so epochs compare like with like."""
+    t0 = time.perf_counter()
+    res = validate(None if last else config.val_images)
+    row.update(
+        {
+            "val_ap50": res["ap50"],
+            "val_ap": res["ap"],
+            "val_count_f1": res["count_f1"],
+            "val_images": res["images"],
+            "val_seconds": round(time.perf_counter() - t0, 1),
+        }
+    )
+    chosen_by = res["ap50"]
+    if last and config.val_images is not None and res["images"] > config.val_images:
+        # best.pt is chosen on the views every earlier epoch was scored on
+        chosen_by = validate(config.val_images)["ap50"]
+        row["val_ap50_selection"] = chosen_by
+    return chosen_by
 
 
 def _teacher(ckpt: dict[str, Any], path: str, student) -> Any:

@@ -13,17 +13,17 @@ run=${1:?usage: train_from_round9.sh RUN [DATASET] [train-seg options]}; shift
 extra=()
 if [ $# -gt 0 ] && [ "${1#-}" = "$1" ]; then extra=(--data "$1"); shift; fi
 here=$(cd "$(dirname "$0")" && pwd)
-export SMARTX_CACHE=/tmp/smartx_cache OMP_NUM_THREADS=${THREADS:-2} MKL_NUM_THREADS=${THREADS:-2} OMP_WAIT_POLICY=PASSIVE
-cd /tmp/segwork   # the datasets of MODEL_CARD.md
+export OMP_NUM_THREADS=${THREADS:-2} MKL_NUM_THREADS=${THREADS:-2} OMP_WAIT_POLICY=PASSIVE
+. "$(dirname "$0")/../env.sh"  # cd $SEGWORK: the datasets of MODEL_CARD.md
 if [ ! -e "$run/checkpoint.pt" ]; then
   mkdir -p "$run" && cp "$here/log.jsonl" "$run/"
-  /work/main/.venv/bin/python - "$here/checkpoint.pt" "$run/checkpoint.pt" "${SET_BACK:-80}" <<'PY'
+  python - "$here/checkpoint.pt" "$run/checkpoint.pt" "${SET_BACK:-80}" <<'PY'
 import sys, torch
 ck = torch.load(sys.argv[1], map_location="cpu", weights_only=False)
 ck["train_state"].update(elapsed=ck["train_state"]["elapsed"] - float(sys.argv[3]) * 60, best_ap50=-1.0)
 torch.save(ck, sys.argv[2])
 PY
 fi
-/work/main/.venv/bin/smartx train-seg --data train_c --data train_d --data train_e --data train_f "${extra[@]}" --val val_c \
+smartx train-seg --data train_c --data train_d --data train_e --data train_f "${extra[@]}" --val val_c \
   --out "$run" --encoder lite0 --depth --init imagenet --minutes 849 --epochs 80 --batch-size 8 --lr 4e-3 --seed 0 \
   --val-images 40 --threads ${THREADS:-2} --input-size 448x352 --crop 320x256 --class-balance 0.5 --offset-balance 0.5 --resume "$@"

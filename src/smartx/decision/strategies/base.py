@@ -21,19 +21,16 @@ if TYPE_CHECKING:  # keeps `import smartx.decision.strategies` free of cv2 and s
 class StrategyConfig:
     """Settings shared by every strategy (distances in metres, windows in grid cells)."""
 
-    threshold: float = (
-        0.8  # stop when the peak gripper-window uncertainty falls below this (uncertainty.py: scale)
-    )
+    # Stop when the peak gripper-window uncertainty falls below this (uncertainty.py: scale).
+    # The one default of every layer (EpisodeConfig, the CLI's --threshold, the gym env).
+    threshold: float = 0.6
     max_steps: int = 20  # the paper's cap on exploration steps
     budget: int | None = None  # push exactly this many times (ignoring both stop rules); None: they decide
     # Stop once the recognised counts settle: fewer than ``stop_changes`` objects gained or
     # lost, class by class, over the last ``stop_window`` pushes (0: off; one object
     # relabelled counts 2). Recognition's own output, no ground truth; replayed on records
-    # as ``count-change-3`` (``looks.count_changes``). A 3-push window, 7: on 43
-    # calibration scenes (seeds 21-24, 31-34, 8 pushes) 1.6-1.8 points above the F1 of a
-    # fixed budget with the same mean pushes at t = 6-8; on the 38 Table I scenes level
-    # with it in two runs (4.2-4.6 mean pushes), where the 2-push window with 5 fell
-    # 0.2-1.1 under it.
+    # as ``count-change-3`` (``looks.count_changes``). Why 7 over a 3-push window:
+    # docs/experiments/stop-rules.md.
     stop_changes: int = 7
     stop_window: int = 3
     gripper_px: int = 12  # closed-gripper footprint: 12 cells = 2.4 cm at 2 mm

@@ -19,6 +19,7 @@ from smartx.decision.strategies.base import (
     cell_push,
 )
 from smartx.perception.recognition.uncertainty import best_square, box_mean
+from smartx.sim.scene import Push
 
 
 def validity(height_map: np.ndarray, size: int, unit: float = 1.0) -> np.ndarray:
@@ -48,7 +49,7 @@ class PushMemory:
 
     def __init__(self, config: StrategyConfig) -> None:
         self.config = config
-        self.asked: tuple[int, object, tuple[int, int], float] | None = (
+        self.asked: tuple[int, Push, tuple[int, int], float] | None = (
             None  # (step, push, target, informativeness there)
         )
         self.futile: list[tuple[int, int]] = []
@@ -246,7 +247,8 @@ class SmartExplorerPaper(SmartExplorer):
 class SmartExplorerStack(SmartExplorer):
     """Smart pulled towards piles: informativeness times 1 + gain x the surface height
     under the gripper window (``StrategyConfig.stack_gain``; 1.0 unless the config sets
-    one). A candidate rule of issue #13, not the default: see the README's numbers."""
+    one). A candidate rule, not the default: see the README's numbers ("Push where a push
+    can help: candidate rules")."""
 
     name = "smart-stack"
 

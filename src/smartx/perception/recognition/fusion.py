@@ -21,23 +21,12 @@ result is a count per class. Two fusion rules (``RecognitionConfig.fusion``):
   (kept as ``RecognisedObject.class_probs``); an object that a single view saw with a
   score under ``min_single_score`` is not counted (``Recognition.unconfirmed``).
 
-  Calibrated on 43 generated scenes (seeds 21-24 and 31-34, the oracle and the shipped
-  U-Net, no pushes) with the error breakdown (``breakdown.py``): with the oracle, 157 of
-  the paper rule's 205 duplicates were one object that two views labelled differently.
-  Recalibrated on the same scenes for segmenter v2 (Lite0, RGB-D): its single-view
-  detections above its own 0.35 threshold are real objects more often than duplicates
-  (32 found for 24 duplicates), so ``min_single_score`` was set to 0 (off); and the size
-  guard checks the shared view's pieces, not the whole union, which another view's bled
-  mask can make overrun the class: F1 81.9 -> 83.0 there (P 87.4 -> 85.4, R 77.0 -> 80.7);
-  the oracle's 95.9 -> 95.6 (P 95.3 -> 94.6). For the third segmenter (448x352) a
-  one-at-a-time sweep of every v2 setting on those scenes moved only
-  ``min_single_score``: 0.4 gives F1 87.7 -> 88.3 (P 86.9 -> 89.1, R 88.6 -> 87.6;
-  duplicates 82 -> 62, missed 46 -> 54; 0.38-0.42 within 0.1), the oracle 95.6 -> 95.9.
   A single view's object above that score is not counted either when another view had a
-  clear line to most of its points (``seen_elsewhere`` 0.7: that view's depth there
-  reaches the point) and found nothing there to join it; one hidden from the other
-  views still counts. On the same scenes with the 448x352 segmenter: F1 88.3 -> 88.8
-  (duplicates 61 -> 45, missed 54 -> 59; 0.6-0.8 with score cuts 0.3-0.4 all 88.5-88.9).
+  clear line to most of its points (``seen_elsewhere``: that view's depth there reaches
+  the point) and found nothing there to join it; one hidden from the other views still
+  counts. Why v2 (with the paper's rule most duplicates were one object that two views
+  labelled differently) and how its settings were chosen with the error breakdown
+  (``breakdown.py``): docs/experiments/fusion.md.
 
 Only the segmenter's output and the depth images are used, never ``View.seg``.
 """
@@ -51,7 +40,7 @@ from typing import ClassVar
 
 import cv2
 import numpy as np
-from scipy.spatial import cKDTree
+from scipy.spatial import cKDTree  # pyright: ignore[reportAttributeAccessIssue]  (compiled, no stub)
 
 from smartx.catalogue.classes import NUM_CLASSES, class_by_index
 from smartx.core.errors import SmartxError
@@ -81,13 +70,10 @@ class RecognitionConfig:
     not the reverse). The paper's h = 0.001 has no units; the authors' code compares 0.005
     with squared distances (about 7 cm RMS, loose enough to merge neighbours).
 
-    The default 0.018 m was calibrated on pybullet renders of YCB clutter (five-camera
-    rig, 640x480, 20 scenes): two views of one object are a median 0.3 cm apart under
-    this measure and 95 % of such pairs under 1.8 cm (the rest join through a third view);
-    same-class neighbours within 1 cm of each other are 99 % above 2.5 cm. End to end, with
-    perfect and with 2 px-bled masks, 1.8 cm gave the fewest count errors (about 3 % of the
-    visible objects), splits below it and merges above. Objects narrower than about 2h
-    (markers, spoons) can still merge with a touching twin.
+    The default 0.018 m lies between the distance of two views of one object and that of
+    two same-class neighbours (measured on pybullet renders of YCB clutter:
+    docs/experiments/fusion.md). Objects narrower than about 2h (markers, spoons) can still
+    merge with a touching twin.
     """
 
     h: float = 0.018  # metres: the merge threshold of eq. 1
@@ -564,7 +550,8 @@ def _combine(group: list[_Part], voxel: float, vote: str | None = None) -> _Part
     with ``vote``, the group's voted class."""
     pts = voxel_downsample(np.concatenate([g.points for g in group]), voxel)
     vec = np.sum([g.vec for g in group], axis=0)
-    logv = None if any(g.logv is None for g in group) else np.sum([g.logv for g in group], axis=0)
+    logvs = [g.logv for g in group if g.logv is not None]
+    logv = np.sum(logvs, axis=0) if len(logvs) == len(group) else None  # None: a member has none
     members = [(m, lab) for g in group for m, lab in zip(g.members, g.labels)]
     pieces = [p for g in group for p in g.pieces]  # empty for the paper's rule
     order = sorted(range(len(members)), key=members.__getitem__)

@@ -3,9 +3,8 @@
 Pushing changes how the clutter lies, not what it holds (the edge rule keeps every object
 on the table), so every look is a fresh, noisy count of the same objects: a duplicate or
 a miss in one look is often gone in the next and back in another. Each class's count over
-the looks so far, reduced by its lower median, keeps what most looks agree on; on the 43
-calibration scenes (8 pushes, smart and random) it scored 0.5 F1 points above the last
-look alone, averaged over 1-8 pushes (README, "One answer from every look").
+the looks so far, reduced by its lower median, keeps what most looks agree on (measured
+against the last look alone: docs/experiments/combining-looks.md).
 """
 
 from __future__ import annotations

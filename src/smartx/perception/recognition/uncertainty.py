@@ -37,13 +37,9 @@ The raw sum is always kept in ``seg_raw``. Resolution independence holds once pi
 finer than the cells (640x480 and up at the rig's 0.55 m); gripper-window means of the
 footprint scale still alias by a few per cent. Entropies use natural logarithms.
 
-Typical peaks of the gripper-window mean U on the "mean" scale, measured on pybullet
-renders of 20-object YCB clutter (five views, 640x480, true masks blurred by 1.5 px for
-the foreground probabilities, every detection's class at probability p): 0.5-0.7 at
-p = 0.995, 0.9-1.6 at 0.95, 2-4 at 0.8, 4-7 at 0.5. Overlapping boxes add up (eq. 3
-sums over boxes) and mask edges keep some foreground entropy, so even a sure segmenter
-leaves about 0.5 in dense clutter: the paper's thresholds 0.4 / 0.6 / 0.8 mean "nearly
-every detection sure", and thresholds of 1-2 stop earlier.
+Overlapping boxes add up (eq. 3 sums over boxes) and mask edges keep some foreground
+entropy, so even a sure segmenter leaves a floor of U in dense clutter: what a stop
+threshold means on the "mean" scale (typical peaks, measured): docs/experiments/uncertainty.md.
 """
 
 from __future__ import annotations
@@ -159,7 +155,7 @@ def pixel_entropy(instances: Instances, shape: tuple[int, int]) -> np.ndarray:
         f = np.clip(instances.fg_probs[t, y0:y1, x0:x1], 0.0, 1.0)
         e = entr(f) + entr(1.0 - f) + np.float32(class_h[t])
         u[y0:y1, x0:x1] += np.nan_to_num(
-            e, nan=np.float32(np.log(2) + class_h[t]), copy=False
+            e, nan=float(np.float32(np.log(2) + class_h[t])), copy=False
         )  # NaN fg: a coin toss
     return u
 
@@ -278,6 +274,3 @@ def unconfirmed_cells(objects, grid: TopDownGrid) -> np.ndarray:
     if hit.any():
         hit = binary_dilation(hit, np.ones((3, 3), bool))
     return hit.astype(np.float32)
-
-
-compute_uncertainty = uncertainty_map  # the name the episode loop uses

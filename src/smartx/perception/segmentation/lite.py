@@ -20,6 +20,7 @@ height to use.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import cast
 
 import numpy as np
 import torch
@@ -81,6 +82,11 @@ def _separable(cin: int, cout: int) -> nn.Sequential:
 class LitePanoptic(nn.Module):
     """EfficientNet-Lite0 features -> U-Net decoder to stride 2 -> semantic, centre, offset."""
 
+    # fuse_lite and pointwise_kernels swap these in place for the modules that compute them faster
+    stem: nn.Conv2d | PointwiseConv
+    bn0: nn.BatchNorm2d | nn.Identity
+    act: nn.ReLU6 | nn.Identity
+
     def __init__(self, config) -> None:
         super().__init__()
         self.config = config
@@ -93,7 +99,9 @@ class LitePanoptic(nn.Module):
         # The last block of each stride is a skip: found by running a tiny input once.
         self.taps = _stride_taps(enc)
         chans = [
-            enc._bn0.num_features if s == 2 and t < 0 else enc._blocks[t]._bn2.num_features
+            enc._bn0.num_features
+            if s == 2 and t < 0
+            else cast(nn.BatchNorm2d, enc._blocks[t]._bn2).num_features
             for s, t in zip(STRIDES, self.taps)
         ]
         self.bottom = nn.Sequential(
@@ -128,7 +136,11 @@ class LitePanoptic(nn.Module):
             self.inst_head = nn.Sequential(
                 nn.Conv2d(DECODER[0], hidden, 3, padding=1), nn.ReLU(inplace=True), nn.Conv2d(hidden, 3, 1)
             )
-        last = self.inst_head[-1] if isinstance(self.inst_head, nn.Sequential) else self.inst_head
+        # both heads end in a Conv2d with a bias
+        last = cast(
+            nn.Conv2d, self.inst_head[-1] if isinstance(self.inst_head, nn.Sequential) else self.inst_head
+        )
+        assert last.bias is not None
         with torch.no_grad():  # heatmap starts at sigmoid(-4): no false peaks (CenterNet's prior)
             last.weight.normal_(std=1e-3)
             last.bias.copy_(torch.tensor([-4.0, 0.0, 0.0]))
@@ -191,6 +203,7 @@ def fuse_lite(model: LitePanoptic) -> LitePanoptic:
     from torch.nn.utils.fusion import fuse_conv_bn_eval
 
     model.eval()
+    assert isinstance(model.stem, nn.Conv2d) and isinstance(model.bn0, nn.BatchNorm2d), "fused already"
     model.stem, model.bn0 = _self_padding(fuse_conv_bn_eval(model.stem, model.bn0)), nn.Identity()
     for block in model.blocks:
         for conv, bn in (("_expand_conv", "_bn0"), ("_depthwise_conv", "_bn1"), ("_project_conv", "_bn2")):
@@ -212,8 +225,9 @@ def _fold_norms(seq: nn.Module) -> None:
     if not isinstance(seq, nn.Sequential):
         return
     for i in range(len(seq) - 1):
-        if isinstance(seq[i], nn.Conv2d) and isinstance(seq[i + 1], nn.BatchNorm2d):
-            seq[i], seq[i + 1] = fuse_conv_bn_eval(seq[i], seq[i + 1]), nn.Identity()
+        conv, bn = seq[i], seq[i + 1]
+        if isinstance(conv, nn.Conv2d) and isinstance(bn, nn.BatchNorm2d):
+            seq[i], seq[i + 1] = fuse_conv_bn_eval(conv, bn), nn.Identity()
 
 
 class PointwiseConv(nn.Module):
@@ -223,6 +237,8 @@ class PointwiseConv(nn.Module):
     a bf16 tensor costs half as much as the convolution before it on a 2-core CPU)."""
 
     KINDS = {"none": [], "relu": [], "hardtanh": [0.0, 6.0]}  # hardtanh(0, 6) is ReLU6
+    weight: torch.Tensor  # buffers, registered in __init__
+    bias: torch.Tensor | None
 
     def __init__(self, conv: nn.Conv2d, activation: str, dtype: torch.dtype) -> None:
         super().__init__()
@@ -244,16 +260,18 @@ class PointwiseConv(nn.Module):
 def pointwise_kernels(model: LitePanoptic, dtype: torch.dtype) -> LitePanoptic:
     """A ``fuse_lite`` network (CPU, channels_last input of ``dtype``) with every
     convolution and its ReLU/ReLU6 as one ``PointwiseConv``; the same outputs."""
+    assert isinstance(model.stem, nn.Conv2d), "pointwise kernels already"
     model.stem, model.act = PointwiseConv(model.stem, "hardtanh", dtype), nn.Identity()
     for block in model.blocks:
         if block.has_se:
             raise SmartxError(
                 "pointwise_kernels: an encoder block with squeeze-and-excitation is not EfficientNet-Lite"
             )
+        # the block's convolutions are the package's Conv2d subclasses (Module.__getattr__ cannot say)
         if hasattr(block, "_expand_conv"):  # blocks of expand ratio 1 have none
-            block._expand_conv = PointwiseConv(block._expand_conv, "hardtanh", dtype)
-        block._depthwise_conv = PointwiseConv(block._depthwise_conv, "hardtanh", dtype)
-        block._project_conv = PointwiseConv(block._project_conv, "none", dtype)
+            block._expand_conv = PointwiseConv(cast(nn.Conv2d, block._expand_conv), "hardtanh", dtype)
+        block._depthwise_conv = PointwiseConv(cast(nn.Conv2d, block._depthwise_conv), "hardtanh", dtype)
+        block._project_conv = PointwiseConv(cast(nn.Conv2d, block._project_conv), "none", dtype)
         block._swish = nn.Identity()  # applied inside the two convolutions above
     for up in model.ups:
         _pointwise(up, dtype)
@@ -299,19 +317,19 @@ def _self_padding(conv: nn.Conv2d) -> nn.Conv2d:
     weight = F.pad(
         conv.weight.detach(), (pw - left, pw - right, ph - top, ph - bottom)
     )  # (cout, cin, kh, kw)
-    plain = nn.Conv2d(
+    plain = nn.Conv2d(  # a Conv2d's stride and dilation are pairs (torch types them tuple[int, ...])
         conv.in_channels,
         conv.out_channels,
-        tuple(weight.shape[-2:]),
-        conv.stride,
+        (weight.shape[-2], weight.shape[-1]),
+        cast(tuple[int, int], conv.stride),
         (ph, pw),
-        conv.dilation,
+        cast(tuple[int, int], conv.dilation),
         conv.groups,
         bias=conv.bias is not None,
     )
     with torch.no_grad():
         plain.weight.copy_(weight)
-        if conv.bias is not None:
+        if conv.bias is not None and plain.bias is not None:  # plain has one exactly when conv has
             plain.bias.copy_(conv.bias)
     return plain
 
@@ -325,7 +343,7 @@ def _widen_stem(conv: nn.Conv2d, in_channels: int) -> nn.Conv2d:
         kernel_size=conv.kernel_size[0],
         stride=conv.stride[0],
         bias=False,
-        image_size=224,
+        image_size=224,  # pyright: ignore[reportCallIssue]  (conv is the package's same-padding Conv2d)
     )
     with torch.no_grad():
         wide.weight.zero_()

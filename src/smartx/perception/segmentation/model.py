@@ -21,10 +21,9 @@ with a light decoder (``lite0-panoptic-v2``, ``lite.py``).
 from __future__ import annotations
 
 import copy
-import time
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, TypeAlias, cast
 
 import numpy as np
 import torch
@@ -36,9 +35,13 @@ from smartx.core.errors import SmartxError
 from smartx.perception.segmentation.base import SCORE_THRESHOLD, Instances, mask_boxes
 from smartx.sim.scene import Observation
 
+if TYPE_CHECKING:
+    from smartx.perception.segmentation.lite import LitePanoptic
+
+Network: TypeAlias = "PanopticUNet | LitePanoptic"  # what build_model makes; both keep their ModelConfig
+
 FORMAT_VERSION = 1
 ARCHITECTURES = {"unet": "unet-panoptic-v1", "lite0": "lite0-panoptic-v2"}  # encoder -> checkpoint name
-ARCHITECTURE = ARCHITECTURES["unet"]
 HEADS = ("full", "light")  # lite0's stride-2 tail (ModelConfig.head)
 OFFSET_SCALE = 16.0  # offsets are predicted in units of 16 input pixels: keeps targets ~O(1)
 MEAN = (0.485, 0.456, 0.406)
@@ -57,10 +60,6 @@ class ModelConfig:
     head: str = (
         "full"  # lite0's stride-2 tail: full (3x3 convolutions) | light (depthwise-separable, lite.py)
     )
-
-    @property
-    def output_size(self) -> tuple[int, int]:
-        return (self.input_width // self.stem, self.input_height // self.stem)
 
     @property
     def in_channels(self) -> int:
@@ -105,7 +104,7 @@ class PostConfig:
     # Squared output pixels added to a pixel's vote distance to a centre, times (1 - the
     # pixel's probability of that centre's class): a thin object's pixels beside a big
     # one keep to their own centre where the offsets blur across the edge. 0: the votes
-    # alone (class-agnostic, as before 2026-12-21). Chosen on val_c and val_d (MODEL_CARD.md).
+    # alone (class-agnostic). How 144 was chosen: docs/experiments/segmenter.md.
     class_penalty: float = 144.0
 
     def __post_init__(self) -> None:
@@ -147,9 +146,11 @@ class PanopticUNet(nn.Module):
             nn.Conv2d(w[0], hidden, 3, padding=1), nn.ReLU(inplace=True), nn.Conv2d(hidden, 3, 1)
         )
         # Heatmap starts at sigmoid(-4) ~ 0.02 everywhere (CenterNet's prior): no false peaks.
+        last = cast(nn.Conv2d, self.inst_head[-1])
+        assert last.bias is not None
         with torch.no_grad():
-            self.inst_head[-1].weight.normal_(std=1e-3)
-            self.inst_head[-1].bias.copy_(torch.tensor([-4.0, 0.0, 0.0]))
+            last.weight.normal_(std=1e-3)
+            last.bias.copy_(torch.tensor([-4.0, 0.0, 0.0]))
 
     def forward(self, x: torch.Tensor) -> dict[str, torch.Tensor]:
         if self.config.stem > 1:
@@ -168,7 +169,7 @@ class PanopticUNet(nn.Module):
         return {"semantic": self.sem_head(x), "center": inst[:, :1], "offset": inst[:, 1:]}
 
 
-def build_model(config: ModelConfig) -> nn.Module:
+def build_model(config: ModelConfig) -> Network:
     """The network a config describes (randomly initialised)."""
     if config.encoder == "lite0":
         from smartx.perception.segmentation.lite import LitePanoptic
@@ -177,7 +178,7 @@ def build_model(config: ModelConfig) -> nn.Module:
     return PanopticUNet(config)
 
 
-def fuse_for_inference(model: nn.Module) -> nn.Module:
+def fuse_for_inference(model: Network) -> Network:
     """Fold every BatchNorm into the convolution before it (eval only): same outputs,
     about a fifth less forward time on a CPU."""
     from torch.nn.utils.fusion import fuse_conv_bn_eval
@@ -189,16 +190,13 @@ def fuse_for_inference(model: nn.Module) -> nn.Module:
         return fuse_lite(model)
     for blocks in (model.enc, model.dec):
         for i, seq in enumerate(blocks):
-            layers = list(seq)
+            layers = list(cast(nn.Sequential, seq))  # _block makes Sequentials
             fused = []
             j = 0
             while j < len(layers):
-                if (
-                    isinstance(layers[j], nn.Conv2d)
-                    and j + 1 < len(layers)
-                    and isinstance(layers[j + 1], nn.BatchNorm2d)
-                ):
-                    fused.append(fuse_conv_bn_eval(layers[j], layers[j + 1]))
+                conv, bn = layers[j], layers[j + 1] if j + 1 < len(layers) else None
+                if isinstance(conv, nn.Conv2d) and isinstance(bn, nn.BatchNorm2d):
+                    fused.append(fuse_conv_bn_eval(conv, bn))
                     j += 2
                 else:
                     fused.append(layers[j])
@@ -226,7 +224,7 @@ def normalise(rgb: torch.Tensor, height: torch.Tensor | None = None) -> torch.Te
 
 
 def make_checkpoint(
-    model: PanopticUNet, metadata: dict[str, Any], extra: dict[str, Any] | None = None
+    model: Network, metadata: dict[str, Any], extra: dict[str, Any] | None = None
 ) -> dict[str, Any]:
     c = model.config
     ckpt = {
@@ -271,7 +269,7 @@ def read_checkpoint(path: str | Path) -> dict[str, Any]:
     from torch.torch_version import TorchVersion
 
     try:
-        # Data only (#18): unpickling may build tensors and plain containers, never call code.
+        # Data only: unpickling may build tensors and plain containers, never call code.
         # TorchVersion (a str) is allowed because every checkpoint's metadata records it.
         with torch.serialization.safe_globals([TorchVersion]):
             ckpt = torch.load(path, map_location="cpu", weights_only=True)
@@ -307,7 +305,7 @@ def read_checkpoint(path: str | Path) -> dict[str, Any]:
     return ckpt
 
 
-def model_from_checkpoint(ckpt: dict[str, Any], source: str = "checkpoint") -> PanopticUNet:
+def model_from_checkpoint(ckpt: dict[str, Any], source: str = "checkpoint") -> Network:
     hp = ckpt.get("hyper_params", {})
     w, h = ckpt.get("input_size", (384, 288))
     try:
@@ -335,7 +333,7 @@ def model_from_checkpoint(ckpt: dict[str, Any], source: str = "checkpoint") -> P
     return model
 
 
-def load_model(path: str | Path) -> tuple[PanopticUNet, dict[str, Any]]:
+def load_model(path: str | Path) -> tuple[Network, dict[str, Any]]:
     ckpt = read_checkpoint(path)
     return model_from_checkpoint(ckpt, str(path)), ckpt
 
@@ -485,7 +483,7 @@ class UNetSegmenter:
     @classmethod
     def from_model(
         cls,
-        model: PanopticUNet,
+        model: Network,
         ckpt: dict[str, Any],
         device: str = "cpu",
         score_threshold: float = SCORE_THRESHOLD,
@@ -500,7 +498,7 @@ class UNetSegmenter:
 
     def _setup(
         self,
-        model: PanopticUNet,
+        model: Network,
         ckpt: dict[str, Any],
         source: str,
         device: str,
@@ -514,7 +512,7 @@ class UNetSegmenter:
         self.model, self.ckpt = model, ckpt
         self.device = torch.device(device)
         self.model.to(self.device).eval()
-        self.model.to(memory_format=torch.channels_last)
+        self.model.to(memory_format=torch.channels_last)  # pyright: ignore[reportCallIssue]  (torch's overloads omit it)
         self.post = post
         # bf16 on a CPU with native bf16 (AVX512-BF16/AMX) halves the forward time.
         self.autocast = self.device.type == "cuda" or _cpu_has_bf16()
@@ -525,13 +523,13 @@ class UNetSegmenter:
             and model.config.encoder == "lite0"
             and torch.backends.mkldnn.is_available()
         ):
-            from smartx.perception.segmentation.lite import pointwise_kernels
+            from smartx.perception.segmentation.lite import LitePanoptic, pointwise_kernels
 
             # The same numbers as autocast (every convolution in bf16) with each activation
             # inside its convolution's kernel: a third less forward time. A oneDNN build
             # without these kernels (another CPU architecture) keeps the plain network.
             dtype = torch.bfloat16 if self.autocast else torch.float32
-            fast = pointwise_kernels(copy.deepcopy(self.model), dtype)
+            fast = pointwise_kernels(cast(LitePanoptic, copy.deepcopy(self.model)), dtype)  # lite0's network
             try:
                 with torch.inference_mode():
                     fast(
@@ -581,6 +579,7 @@ class UNetSegmenter:
         batch = np.stack([cv2.resize(r, (w, h), interpolation=cv2.INTER_AREA) for r in rgbs])
         height = None
         if self.uses_depth:
+            assert heights is not None  # checked above
             height = torch.from_numpy(
                 np.stack([cv2.resize(z, (w, h), interpolation=cv2.INTER_AREA) for z in heights])
             )[:, None].to(self.device)
@@ -685,24 +684,6 @@ def create(
         input_size=input_size,
         class_penalty=class_penalty,
     )
-
-
-def benchmark(segmenter: UNetSegmenter, rgbs: list[np.ndarray], repeats: int = 3) -> dict[str, float]:
-    """Median and 90th-percentile milliseconds of ``predict`` on one view at a time,
-    over every image ``repeats`` times, after a warm-up."""
-    for rgb in rgbs[:3]:
-        segmenter.predict([rgb])
-    times = []
-    for _ in range(repeats):
-        for rgb in rgbs:
-            t = time.perf_counter()
-            segmenter.predict([rgb])
-            times.append(time.perf_counter() - t)
-    return {
-        "median_ms": 1000 * float(np.median(times)),
-        "p90_ms": 1000 * float(np.percentile(times, 90)),
-        "views": len(times),
-    }
 
 
 __all__ = [
