@@ -1,0 +1,371 @@
+"""Per-object error evidence (``perception/recognition/evidence.py``) against the error breakdown.
+
+Three steps (issue #41, its first part):
+
+- ``collect``: every scene of the given folders explored with the ``Explorer`` (shipped
+  segmenter, strategy random, ``--pushes`` pushes); at every look, each recognised object's
+  evidence and its kind from the breakdown (SCORING ONLY: the labels), and the look's
+  unexplained volume with its missed and hidden objects, one JSON row each.
+- ``fit``: per error kind, a logistic regression (numpy, standardised features, L2) on the
+  calibration rows; its coefficients and the F1-best threshold go to a small JSON.
+- ``report``: on rows the model was not fitted on, each kind's AUC, precision and recall at
+  that threshold, and every feature's own AUC; per look, how unexplained volume goes with
+  the missed and hidden objects.
+
+Labels: ``duplicate``, ``phantom``, ``confusion`` are the breakdown's object kinds;
+``merge`` marks the recognised object a fragment-merged true object went into (one of its
+member masks is mostly that object, or it holds ``MERGED_SHARE`` of its pixels); ``wrong``
+is any of them.
+
+    OMP_NUM_THREADS=1 python research/error_evidence.py collect /tmp/map_data/cal --out cal.jsonl
+    python research/error_evidence.py fit cal.jsonl --out evidence_model.json
+    python research/error_evidence.py report t1.jsonl --model evidence_model.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+
+TARGETS = ("duplicate", "merge", "phantom", "confusion", "wrong")
+# Features as the model reads them: distances on a log scale (a gap of 1 mm and of 1 cm
+# differ more than 20 and 30 cm), booleans as 0/1.
+FEATURES = (
+    "single_view",
+    "views",
+    "label_agreement",
+    "agreement",
+    "margin",
+    "score",
+    "log_points",
+    "size_ratio",
+    "area_ratio",
+    "fits",
+    "fits_runner_up",
+    "excess",
+    "same_class_near",
+    "log_same_class_gap",
+    "union_fits_near",
+    "log_runner_up_gap",
+    "log_any_gap",
+    "log_mask_pixels",
+    "mask_spread",
+    "unexplained_near",
+)
+
+
+def model_inputs(ev: dict) -> dict[str, float]:
+    """The model's features from one object's ``ObjectEvidence.to_dict()``."""
+    return {
+        "single_view": float(ev["views"] == 1),
+        "views": float(ev["views"]),
+        "label_agreement": ev["label_agreement"],
+        "agreement": ev["agreement"],
+        "margin": ev["margin"],
+        "score": ev["score"],
+        "log_points": float(np.log1p(ev["points"])),
+        "size_ratio": min(ev["size_ratio"], 5.0),
+        "area_ratio": min(ev["area_ratio"], 5.0),
+        "fits": float(ev["fits"]),
+        "fits_runner_up": float(ev["fits_runner_up"]),
+        "excess": ev["excess"],
+        "same_class_near": float(ev["same_class_near"]),
+        "log_same_class_gap": float(np.log(ev["same_class_gap"] + 1e-3)),
+        # a near twin that would fit with it: the duplicate's (and the split's) signature
+        "union_fits_near": float(ev["union_fits"] and ev["same_class_gap"] < 0.03),
+        "log_runner_up_gap": float(np.log(ev["runner_up_gap"] + 1e-3)),
+        "log_any_gap": float(np.log(ev["any_gap"] + 1e-3)),
+        "log_mask_pixels": float(np.log1p(ev["mask_pixels"])),
+        "mask_spread": ev["mask_spread"],
+        "unexplained_near": ev["unexplained_near"] * 1e4,  # cm^2
+    }
+
+
+# ---- collect ---------------------------------------------------------------------------
+
+
+def _merge_hosts(bd, pixels, objects) -> set[int]:
+    """Indices of the recognised objects a fragment-merged true object went into."""
+    from smartx.scoring.breakdown import MERGED_SHARE
+
+    hosts = set()
+    for k in bd.merged:
+        for j, (_, members) in enumerate(objects):
+            if bd.objects[j].kind == "phantom":
+                continue
+            acc: dict[int, int] = {}
+            majority = False
+            for m in members:
+                px = pixels.get(tuple(m), {})
+                for t, n in px.items():
+                    acc[t] = acc.get(t, 0) + n
+                total = sum(px.values())
+                majority |= bool(total) and px.get(k, 0) / total >= 0.5
+            if majority or acc.get(k, 0) / max(1, sum(acc.values())) >= MERGED_SHARE:
+                hosts.add(j)
+    return hosts
+
+
+def collect(folders: list[str], out: Path, pushes: int, seed: int) -> None:
+    import torch
+
+    from smartx.episode.explorer import Explorer
+    from smartx.episode.loop import EpisodeConfig
+    from smartx.perception.recognition.evidence import look_evidence
+    from smartx.scoring.breakdown import breakdown, member_pixels, visible_pixels
+    from smartx.sim.scene import SceneSpec
+
+    torch.set_num_threads(1)
+    paths = sorted(p for f in folders for p in Path(f).rglob("scene_*.json"))
+    done = set()
+    if out.exists():  # resumable: scenes already written are kept
+        done = {json.loads(line)["scene"] for line in out.read_text().splitlines() if line.strip()}
+    config = EpisodeConfig(strategy="random", budget=pushes, max_steps=pushes, pictures=False, seed=seed)
+    with out.open("a") as fh:
+        for path in paths:
+            name = f"{path.parent.name}/{path.stem}"
+            if name in done:
+                continue
+            t0 = time.perf_counter()
+            spec = SceneSpec.load(path)
+            rows = []
+            with Explorer(spec, config) as ex:
+                ex.reset()
+                for _ in range(pushes + 1):
+                    look = ex.observe()
+                    t1 = time.perf_counter()
+                    ev = look_evidence(
+                        look.recognition,
+                        instances=look.instances,
+                        height_map=look.height_map,
+                        grid=look.grid,
+                        config=ex.recognition_config,
+                    )
+                    ms = (time.perf_counter() - t1) * 1e3
+                    # SCORING ONLY from here: the labels
+                    views = look.observation.views
+                    objects = [(o.class_name, o.members) for o in look.recognition.objects]
+                    pixels = member_pixels(views, look.instances)
+                    bd = breakdown(objects, pixels, ex._truth_ids, visible_pixels(views))
+                    hosts = _merge_hosts(bd, pixels, objects)
+                    step = len(ex.pushes)
+                    for j, (o, oe, v) in enumerate(zip(look.recognition.objects, ev.objects, bd.objects)):
+                        rows.append(
+                            {
+                                "row": "object",
+                                "scene": name,
+                                "level": spec.level,
+                                "step": step,
+                                "class": o.class_name,
+                                "kind": v.kind,
+                                "merge": j in hosts,
+                                "true_class": v.owner_class,
+                                "evidence": oe.to_dict(),
+                            }
+                        )
+                    rows.append(
+                        {
+                            "row": "look",
+                            "scene": name,
+                            "level": spec.level,
+                            "step": step,
+                            "objects": len(objects),
+                            "truth": len(ex._truth_ids),
+                            "breakdown": bd.to_dict(),
+                            "evidence": ev.to_dict(),
+                            "evidence_ms": round(ms, 2),
+                        }
+                    )
+                    record = ex.step()
+                    if record.push is None:
+                        break
+            for r in rows:  # a scene at a time: an interrupted run leaves whole scenes
+                fh.write(json.dumps(r) + "\n")
+            fh.flush()
+            print(
+                f"{name}: {sum(r['row'] == 'object' for r in rows)} objects, {time.perf_counter() - t0:.0f} s"
+            )
+
+
+# ---- fit and report --------------------------------------------------------------------
+
+
+def load(path: Path) -> tuple[list[dict], list[dict]]:
+    rows = [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
+    return [r for r in rows if r["row"] == "object"], [r for r in rows if r["row"] == "look"]
+
+
+def labels(rows: list[dict], target: str) -> np.ndarray:
+    if target == "merge":
+        return np.array([r["merge"] for r in rows], bool)
+    if target == "wrong":
+        return np.array([r["kind"] != "correct" or r["merge"] for r in rows], bool)
+    return np.array([r["kind"] == target for r in rows], bool)
+
+
+def matrix(rows: list[dict]) -> np.ndarray:
+    return np.array([[model_inputs(r["evidence"])[f] for f in FEATURES] for r in rows], float)
+
+
+def auc(score: np.ndarray, y: np.ndarray) -> float:
+    """Area under the ROC curve (ties count half): P(score of a positive > a negative's)."""
+    pos, neg = score[y], score[~y]
+    if len(pos) == 0 or len(neg) == 0:
+        return float("nan")
+    order = np.argsort(np.concatenate([pos, neg]), kind="mergesort")
+    ranks = np.empty(len(order))
+    allv = np.concatenate([pos, neg])[order]
+    # average ranks over ties
+    _, start, counts = np.unique(allv, return_index=True, return_counts=True)
+    avg = start + (counts - 1) / 2.0 + 1
+    ranks[order] = np.repeat(avg, counts)
+    return float((ranks[: len(pos)].sum() - len(pos) * (len(pos) + 1) / 2) / (len(pos) * len(neg)))
+
+
+def logistic(X: np.ndarray, y: np.ndarray, l2: float = 1.0, iters: int = 200) -> np.ndarray:
+    """Weights (bias first) of an L2-regularised logistic regression, by Newton steps."""
+    A = np.hstack([np.ones((len(X), 1)), X])
+    w = np.zeros(A.shape[1])
+    reg = np.full(A.shape[1], l2)
+    reg[0] = 0.0
+    for _ in range(iters):
+        p = 1 / (1 + np.exp(-A @ w))
+        grad = A.T @ (p - y) + reg * w
+        H = (A * (p * (1 - p))[:, None]).T @ A + np.diag(reg) + 1e-9 * np.eye(len(w))
+        step = np.linalg.solve(H, grad)
+        w -= step
+        if np.abs(step).max() < 1e-8:
+            break
+    return w
+
+
+def predict(model: dict, X: np.ndarray) -> np.ndarray:
+    Z = (X - np.array(model["mean"])) / np.array(model["scale"])
+    w = np.array(model["weights"])
+    return 1 / (1 + np.exp(-(w[0] + Z @ w[1:])))
+
+
+def best_threshold(p: np.ndarray, y: np.ndarray) -> float:
+    """The probability cut with the best F1 on (p, y)."""
+    best, cut = -1.0, 0.5
+    for t in np.unique(np.round(p, 3)):
+        pred = p >= t
+        tp = (pred & y).sum()
+        f1 = 2 * tp / max(1, pred.sum() + y.sum())
+        if f1 > best:
+            best, cut = f1, float(t)
+    return cut
+
+
+def fit(path: Path, out: Path, l2: float) -> None:
+    objs, _ = load(path)
+    X = matrix(objs)
+    mean, scale = X.mean(axis=0), X.std(axis=0)
+    scale[scale == 0] = 1.0
+    Z = (X - mean) / scale
+    models = {}
+    for target in TARGETS:
+        y = labels(objs, target)
+        w = logistic(Z, y.astype(float), l2)
+        model = {"mean": mean.tolist(), "scale": scale.tolist(), "weights": w.tolist()}
+        p = predict(model, X)
+        model["threshold"] = best_threshold(p, y)
+        model["positives"], model["rows"] = int(y.sum()), len(y)
+        model["train_auc"] = round(auc(p, y), 4)
+        models[target] = model
+    doc = {
+        "what": "per-object error evidence: logistic regressions on research/error_evidence.py's model_inputs",
+        "features": list(FEATURES),
+        "fitted_on": str(path),
+        "l2": l2,
+        "models": models,
+    }
+    out.write_text(json.dumps(doc, indent=1) + "\n")
+    for target, m in models.items():
+        print(f"{target:10s} positives {m['positives']:4d}/{m['rows']}  train AUC {m['train_auc']:.3f}")
+
+
+def _rank_corr(a: np.ndarray, b: np.ndarray) -> float:
+    ra, rb = np.argsort(np.argsort(a)), np.argsort(np.argsort(b))
+    return float(np.corrcoef(ra, rb)[0, 1])
+
+
+def report(path: Path, model_path: Path) -> str:
+    objs, looks = load(path)
+    doc = json.loads(model_path.read_text())
+    X = matrix(objs)
+    lines = [f"rows: {len(objs)} objects, {len(looks)} looks, {len({r['scene'] for r in objs})} scenes", ""]
+    lines += [
+        "| kind | positives | AUC | precision | recall | flagged |",
+        "|---|---|---|---|---|---|",
+    ]
+    for target, m in doc["models"].items():
+        y = labels(objs, target)
+        p = predict(m, X)
+        pred = p >= m["threshold"]
+        tp = int((pred & y).sum())
+        lines.append(
+            f"| {target} | {int(y.sum())} / {len(y)} | {auc(p, y):.3f} | {tp / max(1, pred.sum()):.2f} | "
+            f"{tp / max(1, y.sum()):.2f} | {int(pred.sum())} |"
+        )
+    lines += ["", "Single features' AUC (> 0.5: higher means more likely that kind; < 0.5: lower does)", ""]
+    lines += ["| feature | " + " | ".join(TARGETS) + " |", "|---" * (len(TARGETS) + 1) + "|"]
+    for k, f in enumerate(FEATURES):
+        lines.append(f"| {f} | " + " | ".join(f"{auc(X[:, k], labels(objs, t)):.2f}" for t in TARGETS) + " |")
+    if looks:
+        lost = np.array([r["breakdown"]["missed"] + r["breakdown"]["hidden"] for r in looks], float)
+        lines += ["", "Per look: rank correlation with missed + hidden objects (and with hidden alone)", ""]
+        lines += ["| look feature | missed + hidden | hidden |", "|---|---|---|"]
+        hidden = np.array([r["breakdown"]["hidden"] for r in looks], float)
+        cols = ("unexplained_area", "unexplained_volume", "unexplained_blobs", "largest_blob", "unconfirmed")
+        for c in cols:
+            v = np.array([r["evidence"][c] for r in looks], float)
+            lines.append(f"| {c} | {_rank_corr(v, lost):+.2f} | {_rank_corr(v, hidden):+.2f} |")
+        truth = np.array([r["truth"] for r in looks], float)
+        lines.append(
+            f"| (true objects, for scale) | {_rank_corr(truth, lost):+.2f} | {_rank_corr(truth, hidden):+.2f} |"
+        )
+        # within a scene size, does the volume still say something? residual after the object count
+        n = np.array([r["objects"] for r in looks], float)
+        area = np.array([r["evidence"]["unexplained_area"] for r in looks], float)
+        A = np.stack([np.ones_like(n), n], axis=1)
+        res_lost = lost - A @ np.linalg.lstsq(A, lost, rcond=None)[0]
+        res_area = area - A @ np.linalg.lstsq(A, area, rcond=None)[0]
+        lines.append(
+            f"| unexplained_area, both net of the recognised count | {_rank_corr(res_area, res_lost):+.2f} | |"
+        )
+        ms = np.array([r["evidence_ms"] for r in looks])
+        lines += ["", f"evidence cost a look: median {np.median(ms):.1f} ms, max {ms.max():.1f} ms"]
+    return "\n".join(lines)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    c = sub.add_parser("collect")
+    c.add_argument("folders", nargs="+")
+    c.add_argument("--out", type=Path, required=True)
+    c.add_argument("--pushes", type=int, default=2)
+    c.add_argument("--seed", type=int, default=0)
+    f = sub.add_parser("fit")
+    f.add_argument("rows", type=Path)
+    f.add_argument("--out", type=Path, required=True)
+    f.add_argument("--l2", type=float, default=1.0)
+    r = sub.add_parser("report")
+    r.add_argument("rows", type=Path)
+    r.add_argument("--model", type=Path, required=True)
+    args = ap.parse_args()
+    if args.cmd == "collect":
+        collect(args.folders, args.out, args.pushes, args.seed)
+    elif args.cmd == "fit":
+        fit(args.rows, args.out, args.l2)
+    else:
+        print(report(args.rows, args.model))
+
+
+if __name__ == "__main__":
+    main()

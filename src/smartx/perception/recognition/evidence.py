@@ -1,0 +1,231 @@
+"""Per-object error evidence: what a look says about which of its objects are likely wrong.
+
+For every fused object of a ``Recognition``, features that the error breakdown (scoring)
+shows to go with duplicates, fragment merges and phantoms: how many views saw it and
+whether their labels agree, the margin of its class vote, its points' extents against the
+catalogue's extents for its class and its runner-up class, its same-class neighbours
+(how near, and whether the two together still fit one object of the class), the runner-up
+class among its neighbours (one object that two views labelled differently), and the
+sizes of its member masks. Per look, the height-map volume that no object's footprint
+covers: a hint of missed or hidden objects.
+
+Made from the views alone (never ``View.seg``): ``research/error_evidence.py`` calibrates
+and measures it against the breakdown's labels. New and opt-in: nothing in the pipeline
+reads it yet.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+from scipy.spatial import cKDTree
+
+from smartx.core.errors import SmartxError
+from smartx.perception.recognition.fusion import (
+    RecognisedObject,
+    Recognition,
+    RecognitionConfig,
+    _class_extents,
+    extents,
+    fits_class,
+)
+from smartx.sim.camera import TopDownGrid
+
+NEIGHBOUR_GAP = 0.03  # metres between nearest points: a neighbour close enough to be the same object
+FAR = 1.0  # metres: the distance given when there is no such neighbour
+FULL_VIEW = 640 * 480  # mask sizes are given as a 640x480 view's, whatever the rig
+OCCUPIED = 0.01  # metres: a height-map cell higher than this holds something (the baselines' rule)
+FOOTPRINT = 0.012  # metres: an object's footprint is its points' cells grown by this (sparse voxels)
+MIN_BLOB = 0.0004  # m^2: unexplained blobs smaller than this (2 x 2 cm) are edges and shadows
+
+
+@dataclass(frozen=True)
+class ObjectEvidence:
+    """Error evidence of one recognised object (lengths in metres, ratios unitless)."""
+
+    views: int  # distinct views that saw it
+    members: int  # partitions (view masks) fused into it
+    label_agreement: float  # share of its members whose own label is its voted class
+    agreement: float  # fused probability of its class
+    margin: float  # that probability minus the runner-up class's
+    runner_up: int  # the runner-up class index (1..27)
+    score: float  # its best member's detection score
+    points: int  # voxels
+    size_ratio: float  # the largest of its sorted extents over its class's sorted extents
+    area_ratio: float  # (longest x second extent) over its class's
+    fits: bool  # its points can be one object of its class (fusion.fits_class)
+    fits_runner_up: bool  # ... of the runner-up class
+    excess: float  # metres by which its worst extent overruns its class's limit (<= 0: fits)
+    same_class_near: int  # same-class objects within NEIGHBOUR_GAP (nearest points)
+    same_class_gap: float  # nearest points' distance to the nearest same-class object (FAR: none)
+    union_fits: bool  # it and that nearest same-class object together fit one object of the class
+    runner_up_gap: float  # nearest points' distance to an object of its runner-up class (FAR: none)
+    any_gap: float  # ... to any other object
+    mask_pixels: float  # its largest member mask, in pixels of a 640x480 view
+    mask_spread: float  # its smallest member mask over its largest (1: one mask)
+    unexplained_near: float  # m^2 of unexplained height-map cells within 3 cm of its footprint
+
+    def to_dict(self) -> dict[str, float | int | bool]:
+        return {k: getattr(self, k) for k in self.__dataclass_fields__}
+
+
+@dataclass(frozen=True)
+class LookEvidence:
+    """One look's objects' evidence, and what the height map holds that no object explains."""
+
+    objects: tuple[ObjectEvidence, ...]  # in the recognition's order
+    unexplained_area: float  # m^2 of occupied cells outside every recognised object's footprint
+    unexplained_volume: float  # m^3 under those cells
+    unexplained_blobs: int  # connected unexplained regions of at least MIN_BLOB
+    largest_blob: float  # m^2
+    unconfirmed: int  # fused objects not counted (one view, weak or contradicted)
+
+    def to_dict(self) -> dict[str, float | int]:
+        return {k: getattr(self, k) for k in self.__dataclass_fields__ if k != "objects"}
+
+
+def _footprint(points: np.ndarray, grid: TopDownGrid) -> tuple[np.ndarray, np.ndarray]:
+    """(rows, cols) of the grid cells under ``points`` (inside the grid)."""
+    rows, cols, inside = grid.cells(points[:, :2].astype(np.float64))
+    return rows[inside], cols[inside]
+
+
+def _near_area(
+    rows: np.ndarray, cols: np.ndarray, free: np.ndarray, radius: float, grid: TopDownGrid
+) -> float:
+    """m^2 of ``free`` cells within ``radius`` of the cells (rows, cols): grown in a window
+    around them only, so a look's objects cost a few ms, not a full-map dilation each."""
+    if len(rows) == 0:
+        return 0.0
+    m = round(radius / grid.resolution) + 1
+    r0, c0 = max(0, rows.min() - m), max(0, cols.min() - m)
+    r1, c1 = min(free.shape[0], rows.max() + m + 1), min(free.shape[1], cols.max() + m + 1)
+    own = np.zeros((r1 - r0, c1 - c0), bool)
+    own[rows - r0, cols - c0] = True
+    return float((free[r0:r1, c0:c1] & _grow(own, radius, grid)).sum() * grid.resolution**2)
+
+
+def _grow(mask: np.ndarray, radius: float, grid: TopDownGrid) -> np.ndarray:
+    r = max(1, round(radius / grid.resolution))
+    kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1))
+    return cv2.dilate(mask.astype(np.uint8), kernel) > 0
+
+
+def unexplained(
+    recognition: Recognition, height_map: np.ndarray, grid: TopDownGrid
+) -> tuple[np.ndarray, np.ndarray]:
+    """(occupied cells no recognised object's footprint covers, the footprints' union) as
+    boolean maps of ``grid``."""
+    covered = np.zeros(grid.shape, bool)
+    for o in recognition.objects:
+        covered[_footprint(o.points, grid)] = True
+    covered = _grow(covered, FOOTPRINT, grid)
+    return (height_map > OCCUPIED) & ~covered, covered
+
+
+def _mask_sizes(obj: RecognisedObject, instances: Sequence | None) -> tuple[float, float]:
+    if instances is None:
+        return 0.0, 1.0
+    sizes = []
+    for v, i in obj.members:
+        inst = instances[v]
+        x0, y0, x1, y1 = (int(c) for c in inst.boxes[i])  # the mask lies inside its box
+        sizes.append(float(inst.masks[i, y0:y1, x0:x1].sum()) * FULL_VIEW / inst.masks[i].size)
+    return max(sizes), (min(sizes) / max(sizes) if max(sizes) > 0 else 1.0)
+
+
+def _gaps(objs: Sequence[RecognisedObject]) -> np.ndarray:
+    """(n, n) nearest points' distances between objects, exact up to 2 x NEIGHBOUR_GAP and
+    their boxes' gap (a lower bound) beyond: far neighbours only need to be far."""
+    lo = np.array([o.points.min(axis=0) if len(o.points) else np.zeros(3) for o in objs]).reshape(-1, 3)
+    hi = np.array([o.points.max(axis=0) if len(o.points) else np.zeros(3) for o in objs]).reshape(-1, 3)
+    out = np.linalg.norm(np.maximum(0.0, np.maximum(lo[:, None] - hi[None], lo[None] - hi[:, None])), axis=2)
+    reach = 2 * NEIGHBOUR_GAP
+    trees: dict[int, cKDTree] = {}
+    for i, j in zip(*np.nonzero(np.triu(out < reach, 1))):
+        # Only i's points within reach of j's box can be nearest to j (exact, and few).
+        a = objs[i].points
+        a = a[np.all((a >= lo[j] - reach) & (a <= hi[j] + reach), axis=1)]
+        if j not in trees:
+            trees[j] = cKDTree(objs[j].points)
+        d = float(trees[j].query(a, k=1, distance_upper_bound=reach)[0].min()) if len(a) else np.inf
+        out[i, j] = out[j, i] = d if np.isfinite(d) else max(out[i, j], reach)
+    return out
+
+
+def look_evidence(
+    recognition: Recognition,
+    *,
+    instances: Sequence | None = None,
+    height_map: np.ndarray | None = None,
+    grid: TopDownGrid | None = None,
+    config: RecognitionConfig = RecognitionConfig(),
+) -> LookEvidence:
+    """Every object's ``ObjectEvidence`` and the look's unexplained volume. ``instances``
+    (per view, the segmenter's) give the mask sizes (0 without); ``height_map`` on ``grid``
+    the unexplained volume (0 without)."""
+    objs = recognition.objects
+    ext_table = _class_extents()
+    grid = grid or TopDownGrid()
+    if height_map is not None:
+        if height_map.shape != grid.shape:
+            raise SmartxError(f"height map {height_map.shape} is not the grid's {grid.shape}")
+        free, _ = unexplained(recognition, height_map, grid)
+        cell = grid.resolution**2
+        n, labels, stats, _ = cv2.connectedComponentsWithStats(free.astype(np.uint8), connectivity=8)
+        areas = stats[1:, cv2.CC_STAT_AREA] * cell
+        area, volume = float(free.sum() * cell), float(height_map[free].sum() * cell)
+        blobs, largest = int((areas >= MIN_BLOB).sum()), float(areas.max()) if n > 1 else 0.0
+    else:
+        free, area, volume, blobs, largest = None, 0.0, 0.0, 0, 0.0
+    gaps_all = _gaps(objs)
+    out = []
+    for i, o in enumerate(objs):
+        probs = o.class_probs if o.class_probs is not None else np.eye(len(ext_table))[o.class_index]
+        order = np.argsort(probs[1:])[::-1] + 1
+        runner = int(order[1]) if order[0] == o.class_index else int(order[0])
+        e = extents(o.points)
+        ce = ext_table[o.class_index]
+        limit = ce * config.size_tolerance + config.size_margin
+        gaps = [(float(gaps_all[i, j]), j) for j in range(len(objs)) if j != i]
+        same = sorted((g, j) for g, j in gaps if objs[j].class_index == o.class_index)
+        near_same = [g for g, _ in same if g < NEIGHBOUR_GAP]
+        union = bool(same) and fits_class(
+            np.concatenate([o.points, objs[same[0][1]].points]), o.class_index, config
+        )
+        runner_gaps = [g for g, j in gaps if objs[j].class_index == runner]
+        biggest, spread = _mask_sizes(o, instances)
+        near_free = (
+            0.0 if free is None else _near_area(*_footprint(o.points, grid), free, FOOTPRINT + 0.03, grid)
+        )
+        out.append(
+            ObjectEvidence(
+                views=o.views,
+                members=len(o.members),
+                label_agreement=(
+                    float(np.mean([lab == o.class_index for lab in o.labels])) if o.labels else 1.0
+                ),
+                agreement=o.agreement,
+                margin=float(probs[o.class_index] - probs[runner]),
+                runner_up=runner,
+                score=float(o.score),
+                points=len(o.points),
+                size_ratio=float(np.max(e / ce)),
+                area_ratio=float(e[0] * e[1] / (ce[0] * ce[1])),
+                fits=bool(np.all(e <= limit)),
+                fits_runner_up=fits_class(o.points, runner, config),
+                excess=float(np.max(e - limit)),
+                same_class_near=len(near_same),
+                same_class_gap=same[0][0] if same else FAR,
+                union_fits=union,
+                runner_up_gap=min(runner_gaps) if runner_gaps else FAR,
+                any_gap=min(g for g, _ in gaps) if gaps else FAR,
+                mask_pixels=biggest,
+                mask_spread=spread,
+                unexplained_near=near_free,
+            )
+        )
+    return LookEvidence(tuple(out), area, volume, blobs, largest, len(recognition.unconfirmed))
