@@ -244,7 +244,10 @@ def logistic(X: np.ndarray, y: np.ndarray, l2: float = 1.0, iters: int = 200) ->
 
 
 def predict(model: dict, X: np.ndarray) -> np.ndarray:
-    Z = (X - np.array(model["mean"])) / np.array(model["scale"])
+    """P(the kind) of every row of X (all of FEATURES' columns; the model picks its own)."""
+    Z = (X[:, [FEATURES.index(f) for f in model["features"]]] - np.array(model["mean"])) / np.array(
+        model["scale"]
+    )
     w = np.array(model["weights"])
     return 1 / (1 + np.exp(-(w[0] + Z @ w[1:])))
 
@@ -261,32 +264,60 @@ def best_threshold(p: np.ndarray, y: np.ndarray) -> float:
     return cut
 
 
-def fit(path: Path, out: Path, l2: float) -> None:
+def _fit_one(X: np.ndarray, y: np.ndarray, columns: list[int], l2: float) -> dict:
+    """A logistic regression on ``columns`` of X, standardised; with its F1-best threshold."""
+    Xc = X[:, columns]
+    mean, scale = Xc.mean(axis=0), Xc.std(axis=0)
+    scale[scale == 0] = 1.0
+    w = logistic((Xc - mean) / scale, y.astype(float), l2)
+    model = {
+        "features": [FEATURES[k] for k in columns],
+        "mean": mean.tolist(),
+        "scale": scale.tolist(),
+        "weights": w.tolist(),
+    }
+    p = predict(model, X)
+    model["threshold"] = best_threshold(p, y)
+    model["positives"], model["rows"] = int(y.sum()), len(y)
+    model["train_auc"] = round(auc(p, y), 4)
+    return model
+
+
+def fit(path: Path, out: Path, l2: float, small: int) -> None:
+    """Per kind, a model on every feature and a readable one on ``small`` features chosen
+    one at a time, each the one that raises the fitted AUC on these rows most."""
     objs, _ = load(path)
     X = matrix(objs)
-    mean, scale = X.mean(axis=0), X.std(axis=0)
-    scale[scale == 0] = 1.0
-    Z = (X - mean) / scale
-    models = {}
+    models, compact = {}, {}
     for target in TARGETS:
         y = labels(objs, target)
-        w = logistic(Z, y.astype(float), l2)
-        model = {"mean": mean.tolist(), "scale": scale.tolist(), "weights": w.tolist()}
-        p = predict(model, X)
-        model["threshold"] = best_threshold(p, y)
-        model["positives"], model["rows"] = int(y.sum()), len(y)
-        model["train_auc"] = round(auc(p, y), 4)
-        models[target] = model
+        models[target] = _fit_one(X, y, list(range(len(FEATURES))), l2)
+        chosen: list[int] = []  # forward selection: the feature that adds most to the fitted AUC
+        for _ in range(small):
+            rest = [k for k in range(len(FEATURES)) if k not in chosen]
+            gain = [_fit_one(X, y, [*chosen, k], l2)["train_auc"] for k in rest]
+            chosen.append(rest[int(np.argmax(gain))])
+        compact[target] = _fit_one(X, y, chosen, l2)
     doc = {
         "what": "per-object error evidence: logistic regressions on research/error_evidence.py's model_inputs",
-        "features": list(FEATURES),
         "fitted_on": str(path),
         "l2": l2,
         "models": models,
+        "compact": compact,
     }
     out.write_text(json.dumps(doc, indent=1) + "\n")
-    for target, m in models.items():
-        print(f"{target:10s} positives {m['positives']:4d}/{m['rows']}  train AUC {m['train_auc']:.3f}")
+    for target in TARGETS:
+        m, c = models[target], compact[target]
+        print(
+            f"{target:10s} positives {m['positives']:4d}/{m['rows']}  train AUC {m['train_auc']:.3f}, "
+            f"compact {c['train_auc']:.3f} on {', '.join(c['features'])}"
+        )
+
+
+def _net(v: np.ndarray, n: np.ndarray) -> np.ndarray:
+    """v less its linear fit on n."""
+    A = np.stack([np.ones_like(n), n], axis=1)
+    return v - A @ np.linalg.lstsq(A, v, rcond=None)[0]
 
 
 def _rank_corr(a: np.ndarray, b: np.ndarray) -> float:
@@ -303,41 +334,41 @@ def report(path: Path, model_path: Path) -> str:
         "| kind | positives | AUC | precision | recall | flagged |",
         "|---|---|---|---|---|---|",
     ]
-    for target, m in doc["models"].items():
-        y = labels(objs, target)
-        p = predict(m, X)
-        pred = p >= m["threshold"]
-        tp = int((pred & y).sum())
-        lines.append(
-            f"| {target} | {int(y.sum())} / {len(y)} | {auc(p, y):.3f} | {tp / max(1, pred.sum()):.2f} | "
-            f"{tp / max(1, y.sum()):.2f} | {int(pred.sum())} |"
-        )
+    for which in ("models", "compact"):
+        for target, m in doc[which].items():
+            y = labels(objs, target)
+            p = predict(m, X)
+            pred = p >= m["threshold"]
+            tp = int((pred & y).sum())
+            name = target if which == "models" else f"{target} (compact: {', '.join(m['features'])})"
+            lines.append(
+                f"| {name} | {int(y.sum())} / {len(y)} | {auc(p, y):.3f} | {tp / max(1, pred.sum()):.2f} | "
+                f"{tp / max(1, y.sum()):.2f} | {int(pred.sum())} |"
+            )
     lines += ["", "Single features' AUC (> 0.5: higher means more likely that kind; < 0.5: lower does)", ""]
     lines += ["| feature | " + " | ".join(TARGETS) + " |", "|---" * (len(TARGETS) + 1) + "|"]
     for k, f in enumerate(FEATURES):
         lines.append(f"| {f} | " + " | ".join(f"{auc(X[:, k], labels(objs, t)):.2f}" for t in TARGETS) + " |")
     if looks:
         lost = np.array([r["breakdown"]["missed"] + r["breakdown"]["hidden"] for r in looks], float)
-        lines += ["", "Per look: rank correlation with missed + hidden objects (and with hidden alone)", ""]
-        lines += ["| look feature | missed + hidden | hidden |", "|---|---|---|"]
         hidden = np.array([r["breakdown"]["hidden"] for r in looks], float)
-        cols = ("unexplained_area", "unexplained_volume", "unexplained_blobs", "largest_blob", "unconfirmed")
-        for c in cols:
-            v = np.array([r["evidence"][c] for r in looks], float)
-            lines.append(f"| {c} | {_rank_corr(v, lost):+.2f} | {_rank_corr(v, hidden):+.2f} |")
-        truth = np.array([r["truth"] for r in looks], float)
-        lines.append(
-            f"| (true objects, for scale) | {_rank_corr(truth, lost):+.2f} | {_rank_corr(truth, hidden):+.2f} |"
-        )
-        # within a scene size, does the volume still say something? residual after the object count
         n = np.array([r["objects"] for r in looks], float)
-        area = np.array([r["evidence"]["unexplained_area"] for r in looks], float)
-        A = np.stack([np.ones_like(n), n], axis=1)
-        res_lost = lost - A @ np.linalg.lstsq(A, lost, rcond=None)[0]
-        res_area = area - A @ np.linalg.lstsq(A, area, rcond=None)[0]
-        lines.append(
-            f"| unexplained_area, both net of the recognised count | {_rank_corr(res_area, res_lost):+.2f} | |"
-        )
+        lines += [
+            "",
+            f"Per look ({int(lost.sum())} missed + hidden, {int(hidden.sum())} of them hidden): rank correlation "
+            "with them, raw and net of the look's recognised count (both sides' residuals of a linear fit on it)",
+            "",
+            "| look feature | missed + hidden | net | hidden | net |",
+            "|---|---|---|---|---|",
+        ]
+        cols = ("unexplained_area", "unexplained_volume", "unexplained_blobs", "largest_blob", "unconfirmed")
+        for c in (*cols, "objects"):
+            v = n if c == "objects" else np.array([r["evidence"][c] for r in looks], float)
+            cells = []
+            for target in (lost, hidden):
+                net = "" if c == "objects" else f"{_rank_corr(_net(v, n), _net(target, n)):+.2f}"
+                cells += [f"{_rank_corr(v, target):+.2f}", net]
+            lines.append(f"| {c if c != 'objects' else '(recognised count)'} | " + " | ".join(cells) + " |")
         ms = np.array([r["evidence_ms"] for r in looks])
         lines += ["", f"evidence cost a look: median {np.median(ms):.1f} ms, max {ms.max():.1f} ms"]
     return "\n".join(lines)
@@ -355,6 +386,7 @@ def main() -> None:
     f.add_argument("rows", type=Path)
     f.add_argument("--out", type=Path, required=True)
     f.add_argument("--l2", type=float, default=1.0)
+    f.add_argument("--small", type=int, default=3, help="features of each compact model")
     r = sub.add_parser("report")
     r.add_argument("rows", type=Path)
     r.add_argument("--model", type=Path, required=True)
@@ -362,7 +394,7 @@ def main() -> None:
     if args.cmd == "collect":
         collect(args.folders, args.out, args.pushes, args.seed)
     elif args.cmd == "fit":
-        fit(args.rows, args.out, args.l2)
+        fit(args.rows, args.out, args.l2, args.small)
     else:
         print(report(args.rows, args.model))
 

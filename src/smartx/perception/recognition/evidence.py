@@ -216,7 +216,9 @@ def look_evidence(
                 size_ratio=float(np.max(e / ce)),
                 area_ratio=float(e[0] * e[1] / (ce[0] * ce[1])),
                 fits=bool(np.all(e <= limit)),
-                fits_runner_up=fits_class(o.points, runner, config),
+                fits_runner_up=bool(
+                    np.all(e <= ext_table[runner] * config.size_tolerance + config.size_margin)
+                ),
                 excess=float(np.max(e - limit)),
                 same_class_near=len(near_same),
                 same_class_gap=same[0][0] if same else FAR,
