@@ -331,8 +331,16 @@ def report(path: Path, model_path: Path) -> str:
     X = matrix(objs)
     lines = [f"rows: {len(objs)} objects, {len(looks)} looks, {len({r['scene'] for r in objs})} scenes", ""]
     lines += [
-        "| kind | positives | AUC | precision | recall | flagged |",
+        "| kind | positives | AUC [95 % CI, scenes resampled] | precision | recall | flagged |",
         "|---|---|---|---|---|---|",
+    ]
+    scenes = np.array([r["scene"] for r in objs])
+    names = np.unique(scenes)
+    rng = np.random.default_rng(0)
+    # Each resample draws whole scenes: the looks and objects of one scene are not independent.
+    draws = [
+        np.concatenate([np.flatnonzero(scenes == s) for s in rng.choice(names, len(names))])
+        for _ in range(200)
     ]
     for which in ("models", "compact"):
         for target, m in doc[which].items():
@@ -341,10 +349,21 @@ def report(path: Path, model_path: Path) -> str:
             pred = p >= m["threshold"]
             tp = int((pred & y).sum())
             name = target if which == "models" else f"{target} (compact: {', '.join(m['features'])})"
+            lo, hi = np.nanpercentile([auc(p[d], y[d]) for d in draws], [2.5, 97.5])
             lines.append(
-                f"| {name} | {int(y.sum())} / {len(y)} | {auc(p, y):.3f} | {tp / max(1, pred.sum()):.2f} | "
+                f"| {name} | {int(y.sum())} / {len(y)} | {auc(p, y):.3f} [{lo:.2f}, {hi:.2f}] | "
+                f"{tp / max(1, pred.sum()):.2f} | "
                 f"{tp / max(1, y.sum()):.2f} | {int(pred.sum())} |"
             )
+    # The issue's observation as a rule, for comparison: one view, or a class agreement under 0.6.
+    y = labels(objs, "wrong")
+    rule = np.array([r["evidence"]["views"] == 1 or r["evidence"]["agreement"] < 0.6 for r in objs])
+    tp = int((rule & y).sum())
+    lines += [
+        "",
+        f"Baseline rule (wrong when seen by one view or agreement < 0.6): precision "
+        f"{tp / max(1, rule.sum()):.2f}, recall {tp / max(1, y.sum()):.2f}, flagged {int(rule.sum())}",
+    ]
     lines += ["", "Single features' AUC (> 0.5: higher means more likely that kind; < 0.5: lower does)", ""]
     lines += ["| feature | " + " | ".join(TARGETS) + " |", "|---" * (len(TARGETS) + 1) + "|"]
     for k, f in enumerate(FEATURES):
