@@ -20,6 +20,7 @@ is any of them.
     OMP_NUM_THREADS=1 python research/error_evidence.py collect /tmp/map_data/cal --out cal.jsonl
     python research/error_evidence.py fit cal.jsonl --out evidence_model.json
     python research/error_evidence.py report t1.jsonl --model evidence_model.json
+    python research/error_evidence.py bench /tmp/t1/scenes --scenes 4   # its CPU time a look
 """
 
 from __future__ import annotations
@@ -32,6 +33,7 @@ from pathlib import Path
 import numpy as np
 
 TARGETS = ("duplicate", "merge", "phantom", "confusion", "wrong")
+MIN_POSITIVES = 10  # a kind with fewer examples in the calibration rows gets no model
 # Features as the model reads them: distances on a log scale (a gap of 1 mm and of 1 cm
 # differ more than 20 and 30 cm), booleans as 0/1.
 FEATURES = (
@@ -291,6 +293,9 @@ def fit(path: Path, out: Path, l2: float, small: int) -> None:
     models, compact = {}, {}
     for target in TARGETS:
         y = labels(objs, target)
+        if y.sum() < MIN_POSITIVES:
+            print(f"{target:10s} positives {int(y.sum()):4d}/{len(y)}: too few to fit, left out")
+            continue
         models[target] = _fit_one(X, y, list(range(len(FEATURES))), l2)
         chosen: list[int] = []  # forward selection: the feature that adds most to the fitted AUC
         for _ in range(small):
@@ -306,7 +311,7 @@ def fit(path: Path, out: Path, l2: float, small: int) -> None:
         "compact": compact,
     }
     out.write_text(json.dumps(doc, indent=1) + "\n")
-    for target in TARGETS:
+    for target in models:
         m, c = models[target], compact[target]
         print(
             f"{target:10s} positives {m['positives']:4d}/{m['rows']}  train AUC {m['train_auc']:.3f}, "
@@ -393,6 +398,34 @@ def report(path: Path, model_path: Path) -> str:
     return "\n".join(lines)
 
 
+def bench(folders: list[str], scenes: int, repeats: int) -> None:
+    """CPU time of ``look_evidence`` (process time: the wall clock of a shared machine says
+    little) on the first look of the first ``scenes`` scenes."""
+    import torch
+
+    from smartx.episode.explorer import Explorer
+    from smartx.episode.loop import EpisodeConfig
+    from smartx.perception.recognition.evidence import look_evidence
+    from smartx.sim.scene import SceneSpec
+
+    torch.set_num_threads(1)
+    paths = sorted(p for f in folders for p in Path(f).rglob("scene_*.json"))[:scenes]
+    config = EpisodeConfig(strategy="random", budget=0, pictures=False)
+    for path in paths:
+        with Explorer(SceneSpec.load(path), config) as ex:
+            look = ex.reset()
+            kw = {"instances": look.instances, "height_map": look.height_map, "grid": look.grid}
+            look_evidence(look.recognition, **kw)  # warm
+            t0 = time.process_time()
+            for _ in range(repeats):
+                look_evidence(look.recognition, **kw)
+            ms = (time.process_time() - t0) / repeats * 1e3
+            points = sum(len(o.points) for o in look.recognition.objects)
+            print(
+                f"{path.parent.name}/{path.stem}: {look.recognition.total} objects, {points} points, {ms:.1f} ms CPU"
+            )
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -409,9 +442,15 @@ def main() -> None:
     r = sub.add_parser("report")
     r.add_argument("rows", type=Path)
     r.add_argument("--model", type=Path, required=True)
+    b = sub.add_parser("bench")
+    b.add_argument("folders", nargs="+")
+    b.add_argument("--scenes", type=int, default=4)
+    b.add_argument("--repeats", type=int, default=10)
     args = ap.parse_args()
     if args.cmd == "collect":
         collect(args.folders, args.out, args.pushes, args.seed)
+    elif args.cmd == "bench":
+        bench(args.folders, args.scenes, args.repeats)
     elif args.cmd == "fit":
         fit(args.rows, args.out, args.l2, args.small)
     else:
