@@ -319,14 +319,18 @@ def fit(path: Path, out: Path, l2: float, small: int) -> None:
         )
 
 
-def _net(v: np.ndarray, n: np.ndarray) -> np.ndarray:
-    """v less its linear fit on n."""
-    A = np.stack([np.ones_like(n), n], axis=1)
-    return v - A @ np.linalg.lstsq(A, v, rcond=None)[0]
+def _ranks(v: np.ndarray) -> np.ndarray:
+    """Ranks with ties averaged (most looks have no hidden object: ties matter)."""
+    _, inverse, counts = np.unique(v, return_inverse=True, return_counts=True)
+    start = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    return (start + (counts - 1) / 2.0)[inverse]
 
 
 def _rank_corr(a: np.ndarray, b: np.ndarray) -> float:
-    ra, rb = np.argsort(np.argsort(a)), np.argsort(np.argsort(b))
+    """Spearman's rank correlation (nan where either side is constant)."""
+    ra, rb = _ranks(a), _ranks(b)
+    if ra.std() == 0 or rb.std() == 0:
+        return float("nan")
     return float(np.corrcoef(ra, rb)[0, 1])
 
 
@@ -364,10 +368,13 @@ def report(path: Path, model_path: Path) -> str:
     y = labels(objs, "wrong")
     rule = np.array([r["evidence"]["views"] == 1 or r["evidence"]["agreement"] < 0.6 for r in objs])
     tp = int((rule & y).sum())
+    top = np.argsort(-predict(doc["models"]["wrong"], X), kind="stable")[: int(rule.sum())]
     lines += [
         "",
         f"Baseline rule (wrong when seen by one view or agreement < 0.6): precision "
-        f"{tp / max(1, rule.sum()):.2f}, recall {tp / max(1, y.sum()):.2f}, flagged {int(rule.sum())}",
+        f"{tp / max(1, rule.sum()):.2f}, recall {tp / max(1, y.sum()):.2f}, flagged {int(rule.sum())}; "
+        f"the 'wrong' model's top {int(rule.sum())}: precision {y[top].mean():.2f}, "
+        f"recall {y[top].sum() / max(1, y.sum()):.2f}",
     ]
     lines += ["", "Single features' AUC (> 0.5: higher means more likely that kind; < 0.5: lower does)", ""]
     lines += ["| feature | " + " | ".join(TARGETS) + " |", "|---" * (len(TARGETS) + 1) + "|"]
@@ -377,12 +384,14 @@ def report(path: Path, model_path: Path) -> str:
         lost = np.array([r["breakdown"]["missed"] + r["breakdown"]["hidden"] for r in looks], float)
         hidden = np.array([r["breakdown"]["hidden"] for r in looks], float)
         n = np.array([r["objects"] for r in looks], float)
+        levels = np.array([r["level"] for r in looks])
         lines += [
             "",
             f"Per look ({int(lost.sum())} missed + hidden, {int(hidden.sum())} of them hidden): rank correlation "
-            "with them, raw and net of the look's recognised count (both sides' residuals of a linear fit on it)",
+            "with them, pooled and within a level (the mean of the levels' own, weighted by their looks: "
+            "a level fixes the clutter's size, which drives both)",
             "",
-            "| look feature | missed + hidden | net | hidden | net |",
+            "| look feature | missed + hidden | within level | hidden | within level |",
             "|---|---|---|---|---|",
         ]
         cols = ("unexplained_area", "unexplained_volume", "unexplained_blobs", "largest_blob", "unconfirmed")
@@ -390,8 +399,13 @@ def report(path: Path, model_path: Path) -> str:
             v = n if c == "objects" else np.array([r["evidence"][c] for r in looks], float)
             cells = []
             for target in (lost, hidden):
-                net = "" if c == "objects" else f"{_rank_corr(_net(v, n), _net(target, n)):+.2f}"
-                cells += [f"{_rank_corr(v, target):+.2f}", net]
+                per = [
+                    (_rank_corr(v[levels == lv], target[levels == lv]), (levels == lv).sum())
+                    for lv in set(levels)
+                ]
+                per = [(r, w) for r, w in per if np.isfinite(r)]
+                within = sum(r * w for r, w in per) / max(1, sum(w for _, w in per))
+                cells += [f"{_rank_corr(v, target):+.2f}", f"{within:+.2f}"]
             lines.append(f"| {c if c != 'objects' else '(recognised count)'} | " + " | ".join(cells) + " |")
         ms = np.array([r["evidence_ms"] for r in looks])
         lines += ["", f"evidence cost a look: median {np.median(ms):.1f} ms, max {ms.max():.1f} ms"]

@@ -31,9 +31,11 @@ from smartx.perception.recognition.fusion import (
     _class_extents,
     extents,
     fits_class,
+    voxel_downsample,
 )
 from smartx.sim.camera import TopDownGrid
 
+GAP_VOXEL = 0.01  # metres: the points' voxel when measuring the gaps between objects
 NEIGHBOUR_GAP = 0.03  # metres between nearest points: a neighbour close enough to be the same object
 FAR = 1.0  # metres: the distance given when there is no such neighbour
 FULL_VIEW = 640 * 480  # mask sizes are given as a 640x480 view's, whatever the rig
@@ -61,12 +63,12 @@ class ObjectEvidence:
     excess: float  # metres by which its worst extent overruns its class's limit (<= 0: fits)
     same_class_near: int  # same-class objects within NEIGHBOUR_GAP (nearest points)
     same_class_gap: float  # nearest points' distance to the nearest same-class object (FAR: none)
-    union_fits: bool  # it and that nearest same-class object together fit one object of the class
+    union_fits: bool  # that object is within NEIGHBOUR_GAP and the two together fit one of the class
     runner_up_gap: float  # nearest points' distance to an object of its runner-up class (FAR: none)
     any_gap: float  # ... to any other object
     mask_pixels: float  # its largest member mask, in pixels of a 640x480 view
     mask_spread: float  # its smallest member mask over its largest (1: one mask)
-    unexplained_near: float  # m^2 of unexplained height-map cells within 3 cm of its footprint
+    unexplained_near: float  # m^2 of unexplained height-map cells in its footprint's box grown by 4 cm
 
     def to_dict(self) -> dict[str, float | int | bool]:
         return {k: getattr(self, k) for k in self.__dataclass_fields__}
@@ -96,16 +98,13 @@ def _footprint(points: np.ndarray, grid: TopDownGrid) -> tuple[np.ndarray, np.nd
 def _near_area(
     rows: np.ndarray, cols: np.ndarray, free: np.ndarray, radius: float, grid: TopDownGrid
 ) -> float:
-    """m^2 of ``free`` cells within ``radius`` of the cells (rows, cols): grown in a window
-    around them only, so a look's objects cost a few ms, not a full-map dilation each."""
+    """m^2 of ``free`` cells in the box of the cells (rows, cols) grown by ``radius``: a
+    box, not a disc, so a look's objects cost microseconds, not a dilation each."""
     if len(rows) == 0:
         return 0.0
-    m = round(radius / grid.resolution) + 1
+    m = round(radius / grid.resolution)
     r0, c0 = max(0, rows.min() - m), max(0, cols.min() - m)
-    r1, c1 = min(free.shape[0], rows.max() + m + 1), min(free.shape[1], cols.max() + m + 1)
-    own = np.zeros((r1 - r0, c1 - c0), bool)
-    own[rows - r0, cols - c0] = True
-    return float((free[r0:r1, c0:c1] & _grow(own, radius, grid)).sum() * grid.resolution**2)
+    return float(free[r0 : rows.max() + m + 1, c0 : cols.max() + m + 1].sum() * grid.resolution**2)
 
 
 def _grow(mask: np.ndarray, radius: float, grid: TopDownGrid) -> np.ndarray:
@@ -138,19 +137,21 @@ def _mask_sizes(obj: RecognisedObject, instances: Sequence | None) -> tuple[floa
 
 
 def _gaps(objs: Sequence[RecognisedObject]) -> np.ndarray:
-    """(n, n) nearest points' distances between objects, exact up to 2 x NEIGHBOUR_GAP and
-    their boxes' gap (a lower bound) beyond: far neighbours only need to be far."""
-    lo = np.array([o.points.min(axis=0) if len(o.points) else np.zeros(3) for o in objs]).reshape(-1, 3)
-    hi = np.array([o.points.max(axis=0) if len(o.points) else np.zeros(3) for o in objs]).reshape(-1, 3)
+    """(n, n) nearest points' distances between objects, on their points down-sampled to
+    GAP_VOXEL (a fifth of the queries, within a voxel of the exact distance), up to
+    2 x NEIGHBOUR_GAP; beyond, their boxes' gap (a lower bound): far only needs to be far."""
+    pts = [voxel_downsample(o.points, GAP_VOXEL) for o in objs]
+    lo = np.array([p.min(axis=0) if len(p) else np.zeros(3) for p in pts]).reshape(-1, 3)
+    hi = np.array([p.max(axis=0) if len(p) else np.zeros(3) for p in pts]).reshape(-1, 3)
     out = np.linalg.norm(np.maximum(0.0, np.maximum(lo[:, None] - hi[None], lo[None] - hi[:, None])), axis=2)
     reach = 2 * NEIGHBOUR_GAP
     trees: dict[int, cKDTree] = {}
     for i, j in zip(*np.nonzero(np.triu(out < reach, 1))):
         # Only i's points within reach of j's box can be nearest to j (exact, and few).
-        a = objs[i].points
+        a = pts[i]
         a = a[np.all((a >= lo[j] - reach) & (a <= hi[j] + reach), axis=1)]
         if j not in trees:
-            trees[j] = cKDTree(objs[j].points)
+            trees[j] = cKDTree(pts[j])
         d = float(trees[j].query(a, k=1, distance_upper_bound=reach)[0].min()) if len(a) else np.inf
         out[i, j] = out[j, i] = d if np.isfinite(d) else max(out[i, j], reach)
     return out
@@ -175,7 +176,9 @@ def look_evidence(
             raise SmartxError(f"height map {height_map.shape} is not the grid's {grid.shape}")
         free, _ = unexplained(recognition, height_map, grid)
         cell = grid.resolution**2
-        n, labels, stats, _ = cv2.connectedComponentsWithStats(free.astype(np.uint8), connectivity=8)
+        rows, cols = np.flatnonzero(free.any(axis=1)), np.flatnonzero(free.any(axis=0))
+        window = free[rows[0] : rows[-1] + 1, cols[0] : cols[-1] + 1] if len(rows) else free[:1, :1]
+        n, _, stats, _ = cv2.connectedComponentsWithStats(window.astype(np.uint8), connectivity=8)
         areas = stats[1:, cv2.CC_STAT_AREA] * cell
         area, volume = float(free.sum() * cell), float(height_map[free].sum() * cell)
         blobs, largest = int((areas >= MIN_BLOB).sum()), float(areas.max()) if n > 1 else 0.0
@@ -193,7 +196,7 @@ def look_evidence(
         gaps = [(float(gaps_all[i, j]), j) for j in range(len(objs)) if j != i]
         same = sorted((g, j) for g, j in gaps if objs[j].class_index == o.class_index)
         near_same = [g for g, _ in same if g < NEIGHBOUR_GAP]
-        union = bool(same) and fits_class(
+        union = bool(near_same) and fits_class(
             np.concatenate([o.points, objs[same[0][1]].points]), o.class_index, config
         )
         runner_gaps = [g for g, j in gaps if objs[j].class_index == runner]
