@@ -376,6 +376,21 @@ def report(path: Path, model_path: Path) -> str:
         f"the 'wrong' model's top {int(rule.sum())}: precision {y[top].mean():.2f}, "
         f"recall {y[top].sum() / max(1, y.sum()):.2f}",
     ]
+    # What a push policy would use: the look's most suspect objects. Precision of its top k.
+    p_wrong = predict(doc["models"]["wrong"], X)
+    look_of = [(r["scene"], r["step"]) for r in objs]
+    groups: dict[tuple, list[int]] = {}
+    for k, key in enumerate(look_of):
+        groups.setdefault(key, []).append(k)
+    tops = []
+    for k in (1, 3, 5):
+        hit = [y[sorted(g, key=lambda j: -p_wrong[j])[:k]].mean() for g in groups.values() if len(g) >= k]
+        tops.append(f"top {k}: {np.mean(hit):.2f}")
+    lines += [
+        "",
+        f"Per look, the share of wrong objects among its k most suspect ('wrong' model), over {len(groups)} "
+        f"looks: {', '.join(tops)} (any object: {y.mean():.2f})",
+    ]
     lines += ["", "Single features' AUC (> 0.5: higher means more likely that kind; < 0.5: lower does)", ""]
     lines += ["| feature | " + " | ".join(TARGETS) + " |", "|---" * (len(TARGETS) + 1) + "|"]
     for k, f in enumerate(FEATURES):
