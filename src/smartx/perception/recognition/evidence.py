@@ -21,14 +21,14 @@ from dataclasses import dataclass
 
 import cv2
 import numpy as np
-from scipy.spatial import cKDTree
+from scipy.spatial import cKDTree  # pyright: ignore[reportAttributeAccessIssue]  (compiled, no stub)
 
 from smartx.core.errors import SmartxError
 from smartx.perception.recognition.fusion import (
     RecognisedObject,
     Recognition,
     RecognitionConfig,
-    _class_extents,
+    class_extents,
     extents,
     fits_class,
     voxel_downsample,
@@ -169,7 +169,7 @@ def look_evidence(
     (per view, the segmenter's) give the mask sizes (0 without); ``height_map`` on ``grid``
     the unexplained volume (0 without)."""
     objs = recognition.objects
-    ext_table = _class_extents()
+    ext_table = class_extents()
     grid = grid or TopDownGrid()
     if height_map is not None:
         if height_map.shape != grid.shape:

@@ -403,7 +403,7 @@ def _merge(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[list[
 
 
 @cache
-def _class_extents() -> np.ndarray:
+def class_extents() -> np.ndarray:
     """(28, 3) each class's extents in metres, sorted longest first (row 0 unused)."""
     ext = np.zeros((NUM_CLASSES + 1, 3))
     for c in range(1, NUM_CLASSES + 1):
@@ -427,7 +427,7 @@ def extents(points: np.ndarray) -> np.ndarray:
 def fits_class(points: np.ndarray, cls: int, config: RecognitionConfig) -> bool:
     """Whether ``points`` can be one object of class ``cls``: every sorted extent within
     the class's (sorted) one times the tolerance plus the margin."""
-    limit = _class_extents()[cls] * config.size_tolerance + config.size_margin
+    limit = class_extents()[cls] * config.size_tolerance + config.size_margin
     return bool(np.all(extents(points) <= limit))
 
 
