@@ -143,7 +143,7 @@ def test_cli_start_up_imports_no_heavy_module():
     import subprocess
     import sys
 
-    code = "import sys, smartx.cli.main; heavy = [m for m in ('torch', 'pybullet', 'mujoco', 'cv2', 'scipy') if m in sys.modules]; print(heavy)"
+    code = "import sys, smartx.cli.main; heavy = [m for m in ('numpy', 'torch', 'pybullet', 'mujoco', 'cv2', 'scipy') if m in sys.modules]; print(heavy)"
     out = subprocess.run(
         [sys.executable, "-c", code], capture_output=True, text=True, check=True
     ).stdout.strip()

@@ -19,10 +19,9 @@ from smartx.cli.options import (
     Tilt,
     YcbRoot,
 )
-from smartx.decision.strategies.base import StrategyConfig
+from smartx.decision.config import StrategyConfig
 from smartx.episode.loop import EpisodeConfig
-from smartx.sim.camera import RigConfig
-from smartx.sim.scene import BackendConfig
+from smartx.sim.config import BackendConfig, RigConfig
 
 Strategy = Annotated[
     str,

@@ -29,8 +29,7 @@ from smartx.cli.options import (
 from smartx.core.checks import check_cache, check_output_dir, check_output_file, check_seed
 from smartx.core.errors import SmartxError
 from smartx.episode.loop import EpisodeConfig
-from smartx.sim.camera import RigConfig
-from smartx.sim.scene import BackendConfig
+from smartx.sim.config import BackendConfig, RigConfig
 
 app = typer.Typer(
     help="Smart Explorer: recognise every object in dense clutter by looking with several RGB-D cameras and pushing where recognition is least certain.",

@@ -8,7 +8,7 @@ from typing import Annotated
 import typer
 
 from smartx.core.errors import SmartxError
-from smartx.decision.strategies.base import StrategyConfig
+from smartx.decision.config import StrategyConfig
 from smartx.episode.loop import EpisodeConfig
 
 OUT_JSON = "recognition.json"

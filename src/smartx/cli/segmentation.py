@@ -9,8 +9,7 @@ import typer
 
 from smartx.cli.options import IMAGE_SIZE, Backend, Cameras, ImageSize, Objects, Renderer, Tilt, YcbRoot
 from smartx.episode.loop import EpisodeConfig
-from smartx.sim.camera import RigConfig
-from smartx.sim.scene import BackendConfig
+from smartx.sim.config import BackendConfig, RigConfig
 from smartx.training.config import TrainConfig
 
 T = TrainConfig  # train-seg's defaults are this record's fields

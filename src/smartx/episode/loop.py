@@ -13,12 +13,14 @@ import hashlib
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from smartx.core.errors import SmartxError
-from smartx.decision.strategies.base import StrategyConfig
-from smartx.sim.camera import RigConfig
-from smartx.sim.scene import BackendConfig, SceneSpec
+from smartx.decision.config import StrategyConfig
+from smartx.sim.config import BackendConfig, RigConfig
+
+if TYPE_CHECKING:
+    from smartx.sim.scene import SceneSpec
 
 
 @dataclass(frozen=True)

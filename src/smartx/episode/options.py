@@ -12,8 +12,7 @@ from pathlib import Path
 
 from smartx.core.errors import SmartxError
 from smartx.episode.loop import EpisodeConfig
-from smartx.sim.camera import IMAGE_SIZES, RigConfig
-from smartx.sim.scene import BackendConfig
+from smartx.sim.config import IMAGE_SIZES, BackendConfig, RigConfig
 
 # RigConfig's width and height as the --image-size option spells them
 IMAGE_SIZE = f"{RigConfig.width}x{RigConfig.height}"

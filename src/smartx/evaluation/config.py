@@ -20,8 +20,7 @@ from typing import Any
 from smartx.core.errors import SmartxError
 from smartx.episode.loop import EpisodeConfig
 from smartx.episode.options import IMAGE_SIZE
-from smartx.sim.camera import RigConfig
-from smartx.sim.scene import BackendConfig
+from smartx.sim.config import BackendConfig, RigConfig
 
 CONFIG_SCHEMA = 1  # config.json's layout
 SWEEP_FILE = "sweep.toml"  # the sweep file a run was given, copied next to its results

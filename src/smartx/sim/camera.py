@@ -12,10 +12,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from smartx.core.errors import SmartxError
+from smartx.sim.config import IMAGE_SIZES as IMAGE_SIZES  # re-exported: its home is sim.config
+from smartx.sim.config import RigConfig as RigConfig
 from smartx.sim.scene import Intrinsics, View
-
-IMAGE_SIZES = {"640x480": (640, 480), "1440x1024": (1440, 1024)}
 
 
 @dataclass(frozen=True)
@@ -27,23 +26,6 @@ class Camera:
     @property
     def position(self) -> np.ndarray:
         return self.T_world_cam[:3, 3]
-
-
-@dataclass(frozen=True)
-class RigConfig:
-    cameras: int = 5  # 1 overhead + (cameras - 1) side views
-    tilt_deg: float = 30.0  # side cameras, from vertical (authors' code; the paper's text says 60)
-    distance: float = 0.55  # metres from the target
-    vfov_deg: float = 70.0
-    width: int = 640
-    height: int = 480
-    target: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    near: float = 0.05
-    far: float = 3.0
-
-    def __post_init__(self) -> None:
-        if not 1 <= self.cameras <= 5:
-            raise SmartxError(f"--cameras must be 1..5, got {self.cameras}")
 
 
 def intrinsics_for(width: int, height: int, vfov_deg: float) -> Intrinsics:

@@ -19,6 +19,7 @@ from typing import Any, Literal, Protocol, overload, runtime_checkable
 import numpy as np
 
 from smartx.core.errors import SmartxError
+from smartx.sim.config import BackendConfig as BackendConfig  # re-exported: its home is sim.config
 
 SCHEMA_VERSION = 1
 
@@ -359,16 +360,6 @@ class PushResult:
     executed: bool
     reason: str = ""  # why not, when not executed
     settle_steps: int = 0
-
-
-@dataclass(frozen=True)
-class BackendConfig:
-    robot: str = "gripper"  # gripper | ur5
-    renderer: str = "auto"  # backend-specific names; auto picks the best that works
-    robot_root: Path | None = None  # UR5 files for the ur5 robot
-    settle_velocity: float = 0.01  # m/s and rad/s: below this every object counts as still
-    settle_max_steps: int = 2000  # at 240 Hz: ~8 s of simulated time
-    time_step: float = 1.0 / 240.0
 
 
 @runtime_checkable
