@@ -11,6 +11,8 @@ import pytest
 
 gym = pytest.importorskip("gymnasium")
 
+from support import SPEC  # noqa: E402  (three proxy objects)
+
 from smartx.catalogue.classes import resolve_catalogue  # noqa: E402
 from smartx.core.errors import SmartxError  # noqa: E402
 from smartx.decision.actions import action_of, push_of  # noqa: E402
@@ -20,16 +22,8 @@ from smartx.envs import ENV_ID  # noqa: E402
 from smartx.envs.adapters import StrategyPolicy  # noqa: E402
 from smartx.episode.loop import EpisodeConfig, run_episode  # noqa: E402
 from smartx.sim.camera import RigConfig  # noqa: E402
-from smartx.sim.scene import ObjectSpec, Push, SceneSpec  # noqa: E402
+from smartx.sim.scene import Push  # noqa: E402
 
-SPEC = SceneSpec(
-    objects=(
-        ObjectSpec("cracker_box", (0.0, 0.0, 0.036), (0.7071068, 0.0, 0.0, 0.7071068)),
-        ObjectSpec("tomato_soup_can", (0.06, 0.07, 0.051), (0.0, 0.0, 0.0, 1.0)),
-        ObjectSpec("foam_brick", (0.05, -0.1, 0.026), (0.0, 0.0, 0.0, 1.0)),
-    ),
-    level="custom",
-)
 RIG = RigConfig(cameras=2, width=96, height=72)
 SEED = 6
 CONFIG = EpisodeConfig(

@@ -33,7 +33,7 @@ class SweepPlan:
     budget, camera count, fusion rule)."""
 
     strategies: tuple[str, ...] = ("none", "random", "sce-random", "smart")
-    thresholds: tuple[float, ...] = (0.6,)
+    thresholds: tuple[float, ...] = (EpisodeConfig.threshold,)
     cameras: tuple[int, ...] = (RigConfig.cameras,)
     budgets: tuple[int, ...] | None = None  # None: match smart's mean pushes per setting
     fusions: tuple[str, ...] = (EpisodeConfig.fusion,)  # recognition rules run side by side (a setting each)
