@@ -216,10 +216,13 @@ def load_scenes(paths: list[Path], catalogue=None) -> list[SceneRef]:
     return refs
 
 
+Setting = tuple[float | None, int, int | None]  # (threshold, cameras, budget): one setting of a sweep
+
+
 def make_jobs(
     scenes: list[SceneRef],
     strategies: Iterable[str],
-    settings: list[tuple[float | None, int, int | None]],
+    settings: list[Setting],
     base: EpisodeConfig,
     ycb_root: str | None,
     objects: str = "ycb",
@@ -452,24 +455,9 @@ def run_sweep(
     next to ``sweep.json``."""
     from smartx.catalogue.classes import resolve_catalogue
     from smartx.core.checks import check_cache, check_output_dir
-    from smartx.core.files import write_atomic
-    from smartx.core.plugins import available
     from smartx.perception.segmentation.registry import checkpoint_for
 
-    if not plan.strategies:
-        raise SmartxError("--strategies names no strategy")
-    unknown = [s for s in plan.strategies if not s.startswith("policy:") and s not in available("strategy")]
-    if unknown:
-        raise SmartxError(
-            f"unknown strategies: {', '.join(unknown)}; available: {', '.join(available('strategy'))}, or policy:MODULE:FUNCTION"
-        )
-    from smartx.decision.strategies.registry import check_strategy
-
-    for name in plan.strategies:
-        if name.startswith(
-            "policy:"
-        ):  # registered names were checked above; a policy must load before anything runs
-            check_strategy(name)
+    _check_strategies(plan)
     check_output_dir(out)
     check_cache()
     cat = resolve_catalogue(ycb_root, objects)
@@ -480,6 +468,64 @@ def run_sweep(
     fingerprint = config_fingerprint(base, cat.object_set, file_sha(model))
     stamp = Stamp(cat.object_set, file_sha(model), fingerprint)
     results = out / "results.jsonl"
+    _check_matched_budgets(plan, results, fingerprint)
+
+    out.mkdir(parents=True, exist_ok=True)
+    with SweepLock(out):
+        records = _open_results(results, fingerprint, allow_mixed)
+        meta = {
+            "fingerprint": fingerprint,
+            "config": base.to_dict(),
+            "plan": asdict(plan),
+            "object_set": cat.object_set,
+            "model": model,
+            "smartx_version": __version__,
+            "host": host(),
+        }
+        _write_meta(out, meta, files or {})
+
+        done = {r["key"] for r in records if r["status"] == "ok"}  # failed ones run again
+        direct: list[Setting] = [(t, c, None) for t in plan.thresholds for c in plan.cameras]
+        budgeted = [s for s in plan.strategies if s in BUDGETED]
+        jobs = _direct_jobs(plan, scenes, direct, budgeted, base, ycb_root, objects, stamp)
+        later_strategies = budgeted if plan.budgets is None else []
+        on_total(len(jobs) + len(scenes) * len(later_strategies) * len(direct) * len(plan.fusions))
+        _run_new(jobs, done, results, workers, executor, ray_address, on_done)
+        if later_strategies:
+            later = _matched_jobs(
+                plan,
+                scenes,
+                direct,
+                later_strategies,
+                of_config(read_records(results), fingerprint),
+                base,
+                ycb_root,
+                objects,
+                stamp,
+            )
+            _run_new(later, done, results, workers, executor, ray_address, on_done)
+        return of_config(read_records(results), fingerprint)
+
+
+def _check_strategies(plan: SweepPlan) -> None:
+    """Every strategy is registered, and every policy loads, before anything runs."""
+    from smartx.core.plugins import available
+    from smartx.decision.strategies.registry import check_strategy
+
+    if not plan.strategies:
+        raise SmartxError("--strategies names no strategy")
+    unknown = [s for s in plan.strategies if not s.startswith("policy:") and s not in available("strategy")]
+    if unknown:
+        raise SmartxError(
+            f"unknown strategies: {', '.join(unknown)}; available: {', '.join(available('strategy'))}, or policy:MODULE:FUNCTION"
+        )
+    for name in plan.strategies:
+        if name.startswith("policy:"):
+            check_strategy(name)
+
+
+def _check_matched_budgets(plan: SweepPlan, results: Path, fingerprint: str) -> None:
+    """Random baselines without --budgets take smart's mean pushes: smart must run too, or have run."""
     matched = (
         plan.budgets is None
         and any(s in BUDGETED for s in plan.strategies)
@@ -493,72 +539,88 @@ def run_sweep(
             "random baselines match smart's mean pushes, but --strategies has no smart and --out no smart episodes of this config; add smart or give --budgets"
         )
 
-    out.mkdir(parents=True, exist_ok=True)
-    with SweepLock(out):
-        records = read_records(results)
-        others = sum(r.get("fingerprint") != fingerprint for r in records)
-        if others and not allow_mixed:
-            raise SmartxError(
-                f"{results} holds {others} records of another config (another seed, step cap, segmenter, backend, kind of machine... or an older smartx); "
-                "use another --out, or --allow-mixed to add this config's records beside them (a report covers one config)"
-            )
-        if heal_tail(results):  # a writer killed mid-line: the next record must not join its fragment
-            records = read_records(results)
-        meta = {
-            "fingerprint": fingerprint,
-            "config": base.to_dict(),
-            "plan": asdict(plan),
-            "object_set": cat.object_set,
-            "model": model,
-            "smartx_version": __version__,
-            "host": host(),
-        }
-        write_atomic(out / "sweep.json", json.dumps(meta, indent=1, default=str) + "\n")
-        for name, text in (files or {}).items():
-            write_atomic(out / name, text)
 
-        done = {r["key"] for r in records if r["status"] == "ok"}  # failed ones run again
-        direct: list[tuple[float | None, int, int | None]] = [
-            (t, c, None) for t in plan.thresholds for c in plan.cameras
-        ]
-        plain = [s for s in plan.strategies if s not in BUDGETED]
-        budgeted = [s for s in plan.strategies if s in BUDGETED]
-        jobs = make_jobs(scenes, plain, direct, base, ycb_root, objects, stamp, plan.fusions)
-        if plan.budgets is not None:
-            jobs += make_jobs(
-                scenes,
-                budgeted,
-                [(None, c, b) for b in plan.budgets for c in plan.cameras],
-                base,
-                ycb_root,
-                objects,
-                stamp,
-                plan.fusions,
+def _open_results(results: Path, fingerprint: str, allow_mixed: bool) -> list[dict]:
+    """The records already there (under the sweep's lock): of this config unless mixing is
+    allowed, with a torn last line healed."""
+    records = read_records(results)
+    others = sum(r.get("fingerprint") != fingerprint for r in records)
+    if others and not allow_mixed:
+        raise SmartxError(
+            f"{results} holds {others} records of another config (another seed, step cap, segmenter, backend, kind of machine... or an older smartx); "
+            "use another --out, or --allow-mixed to add this config's records beside them (a report covers one config)"
+        )
+    if heal_tail(results):  # a writer killed mid-line: the next record must not join its fragment
+        records = read_records(results)
+    return records
+
+
+def _write_meta(out: Path, meta: dict, files: dict[str, str]) -> None:
+    from smartx.core.files import write_atomic
+
+    write_atomic(out / "sweep.json", json.dumps(meta, indent=1, default=str) + "\n")
+    for name, text in files.items():
+        write_atomic(out / name, text)
+
+
+def _direct_jobs(
+    plan: SweepPlan,
+    scenes: list[SceneRef],
+    direct: list[Setting],
+    budgeted: list[str],
+    base: EpisodeConfig,
+    ycb_root: str | None,
+    objects: str,
+    stamp: Stamp,
+) -> list[Job]:
+    """The jobs known before any episode ran: every strategy at every threshold setting, and
+    the budgeted baselines at the given budgets."""
+    plain = [s for s in plan.strategies if s not in BUDGETED]
+    jobs = make_jobs(scenes, plain, direct, base, ycb_root, objects, stamp, plan.fusions)
+    if plan.budgets is not None:
+        settings: list[Setting] = [(None, c, b) for b in plan.budgets for c in plan.cameras]
+        jobs += make_jobs(scenes, budgeted, settings, base, ycb_root, objects, stamp, plan.fusions)
+    return jobs
+
+
+def _matched_jobs(
+    plan: SweepPlan,
+    scenes: list[SceneRef],
+    direct: list[Setting],
+    strategies: list[str],
+    mine: list[dict],
+    base: EpisodeConfig,
+    ycb_root: str | None,
+    objects: str,
+    stamp: Stamp,
+) -> list[Job]:
+    """The budgeted baselines at smart's mean pushes of each setting (known once smart ran)."""
+    later: list[Job] = []
+    for (t, c, _), fusion in ((d, f) for d in direct for f in plan.fusions):
+        label = setting_label(t, c, fusion=fusion)
+        budget = smart_budgets(mine, label)
+        if budget is None:
+            raise SmartxError(
+                f"random baselines match smart's pushes, but no smart episode at {label} finished; add smart to --strategies or give --budgets"
             )
-        later_strategies = budgeted if plan.budgets is None else []
-        on_total(len(jobs) + len(scenes) * len(later_strategies) * len(direct) * len(plan.fusions))
-        todo = [j for j in jobs if j.key not in done]
-        for _ in range(len(jobs) - len(todo)):
-            on_done(None)
-        execute(todo, results, workers, executor, ray_address, on_done)
-        if later_strategies:
-            mine = of_config(read_records(results), fingerprint)
-            later: list[Job] = []
-            for (t, c, _), fusion in ((d, f) for d in direct for f in plan.fusions):
-                label = setting_label(t, c, fusion=fusion)
-                budget = smart_budgets(mine, label)
-                if budget is None:
-                    raise SmartxError(
-                        f"random baselines match smart's pushes, but no smart episode at {label} finished; add smart to --strategies or give --budgets"
-                    )
-                later += make_jobs(
-                    scenes, later_strategies, [(t, c, budget)], base, ycb_root, objects, stamp, (fusion,)
-                )
-            todo = [j for j in later if j.key not in done]
-            for _ in range(len(later) - len(todo)):
-                on_done(None)
-            execute(todo, results, workers, executor, ray_address, on_done)
-        return of_config(read_records(results), fingerprint)
+        later += make_jobs(scenes, strategies, [(t, c, budget)], base, ycb_root, objects, stamp, (fusion,))
+    return later
+
+
+def _run_new(
+    jobs: list[Job],
+    done: set[str],
+    results: Path,
+    workers: int,
+    executor: str,
+    ray_address: str | None,
+    on_done: Callable[[dict | None], None],
+) -> None:
+    """Run the jobs not done yet; the done ones count as progress at once."""
+    todo = [j for j in jobs if j.key not in done]
+    for _ in range(len(jobs) - len(todo)):
+        on_done(None)
+    execute(todo, results, workers, executor, ray_address, on_done)
 
 
 def report_records(out: Path) -> tuple[list[dict], dict]:
