@@ -187,13 +187,10 @@ def train(
     config = TrainConfig() if config is None else config
 
     from smartx.perception.segmentation.model import (
-        UNetSegmenter,
         build_model,
-        make_checkpoint,
         save_checkpoint,
     )
     from smartx.training.dataset import AugmentConfig, SegDataset, TargetConfig
-    from smartx.training.eval_seg import evaluate_segmenter
 
     out = Path(out)
     ckpt_path, best_path, log_path = out / CHECKPOINT, out / BEST, out / LOG
@@ -259,42 +256,19 @@ def train(
     if resume:
         state.update(_restored_state(ckpt_path, model, opt, config))
     steps_per_epoch = len(train_set) // config.batch_size
-    total_steps = config.epochs * steps_per_epoch
-    budget = config.minutes * 60 if config.minutes else None
-    meta_base = _run_metadata(config, data, val, train_set, model, use_bf16, teacher_ckpt)
-
-    def checkpoint(kind: str) -> dict[str, Any]:
-        meta = {
-            **meta_base,
-            "epochs": state["epoch"],
-            "steps": state["step"],
-            "train_seconds": round(state["elapsed"], 1),
-            "saved": kind,
-        }
-        return make_checkpoint(model, meta, {"optimizer": opt.state_dict(), "train_state": dict(state)})
-
-    def log(row: dict[str, Any]) -> None:
-        out.mkdir(parents=True, exist_ok=True)
-        with open(log_path, "a") as f:
-            f.write(json.dumps(row) + "\n")
-
-    def progress_fraction() -> float:
-        p = state["step"] / max(1, total_steps)
-        if budget:
-            p = max(p, state["elapsed"] / budget)
-        return p
-
-    def validate(max_images: int | None) -> dict[str, Any] | None:
-        if val is None:
-            return None
-        seg = UNetSegmenter.from_model(model, checkpoint("validation"), device=config.device)
-        try:
-            return evaluate_segmenter(seg, val, max_images=max_images)
-        finally:
-            model.train()
-
+    run = _Run(
+        state=state,
+        model=model,
+        opt=opt,
+        meta_base=_run_metadata(config, data, val, train_set, model, use_bf16, teacher_ckpt),
+        out=out,
+        val=val,
+        device=config.device,
+        total_steps=config.epochs * steps_per_epoch,
+        budget=config.minutes * 60 if config.minutes else None,
+    )
     if semantic_weights is not None:  # the log says which loss each step ran under
-        log(
+        run.log(
             {
                 "kind": "class_weights",
                 "step": state["step"],
@@ -307,59 +281,13 @@ def train(
         from smartx.training.dataset import _progress
 
         bar = _progress()
-        task = bar.add_task("training", total=1000, completed=int(1000 * min(1.0, progress_fraction())))
+        run.task = bar.add_task("training", total=1000, completed=int(1000 * min(1.0, run.progress())))
         bar.start()
     interrupted = False
-    last_plot = tick = time.perf_counter()
+    last_plot = run.tick = time.perf_counter()
     try:
-        while state["epoch"] < config.epochs and progress_fraction() < 1.0:
-            train_set.set_epoch(state["epoch"])
-            order = np.random.default_rng(np.random.SeedSequence([config.seed, state["epoch"]])).permutation(
-                len(train_set)
-            )
-            _set_train_mode(model, teacher)
-            sums: dict[str, float] = {}
-            n = 0
-            # An interrupted epoch goes on where it stopped: no batch is seen twice or skipped.
-            done = int(state.get("batch", 0)) * config.batch_size
-            for batch in _batches(train_set, order[done:], config.batch_size):
-                lr = schedule(progress_fraction(), config.lr, config.warmup)
-                for g in opt.param_groups:
-                    g["lr"] = lr
-                parts = _train_batch(model, teacher, opt, batch, config, device, use_bf16, semantic_weights)
-                state["step"] += 1
-                state["batch"] = state.get("batch", 0) + 1
-                now = time.perf_counter()  # wall clock: data loading and validation count too
-                state["elapsed"] += now - tick
-                tick = now
-                values = {k: float(v.detach()) for k, v in parts.items()}
-                if not math.isfinite(values["loss"]):
-                    raise SmartxError(
-                        f"training diverged at step {state['step']} (loss {values['loss']}); lower --lr"
-                    )
-                for k, v in values.items():
-                    sums[k] = sums.get(k, 0.0) + v
-                n += 1
-                if state["step"] % config.log_every == 0:
-                    log(
-                        {
-                            "kind": "step",
-                            "step": state["step"],
-                            "epoch": state["epoch"],
-                            "lr": lr,
-                            "elapsed": round(state["elapsed"], 1),
-                            "center_weight": config.center_weight,
-                            **values,
-                        }
-                    )
-                if bar:
-                    bar.update(
-                        task,
-                        completed=int(1000 * min(1.0, progress_fraction())),
-                        description=f"training e{state['epoch']} loss {values['loss']:.3f}",
-                    )
-                if progress_fraction() >= 1.0:
-                    break
+        while state["epoch"] < config.epochs and run.progress() < 1.0:
+            sums, n = _train_epoch(run, train_set, teacher, config, device, use_bf16, semantic_weights, bar)
             state["epoch"] += 1
             state["batch"] = 0
             row = {
@@ -369,21 +297,21 @@ def train(
                 "elapsed": round(state["elapsed"], 1),
                 **{k: v / max(1, n) for k, v in sums.items()},
             }
-            last = state["epoch"] >= config.epochs or progress_fraction() >= 1.0
+            last = state["epoch"] >= config.epochs or run.progress() >= 1.0
             if val is not None and (state["epoch"] % config.val_every == 0 or last):
-                chosen_by = _validate_epoch(validate, config, last, row)
+                chosen_by = _validate_epoch(run.validate, config, last, row)
                 if chosen_by > state["best_ap50"]:
                     state["best_ap50"] = chosen_by
-                    save_checkpoint(_weights_only(checkpoint("best")), best_path)
-            log(row)
-            save_checkpoint(checkpoint("epoch"), ckpt_path)
+                    save_checkpoint(_weights_only(run.checkpoint("best")), best_path)
+            run.log(row)
+            save_checkpoint(run.checkpoint("epoch"), ckpt_path)
             if last or time.perf_counter() - last_plot > 60:  # matplotlib costs ~1 s a plot
                 _plot(log_path, out / "loss.png")
                 last_plot = time.perf_counter()
     except KeyboardInterrupt:
         interrupted = True
-        save_checkpoint(checkpoint("interrupted"), ckpt_path)
-        log(
+        save_checkpoint(run.checkpoint("interrupted"), ckpt_path)
+        run.log(
             {
                 "kind": "interrupted",
                 "epoch": state["epoch"],
@@ -397,6 +325,111 @@ def train(
     if interrupted:
         raise KeyboardInterrupt(f"training interrupted; checkpoint saved to {ckpt_path} (--resume continues)")
     return best_path if best_path.exists() else ckpt_path
+
+
+class _Run:
+    """One training run's moving parts: the counters a checkpoint saves (``state``), the model
+    and optimiser they belong to, the log, and how far the schedule has got."""
+
+    def __init__(self, *, state, model, opt, meta_base, out, val, device, total_steps, budget) -> None:
+        self.state, self.model, self.opt, self.meta_base = state, model, opt, meta_base
+        self.out, self.val, self.device = out, val, device
+        self.total_steps, self.budget = total_steps, budget
+        self.tick = 0.0  # wall clock at the last step: data loading and validation count too
+        self.task: Any = None  # the progress bar's task
+
+    def checkpoint(self, kind: str) -> dict[str, Any]:
+        from smartx.perception.segmentation.model import make_checkpoint
+
+        meta = {
+            **self.meta_base,
+            "epochs": self.state["epoch"],
+            "steps": self.state["step"],
+            "train_seconds": round(self.state["elapsed"], 1),
+            "saved": kind,
+        }
+        return make_checkpoint(
+            self.model, meta, {"optimizer": self.opt.state_dict(), "train_state": dict(self.state)}
+        )
+
+    def log(self, row: dict[str, Any]) -> None:
+        self.out.mkdir(parents=True, exist_ok=True)
+        with open(self.out / LOG, "a") as f:
+            f.write(json.dumps(row) + "\n")
+
+    def progress(self) -> float:
+        """The schedule's position in [0, 1]: steps done, or the time budget spent, whichever is further."""
+        p = self.state["step"] / max(1, self.total_steps)
+        if self.budget:
+            p = max(p, self.state["elapsed"] / self.budget)
+        return p
+
+    def validate(self, max_images: int | None) -> dict[str, Any] | None:
+        if self.val is None:
+            return None
+        from smartx.perception.segmentation.model import UNetSegmenter
+        from smartx.training.eval_seg import evaluate_segmenter
+
+        seg = UNetSegmenter.from_model(self.model, self.checkpoint("validation"), device=self.device)
+        try:
+            return evaluate_segmenter(seg, self.val, max_images=max_images)
+        finally:
+            self.model.train()
+
+
+def _train_epoch(
+    run: _Run, train_set, teacher, config: TrainConfig, device, use_bf16: bool, semantic_weights, bar
+) -> tuple[dict[str, float], int]:
+    """The batches of one epoch not trained on yet; returns the summed losses and the batch count."""
+    state, model, opt = run.state, run.model, run.opt
+    train_set.set_epoch(state["epoch"])
+    order = np.random.default_rng(np.random.SeedSequence([config.seed, state["epoch"]])).permutation(
+        len(train_set)
+    )
+    _set_train_mode(model, teacher)
+    sums: dict[str, float] = {}
+    n = 0
+    # An interrupted epoch goes on where it stopped: no batch is seen twice or skipped.
+    done = int(state.get("batch", 0)) * config.batch_size
+    for batch in _batches(train_set, order[done:], config.batch_size):
+        lr = schedule(run.progress(), config.lr, config.warmup)
+        for g in opt.param_groups:
+            g["lr"] = lr
+        parts = _train_batch(model, teacher, opt, batch, config, device, use_bf16, semantic_weights)
+        state["step"] += 1
+        state["batch"] = state.get("batch", 0) + 1
+        now = time.perf_counter()
+        state["elapsed"] += now - run.tick
+        run.tick = now
+        values = {k: float(v.detach()) for k, v in parts.items()}
+        if not math.isfinite(values["loss"]):
+            raise SmartxError(
+                f"training diverged at step {state['step']} (loss {values['loss']}); lower --lr"
+            )
+        for k, v in values.items():
+            sums[k] = sums.get(k, 0.0) + v
+        n += 1
+        if state["step"] % config.log_every == 0:
+            run.log(
+                {
+                    "kind": "step",
+                    "step": state["step"],
+                    "epoch": state["epoch"],
+                    "lr": lr,
+                    "elapsed": round(state["elapsed"], 1),
+                    "center_weight": config.center_weight,
+                    **values,
+                }
+            )
+        if bar:
+            bar.update(
+                run.task,
+                completed=int(1000 * min(1.0, run.progress())),
+                description=f"training e{state['epoch']} loss {values['loss']:.3f}",
+            )
+        if run.progress() >= 1.0:
+            break
+    return sums, n
 
 
 def _check_inputs(config: TrainConfig, ckpt_path: Path, val: str | Path | None, resume: bool) -> Any:
