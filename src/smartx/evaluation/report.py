@@ -27,7 +27,7 @@ from smartx.scoring.metrics import CountScore
 from smartx.sim.generate import LEVELS
 
 LEVEL_ORDER = list(LEVELS)
-STRATEGY_ORDER = ["none", "random", "sce-random", "smart-paper", "smart", "smart-stack", "smart-memory"]
+STRATEGY_ORDER = ["none", "random", "sce-random", "smart-paper", "smart", "smart-stack", "smart-memory", "smart-evidence"]
 NAMES = {
     "none": "Baseline",
     "random": "Random",
@@ -36,6 +36,7 @@ NAMES = {
     "smart": "Smart Explorer",
     "smart-stack": "Smart Explorer (pull to piles)",
     "smart-memory": "Smart Explorer (futile-push memory)",
+    "smart-evidence": "Smart Explorer (aimed at likely errors)",
 }
 
 
