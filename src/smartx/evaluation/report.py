@@ -27,7 +27,16 @@ from smartx.scoring.metrics import CountScore
 from smartx.sim.generate import LEVELS
 
 LEVEL_ORDER = list(LEVELS)
-STRATEGY_ORDER = ["none", "random", "sce-random", "smart-paper", "smart", "smart-stack", "smart-memory", "smart-evidence"]
+STRATEGY_ORDER = [
+    "none",
+    "random",
+    "sce-random",
+    "smart-paper",
+    "smart",
+    "smart-stack",
+    "smart-memory",
+    "smart-evidence",
+]
 NAMES = {
     "none": "Baseline",
     "random": "Random",

@@ -86,7 +86,9 @@ def error_models() -> dict[str, LogisticModel]:
     for kind, m in json.loads(text)["models"].items():
         w = np.asarray(m["weights"], float)
         if len(w) != len(m["features"]) + 1:
-            raise SmartxError(f"{MODEL_FILE}: model {kind!r} has {len(w)} weights for {len(m['features'])} features")
+            raise SmartxError(
+                f"{MODEL_FILE}: model {kind!r} has {len(w)} weights for {len(m['features'])} features"
+            )
         out[kind] = LogisticModel(tuple(m["features"]), np.asarray(m["mean"]), np.asarray(m["scale"]), w)
     return out
 
