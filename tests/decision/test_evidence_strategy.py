@@ -177,3 +177,9 @@ def test_stop_rules_as_smart():
     assert SmartEvidence(StrategyConfig(budget=2)).decide(ctx(objects, step=2)).stop
     assert SmartEvidence(StrategyConfig(threshold=0.5, stop_changes=0)).decide(ctx(objects)).stop
     assert not SmartEvidence(StrategyConfig(threshold=0.0, stop_changes=0)).decide(ctx(objects)).stop
+
+
+def test_registered_with_the_config_it_is_given():
+    s = create_strategy("smart-evidence", StrategyConfig(threshold=0.4))
+    assert isinstance(s, SmartEvidence) and s.name == "smart-evidence" and s.config.threshold == 0.4
+    assert s.needs_uncertainty
