@@ -113,7 +113,7 @@ class SmartEvidence(SmartExplorer):
 
     name = "smart-evidence"
     needs_uncertainty = True
-    MIN_SUSPICION = 0.4  # set on the calibration scenes (docs/experiments/aimed-pushes.md)
+    MIN_SUSPICION = 0.6  # set on the calibration scenes (docs/experiments/aimed-pushes.md)
     OVERSHOOT = 0.05  # metres the gripper goes past the object's centre
     TRIED = 0.04  # metres: an object this close to an earlier aimed target counts as tried
 
