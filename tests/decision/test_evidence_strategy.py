@@ -53,7 +53,7 @@ def confident(x: float, y: float) -> RecognisedObject:
 
 def suspect(x: float, y: float) -> RecognisedObject:
     """One view, a weak score and a split vote: what the duplicate models flag."""
-    return obj(slab(x, y, 0.06, 0.06, 0.1), SOUP, views=1, score=0.37, p=0.4)
+    return obj(slab(x, y, 0.06, 0.06, 0.1), SOUP, views=1, score=0.3, p=0.35)
 
 
 def views_for(objects) -> tuple[tuple[RecognisedObject, ...], tuple[Instances, ...]]:
