@@ -26,7 +26,7 @@ from smartx.sim.config import BackendConfig, RigConfig
 Strategy = Annotated[
     str,
     typer.Option(
-        help="Push strategy (entry point group smartx.strategies): smart, smart-paper, smart-stack, smart-memory, none, random, sce-random; or a gym policy, policy:MODULE:FUNCTION."
+        help="Push strategy (entry point group smartx.strategies): smart, smart-paper, smart-stack, smart-memory, smart-evidence, none, random, sce-random; or a gym policy, policy:MODULE:FUNCTION."
     ),
 ]
 Threshold = Annotated[

@@ -28,7 +28,7 @@ def recognise_frames_cmd(
     strategy: Annotated[
         str,
         typer.Option(
-            help="Push strategy (entry point group smartx.strategies): smart, smart-paper, smart-stack, smart-memory, sce-random, random, none."
+            help="Push strategy (entry point group smartx.strategies): smart, smart-paper, smart-stack, smart-memory, smart-evidence, sce-random, random, none."
         ),
     ] = EpisodeConfig.strategy,
     threshold: Annotated[

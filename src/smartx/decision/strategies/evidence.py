@@ -1,4 +1,4 @@
-"""Smart aimed at likely errors (issue #41, step 3): push through the recognised object
+"""Smart aimed at likely errors: push through the recognised object
 most likely wrong, by the error evidence of the look, instead of where the uncertainty
 map peaks; smart's rule when no object is suspect enough.
 
