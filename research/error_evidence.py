@@ -32,6 +32,8 @@ from pathlib import Path
 
 import numpy as np
 
+from smartx.decision.strategies.evidence import model_inputs  # the features the shipped models read
+
 TARGETS = ("duplicate", "merge", "phantom", "confusion", "wrong")
 MIN_POSITIVES = 10  # a kind with fewer examples in the calibration rows gets no model
 # Features as the model reads them: distances on a log scale (a gap of 1 mm and of 1 cm
@@ -58,33 +60,6 @@ FEATURES = (
     "mask_spread",
     "unexplained_near",
 )
-
-
-def model_inputs(ev: dict) -> dict[str, float]:
-    """The model's features from one object's ``ObjectEvidence.to_dict()``."""
-    return {
-        "single_view": float(ev["views"] == 1),
-        "views": float(ev["views"]),
-        "label_agreement": ev["label_agreement"],
-        "agreement": ev["agreement"],
-        "margin": ev["margin"],
-        "score": ev["score"],
-        "log_points": float(np.log1p(ev["points"])),
-        "size_ratio": min(ev["size_ratio"], 5.0),
-        "area_ratio": min(ev["area_ratio"], 5.0),
-        "fits": float(ev["fits"]),
-        "fits_runner_up": float(ev["fits_runner_up"]),
-        "excess": ev["excess"],
-        "same_class_near": float(ev["same_class_near"]),
-        "log_same_class_gap": float(np.log(ev["same_class_gap"] + 1e-3)),
-        # a near twin that would fit with it: the duplicate's (and the split's) signature
-        "union_fits_near": float(ev["union_fits"] and ev["same_class_gap"] < 0.03),
-        "log_runner_up_gap": float(np.log(ev["runner_up_gap"] + 1e-3)),
-        "log_any_gap": float(np.log(ev["any_gap"] + 1e-3)),
-        "log_mask_pixels": float(np.log1p(ev["mask_pixels"])),
-        "mask_spread": ev["mask_spread"],
-        "unexplained_near": ev["unexplained_near"] * 1e4,  # cm^2
-    }
 
 
 # ---- collect ---------------------------------------------------------------------------

@@ -35,8 +35,8 @@ KINDS = ("duplicate", "merge", "confusion")  # the suspicion: any of these (nois
 
 
 def model_inputs(ev: dict) -> dict[str, float]:
-    """The models' features from one ``ObjectEvidence.to_dict()``: the same transform as
-    ``research/error_evidence.py``'s ``model_inputs`` (the models were fitted on it)."""
+    """The models' features from one ``ObjectEvidence.to_dict()`` (``research/error_evidence.py``
+    fits the models on this transform)."""
     return {
         "single_view": float(ev["views"] == 1),
         "views": float(ev["views"]),
@@ -52,6 +52,7 @@ def model_inputs(ev: dict) -> dict[str, float]:
         "excess": ev["excess"],
         "same_class_near": float(ev["same_class_near"]),
         "log_same_class_gap": float(np.log(ev["same_class_gap"] + 1e-3)),
+        # a near twin that would fit with it: the duplicate's (and the split's) signature
         "union_fits_near": float(ev["union_fits"] and ev["same_class_gap"] < 0.03),
         "log_runner_up_gap": float(np.log(ev["runner_up_gap"] + 1e-3)),
         "log_any_gap": float(np.log(ev["any_gap"] + 1e-3)),
