@@ -2,7 +2,10 @@
 
 import sys
 
-from smartx.sim.camera import RigConfig
+import numpy as np
+
+from smartx.perception.recognition.fusion import voxel_downsample
+from smartx.sim.config import RigConfig
 from smartx.sim.scene import ObjectSpec, SceneSpec
 
 # three proxy objects, two small views: an episode in seconds
@@ -46,3 +49,11 @@ def run_main(monkeypatch, *args):
     finally:
         signal.signal(signal.SIGTERM, old)
     return code, out.getvalue(), err.getvalue()
+
+
+def slab(cx: float, cy: float, sx: float, sy: float, sz: float) -> np.ndarray:
+    """A solid box's points on a 4 mm lattice, voxel down-sampled as fusion's are."""
+    g = [np.arange(c - s / 2, c + s / 2 + 1e-9, 0.004) for c, s in ((cx, sx), (cy, sy))]
+    z = np.arange(0.006, sz + 1e-9, 0.004)
+    X, Y, Z = np.meshgrid(*g, z, indexing="ij")
+    return voxel_downsample(np.stack([X.ravel(), Y.ravel(), Z.ravel()], axis=1).astype(np.float32), 0.005)

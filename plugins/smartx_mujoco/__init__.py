@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
     from smartx.catalogue.classes import Catalogue
-    from smartx.sim.scene import BackendConfig
+    from smartx.sim.config import BackendConfig
 
     from .scene import MujocoScene
 

@@ -21,18 +21,10 @@ import mujoco
 import numpy as np
 
 from smartx.core.errors import SmartxError
+from smartx.sim.config import BackendConfig
 from smartx.sim.motion import run_push
 from smartx.sim.pushing import Robot, approach_height, approach_points, check_push, check_robot
-from smartx.sim.scene import (
-    BackendConfig,
-    Lighting,
-    ObjectState,
-    Observation,
-    Push,
-    PushResult,
-    SceneSpec,
-    Workspace,
-)
+from smartx.sim.scene import Lighting, ObjectState, Observation, Push, PushResult, SceneSpec, Workspace
 
 from . import gl
 from . import model as M

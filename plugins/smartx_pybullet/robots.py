@@ -18,8 +18,9 @@ from pathlib import Path
 import numpy as np
 
 from smartx.core.errors import SmartxError
+from smartx.sim.config import BackendConfig
 from smartx.sim.motion import LIFT, run_push
-from smartx.sim.scene import BackendConfig, Push, Workspace
+from smartx.sim.scene import Push, Workspace
 
 from .client import pybullet, quiet
 

@@ -14,17 +14,9 @@ from typing import Any
 import numpy as np
 
 from smartx.catalogue.classes import Catalogue, class_by_name
+from smartx.sim.config import BackendConfig
 from smartx.sim.pushing import approach_height, approach_points, check_push, check_robot
-from smartx.sim.scene import (
-    BackendConfig,
-    Lighting,
-    ObjectState,
-    Observation,
-    Push,
-    PushResult,
-    SceneSpec,
-    Workspace,
-)
+from smartx.sim.scene import Lighting, ObjectState, Observation, Push, PushResult, SceneSpec, Workspace
 
 from .assets import ShapeLibrary, object_dynamics, table_mesh
 from .client import connect, pybullet, quiet

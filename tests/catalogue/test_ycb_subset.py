@@ -13,8 +13,9 @@ from smartx.catalogue.build import build_subset
 from smartx.catalogue.classes import SUBSET, Catalogue, classes, resolve_catalogue
 from smartx.catalogue.ycb_subset import verify_subset
 from smartx.core.errors import SmartxError
-from smartx.sim.camera import CameraRig, RigConfig
-from smartx.sim.scene import BackendConfig, ObjectSpec, SceneSpec, open_scene
+from smartx.sim.camera import CameraRig
+from smartx.sim.config import BackendConfig, RigConfig
+from smartx.sim.scene import ObjectSpec, SceneSpec, open_scene
 
 MAX_BYTES = 15_000_000
 

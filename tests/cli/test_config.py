@@ -12,7 +12,7 @@ from support import run_main
 
 from smartx.cli.main import app
 from smartx.core.errors import SmartxError
-from smartx.decision.strategies.base import StrategyConfig
+from smartx.decision.config import StrategyConfig
 from smartx.episode.loop import EpisodeConfig
 from smartx.evaluation.config import (
     SweepOptions,
@@ -22,8 +22,7 @@ from smartx.evaluation.config import (
     plan_sweep,
     resolve_options,
 )
-from smartx.sim.camera import RigConfig
-from smartx.sim.scene import BackendConfig
+from smartx.sim.config import BackendConfig, RigConfig
 from smartx.training.train import TrainConfig
 
 

@@ -6,13 +6,14 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from support import slab
 
 from smartx.catalogue.classes import class_by_name
 from smartx.decision.strategies import StepContext, StrategyConfig, create_strategy
 from smartx.decision.strategies.evidence import KINDS, SmartEvidence, error_models, model_inputs, suspicion
 from smartx.decision.strategies.smart import SmartExplorer
 from smartx.perception.recognition.evidence import look_evidence
-from smartx.perception.recognition.fusion import RecognisedObject, Recognition, voxel_downsample
+from smartx.perception.recognition.fusion import RecognisedObject, Recognition
 from smartx.perception.recognition.uncertainty import UncertaintyMap
 from smartx.perception.segmentation.base import Instances, mask_boxes
 from smartx.sim.camera import TopDownGrid
@@ -21,13 +22,6 @@ from smartx.sim.scene import Observation, Push, Workspace
 GRID = TopDownGrid()
 SUGAR = class_by_name("sugar_box").index
 SOUP = class_by_name("tomato_soup_can").index
-
-
-def slab(cx: float, cy: float, sx: float, sy: float, sz: float) -> np.ndarray:
-    g = [np.arange(c - s / 2, c + s / 2 + 1e-9, 0.004) for c, s in ((cx, sx), (cy, sy))]
-    z = np.arange(0.006, sz + 1e-9, 0.004)
-    X, Y, Z = np.meshgrid(*g, z, indexing="ij")
-    return voxel_downsample(np.stack([X.ravel(), Y.ravel(), Z.ravel()], axis=1).astype(np.float32), 0.005)
 
 
 VIEWS = 5

@@ -16,12 +16,12 @@ from support import SPEC  # noqa: E402  (three proxy objects)
 from smartx.catalogue.classes import resolve_catalogue  # noqa: E402
 from smartx.core.errors import SmartxError  # noqa: E402
 from smartx.decision.actions import action_of, push_of  # noqa: E402
+from smartx.decision.config import StrategyConfig  # noqa: E402
 from smartx.decision.policy import PolicyStrategy  # noqa: E402
-from smartx.decision.strategies.base import StrategyConfig  # noqa: E402
 from smartx.envs import ENV_ID  # noqa: E402
 from smartx.envs.adapters import StrategyPolicy  # noqa: E402
 from smartx.episode.loop import EpisodeConfig, run_episode  # noqa: E402
-from smartx.sim.camera import RigConfig  # noqa: E402
+from smartx.sim.config import RigConfig  # noqa: E402
 from smartx.sim.scene import Push  # noqa: E402
 
 RIG = RigConfig(cameras=2, width=96, height=72)

@@ -118,8 +118,8 @@ def test_reset_replays_the_episode(proxies):
 
 def test_the_episode_step_is_propose(proxies):
     """Step 0's counts and push equal ``propose`` on the same observation: one implementation."""
+    from smartx.decision.config import StrategyConfig
     from smartx.decision.propose import propose
-    from smartx.decision.strategies.base import StrategyConfig
     from smartx.decision.strategies.registry import create_strategy
 
     with Explorer(SPEC, _cfg(max_steps=1), catalogue=proxies) as ex:

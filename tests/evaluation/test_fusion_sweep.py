@@ -43,8 +43,9 @@ def test_strategies_start_from_the_same_no_push_recognition(scenes, tmp_path):
 
     from smartx.catalogue.classes import resolve_catalogue
     from smartx.perception.segmentation.oracle import OracleSegmenter
-    from smartx.sim.camera import CameraRig, RigConfig
-    from smartx.sim.scene import BackendConfig, open_scene
+    from smartx.sim.camera import CameraRig
+    from smartx.sim.config import BackendConfig, RigConfig
+    from smartx.sim.scene import open_scene
 
     with open_scene("pybullet", BackendConfig(), resolve_catalogue(None, "proxy")) as scene:
         scene.load(SceneSpec.load(next(scenes.glob("*.json"))))

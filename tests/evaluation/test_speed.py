@@ -12,9 +12,10 @@ import pytest
 from smartx.catalogue.classes import Catalogue
 from smartx.core.errors import SmartxError
 from smartx.evaluation.bench import push_rows
+from smartx.sim.config import BackendConfig
 from smartx.sim.generate import generate_scene
 from smartx.sim.pushing import remove_fallen
-from smartx.sim.scene import BackendConfig, ObjectSpec, Push, SceneSpec, open_scene
+from smartx.sim.scene import ObjectSpec, Push, SceneSpec, open_scene
 
 PROXY = Catalogue("proxy")
 
@@ -225,7 +226,8 @@ def test_the_fixed_look_row_times_the_same_views_every_time():
     """bench's segmenter row on one look: every call sees the same views, so two
     segmenters compared side by side are timed on the same input."""
     from smartx.evaluation.bench import fixed_look_row
-    from smartx.sim.camera import CameraRig, RigConfig
+    from smartx.sim.camera import CameraRig
+    from smartx.sim.config import RigConfig
 
     seen = []
 

@@ -4,25 +4,18 @@ neighbours, mask sizes and the height map's unexplained volume."""
 
 import numpy as np
 import pytest
+from support import slab
 
 from smartx.catalogue.classes import class_by_name
 from smartx.core.errors import SmartxError
 from smartx.perception.recognition.evidence import FAR, look_evidence
-from smartx.perception.recognition.fusion import RecognisedObject, Recognition, voxel_downsample
+from smartx.perception.recognition.fusion import RecognisedObject, Recognition
 from smartx.perception.segmentation.base import Instances, mask_boxes
 from smartx.sim.camera import TopDownGrid
 
 SUGAR = class_by_name("sugar_box").index
 PUDDING = class_by_name("pudding_box").index
 SOUP = class_by_name("tomato_soup_can").index
-
-
-def slab(cx: float, cy: float, sx: float, sy: float, sz: float) -> np.ndarray:
-    """A solid box's points on a 4 mm lattice, voxel down-sampled as fusion's are."""
-    g = [np.arange(c - s / 2, c + s / 2 + 1e-9, 0.004) for c, s in ((cx, sx), (cy, sy))]
-    z = np.arange(0.006, sz + 1e-9, 0.004)
-    X, Y, Z = np.meshgrid(*g, z, indexing="ij")
-    return voxel_downsample(np.stack([X.ravel(), Y.ravel(), Z.ravel()], axis=1).astype(np.float32), 0.005)
 
 
 def probs(cls: int, p: float, second: int | None = None, q: float = 0.0) -> np.ndarray:

@@ -185,7 +185,8 @@ def test_one_view_object_where_another_view_looked_and_found_nothing_is_not_coun
     """A confident detection that only one view made counts when the other views could
     not see that spot (something in front of it), not when one had a clear line to it and
     found nothing there to join it (the duplicate or phantom of one view)."""
-    from smartx.sim.camera import CameraRig, RigConfig
+    from smartx.sim.camera import CameraRig
+    from smartx.sim.config import RigConfig
     from smartx.sim.scene import View
 
     rig = CameraRig.build(RigConfig(cameras=2, width=160, height=120))

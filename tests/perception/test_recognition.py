@@ -16,7 +16,8 @@ from smartx.perception.recognition.fusion import (
     voxel_downsample,
 )
 from smartx.perception.segmentation.base import Instances, mask_boxes
-from smartx.sim.camera import CameraRig, RigConfig
+from smartx.sim.camera import CameraRig
+from smartx.sim.config import RigConfig
 from smartx.sim.scene import View
 
 CFG = RecognitionConfig()

@@ -466,8 +466,9 @@ def test_trained_checkpoint_finds_objects_in_a_rendered_scene(tmp_path):
     """Render a 3-object clutter in the simulator, overfit a tiny net on its views,
     and check the shipped inference path finds objects in a view."""
     from smartx.catalogue.classes import resolve_catalogue
-    from smartx.sim.camera import CameraRig, RigConfig
-    from smartx.sim.scene import BackendConfig, ObjectSpec, SceneSpec, open_scene
+    from smartx.sim.camera import CameraRig
+    from smartx.sim.config import BackendConfig, RigConfig
+    from smartx.sim.scene import ObjectSpec, SceneSpec, open_scene
 
     spec = SceneSpec(
         objects=(

@@ -24,9 +24,10 @@ import pytest
 
 from smartx.catalogue.classes import Catalogue, class_names, resolve_catalogue
 from smartx.core.errors import SmartxError
-from smartx.sim.camera import CameraRig, RigConfig, TopDownGrid, height_map, project
+from smartx.sim.camera import CameraRig, TopDownGrid, height_map, project
+from smartx.sim.config import BackendConfig, RigConfig
 from smartx.sim.pushing import Robot, check_push
-from smartx.sim.scene import BackendConfig, ObjectSpec, Push, Scene, SceneSpec, Workspace, open_scene
+from smartx.sim.scene import ObjectSpec, Push, Scene, SceneSpec, Workspace, open_scene
 
 SHARED = Path(__file__).resolve().parents[2].parent / "shared"
 PROXY = Catalogue("proxy")

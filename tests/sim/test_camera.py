@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from smartx.sim.camera import CameraRig, RigConfig, TopDownGrid, project, unproject
+from smartx.sim.camera import CameraRig, TopDownGrid, project, unproject
+from smartx.sim.config import RigConfig
 
 
 @pytest.mark.parametrize("cfg", [RigConfig(), RigConfig(tilt_deg=60, width=1440, height=1024)])

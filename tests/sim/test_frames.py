@@ -15,7 +15,8 @@ import pytest
 
 from smartx.core.errors import SmartxError
 from smartx.scoring.metrics import score_counts
-from smartx.sim.camera import CameraRig, RigConfig
+from smartx.sim.camera import CameraRig
+from smartx.sim.config import RigConfig
 from smartx.sim.frames import FRAMES_FILE, depth_to_mm, mm_to_depth, read_frames, write_frames
 from smartx.sim.scene import View, Workspace
 from smartx.training.dataset import observations
@@ -245,8 +246,9 @@ def rendered(tmp_path_factory):
     from smartx.catalogue.classes import resolve_catalogue
     from smartx.episode.loop import EpisodeConfig, run_episode
     from smartx.perception.segmentation.registry import open_segmenter
+    from smartx.sim.config import BackendConfig
     from smartx.sim.generate import generate_scene
-    from smartx.sim.scene import BackendConfig, open_scene
+    from smartx.sim.scene import open_scene
     from smartx.viz.render import render_scene_pngs
 
     cat = resolve_catalogue(None, "ycb")
@@ -268,8 +270,8 @@ def rendered(tmp_path_factory):
 
 
 def _propose(frames, seg):
+    from smartx.decision.config import StrategyConfig
     from smartx.decision.propose import propose
-    from smartx.decision.strategies.base import StrategyConfig
     from smartx.decision.strategies.registry import create_strategy
 
     return propose(

@@ -12,8 +12,9 @@ import pytest
 from smartx.catalogue.classes import Catalogue, ObjectGeometry, class_by_name, resolve_catalogue
 from smartx.catalogue.ycb_subset import hull_obj_text
 from smartx.core.errors import SmartxError
-from smartx.sim.camera import CameraRig, RigConfig, project
-from smartx.sim.scene import BackendConfig, Lighting, ObjectSpec, Push
+from smartx.sim.camera import CameraRig, project
+from smartx.sim.config import BackendConfig, RigConfig
+from smartx.sim.scene import Lighting, ObjectSpec, Push
 
 if (
     importlib.util.find_spec("mujoco") is None

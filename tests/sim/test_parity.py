@@ -9,8 +9,9 @@ import numpy as np
 import pytest
 
 from smartx.catalogue.classes import Catalogue, resolve_catalogue
-from smartx.sim.camera import CameraRig, RigConfig, TopDownGrid, height_map, project
-from smartx.sim.scene import BackendConfig, ObjectSpec, Push, SceneSpec
+from smartx.sim.camera import CameraRig, TopDownGrid, height_map, project
+from smartx.sim.config import BackendConfig, RigConfig
+from smartx.sim.scene import ObjectSpec, Push, SceneSpec
 
 for module in ("mujoco", "pybullet"):  # find_spec: importing mujoco here would bind its GL backend
     if importlib.util.find_spec(module) is None:

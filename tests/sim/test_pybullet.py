@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 
 from smartx.core.errors import SmartxError
-from smartx.sim.camera import CameraRig, RigConfig
-from smartx.sim.scene import BackendConfig, Lighting, ObjectSpec, Push
+from smartx.sim.camera import CameraRig
+from smartx.sim.config import BackendConfig, RigConfig
+from smartx.sim.scene import Lighting, ObjectSpec, Push
 
 pytest.importorskip("pybullet")
 

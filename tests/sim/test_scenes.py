@@ -4,8 +4,9 @@ import numpy as np
 import pytest
 
 from smartx.catalogue.classes import resolve_catalogue
+from smartx.sim.config import BackendConfig
 from smartx.sim.generate import LEVELS, generate_scene, generate_scenes
-from smartx.sim.scene import BackendConfig, SceneSpec, open_scene
+from smartx.sim.scene import SceneSpec, open_scene
 
 
 @pytest.fixture(scope="module")

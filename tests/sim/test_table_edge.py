@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from smartx.catalogue.classes import Catalogue
-from smartx.decision.strategies.base import Decision, StrategyConfig
+from smartx.decision.config import StrategyConfig
+from smartx.decision.strategies.base import Decision
 from smartx.episode.loop import EpisodeConfig, run_episode
 from smartx.sim.camera import TopDownGrid
 from smartx.sim.pushing import (

@@ -7,20 +7,10 @@ from typing import Annotated
 
 import typer
 
-from smartx.cli.options import (
-    IMAGE_SIZE,
-    Backend,
-    Cameras,
-    ImageSize,
-    Objects,
-    Renderer,
-    Robot,
-    RobotRoot,
-    Tilt,
-    YcbRoot,
-)
+from smartx.cli.options import Backend, Cameras, ImageSize, Objects, Renderer, Robot, RobotRoot, Tilt, YcbRoot
 from smartx.decision.config import StrategyConfig
 from smartx.episode.loop import EpisodeConfig
+from smartx.episode.options import IMAGE_SIZE
 from smartx.sim.config import BackendConfig, RigConfig
 
 Strategy = Annotated[

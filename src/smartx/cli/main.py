@@ -13,22 +13,11 @@ from typing import Annotated
 
 import typer
 
-from smartx.cli.options import (
-    IMAGE_SIZE,
-    Backend,
-    Cameras,
-    ImageSize,
-    Objects,
-    Renderer,
-    RobotRoot,
-    Tilt,
-    YcbRoot,
-    backend_config,
-    rig_config,
-)
+from smartx.cli.options import Backend, Cameras, ImageSize, Objects, Renderer, RobotRoot, Tilt, YcbRoot
 from smartx.core.checks import check_cache, check_output_dir, check_output_file, check_seed
 from smartx.core.errors import SmartxError
 from smartx.episode.loop import EpisodeConfig
+from smartx.episode.options import IMAGE_SIZE, backend_config, rig_config
 from smartx.sim.config import BackendConfig, RigConfig
 
 app = typer.Typer(
@@ -354,7 +343,3 @@ def _internal_error(e: BaseException) -> None:
         where = "traceback above"
     print(f"internal error: {type(e).__name__}: {first} ({where}; please report it)", file=sys.stderr)
     sys.exit(1)
-
-
-if __name__ == "__main__":
-    main()

@@ -1,9 +1,6 @@
-"""Options shared by several commands; their defaults are the configs' fields.
-
-The configs are imported here, at ``smartx --help`` time, so that each default lives in
-one place (the dataclass of its layer); tests/cli/test_config.py checks every option's
-default against its field.
-"""
+"""Options shared by several commands. Each command gives them their defaults from the
+configs' fields (the dataclass of each layer); tests/cli/test_config.py checks every
+option's default against its field."""
 
 from __future__ import annotations
 
@@ -11,11 +8,6 @@ from pathlib import Path
 from typing import Annotated
 
 import typer
-
-# the option parsers live beside EpisodeConfig (a sweep file uses them too); re-exported
-from smartx.episode.options import IMAGE_SIZE, backend_config, rig_config
-
-__all__ = ["IMAGE_SIZE", "backend_config", "rig_config"]
 
 Backend = Annotated[
     str,

@@ -7,8 +7,9 @@ from typing import Annotated
 
 import typer
 
-from smartx.cli.options import IMAGE_SIZE, Backend, Cameras, ImageSize, Objects, Renderer, Tilt, YcbRoot
+from smartx.cli.options import Backend, Cameras, ImageSize, Objects, Renderer, Tilt, YcbRoot
 from smartx.episode.loop import EpisodeConfig
+from smartx.episode.options import IMAGE_SIZE
 from smartx.sim.config import BackendConfig, RigConfig
 from smartx.training.config import TrainConfig
 
@@ -57,9 +58,9 @@ def make_dataset_cmd(
     ] = None,
 ) -> None:
     """Render simulated clutters to PNG + a COCO instance JSON (resumable: done scenes are kept)."""
-    from smartx.cli.options import rig_config
     from smartx.core.checks import check_cache, check_output_dir, check_seed
     from smartx.core.errors import SmartxError
+    from smartx.episode.options import rig_config
     from smartx.training.dataset import make_dataset
 
     check_output_dir(out)

@@ -14,8 +14,9 @@ from typing import Any
 
 from smartx.core.errors import SmartxError
 from smartx.decision.actions import push_of
+from smartx.decision.config import StrategyConfig
 from smartx.decision.observations import observation_of
-from smartx.decision.strategies.base import Decision, StepContext, StrategyConfig, budget_stop, peak_of
+from smartx.decision.strategies.base import Decision, StepContext, budget_stop, peak_of
 
 POLICY_PREFIX = "policy:"
 

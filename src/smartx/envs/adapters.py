@@ -9,7 +9,8 @@ from __future__ import annotations
 import numpy as np
 
 from smartx.decision.actions import action_of
-from smartx.decision.strategies.base import Decision, StepContext, Strategy, StrategyConfig
+from smartx.decision.config import StrategyConfig
+from smartx.decision.strategies.base import Decision, StepContext, Strategy
 from smartx.decision.strategies.registry import create_strategy
 
 

@@ -50,7 +50,7 @@ class Explorer:
         self, spec: SceneSpec, config, *, catalogue=None, segmenter=None, out: Path | None = None
     ) -> None:
         from smartx.catalogue.classes import check_scene_objects, resolve_catalogue
-        from smartx.decision.strategies.base import StrategyConfig
+        from smartx.decision.config import StrategyConfig
         from smartx.perception.recognition.fusion import RecognitionConfig
         from smartx.perception.recognition.uncertainty import UncertaintyConfig
         from smartx.perception.segmentation.registry import open_segmenter

@@ -12,9 +12,10 @@ from pathlib import Path
 
 from smartx.catalogue.classes import resolve_catalogue
 from smartx.core.errors import SmartxError
-from smartx.sim.camera import CameraRig, RigConfig
+from smartx.sim.camera import CameraRig
+from smartx.sim.config import BackendConfig, RigConfig
 from smartx.sim.generate import generate_scene
-from smartx.sim.scene import BackendConfig, Push, open_scene
+from smartx.sim.scene import Push, open_scene
 
 
 @dataclass(frozen=True)

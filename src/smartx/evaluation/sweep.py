@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from smartx.core.errors import SmartxError
+from smartx.core.files import file_sha256
 from smartx.core.host import host
 from smartx.core.version import __version__
 from smartx.episode.loop import EpisodeConfig, episode_seed
@@ -112,7 +113,7 @@ def _digest(d: dict) -> str:
 def file_sha(path: str | Path | None) -> str | None:
     if path is None or not Path(path).exists():
         return None
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:16]
+    return file_sha256(path)[:16]
 
 
 _SEGMENTERS: dict[tuple, Any] = {}

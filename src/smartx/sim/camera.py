@@ -12,8 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from smartx.sim.config import IMAGE_SIZES as IMAGE_SIZES  # re-exported: its home is sim.config
-from smartx.sim.config import RigConfig as RigConfig
+from smartx.sim.config import RigConfig
 from smartx.sim.scene import Intrinsics, View
 
 

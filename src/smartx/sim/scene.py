@@ -19,7 +19,7 @@ from typing import Any, Literal, Protocol, overload, runtime_checkable
 import numpy as np
 
 from smartx.core.errors import SmartxError
-from smartx.sim.config import BackendConfig as BackendConfig  # re-exported: its home is sim.config
+from smartx.sim.config import BackendConfig
 
 SCHEMA_VERSION = 1
 

@@ -244,9 +244,9 @@ def make_dataset(
     writes the same files as an uninterrupted one.
     """
     from smartx.catalogue.classes import resolve_catalogue
-    from smartx.sim.camera import RigConfig
+    from smartx.sim.config import BackendConfig, RigConfig
     from smartx.sim.generate import GeneratorSettings
-    from smartx.sim.scene import BackendConfig, open_scene
+    from smartx.sim.scene import open_scene
 
     levels = tuple(levels)
     for lv in levels:

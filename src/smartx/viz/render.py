@@ -14,8 +14,9 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from smartx.sim.camera import CameraRig, RigConfig, TopDownGrid, height_map
-from smartx.sim.scene import BackendConfig, SceneSpec, View
+from smartx.sim.camera import CameraRig, TopDownGrid, height_map
+from smartx.sim.config import BackendConfig, RigConfig
+from smartx.sim.scene import SceneSpec, View
 
 
 def id_palette(n: int = 256) -> np.ndarray:

@@ -8,9 +8,7 @@ from typing import TYPE_CHECKING, Protocol, runtime_checkable
 import numpy as np
 
 from smartx.core.errors import SmartxError
-from smartx.decision.config import (
-    StrategyConfig as StrategyConfig,  # re-exported: its home is decision.config
-)
+from smartx.decision.config import StrategyConfig
 from smartx.sim.camera import TopDownGrid
 from smartx.sim.scene import Observation, Push, Workspace
 

@@ -6,14 +6,8 @@ import math
 
 import numpy as np
 
-from smartx.decision.strategies.base import (
-    Decision,
-    StepContext,
-    StrategyConfig,
-    budget_stop,
-    cell_push,
-    peak_of,
-)
+from smartx.decision.config import StrategyConfig
+from smartx.decision.strategies.base import Decision, StepContext, budget_stop, cell_push, peak_of
 
 
 class NoPush:

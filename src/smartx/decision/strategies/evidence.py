@@ -19,14 +19,8 @@ from importlib import resources
 import numpy as np
 
 from smartx.core.errors import SmartxError
-from smartx.decision.strategies.base import (
-    Decision,
-    StepContext,
-    StrategyConfig,
-    angle_between,
-    budget_stop,
-    cell_push,
-)
+from smartx.decision.config import StrategyConfig
+from smartx.decision.strategies.base import Decision, StepContext, angle_between, budget_stop, cell_push
 from smartx.decision.strategies.smart import SmartExplorer
 from smartx.perception.recognition.uncertainty import box_mean
 

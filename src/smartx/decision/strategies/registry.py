@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 from smartx.core.errors import SmartxError
-from smartx.decision.strategies.base import Strategy, StrategyConfig
+from smartx.decision.config import StrategyConfig
+from smartx.decision.strategies.base import Strategy
 
 
 def create_strategy(name: str, config: StrategyConfig = StrategyConfig()) -> Strategy:

@@ -10,14 +10,8 @@ import numpy as np
 from scipy.ndimage import maximum_filter
 
 from smartx.core.errors import SmartxError
-from smartx.decision.strategies.base import (
-    Decision,
-    StepContext,
-    StrategyConfig,
-    angle_between,
-    budget_stop,
-    cell_push,
-)
+from smartx.decision.config import StrategyConfig
+from smartx.decision.strategies.base import Decision, StepContext, angle_between, budget_stop, cell_push
 from smartx.perception.recognition.uncertainty import best_square, box_mean
 from smartx.sim.scene import Push
 
