@@ -32,7 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
-from smartx.decision.strategies.evidence import model_inputs  # the features the shipped models read
+from smartx.perception.recognition.suspicion import model_inputs  # the features the shipped models read
 
 TARGETS = ("duplicate", "merge", "phantom", "confusion", "wrong")
 MIN_POSITIVES = 10  # a kind with fewer examples in the calibration rows gets no model

@@ -54,7 +54,11 @@ def capture_look(ex, look) -> tuple[dict[str, np.ndarray], dict]:
 
     rec = look.recognition
     ev = look_evidence(
-        rec, instances=look.instances, height_map=look.height_map, grid=look.grid, config=ex.recognition_config
+        rec,
+        instances=look.instances,
+        height_map=look.height_map,
+        grid=look.grid,
+        config=ex.recognition_config,
     )
     bd = recognition_breakdown(rec, look.observation.views, look.instances, ex._truth_ids)
     objs = rec.objects
@@ -144,7 +148,7 @@ def run(scenes: Path, strategies: list[str], pushes: int, out: Path) -> None:
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
     ap.add_argument("scenes", type=Path)
     ap.add_argument("--strategies", default="smart,random")
     ap.add_argument("--pushes", type=int, default=8)

@@ -10,10 +10,11 @@ from support import slab
 
 from smartx.catalogue.classes import class_by_name
 from smartx.decision.strategies import StepContext, StrategyConfig, create_strategy
-from smartx.decision.strategies.evidence import KINDS, SmartEvidence, error_models, model_inputs, suspicion
+from smartx.decision.strategies.evidence import KINDS, SmartEvidence, suspicion
 from smartx.decision.strategies.smart import SmartExplorer
 from smartx.perception.recognition.evidence import look_evidence
 from smartx.perception.recognition.fusion import RecognisedObject, Recognition
+from smartx.perception.recognition.suspicion import error_models, model_inputs
 from smartx.perception.recognition.uncertainty import UncertaintyMap
 from smartx.perception.segmentation.base import Instances, mask_boxes
 from smartx.sim.camera import TopDownGrid

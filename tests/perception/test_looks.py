@@ -27,6 +27,8 @@ def test_a_class_counts_what_most_looks_agree_on():
     assert combine_counts([]) == {}
     with pytest.raises(ValueError, match="combine rule"):
         combine_counts(looks, "max")
+    with pytest.raises(ValueError, match="combine rule"):  # the map reads objects, not counts
+        combine_counts(looks, "map")
 
 
 def test_the_config_refuses_an_unknown_rule():

@@ -52,7 +52,7 @@ Fusion = Annotated[
 Combine = Annotated[
     str,
     typer.Option(
-        help="The answer after each look: median (each class's lower median count over every look so far; the default) or last (the last look alone, as the paper)."
+        help="The answer after each look: median (each class's lower median count over every look so far; the default), last (the last look alone, as the paper) or map (an object map: the median object by object)."
     ),
 ]
 StopChanges = Annotated[
@@ -79,9 +79,11 @@ def show_episode(episode: dict, console) -> None:
     looks = 1 + sum(st.get("push") is not None for st in episode["steps"][:-1])
     combine = episode.get("config", {}).get("combine", "last")
     how = (
-        f"each class's lower median over {looks} looks"
-        if combine == "median" and looks > 1
-        else "the last look"
+        "the last look"
+        if combine == "last" or looks == 1
+        else f"each class's lower median over {looks} looks"
+        if combine == "median"
+        else f"the object map of {looks} looks"
     )
     table.caption = f"P {100 * s['precision']:.1f}  R {100 * s['recall']:.1f}  F1 {100 * s['f1']:.1f}   (TP {s['tp']}, FP {s['fp']}, FN {s['fn']}); predicted: {how}"
     console.print(table)

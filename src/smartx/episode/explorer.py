@@ -25,11 +25,19 @@ from smartx.core.version import __version__
 from smartx.decision.propose import Perception, choose_push, perceive
 from smartx.episode.records import EpisodeRecord, EpisodeScore, SceneInfo, StepRecord
 from smartx.perception.recognition.looks import combine_counts
+from smartx.perception.recognition.object_map import ObjectMap
 from smartx.sim.camera import CameraRig, TopDownGrid
 from smartx.sim.pushing import EdgeRule
 from smartx.sim.scene import Push, SceneSpec, ground_truth_counts, open_scene
 
-STAGES = ("render", "segment", "lift_merge", "uncertainty", "decide", "push_settle")
+STAGES = (
+    "render",
+    "segment",
+    "lift_merge",
+    "uncertainty",
+    "decide",
+    "push_settle",
+)  # and "map" with combine map
 
 
 class _Decide:
@@ -113,6 +121,8 @@ class Explorer:
             self.scene, self.spec.workspace
         )  # the same clutter, by object: the breakdown's
         self._look: Perception | None = None
+        self.object_map = ObjectMap(self.grid) if self.config.combine == "map" else None
+        self._stages = (*STAGES, "map") if self.object_map is not None else STAGES
         return self.observe()
 
     def observe(self) -> Perception:
@@ -120,7 +130,7 @@ class Explorer:
         if self.scene is None:
             raise SmartxError("Explorer.observe() before reset()")
         if self._look is None:
-            self._timer = Timer(*STAGES)
+            self._timer = Timer(*self._stages)
             with self._timer("render"):
                 obs = self.scene.observe(self.rig)
             self._look = perceive(
@@ -132,6 +142,12 @@ class Explorer:
                 self.grid,
                 self._timer,
             )
+            if self.object_map is not None:
+                with self._timer("map"):
+                    look = self._look
+                    self.object_map.add(
+                        look.recognition.objects, look.height_map, self.pushes[-1] if self.pushes else None
+                    )
         return self._look
 
     def step(self, push: Push | Any | None = DECIDE) -> StepRecord:
@@ -182,7 +198,9 @@ class Explorer:
         step = len(self.pushes) - (executed is not None)
         record = StepRecord(
             step=step,
-            counts=combine_counts(self._looks(look.counts), self.config.combine),
+            counts=self.object_map.counts()
+            if self.object_map is not None
+            else combine_counts(self._looks(look.counts), self.config.combine),
             look_counts=look.counts,
             objects_recognised=int(sum(look.recognition.counts.values())),
             ground_truth=self.ground_truth,
@@ -222,7 +240,7 @@ class Explorer:
         if executed is not None:
             self._look = None  # the clutter moved: the next observe() renders again
         else:
-            self._timer = Timer(*STAGES)  # the same state; a further step times itself afresh
+            self._timer = Timer(*self._stages)  # the same state; a further step times itself afresh
         return record
 
     def _looks(self, current: dict[str, int]) -> list[dict[str, int]]:

@@ -48,7 +48,7 @@ class EpisodeConfig:
     # which `smartx --help` cannot afford); tests/cli/test_config.py keeps them equal.
     fusion: str = "v2"
     combine: str = (
-        "median"  # the answer after each look from the looks so far: median | last (looks.COMBINES)
+        "median"  # the answer after each look from the looks so far: median | last | map (looks.COMBINES)
     )
     noise_seed: int | None = (
         None  # the segmenter's seed (oracle noise); None: ``seed``. Sweeps give every episode the user's seed

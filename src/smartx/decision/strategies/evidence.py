@@ -4,17 +4,13 @@ map peaks; smart's rule when no object is suspect enough.
 
 An object's suspicion is the chance that it is a duplicate, a fragment merge or a
 confusion (the noisy-or of the three logistic models that ``research/error_evidence.py``
-fitted on the calibration scenes, shipped as ``error_evidence_model.json``). Why these
+fitted on the calibration scenes: ``perception/recognition/suspicion.py``). Why these
 models and the cut: docs/experiments/aimed-pushes.md.
 """
 
 from __future__ import annotations
 
-import json
 import math
-from dataclasses import dataclass
-from functools import cache
-from importlib import resources
 
 import numpy as np
 
@@ -22,80 +18,15 @@ from smartx.core.errors import SmartxError
 from smartx.decision.config import StrategyConfig
 from smartx.decision.strategies.base import Decision, StepContext, angle_between, budget_stop, cell_push
 from smartx.decision.strategies.smart import SmartExplorer
+from smartx.perception.recognition.suspicion import error_chance
 from smartx.perception.recognition.uncertainty import box_mean
 
-MODEL_FILE = "error_evidence_model.json"
 KINDS = ("duplicate", "merge", "confusion")  # the suspicion: any of these (noisy-or)
-
-
-def model_inputs(ev: dict) -> dict[str, float]:
-    """The models' features from one ``ObjectEvidence.to_dict()`` (``research/error_evidence.py``
-    fits the models on this transform)."""
-    return {
-        "single_view": float(ev["views"] == 1),
-        "views": float(ev["views"]),
-        "label_agreement": ev["label_agreement"],
-        "agreement": ev["agreement"],
-        "margin": ev["margin"],
-        "score": ev["score"],
-        "log_points": float(np.log1p(ev["points"])),
-        "size_ratio": min(ev["size_ratio"], 5.0),
-        "area_ratio": min(ev["area_ratio"], 5.0),
-        "fits": float(ev["fits"]),
-        "fits_runner_up": float(ev["fits_runner_up"]),
-        "excess": ev["excess"],
-        "same_class_near": float(ev["same_class_near"]),
-        "log_same_class_gap": float(np.log(ev["same_class_gap"] + 1e-3)),
-        # a near twin that would fit with it: the duplicate's (and the split's) signature
-        "union_fits_near": float(ev["union_fits"] and ev["same_class_gap"] < 0.03),
-        "log_runner_up_gap": float(np.log(ev["runner_up_gap"] + 1e-3)),
-        "log_any_gap": float(np.log(ev["any_gap"] + 1e-3)),
-        "log_mask_pixels": float(np.log1p(ev["mask_pixels"])),
-        "mask_spread": ev["mask_spread"],
-        "unexplained_near": ev["unexplained_near"] * 1e4,  # cm^2
-    }
-
-
-@dataclass(frozen=True)
-class LogisticModel:
-    """P(kind) = sigmoid(w0 + w . (x - mean) / scale) over named features."""
-
-    features: tuple[str, ...]
-    mean: np.ndarray
-    scale: np.ndarray
-    weights: np.ndarray  # bias first
-
-    def predict(self, rows: list[dict[str, float]]) -> np.ndarray:
-        if not rows:
-            return np.zeros(0)
-        x = np.array([[r[f] for f in self.features] for r in rows], float)
-        z = (x - self.mean) / self.scale
-        return 1.0 / (1.0 + np.exp(-(self.weights[0] + z @ self.weights[1:])))
-
-
-@cache
-def error_models() -> dict[str, LogisticModel]:
-    """The shipped per-kind models (read once; JSON, never pickle)."""
-    text = resources.files("smartx.decision.strategies").joinpath(MODEL_FILE).read_text()
-    out = {}
-    for kind, m in json.loads(text)["models"].items():
-        w = np.asarray(m["weights"], float)
-        if len(w) != len(m["features"]) + 1:
-            raise SmartxError(
-                f"{MODEL_FILE}: model {kind!r} has {len(w)} weights for {len(m['features'])} features"
-            )
-        out[kind] = LogisticModel(tuple(m["features"]), np.asarray(m["mean"]), np.asarray(m["scale"]), w)
-    return out
 
 
 def suspicion(evidence) -> np.ndarray:
     """Each object's P(duplicate, fragment merge or confusion) from a ``LookEvidence``."""
-    rows = [model_inputs(o.to_dict()) for o in evidence.objects]
-    models = error_models()
-    clean = np.ones(len(rows))
-    for kind in KINDS:
-        clean *= 1.0 - models[kind].predict(rows)
-    return 1.0 - clean
+    return error_chance(evidence, KINDS)
 
 
 class SmartEvidence(SmartExplorer):

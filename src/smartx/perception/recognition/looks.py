@@ -14,13 +14,15 @@ from collections.abc import Callable, Mapping, Sequence
 COMBINES = (
     "median",
     "last",
-)  # median: the lower median of each class's counts over the looks; last: the last look's
+    "map",
+)  # median: the lower median of each class's counts over the looks; last: the last look's;
+# map: object by object (object_map.py: it needs the looks' objects, not their counts)
 
 
 def combine_counts(looks: Sequence[Mapping[str, int]], rule: str = "median") -> dict[str, int]:
     """The counts ``rule`` makes of ``looks`` (oldest first): recognition's output only."""
-    if rule not in COMBINES:
-        raise ValueError(f"unknown combine rule {rule!r}; use one of {', '.join(COMBINES)}")
+    if rule not in COMBINES or rule == "map":
+        raise ValueError(f"unknown combine rule {rule!r} for counts; use {' or '.join(COMBINES[:2])}")
     if not looks:
         return {}
     if rule == "last":
@@ -28,12 +30,12 @@ def combine_counts(looks: Sequence[Mapping[str, int]], rule: str = "median") -> 
     return per_class(looks, lower_median)
 
 
-def lower_median(values: Sequence[int]) -> int:
+def lower_median(values: Sequence[float]) -> float:
     """Of two looks, the smaller count."""
     return sorted(values)[(len(values) - 1) // 2]
 
 
-def per_class(looks: Sequence[Mapping[str, int]], reduce: Callable[[list[int]], int]) -> dict[str, int]:
+def per_class(looks: Sequence[Mapping[str, int]], reduce: Callable[[list[int]], float]) -> dict[str, int]:
     """Each class's counts over ``looks`` (0 where a look has none) reduced to one; classes
     that reduce to 0 are left out, as recognition leaves them out of a look's counts."""
     combined = {}

@@ -1,0 +1,199 @@
+"""Score answers made from captured looks (``research/map_capture.py``): the class median
+(smartx's ``median``), the last look, and the object map (``--combine map``), on the same
+looks, episode by episode, without simulating again.
+
+Prints pooled F1 (%) after k pushes per strategy and rule, each rule minus the median
+(paired bootstrap over scenes, 95 %), and the error kinds the answers keep. Ground truth
+is used for scoring only.
+
+    python research/map_replay.py /tmp/map_looks/cal --ks 0,1,2,4,8
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from smartx.perception.recognition.fusion import RecognisedObject
+from smartx.perception.recognition.looks import combine_counts
+from smartx.perception.recognition.object_map import MapConfig, ObjectMap
+from smartx.scoring.metrics import score_counts
+from smartx.sim.scene import Push
+
+
+@dataclass
+class Look:
+    objects: list[RecognisedObject]
+    height_map: np.ndarray
+    push_before: Push | None
+    counts: dict[str, int]
+    meta: dict
+
+
+@dataclass
+class Episode:
+    scene: str
+    level: str
+    strategy: str
+    truth: dict[str, int]
+    looks: list[Look]
+
+
+def load(folder: Path) -> Iterator[Episode]:
+    for meta_path in sorted(folder.glob("*.json")):
+        meta = json.loads(meta_path.read_text())
+        arr = np.load(meta_path.with_suffix(".npz"), allow_pickle=False)
+        looks, before = [], None
+        for i, m in enumerate(meta["looks"]):
+            pts, off = arr[f"l{i}_points"], arr[f"l{i}_offsets"]
+            probs, cls, score = arr[f"l{i}_probs"], arr[f"l{i}_class_index"], arr[f"l{i}_score"]
+            objects = [
+                RecognisedObject(
+                    class_name=m["classes"][j],
+                    points=pts[off[j] : off[j + 1]],
+                    score=float(score[j]),
+                    members=tuple(tuple(x) for x in m["members"][j]),
+                    class_index=int(cls[j]),
+                    class_probs=probs[j],
+                    labels=tuple(m["labels"][j]),
+                )
+                for j in range(len(m["classes"]))
+            ]
+            hm = arr[f"l{i}_height_mm"].astype(np.float32) / 1000.0
+            looks.append(Look(objects, hm, before, m["counts"], m))
+            before = Push.from_dict(m["push"]) if m["push"] else None
+        yield Episode(meta["scene"], meta["level"], meta["strategy"], meta["ground_truth"], looks)
+
+
+def rule_median(ep: Episode) -> list[dict[str, int]]:
+    return [combine_counts([lk.counts for lk in ep.looks[: i + 1]], "median") for i in range(len(ep.looks))]
+
+
+def rule_last(ep: Episode) -> list[dict[str, int]]:
+    return [dict(lk.counts) for lk in ep.looks]
+
+
+def rule_map(ep: Episode, config: MapConfig = MapConfig()) -> list[dict[str, int]]:
+    m = ObjectMap(config=config)
+    return [m.add(lk.objects, lk.height_map, lk.push_before) for lk in ep.looks]
+
+
+def _p_kind(look: Look, kind: str) -> np.ndarray:
+    from smartx.perception.recognition.suspicion import error_models, model_inputs
+
+    if "p_" + kind not in look.meta:
+        rows = [model_inputs(e) for e in look.meta["evidence"]]
+        look.meta["p_" + kind] = error_models()[kind].predict(rows)
+    return look.meta["p_" + kind]
+
+
+def weights(look: Look, merge: bool = False) -> np.ndarray:
+    """Each object's expected number of true objects: less its chance of being a duplicate,
+    plus (``merge``) its chance of holding a second object."""
+    if not look.objects:
+        return np.zeros(0)
+    w = 1.0 - _p_kind(look, "duplicate")
+    return w + _p_kind(look, "merge") if merge else w
+
+
+def _corrected(look: Look, merge: bool = False) -> dict[str, float]:
+    out: dict[str, float] = {}
+    for o, q in zip(look.objects, weights(look, merge)):
+        out[o.class_name] = out.get(o.class_name, 0.0) + float(q)
+    return out
+
+
+def rule_evidence(
+    ep: Episode, reduce=lambda v: sorted(v)[(len(v) - 1) // 2], merge: bool = False
+) -> list[dict[str, int]]:
+    answers, looks = [], []
+    for lk in ep.looks:
+        looks.append(_corrected(lk, merge))
+        names = sorted(set().union(*looks))
+        ans = {}
+        for c in names:
+            k = int(np.floor(reduce([x.get(c, 0.0) for x in looks]) + 0.5))
+            if k > 0:
+                ans[c] = k
+        answers.append(ans)
+    return answers
+
+
+def rule_map_evidence(ep: Episode, merge: bool = False) -> list[dict[str, int]]:
+    m = ObjectMap()
+    return [m.add(lk.objects, lk.height_map, lk.push_before, weights=weights(lk, merge)) for lk in ep.looks]
+
+
+RULES: dict[str, Callable[[Episode], list[dict[str, int]]]] = {
+    "median": rule_median,
+    "last": rule_last,
+    "map": rule_map,
+    "evidence": rule_evidence,
+    "map-evidence": rule_map_evidence,
+    "evidence+merge": lambda ep: rule_evidence(ep, merge=True),
+    "map-evidence+merge": lambda ep: rule_map_evidence(ep, merge=True),
+    "evidence-mean": lambda ep: rule_evidence(ep, lambda v: float(np.mean(v))),
+}
+
+
+def scores(episodes: list[Episode], rule, ks: list[int]) -> dict[tuple[str, str], np.ndarray]:
+    """(strategy, scene) -> (len(ks), 3) tp fp fn."""
+    out = {}
+    for ep in episodes:
+        answers = rule(ep)
+        rows = []
+        for k in ks:
+            s = score_counts(answers[min(k, len(answers) - 1)], ep.truth)
+            rows.append((s.tp, s.fp, s.fn))
+        out[(ep.strategy, ep.scene)] = np.array(rows, float)
+    return out
+
+
+def f1(t: np.ndarray) -> np.ndarray:
+    tp, fp, fn = t[..., 0], t[..., 1], t[..., 2]
+    return 100 * 2 * tp / np.maximum(2 * tp + fp + fn, 1)
+
+
+def table(episodes: list[Episode], rules: list[str], ks: list[int], seed: int = 0) -> str:
+    res = {r: scores(episodes, RULES[r], ks) for r in rules}
+    strategies = sorted({ep.strategy for ep in episodes})
+    lines = ["| strategy | rule | " + " | ".join(f"k={k}" for k in ks) + " |", "|---" * (2 + len(ks)) + "|"]
+    rng = np.random.default_rng(seed)
+    for s in strategies:
+        scenes = sorted(sc for (st, sc) in res[rules[0]] if st == s)
+        idx = rng.integers(0, len(scenes), (2000, len(scenes)))
+        stack = {r: np.stack([res[r][(s, sc)] for sc in scenes]) for r in rules}
+        for r in rules:
+            cells = []
+            for ki in range(len(ks)):
+                v = f1(stack[r][:, ki].sum(0))
+                if r == rules[0]:
+                    cells.append(f"{v:.1f}")
+                else:
+                    d = f1(stack[r][idx, ki].sum(1)) - f1(stack[rules[0]][idx, ki].sum(1))
+                    lo, hi = np.percentile(d, [2.5, 97.5])
+                    cells.append(
+                        f"{v:.1f} ({v - f1(stack[rules[0]][:, ki].sum(0)):+.1f} [{lo:+.1f}, {hi:+.1f}])"
+                    )
+            lines.append(f"| {s} | {r} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
+    ap.add_argument("folder", type=Path)
+    ap.add_argument("--rules", default="median,last,map")
+    ap.add_argument("--ks", default="0,1,2,4,8")
+    args = ap.parse_args()
+    episodes = list(load(args.folder))
+    print(f"{len(episodes)} episodes")
+    print(table(episodes, args.rules.split(","), [int(k) for k in args.ks.split(",")]))
+
+
+if __name__ == "__main__":
+    main()
