@@ -124,8 +124,10 @@ def rule_evidence(
     return answers
 
 
-def rule_map_evidence(ep: Episode, merge: bool = False) -> list[dict[str, int]]:
-    m = ObjectMap()
+def rule_map_evidence(
+    ep: Episode, merge: bool = False, config: MapConfig = MapConfig()
+) -> list[dict[str, int]]:
+    m = ObjectMap(config=config)
     return [m.add(lk.objects, lk.height_map, lk.push_before, weights=weights(lk, merge)) for lk in ep.looks]
 
 
@@ -135,6 +137,14 @@ RULES: dict[str, Callable[[Episode], list[dict[str, int]]]] = {
     "map": rule_map,
     "evidence": rule_evidence,
     "map-evidence": rule_map_evidence,
+    **{f"map-{r}": (lambda r: lambda ep: rule_map(ep, MapConfig(reduce=r)))(r) for r in ("upper", "mean")},
+    **{
+        f"map-evidence-{r}": (lambda r: lambda ep: rule_map_evidence(ep, config=MapConfig(reduce=r)))(r)
+        for r in ("upper", "mean")
+    },
+    "evidence-upper": lambda ep: rule_evidence(ep, lambda v: sorted(v)[len(v) // 2]),
+    "evidence-q70": lambda ep: rule_evidence(ep, lambda v: float(np.quantile(v, 0.7, method="lower"))),
+    "evidence-max": lambda ep: rule_evidence(ep, max),
     "evidence+merge": lambda ep: rule_evidence(ep, merge=True),
     "map-evidence+merge": lambda ep: rule_map_evidence(ep, merge=True),
     "evidence-mean": lambda ep: rule_evidence(ep, lambda v: float(np.mean(v))),

@@ -173,3 +173,20 @@ def test_timer_sums_a_stage_timed_twice():
             time.sleep(0.01)
     assert t.seconds["b"] == 0.0 and t.seconds["a"] >= 0.02 and set(t.rounded()) == {"a", "b"}
     assert np.isclose(t.rounded(2)["a"], round(t.seconds["a"], 2))
+
+
+def test_the_object_map_answers_every_step_and_draws_its_objects(proxies, tmp_path):
+    import cv2
+
+    cfg = _cfg(combine="map", max_steps=1, pictures=True)
+    with Explorer(SPEC, cfg, catalogue=proxies, out=tmp_path) as ex:
+        ex.reset()
+        records = [ex.step(), ex.step()]
+    assert all("map" in r.timings for r in records)  # the map's cost, per look
+    assert records[0].counts == records[0].look_counts  # one look: the map is that look
+    assert sum(records[-1].counts.values()) <= max(sum(r.look_counts.values()) for r in records)
+    plain = cv2.imread(str(tmp_path / records[0].picture))
+    with Explorer(SPEC, _cfg(max_steps=0, pictures=True), catalogue=proxies, out=tmp_path / "plain") as ex:
+        ex.reset()
+        other = cv2.imread(str(tmp_path / "plain" / ex.step().picture))
+    assert plain.shape[1] > other.shape[1]  # a fourth panel: the map's objects

@@ -26,6 +26,7 @@ from smartx.decision.propose import Perception, choose_push, perceive
 from smartx.episode.records import EpisodeRecord, EpisodeScore, SceneInfo, StepRecord
 from smartx.perception.recognition.looks import combine_counts
 from smartx.perception.recognition.object_map import ObjectMap
+from smartx.perception.recognition.suspicion import distinct_chance
 from smartx.sim.camera import CameraRig, TopDownGrid
 from smartx.sim.pushing import EdgeRule
 from smartx.sim.scene import Push, SceneSpec, ground_truth_counts, open_scene
@@ -145,9 +146,16 @@ class Explorer:
             if self.object_map is not None:
                 with self._timer("map"):
                     look = self._look
-                    self.object_map.add(
-                        look.recognition.objects, look.height_map, self.pushes[-1] if self.pushes else None
+                    weights = distinct_chance(
+                        look.recognition, look.instances, look.height_map, look.grid, self.recognition_config
                     )
+                    self.object_map.add(
+                        look.recognition.objects,
+                        look.height_map,
+                        self.pushes[-1] if self.pushes else None,
+                        weights=weights,
+                    )
+                    self._weights = weights
         return self._look
 
     def step(self, push: Push | Any | None = DECIDE) -> StepRecord:
@@ -234,7 +242,17 @@ class Explorer:
             from smartx.viz.pictures import step_picture
 
             name = f"step_{step:02d}.png"
-            step_picture(self.out / name, look.observation, unc, self.grid, decision, executed is not None)
+            drawn = {}
+            if self.object_map is not None:
+                n = sum(record.counts.values())
+                drawn = {
+                    "objects": look.recognition.objects,
+                    "weights": self._weights,
+                    "answer": f"map: {n} objects ({sum(look.counts.values())} in this look)",
+                }
+            step_picture(
+                self.out / name, look.observation, unc, self.grid, decision, executed is not None, **drawn
+            )
             record = replace(record, picture=name)
         self.records.append(record)
         if executed is not None:

@@ -1,4 +1,5 @@
-"""Step pictures: overhead RGB | uncertainty heat map | top-down view with the push."""
+"""Step pictures: overhead RGB | uncertainty heat map | top-down view with the push, and
+with the object map, the look's objects as the map counts them."""
 
 from __future__ import annotations
 
@@ -44,7 +45,57 @@ def _cell_xy(cell) -> tuple[int, int]:
     return (int(round(c)), int(round(r)))
 
 
-def step_picture(path: Path, obs: Observation, unc, grid: TopDownGrid, decision, executed: bool) -> None:
+def map_panel(base: np.ndarray, grid: TopDownGrid, objects, weights, push=None) -> np.ndarray:
+    """``base`` (a top-down image) cropped to the clutter, with each recognised object's
+    outline and label: class, and its chance of being an object of its own; red where the
+    map counts it as a duplicate (under 0.5)."""
+    hulls = []
+    for o in objects:
+        r, c, inside = grid.cells(o.points[:, :2].astype(np.float64))
+        hulls.append(np.stack([c[inside], r[inside]], axis=1) if inside.any() else None)
+    seen = [h for h in hulls if h is not None]
+    margin = 30  # cells: 6 cm
+    if seen:
+        lo = np.maximum(np.concatenate(seen).min(axis=0) - margin, 0)
+        hi = np.minimum(np.concatenate(seen).max(axis=0) + margin, [base.shape[1] - 1, base.shape[0] - 1])
+    else:
+        lo, hi = np.array([0, 0]), np.array([base.shape[1] - 1, base.shape[0] - 1])
+    scale = PANEL_H / (hi[1] - lo[1] + 1)
+    crop = base[lo[1] : hi[1] + 1, lo[0] : hi[0] + 1]
+    img = (cv2.resize(crop, (round(crop.shape[1] * scale), PANEL_H)) * 0.6).astype(np.uint8)
+
+    def to_img(xy: np.ndarray) -> np.ndarray:
+        return np.round((xy - lo) * scale).astype(np.int32)
+
+    for o, w, h in zip(objects, weights, hulls):
+        if h is None:
+            continue
+        pts = to_img(h)
+        colour = (60, 230, 60) if w >= 0.5 else (255, 60, 60)
+        cv2.polylines(img, [cv2.convexHull(pts)], True, colour, 2, cv2.LINE_AA)
+        x, y = pts.mean(axis=0)
+        text = f"{o.class_name[:10]} {w:.2f}"
+        cv2.putText(img, text, (int(x) - 30, int(y)), cv2.FONT_HERSHEY_SIMPLEX, 0.4, colour, 1, cv2.LINE_AA)
+    if push is not None:
+        (r, c, _), (r2, c2, _) = grid.cells(np.array([push.start])), grid.cells(np.array([push.end]))
+        (x0, y0), (x1, y1) = to_img(np.array([[c[0], r[0]], [c2[0], r2[0]]]))
+        cv2.arrowedLine(img, (int(x0), int(y0)), (int(x1), int(y1)), (80, 200, 255), 3, tipLength=0.2)
+    return img
+
+
+def step_picture(
+    path: Path,
+    obs: Observation,
+    unc,
+    grid: TopDownGrid,
+    decision,
+    executed: bool,
+    objects=None,
+    weights=None,
+    answer: str = "",
+) -> None:
+    """The step's picture; with ``objects`` and ``weights`` (the object map's), a fourth panel
+    of the objects as counted, ``answer`` printed on it."""
     overhead = obs.views[0].rgb
     scale = PANEL_H / overhead.shape[0]
     panel1 = cv2.resize(overhead, (int(overhead.shape[1] * scale), PANEL_H), interpolation=cv2.INTER_AREA)
@@ -72,4 +123,11 @@ def step_picture(path: Path, obs: Observation, unc, grid: TopDownGrid, decision,
     label = f"peak U {peak:.2f}  " + (decision.reason or "")
     cv2.putText(panel3, label[:70], (8, 22), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (255, 255, 255), 1, cv2.LINE_AA)
     sep = np.full((PANEL_H, 6, 3), 255, np.uint8)
-    write_png(path, np.concatenate([panel1, sep, panel2, sep, panel3], axis=1))
+    panels = [panel1, sep, panel2, sep, panel3]
+    if objects is not None and weights is not None:
+        panel4 = map_panel(top_down_rgb(obs, grid), grid, objects, weights, push)
+        cv2.putText(
+            panel4, answer[:80], (8, 22), cv2.FONT_HERSHEY_SIMPLEX, 0.5, (255, 255, 255), 1, cv2.LINE_AA
+        )
+        panels += [sep, panel4]
+    write_png(path, np.concatenate(panels, axis=1))

@@ -34,6 +34,13 @@ from smartx.sim.camera import TopDownGrid
 from smartx.sim.scene import Push
 
 
+REDUCE = {
+    "lower": lower_median,
+    "upper": lambda v: sorted(v)[len(v) // 2],
+    "mean": lambda v: float(np.mean(v)),
+}
+
+
 @dataclass(frozen=True)
 class MapConfig:
     """How looks link (lengths in metres)."""
@@ -44,6 +51,7 @@ class MapConfig:
     disturbed_share: float = 0.25  # an object with this share of its cells changed was disturbed
     voxel: float = 0.01  # undisturbed objects of consecutive looks are compared on voxels of this size
     overlap: float = 0.5  # ... and link when they share this share of the smaller one's voxels
+    reduce: str = "lower"  # a group's count over its looks: lower | upper median | mean
     weak_overlap: float = 0.2  # an object left without a link takes its best overlap from this share
 
 
@@ -236,6 +244,6 @@ class ObjectMap:
                 series = per.setdefault(self._node_class[n], [0.0] * (now - first))
                 series[self._node_look[n] - first] += self._node_weight[n]
             for c, series in per.items():
-                total[c] = total.get(c, 0.0) + lower_median(series)
+                total[c] = total.get(c, 0.0) + REDUCE[self.config.reduce](series)
         rounded = {c: int(np.floor(v + 0.5)) for c, v in sorted(total.items())}
         return {c: k for c, k in rounded.items() if k > 0}

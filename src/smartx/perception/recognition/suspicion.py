@@ -90,3 +90,16 @@ def error_chance(evidence, kinds) -> np.ndarray:
     for kind in kinds:
         clean *= 1.0 - error_models()[kind].predict(rows)
     return 1.0 - clean
+
+
+def distinct_chance(recognition, instances, height_map, grid, config) -> np.ndarray:
+    """Each recognised object's chance of being an object of its own, not a duplicate of a
+    neighbour: what the object map counts it as."""
+    from smartx.perception.recognition.evidence import look_evidence
+
+    if not recognition.objects:
+        return np.zeros(0)
+    evidence = look_evidence(
+        recognition, instances=instances, height_map=height_map, grid=grid, config=config
+    )
+    return 1.0 - kind_chance(evidence, "duplicate")
