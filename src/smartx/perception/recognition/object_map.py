@@ -33,7 +33,6 @@ from smartx.perception.recognition.looks import lower_median
 from smartx.sim.camera import TopDownGrid
 from smartx.sim.scene import Push
 
-
 REDUCE = {
     "lower": lower_median,
     "upper": lambda v: sorted(v)[len(v) // 2],
