@@ -22,6 +22,7 @@ import numpy as np
 from smartx.perception.recognition.fusion import RecognisedObject
 from smartx.perception.recognition.looks import combine_counts
 from smartx.perception.recognition.object_map import MapConfig, ObjectMap
+from smartx.perception.recognition.suspicion import COUNTED
 from smartx.scoring.metrics import score_counts
 from smartx.sim.scene import Push
 
@@ -97,7 +98,7 @@ def weights(look: Look, merge: bool = False) -> np.ndarray:
     plus (``merge``) its chance of holding a second object."""
     if not look.objects:
         return np.zeros(0)
-    w = 1.0 - _p_kind(look, "duplicate")
+    w = 1.0 - _p_kind(look, COUNTED)
     return w + _p_kind(look, "merge") if merge else w
 
 
@@ -132,22 +133,17 @@ def rule_map_evidence(
 
 
 RULES: dict[str, Callable[[Episode], list[dict[str, int]]]] = {
-    "median": rule_median,
+    "median": rule_median,  # smartx's --combine median, last, evidence and map
     "last": rule_last,
-    "map": rule_map,
     "evidence": rule_evidence,
-    "map-evidence": rule_map_evidence,
-    **{f"map-{r}": (lambda r: lambda ep: rule_map(ep, MapConfig(reduce=r)))(r) for r in ("upper", "mean")},
+    "map": rule_map_evidence,
+    # candidates, measured on the calibration looks (docs/experiments/object-map.md)
+    "map-unweighted": rule_map,
+    "evidence+merge": lambda ep: rule_evidence(ep, merge=True),
     **{
-        f"map-evidence-{r}": (lambda r: lambda ep: rule_map_evidence(ep, config=MapConfig(reduce=r)))(r)
+        f"map-{r}": (lambda r: lambda ep: rule_map_evidence(ep, config=MapConfig(reduce=r)))(r)
         for r in ("upper", "mean")
     },
-    "evidence-upper": lambda ep: rule_evidence(ep, lambda v: sorted(v)[len(v) // 2]),
-    "evidence-q70": lambda ep: rule_evidence(ep, lambda v: float(np.quantile(v, 0.7, method="lower"))),
-    "evidence-max": lambda ep: rule_evidence(ep, max),
-    "evidence+merge": lambda ep: rule_evidence(ep, merge=True),
-    "map-evidence+merge": lambda ep: rule_map_evidence(ep, merge=True),
-    "evidence-mean": lambda ep: rule_evidence(ep, lambda v: float(np.mean(v))),
 }
 
 
@@ -194,13 +190,42 @@ def table(episodes: list[Episode], rules: list[str], ks: list[int], seed: int = 
     return "\n".join(lines)
 
 
+def fit_duplicates(episodes: list[Episode], l2: float = 1.0) -> dict:
+    """The duplicate model refitted on every look of ``episodes`` (pushed clutter as well as
+    the first look): each object's evidence, labelled by the breakdown (scoring only)."""
+    from error_evidence import FEATURES, _fit_one, matrix
+
+    rows = [
+        {"evidence": e, "kind": k}
+        for ep in episodes
+        for lk in ep.looks
+        for e, k in zip(lk.meta["evidence"], lk.meta["truth_kind"])
+    ]
+    y = np.array([r["kind"] == "duplicate" for r in rows], bool)
+    model = _fit_one(matrix(rows), y, list(range(len(FEATURES))), l2)
+    print(
+        f"duplicate model on {len(rows)} objects ({int(y.sum())} duplicates): train AUC {model['train_auc']}"
+    )
+    return model
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
     ap.add_argument("folder", type=Path)
     ap.add_argument("--rules", default="median,last,map")
     ap.add_argument("--ks", default="0,1,2,4,8")
+    ap.add_argument(
+        "--fit", type=Path, help=f"refit the {COUNTED} model on FOLDER's looks into this model file (JSON)"
+    )
     args = ap.parse_args()
     episodes = list(load(args.folder))
+    if args.fit:
+        doc = json.loads(args.fit.read_text())
+        model = fit_duplicates(episodes)
+        model["fitted_on"] = f"every look of {len(episodes)} episodes in {args.folder}"
+        doc["models"][COUNTED] = model
+        args.fit.write_text(json.dumps(doc, indent=1) + "\n")
+        return
     print(f"{len(episodes)} episodes")
     print(table(episodes, args.rules.split(","), [int(k) for k in args.ks.split(",")]))
 

@@ -182,7 +182,7 @@ def test_the_object_map_answers_every_step_and_draws_its_objects(proxies, tmp_pa
     with Explorer(SPEC, cfg, catalogue=proxies, out=tmp_path) as ex:
         ex.reset()
         records = [ex.step(), ex.step()]
-    assert all("map" in r.timings for r in records)  # the map's cost, per look
+    assert all("answer" in r.timings for r in records)  # the map's cost, per look
     assert records[0].counts == records[0].look_counts  # one look: the map is that look
     assert sum(records[-1].counts.values()) <= max(sum(r.look_counts.values()) for r in records)
     plain = cv2.imread(str(tmp_path / records[0].picture))

@@ -74,3 +74,18 @@ def test_episode_counts_combine_the_looks_and_last_keeps_the_paper_rule():
         s["counts"] == s["look_counts"] for s in last["steps"]
     )
     assert median["config"]["combine"] == "median" and last["config"]["combine"] == "last"
+
+
+def test_evidence_counts_each_object_by_its_chance_and_rounds_the_median():
+    from smartx.perception.recognition.looks import chance_counts
+
+    # three mugs, the third a likely duplicate in two looks of three; the bowl sure each time
+    looks = [
+        chance_counts(["mug", "mug", "mug", "bowl"], [1.0, 0.9, 0.2, 1.0]),
+        chance_counts(["mug", "mug", "bowl"], [1.0, 1.0, 0.95]),
+        chance_counts(["mug", "mug", "mug", "bowl"], [0.9, 1.0, 0.9, 1.0]),
+    ]
+    assert looks[0] == {"mug": 2.1, "bowl": 1.0}
+    assert combine_counts(looks, "evidence") == {"bowl": 1, "mug": 2}  # medians 2.1 and 1.0, rounded
+    assert combine_counts(looks[2:], "evidence") == {"bowl": 1, "mug": 3}
+    assert combine_counts([chance_counts(["spoon"], [0.3])], "evidence") == {}  # rounds to none

@@ -24,7 +24,7 @@ from smartx.core.timer import Timer
 from smartx.core.version import __version__
 from smartx.decision.propose import Perception, choose_push, perceive
 from smartx.episode.records import EpisodeRecord, EpisodeScore, SceneInfo, StepRecord
-from smartx.perception.recognition.looks import combine_counts
+from smartx.perception.recognition.looks import chance_counts, combine_counts
 from smartx.perception.recognition.object_map import ObjectMap
 from smartx.perception.recognition.suspicion import distinct_chance
 from smartx.sim.camera import CameraRig, TopDownGrid
@@ -123,7 +123,8 @@ class Explorer:
         )  # the same clutter, by object: the breakdown's
         self._look: Perception | None = None
         self.object_map = ObjectMap(self.grid) if self.config.combine == "map" else None
-        self._stages = (*STAGES, "map") if self.object_map is not None else STAGES
+        self._chances: list[dict[str, float]] = []  # per distinct look: counts by distinct chance
+        self._stages = (*STAGES, "answer") if self.config.combine in ("evidence", "map") else STAGES
         return self.observe()
 
     def observe(self) -> Perception:
@@ -143,19 +144,9 @@ class Explorer:
                 self.grid,
                 self._timer,
             )
-            if self.object_map is not None:
-                with self._timer("map"):
-                    look = self._look
-                    weights = distinct_chance(
-                        look.recognition, look.instances, look.height_map, look.grid, self.recognition_config
-                    )
-                    self.object_map.add(
-                        look.recognition.objects,
-                        look.height_map,
-                        self.pushes[-1] if self.pushes else None,
-                        weights=weights,
-                    )
-                    self._weights = weights
+            if self.config.combine in ("evidence", "map"):
+                with self._timer("answer"):
+                    self._add_to_answer(self._look)
         return self._look
 
     def step(self, push: Push | Any | None = DECIDE) -> StepRecord:
@@ -206,9 +197,7 @@ class Explorer:
         step = len(self.pushes) - (executed is not None)
         record = StepRecord(
             step=step,
-            counts=self.object_map.counts()
-            if self.object_map is not None
-            else combine_counts(self._looks(look.counts), self.config.combine),
+            counts=self._answer(look),
             look_counts=look.counts,
             objects_recognised=int(sum(look.recognition.counts.values())),
             ground_truth=self.ground_truth,
@@ -243,12 +232,12 @@ class Explorer:
 
             name = f"step_{step:02d}.png"
             drawn = {}
-            if self.object_map is not None:
+            if self.config.combine in ("evidence", "map"):
                 n = sum(record.counts.values())
                 drawn = {
                     "objects": look.recognition.objects,
                     "weights": self._weights,
-                    "answer": f"map: {n} objects ({sum(look.counts.values())} in this look)",
+                    "answer": f"{self.config.combine}: {n} objects ({sum(look.counts.values())} in this look)",
                 }
             step_picture(
                 self.out / name, look.observation, unc, self.grid, decision, executed is not None, **drawn
@@ -260,6 +249,25 @@ class Explorer:
         else:
             self._timer = Timer(*self._stages)  # the same state; a further step times itself afresh
         return record
+
+    def _add_to_answer(self, look: Perception) -> None:
+        """The error evidence of a new look, into the map or the looks' chance counts."""
+        self._weights = distinct_chance(
+            look.recognition, look.instances, look.height_map, look.grid, self.recognition_config
+        )
+        objects = look.recognition.objects
+        self._chances.append(chance_counts([o.class_name for o in objects], self._weights))
+        if self.object_map is not None:
+            push = self.pushes[-1] if self.pushes else None
+            self.object_map.add(objects, look.height_map, push, weights=self._weights)
+
+    def _answer(self, look: Perception) -> dict[str, int]:
+        """The answer after this look, by ``config.combine``."""
+        if self.object_map is not None:
+            return self.object_map.counts()
+        if self.config.combine == "evidence":
+            return combine_counts(self._chances, "evidence")
+        return combine_counts(self._looks(look.counts), self.config.combine)
 
     def _looks(self, current: dict[str, int]) -> list[dict[str, int]]:
         """The counts of every distinct look so far, this one last: a state looked at twice

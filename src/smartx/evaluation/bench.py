@@ -156,6 +156,7 @@ def step_rows(
         stop_changes=0,
         max_steps=max(2, repeats),
         backend=backend,
+        combine="map",  # the answer changes no push: the object map's cost is timed with the rest
         pictures=False,
     )
     steps: list = []
@@ -179,6 +180,7 @@ def step_rows(
         ("segment", f"step: segment 5 views ({name})", None),
         ("lift_merge", "step: lift + merge", None),
         ("uncertainty", "step: uncertainty + height map", None),
+        ("answer", "step: object map (error evidence + links)", 0.03),
         ("decide", "step: decide (smart)", 0.05),
         ("push_settle", "step: push + settle", 2.0),
     ):

@@ -94,8 +94,8 @@ def step_picture(
     weights=None,
     answer: str = "",
 ) -> None:
-    """The step's picture; with ``objects`` and ``weights`` (the object map's), a fourth panel
-    of the objects as counted, ``answer`` printed on it."""
+    """The step's picture; with ``objects`` and ``weights`` (each one's chance of not being a
+    duplicate, as the answer counts it), a fourth panel of the objects, ``answer`` on it."""
     overhead = obs.views[0].rgb
     scale = PANEL_H / overhead.shape[0]
     panel1 = cv2.resize(overhead, (int(overhead.shape[1] * scale), PANEL_H), interpolation=cv2.INTER_AREA)

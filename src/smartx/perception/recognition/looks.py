@@ -9,25 +9,40 @@ against the last look alone: docs/experiments/combining-looks.md).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Mapping, Sequence
 
 COMBINES = (
     "median",
     "last",
+    "evidence",
     "map",
 )  # median: the lower median of each class's counts over the looks; last: the last look's;
-# map: object by object (object_map.py: it needs the looks' objects, not their counts)
+# evidence: the median of counts in which each object counts by its chance of not being a
+# duplicate (suspicion.distinct_chance); map: object by object (object_map.py, with those chances)
 
 
-def combine_counts(looks: Sequence[Mapping[str, int]], rule: str = "median") -> dict[str, int]:
-    """The counts ``rule`` makes of ``looks`` (oldest first): recognition's output only."""
+def combine_counts(looks: Sequence[Mapping[str, float]], rule: str = "median") -> dict[str, int]:
+    """The counts ``rule`` makes of ``looks`` (oldest first; for ``evidence``, the looks'
+    counts with each object counted by its chance of not being a duplicate): recognition's
+    output only."""
     if rule not in COMBINES or rule == "map":
-        raise ValueError(f"unknown combine rule {rule!r} for counts; use {' or '.join(COMBINES[:2])}")
+        raise ValueError(f"unknown combine rule {rule!r} for counts; use {', '.join(COMBINES[:3])}")
     if not looks:
         return {}
     if rule == "last":
-        return dict(looks[-1])
+        return {c: int(n) for c, n in looks[-1].items()}
+    if rule == "evidence":
+        return per_class(looks, lambda v: math.floor(lower_median(v) + 0.5))
     return per_class(looks, lower_median)
+
+
+def chance_counts(classes: Sequence[str], chances: Sequence[float]) -> dict[str, float]:
+    """A look's counts with each object counted by its chance of being an object of its own."""
+    out: dict[str, float] = {}
+    for c, p in zip(classes, chances):
+        out[c] = out.get(c, 0.0) + float(p)
+    return out
 
 
 def lower_median(values: Sequence[float]) -> float:
@@ -35,7 +50,7 @@ def lower_median(values: Sequence[float]) -> float:
     return sorted(values)[(len(values) - 1) // 2]
 
 
-def per_class(looks: Sequence[Mapping[str, int]], reduce: Callable[[list[int]], float]) -> dict[str, int]:
+def per_class(looks: Sequence[Mapping[str, float]], reduce: Callable[[list[float]], float]) -> dict[str, int]:
     """Each class's counts over ``looks`` (0 where a look has none) reduced to one; classes
     that reduce to 0 are left out, as recognition leaves them out of a look's counts."""
     combined = {}

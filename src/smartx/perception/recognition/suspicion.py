@@ -92,9 +92,12 @@ def error_chance(evidence, kinds) -> np.ndarray:
     return 1.0 - clean
 
 
+COUNTED = "counted_duplicate"  # the duplicate model refitted on every look of pushed episodes
+
+
 def distinct_chance(recognition, instances, height_map, grid, config) -> np.ndarray:
     """Each recognised object's chance of being an object of its own, not a duplicate of a
-    neighbour: what the object map counts it as."""
+    neighbour: what ``--combine evidence`` and ``map`` count it as."""
     from smartx.perception.recognition.evidence import look_evidence
 
     if not recognition.objects:
@@ -102,4 +105,4 @@ def distinct_chance(recognition, instances, height_map, grid, config) -> np.ndar
     evidence = look_evidence(
         recognition, instances=instances, height_map=height_map, grid=grid, config=config
     )
-    return 1.0 - kind_chance(evidence, "duplicate")
+    return 1.0 - kind_chance(evidence, COUNTED)
