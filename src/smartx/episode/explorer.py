@@ -256,7 +256,7 @@ class Explorer:
             look.recognition, look.instances, look.height_map, look.grid, self.recognition_config
         )
         objects = look.recognition.objects
-        self._chances.append(chance_counts([o.class_name for o in objects], self._weights))
+        self._chances.append(chance_counts([o.class_name for o in objects], self._weights.tolist()))
         if self.object_map is not None:
             push = self.pushes[-1] if self.pushes else None
             self.object_map.add(objects, look.height_map, push, weights=self._weights)
