@@ -30,6 +30,24 @@ assets_app = typer.Typer(help="The object catalogue and the meshes found for it.
 app.add_typer(assets_app, name="assets")
 
 
+def _print_version(value: bool) -> None:
+    if value:
+        from smartx.core.version import __version__
+
+        typer.echo(f"smartx {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _options(
+    version: Annotated[
+        bool,
+        typer.Option("--version", is_eager=True, callback=_print_version, help="Print the version and exit."),
+    ] = False,
+) -> None:
+    """Smart Explorer: recognise every object in dense clutter by looking with several RGB-D cameras and pushing where recognition is least certain."""
+
+
 def _console():
     from rich.console import Console
 

@@ -90,6 +90,40 @@ def make_dataset_cmd(
     typer.echo(f"wrote {path}")
 
 
+def _read_recipe(ctx: typer.Context, path: Path | None) -> Path | None:
+    """Set the command's defaults from a recipe file: each key is checked and converted as its
+    option would be, so a bad one is a one-line error naming the file and the key."""
+    import tomllib
+
+    from smartx.core.errors import SmartxError
+
+    if path is None:
+        return None
+    try:
+        raw = tomllib.loads(path.read_bytes().decode("utf-8"))
+    except OSError as e:
+        raise SmartxError(f"--config {path}: {e.strerror or e}") from None
+    except (UnicodeDecodeError, tomllib.TOMLDecodeError) as e:
+        raise SmartxError(f"--config {path}: not TOML: {e}") from None
+    params = {p.name: p for p in ctx.command.params if p.name not in (None, "config")}
+    defaults: dict[str, object] = {}
+    for key, value in raw.items():
+        name = key.replace("-", "_")
+        if name not in params:
+            raise SmartxError(
+                f"{path}: unknown key {key!r}; the keys are train-seg's options: {', '.join(params)}"
+            )
+        if name in defaults:
+            raise SmartxError(f"{path}: key {key!r} is given twice (with dashes and with underscores)")
+        if params[name].multiple != isinstance(value, list) or isinstance(value, dict):
+            raise SmartxError(
+                f"{path}: key {key!r} must be {'an array' if params[name].multiple else 'one value'}"
+            )
+        defaults[name] = value
+    ctx.default_map = {**(ctx.default_map or {}), **defaults}
+    return path
+
+
 def train_seg_cmd(
     data: Annotated[
         list[Path], typer.Option(help="Training dataset folder (from make-dataset); repeat for several.")
@@ -171,6 +205,15 @@ def train_seg_cmd(
             help="A trained lite0 checkpoint to distil: the student copies it below the stride-2 tail (frozen) and trains only its --head to match the teacher's outputs."
         ),
     ] = None,  # TrainConfig.teacher is None too: no distillation
+    config: Annotated[
+        Path | None,
+        typer.Option(
+            "--config",
+            is_eager=True,
+            callback=_read_recipe,
+            help="A training recipe (TOML, e.g. recipes/quick.toml) whose keys are these options' names (input_size or input-size; data as an array); options given here override it. Paths in it are relative to the working folder.",
+        ),
+    ] = None,
 ) -> None:
     """Train the instance segmenter (U-Net from scratch, or EfficientNet-Lite0 from ImageNet weights)."""
     from smartx.core.checks import check_output_dir, check_seed
