@@ -1,5 +1,5 @@
-"""The docs say what the code holds: every file docs/architecture.md and docs/experiments/ name
-exists, every pointer from the code to an experiments page resolves, and the code's comments
+"""The docs say what the code holds: every file the docs pages, the README and the model card
+name exists, every pointer from the code to an experiments page resolves, and the code's comments
 and docstrings carry no issue numbers (history lives in docs/experiments/)."""
 
 from __future__ import annotations
@@ -11,8 +11,20 @@ ROOT = Path(__file__).resolve().parents[2]
 DOCS = ROOT / "docs"
 EXPERIMENTS = DOCS / "experiments"
 CODE = [*sorted((ROOT / "src").rglob("*.py")), *sorted((ROOT / "plugins").rglob("*.py"))]
-# `decision/propose.py` is relative to the package, `segmentation/` to its layer
-BASES = [ROOT, ROOT / "src" / "smartx", *sorted(p for p in (ROOT / "src" / "smartx").iterdir() if p.is_dir())]
+# `decision/propose.py` is relative to the package, `segmentation/` to its layer, `smartx_mujoco/`
+# to plugins/
+BASES = [
+    ROOT,
+    ROOT / "src" / "smartx",
+    ROOT / "plugins",
+    *sorted(p for p in (ROOT / "src" / "smartx").iterdir() if p.is_dir()),
+]
+PAGES = [
+    ROOT / "README.md",
+    ROOT / "CONTRIBUTING.md",
+    ROOT / "assets/models/MODEL_CARD.md",
+    *sorted(DOCS.rglob("*.md")),
+]
 
 
 def named_paths(text: str) -> list[str]:
@@ -25,14 +37,21 @@ def named_paths(text: str) -> list[str]:
     ]
 
 
+def written_by_commands(text: str) -> list[str]:
+    """The folders the docs' commands write (``--out results/main``, ``--out cal/${lv}_$s``): paths
+    under them are what running the commands makes, not files of the repository."""
+    return [out.split("$")[0].rstrip("/") + "/" for out in re.findall(r"--out\s+([^\s`]+)", text)]
+
+
 def test_every_path_the_docs_name_exists():
-    pages = [DOCS / "architecture.md", *sorted(EXPERIMENTS.glob("*.md"))]
-    missing = [
-        f"{page.relative_to(ROOT)}: {p}"
-        for page in pages
-        for p in named_paths(page.read_text())
-        if not any((base / p).exists() for base in BASES)
-    ]
+    missing = []
+    outputs = written_by_commands("\n".join(page.read_text() for page in PAGES))
+    for page in PAGES:
+        for p in named_paths(page.read_text()):
+            if any(p.startswith(out) or out.startswith(p) for out in outputs):
+                continue
+            if not any((base / p).exists() for base in [page.parent, *BASES]):
+                missing.append(f"{page.relative_to(ROOT)}: {p}")
     assert not missing, missing
 
 
@@ -61,3 +80,32 @@ def test_code_comments_carry_no_issue_numbers():
         if issue.search(line)
     ]
     assert not hits, hits
+
+
+def test_the_cli_reference_lists_every_command_and_option():
+    import importlib.util
+
+    import typer
+
+    from smartx.cli.main import app
+
+    spec = importlib.util.spec_from_file_location("docs_hooks", ROOT / "scripts" / "docs_hooks.py")
+    assert spec is not None and spec.loader is not None
+    hooks = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(hooks)
+    page = (DOCS / "reference" / "cli.md").read_text()
+    assert hooks.CLI_MARKER in page  # where the build puts it
+    text = hooks.on_page_markdown(page)
+    assert hooks.CLI_MARKER not in text
+
+    def walk(group, prefix):
+        for name, cmd in group.commands.items():
+            if hasattr(cmd, "commands"):
+                yield from walk(cmd, f"{prefix} {name}")
+            else:
+                yield f"{prefix} {name}", [o for p in cmd.params for o in p.opts if o.startswith("--")]
+
+    for path, options in walk(typer.main.get_command(app), "smartx"):
+        assert f"`{path}`" in text, path
+        missing = [o for o in options if f"`{o}" not in text]
+        assert not missing, (path, missing)

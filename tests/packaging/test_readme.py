@@ -72,7 +72,7 @@ def smartx_lines(text: str) -> list[str]:
     for lang, code in blocks(text):
         if lang != "bash":
             continue
-        for line in code.splitlines():
+        for line in code.replace("\\\n", " ").splitlines():  # continuation lines joined
             line = line.strip().split(" # ")[0].split(";")[0].split(" && ")[0]
             if line.startswith("smartx "):
                 lines.append(line)

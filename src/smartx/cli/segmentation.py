@@ -105,7 +105,7 @@ def _read_recipe(ctx: typer.Context, path: Path | None) -> Path | None:
         raise SmartxError(f"--config {path}: {e.strerror or e}") from None
     except (UnicodeDecodeError, tomllib.TOMLDecodeError) as e:
         raise SmartxError(f"--config {path}: not TOML: {e}") from None
-    params = {p.name: p for p in ctx.command.params if p.name not in (None, "config")}
+    params = {p.name: p for p in ctx.command.params if p.name not in (None, "recipe")}
     defaults: dict[str, object] = {}
     for key, value in raw.items():
         name = key.replace("-", "_")
@@ -205,7 +205,7 @@ def train_seg_cmd(
             help="A trained lite0 checkpoint to distil: the student copies it below the stride-2 tail (frozen) and trains only its --head to match the teacher's outputs."
         ),
     ] = None,  # TrainConfig.teacher is None too: no distillation
-    config: Annotated[
+    recipe: Annotated[
         Path | None,
         typer.Option(
             "--config",
