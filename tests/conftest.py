@@ -29,8 +29,8 @@ def _cache(tmp_path_factory, monkeypatch):
 
 @pytest.hookimpl(trylast=True)  # after pytest has grouped the items by their module-scoped parameters
 def pytest_collection_modifyitems(items):
-    # PyBullet's EGL plugin renders black once MuJoCo's EGL context ran in the process (README,
-    # "Known limits"): the backend contract's mujoco cases run after every other test, so
+    # PyBullet's EGL plugin renders black once MuJoCo's EGL context ran in the process
+    # (docs/limits.md): the backend contract's mujoco cases run after every other test, so
     # test_backend_contract.py[mujoco] never renders before test_pybullet.py or the pybullet cases.
     def mujoco_case(item) -> bool:
         callspec = getattr(item, "callspec", None)

@@ -19,7 +19,7 @@ def recognise_frames_cmd(
     frames_dir: Annotated[
         Path,
         typer.Argument(
-            help="A frames folder: frames.json, RGB and depth per view (smartx render writes one; README, 'Recognising recorded frames')."
+            help="A frames folder: frames.json, RGB and depth per view (smartx render writes one; docs/concepts/frames-format.md)."
         ),
     ],
     out: Annotated[

@@ -1,4 +1,4 @@
-"""A policy written against the environment's spaces alone: the README's example.
+"""A policy written against the environment's spaces alone: the gym guide's example (docs/guides/gym.md).
 
 ``through_peak`` starts 5 cm before the uncertainty map's highest cell and pushes 10 cm
 through it, away from the table's centre (the edge rule shortens what would leave the

@@ -135,7 +135,7 @@ def read_frames(folder: str | Path) -> Frames:
         )
     path = folder / FRAMES_FILE
     if not path.is_file():
-        raise SmartxError(f"{folder} has no {FRAMES_FILE} (see the README, 'Recognising recorded frames')")
+        raise SmartxError(f"{folder} has no {FRAMES_FILE} (its format: docs/concepts/frames-format.md)")
     if path.stat().st_size > MAX_JSON_BYTES:
         raise SmartxError(
             f"{path}: {path.stat().st_size} bytes is too large for a frames file (at most {MAX_JSON_BYTES})"

@@ -39,7 +39,7 @@ class GeneratorSettings:
     class_pool: float = 0.6  # classes are drawn from ceil(0.6 n) of the 27, with repetition
     workspace: Workspace = Workspace()
     # (class, weight) pairs: those classes enter a clutter's pool that much more often
-    # (training data for rare, hard classes); empty for every scene set of the README.
+    # (training data for rare, hard classes); empty for every scene set of docs/experiments/.
     favour: tuple[tuple[str, float], ...] = ()
 
     def __post_init__(self) -> None:

@@ -241,8 +241,8 @@ class SmartExplorerPaper(SmartExplorer):
 class SmartExplorerStack(SmartExplorer):
     """Smart pulled towards piles: informativeness times 1 + gain x the surface height
     under the gripper window (``StrategyConfig.stack_gain``; 1.0 unless the config sets
-    one). A candidate rule, not the default: see the README's numbers ("Push where a push
-    can help: candidate rules")."""
+    one). A candidate rule, not the default: docs/experiments/2026-12-candidate-strategies.md
+    has its numbers."""
 
     name = "smart-stack"
 

@@ -586,7 +586,8 @@ class UNetSegmenter:
         x = normalise(torch.from_numpy(batch).permute(0, 3, 1, 2).to(self.device), height)
         x = x.to(self.input_dtype).contiguous(memory_format=torch.channels_last)
         # On a CPU one view at a time: one view's activations stay in the caches, five
-        # views' spill out of them. The same outputs to the bit, and faster (MODEL_CARD.md).
+        # views' spill out of them. The same outputs to the bit, and faster
+        # (docs/experiments/2026-12-segmenter-rounds.md, "One view at a time").
         outputs = []  # (semantic, centre, offset) of each view
         for batch in x.split(1) if self.device.type == "cpu" else (x,):
             with torch.autocast(self.device.type, dtype=torch.bfloat16, enabled=self.autocast):
