@@ -187,6 +187,12 @@ def table(episodes: list[Episode], rules: list[str], ks: list[int], seed: int = 
                         f"{v:.1f} ({v - f1(stack[rules[0]][:, ki].sum(0)):+.1f} [{lo:+.1f}, {hi:+.1f}])"
                     )
             lines.append(f"| {s} | {r} | " + " | ".join(cells) + " |")
+    lines += ["", "Over- and under-counts (FP / FN, summed over scenes):", ""]
+    lines += ["| strategy | rule | " + " | ".join(f"k={k}" for k in ks) + " |", "|---" * (2 + len(ks)) + "|"]
+    for s in strategies:
+        for r in rules:
+            tot = sum(v for (st, _), v in res[r].items() if st == s)
+            lines.append(f"| {s} | {r} | " + " | ".join(f"{int(t[1])} / {int(t[2])}" for t in tot) + " |")
     return "\n".join(lines)
 
 
