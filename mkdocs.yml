@@ -88,6 +88,7 @@ nav:
       - What a push changes: experiments/2026-12-push-lookahead.md
       - Fusion v2: experiments/2026-12-fusion-v2.md
       - Performance passes: experiments/2026-12-performance.md
+      - Object map and error evidence: experiments/2026-12-object-map.md
       - Aimed pushes: experiments/aimed-pushes.md
       - Error evidence: experiments/error-evidence.md
       - Fusion settings: experiments/fusion.md

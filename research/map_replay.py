@@ -137,7 +137,7 @@ RULES: dict[str, Callable[[Episode], list[dict[str, int]]]] = {
     "last": rule_last,
     "evidence": rule_evidence,
     "map": rule_map_evidence,
-    # candidates, measured on the calibration looks (docs/experiments/object-map.md)
+    # candidates, measured on the calibration looks (docs/experiments/2026-12-object-map.md)
     "map-unweighted": rule_map,
     "evidence+merge": lambda ep: rule_evidence(ep, merge=True),
     **{

@@ -67,13 +67,18 @@ def map_panel(base: np.ndarray, grid: TopDownGrid, objects, weights, push=None) 
     def to_img(xy: np.ndarray) -> np.ndarray:
         return np.round((xy - lo) * scale).astype(np.int32)
 
+    grow = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (max(3, round(6 * scale)) | 1,) * 2)
     for o, w, h in zip(objects, weights, hulls):
         if h is None:
             continue
-        pts = to_img(h)
+        pts = np.clip(to_img(h), 0, [img.shape[1] - 1, img.shape[0] - 1])
+        mask = np.zeros(img.shape[:2], np.uint8)
+        mask[pts[:, 1], pts[:, 0]] = 1
+        # the outline of its points, not their hull: a few stray points stay a speck
+        contours, _ = cv2.findContours(cv2.dilate(mask, grow), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
         colour = (60, 230, 60) if w >= 0.5 else (255, 60, 60)
-        cv2.polylines(img, [cv2.convexHull(pts)], True, colour, 2, cv2.LINE_AA)
-        x, y = pts.mean(axis=0)
+        cv2.drawContours(img, contours, -1, colour, 2, cv2.LINE_AA)
+        x, y = np.median(pts, axis=0)
         text = f"{o.class_name[:10]} {w:.2f}"
         cv2.putText(img, text, (int(x) - 30, int(y)), cv2.FONT_HERSHEY_SIMPLEX, 0.4, colour, 1, cv2.LINE_AA)
     if push is not None:

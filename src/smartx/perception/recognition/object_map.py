@@ -16,7 +16,7 @@ first seen (0 in a look that saw none of it), and the answer sums the groups. An
 of one object in some looks is outvoted by that object's other looks, whatever the other
 objects did meanwhile. Where everything moves, the groups join into one and the answer is
 the class median's. Recognition's output only: the height maps and the pushes made, never
-the simulator's truth. Measured against the median: docs/experiments/object-map.md.
+the simulator's truth. Measured against the median: docs/experiments/2026-12-object-map.md.
 """
 
 from __future__ import annotations
