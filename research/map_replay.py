@@ -140,10 +140,6 @@ RULES: dict[str, Callable[[Episode], list[dict[str, int]]]] = {
     # candidates, measured on the calibration looks (docs/experiments/2026-12-object-map.md)
     "map-unweighted": rule_map,
     "evidence+merge": lambda ep: rule_evidence(ep, merge=True),
-    **{
-        f"map-{r}": (lambda r: lambda ep: rule_map_evidence(ep, config=MapConfig(reduce=r)))(r)
-        for r in ("upper", "mean")
-    },
 }
 
 
@@ -191,7 +187,7 @@ def table(episodes: list[Episode], rules: list[str], ks: list[int], seed: int = 
     lines += ["| strategy | rule | " + " | ".join(f"k={k}" for k in ks) + " |", "|---" * (2 + len(ks)) + "|"]
     for s in strategies:
         for r in rules:
-            tot = sum(v for (st, _), v in res[r].items() if st == s)
+            tot = np.sum([v for (st, _), v in res[r].items() if st == s], axis=0)
             lines.append(f"| {s} | {r} | " + " | ".join(f"{int(t[1])} / {int(t[2])}" for t in tot) + " |")
     return "\n".join(lines)
 

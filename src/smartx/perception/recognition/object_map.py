@@ -5,18 +5,19 @@ pile up: one object doubled in the first look, another in the second and a third
 third make each look's count one too high, and so their median. The map instead links the
 recognised objects of consecutive looks into *groups* and takes the median per group:
 
-- an object no push disturbed (its footprint outside the cells whose height changed, and
-  outside the push's swept corridor) links to the objects of the previous look it overlaps;
-- the objects a push disturbed link to everything the same disturbance touched, before
-  and after: pushed objects move, split, merge and hide each other, so which is which is
-  not knowable, but how many of each class they hold is.
+- objects of consecutive looks that share voxels link (an object no push disturbed is where
+  it was); an undisturbed one left without a link (it split, joined a neighbour or changed
+  class) takes its best overlap;
+- the objects a disturbance touched (cells whose height changed, and the push's swept
+  corridor) pair class by class, nearest centres first: which of two pushed bowls is which
+  does not change a count. One left over joins its nearest counterpart, so its other looks
+  outvote it or confirm it.
 
-A group's count of a class is the lower median of its counts over the looks since it was
-first seen (0 in a look that saw none of it), and the answer sums the groups. An error
-of one object in some looks is outvoted by that object's other looks, whatever the other
-objects did meanwhile. Where everything moves, the groups join into one and the answer is
-the class median's. Recognition's output only: the height maps and the pushes made, never
-the simulator's truth. Measured against the median: docs/experiments/2026-12-object-map.md.
+A group's count of a class is the lower median over the looks since the group appeared (0
+in a look that saw none of it) of its objects' weights (each one's chance of being an
+object of its own, 1 by default); the answer sums the groups, rounded. Recognition's
+output only: the height maps and the pushes made, never the simulator's truth. On Table I
+it does not beat the class median: docs/experiments/2026-12-object-map.md.
 """
 
 from __future__ import annotations
@@ -33,12 +34,6 @@ from smartx.perception.recognition.looks import lower_median
 from smartx.sim.camera import TopDownGrid
 from smartx.sim.scene import Push
 
-REDUCE = {
-    "lower": lower_median,
-    "upper": lambda v: sorted(v)[len(v) // 2],
-    "mean": lambda v: float(np.mean(v)),
-}
-
 
 @dataclass(frozen=True)
 class MapConfig:
@@ -50,14 +45,13 @@ class MapConfig:
     disturbed_share: float = 0.25  # an object with this share of its cells changed was disturbed
     voxel: float = 0.01  # undisturbed objects of consecutive looks are compared on voxels of this size
     overlap: float = 0.5  # ... and link when they share this share of the smaller one's voxels
-    reduce: str = "lower"  # a group's count over its looks: lower | upper median | mean
     weak_overlap: float = 0.2  # an object left without a link takes its best overlap from this share
 
 
 @dataclass
 class _Look:
     classes: list[str]
-    footprints: list[np.ndarray]  # flat indices of each object's cells on the footprint grid
+    footprints: list[np.ndarray]  # each object's voxels as sorted int keys (``ObjectMap._footprint``)
     cells: list[tuple[np.ndarray, np.ndarray]]  # (rows, cols) of each object's points on the top-down grid
     centres: np.ndarray  # (n, 3) each object's mean point
     height_map: np.ndarray
@@ -233,7 +227,7 @@ class ObjectMap:
         return out
 
     def counts(self) -> dict[str, int]:
-        """Per class, the sum over groups of each group's lower median count since it appeared."""
+        """Per class, the sum over groups of each group's lower median weight since it appeared, rounded."""
         now = len(self.looks)
         total: dict[str, float] = {}
         for nodes in self.groups().values():
@@ -243,6 +237,6 @@ class ObjectMap:
                 series = per.setdefault(self._node_class[n], [0.0] * (now - first))
                 series[self._node_look[n] - first] += self._node_weight[n]
             for c, series in per.items():
-                total[c] = total.get(c, 0.0) + REDUCE[self.config.reduce](series)
+                total[c] = total.get(c, 0.0) + lower_median(series)
         rounded = {c: int(np.floor(v + 0.5)) for c, v in sorted(total.items())}
         return {c: k for c, k in rounded.items() if k > 0}
