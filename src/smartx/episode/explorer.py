@@ -31,14 +31,8 @@ from smartx.sim.camera import CameraRig, TopDownGrid
 from smartx.sim.pushing import EdgeRule
 from smartx.sim.scene import Push, SceneSpec, ground_truth_counts, open_scene
 
-STAGES = (
-    "render",
-    "segment",
-    "lift_merge",
-    "uncertainty",
-    "decide",
-    "push_settle",
-)  # and "map" with combine map
+# and "answer" (the error evidence, and the map) with combine evidence or map
+STAGES = ("render", "segment", "lift_merge", "uncertainty", "decide", "push_settle")
 
 
 class _Decide:
