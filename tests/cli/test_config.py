@@ -96,6 +96,7 @@ SAME = {
             "budget",
             "segmenter",
             "model",
+            "runtime",
             "seed",
             "backend",
             "merge_h",
@@ -119,6 +120,11 @@ SAME = {
     ("recognise", "strategy"): lambda: _field(EpisodeConfig, "strategy"),
     ("recognise", "segmenter"): lambda: _field(EpisodeConfig, "segmenter"),
     ("recognise", "model"): lambda: _field(EpisodeConfig, "model"),
+    ("recognise", "runtime"): lambda: _field(EpisodeConfig, "runtime"),
+    ("eval-seg", "runtime"): lambda: _field(EpisodeConfig, "runtime"),
+    ("bench", "runtime"): lambda: _field(EpisodeConfig, "runtime"),
+    ("export-seg", "runtime"): lambda: _field(EpisodeConfig, "runtime"),
+    ("export-seg", "model"): lambda: _field(EpisodeConfig, "model"),
     ("recognise", "seed"): lambda: _field(StrategyConfig, "seed"),
     ("recognise", "merge_h"): lambda: _field(EpisodeConfig, "merge_h"),
     ("recognise", "fusion"): lambda: _recognition_default("fusion"),
@@ -225,7 +231,16 @@ def test_sweep_options_default_to_the_plan_and_episode_fields():
         plan.cameras,
         plan.fusions,
     )
-    for name in ("max_steps", "segmenter", "seed", "backend", "merge_h", "stop_changes", "combine"):
+    for name in (
+        "max_steps",
+        "segmenter",
+        "runtime",
+        "seed",
+        "backend",
+        "merge_h",
+        "stop_changes",
+        "combine",
+    ):
         assert getattr(o, name) == getattr(ep, name), name
     assert (o.robot, o.renderer, o.tilt) == (
         BackendConfig().robot,

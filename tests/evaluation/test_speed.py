@@ -207,8 +207,8 @@ def test_bench_steps_take_the_next_scene_when_smart_cannot_push(monkeypatch):
     )
     monkeypatch.setattr(
         bench,
-        "fixed_look_row",
-        lambda backend, spec, *a: bench.BenchRow(f"fixed look of {spec}", backend, 0.05, 1),
+        "fixed_look_rows",
+        lambda backend, spec, *a: [bench.BenchRow(f"fixed look of {spec}", backend, 0.05, 1)],
     )
     rows = bench.step_rows("pybullet", 2, None, objects="proxy")
     assert seeds == [2024, 2025]
@@ -225,7 +225,7 @@ def test_bench_steps_take_the_next_scene_when_smart_cannot_push(monkeypatch):
 def test_the_fixed_look_row_times_the_same_views_every_time():
     """bench's segmenter row on one look: every call sees the same views, so two
     segmenters compared side by side are timed on the same input."""
-    from smartx.evaluation.bench import fixed_look_row
+    from smartx.evaluation.bench import fixed_look_rows
     from smartx.sim.camera import CameraRig
     from smartx.sim.config import RigConfig
 
@@ -241,10 +241,53 @@ def test_the_fixed_look_row_times_the_same_views_every_time():
 
     spec = SceneSpec(objects=(ObjectSpec("mug", (0.0, 0.0, 0.041), (0.0, 0.0, 0.0, 1.0)),))
     rig = CameraRig.build(RigConfig(cameras=2, width=64, height=48))
-    row = fixed_look_row("pybullet", spec, PROXY, Recorder(), rig, 3)
+    (row,) = fixed_look_rows("pybullet", spec, PROXY, {"torch": Recorder()}, rig, 3)
     assert len(seen) == 4 and all(s == seen[0] for s in seen)  # a warm-up and three timed calls
     assert (
         row.what == "segment one 640x480 view, one fixed look (recorder)"
         and row.target_s == 0.06
         and row.median_s >= 0
     )
+
+
+def test_bench_times_two_runtimes_in_turns_and_prints_their_ratio(monkeypatch):
+    """``bench --runtime torch,openvino``: the runtimes' episodes alternate on one scene, each
+    stage gets a row per runtime, and the table ends with each stage's ratio."""
+    import io
+
+    from rich.console import Console
+
+    import smartx.episode.loop as episode
+    import smartx.evaluation.bench as bench
+    import smartx.perception.segmentation.registry as registry
+
+    monkeypatch.setattr(bench, "generate_scene", lambda scene, level, seed, object_set=None: seed)
+
+    class FakeSegmenter:
+        def __init__(self, runtime):
+            self.runtime = runtime
+
+        def describe(self):
+            return {"name": "fake"}
+
+    monkeypatch.setattr(registry, "open_segmenter", lambda *a, runtime, **k: FakeSegmenter(runtime))
+    ran = []
+
+    def run_episode(spec, cfg, segmenter, **k):
+        ran.append(segmenter.runtime)
+        segment = 0.5 if segmenter.runtime == "torch" else 0.2
+        timings = dict(
+            render=0.3, segment=segment, lift_merge=0.1, uncertainty=0.1, decide=0.01, push_settle=0.4
+        )
+        return {"steps": [{"push": {"start": [0, 0]}, "timings": timings}]}
+
+    monkeypatch.setattr(episode, "run_episode", run_episode)
+    monkeypatch.setattr(bench, "fixed_look_rows", lambda *a: [])
+    rows = bench.step_rows("pybullet", 2, None, objects="proxy", runtimes=("torch", "openvino"))
+    assert ran == ["torch", "openvino", "torch", "openvino"]
+    segment = {r.runtime: r.median_s for r in rows if r.what == "step: segment 5 views (fake)"}
+    assert segment == {"torch": 0.5, "openvino": 0.2}
+    out = io.StringIO()
+    bench.print_table(rows, Console(file=out, width=200))
+    text = out.getvalue()
+    assert "step: segment 5 views (fake): torch/openvino = 2.50x" in text and "CPU flags:" in text

@@ -9,7 +9,17 @@ from typing import Annotated
 import typer
 
 from smartx.cli.explore import Combine, MaxSteps, MergeH, Model, Segmenter, StopChanges
-from smartx.cli.options import Backend, ImageSize, Objects, Renderer, Robot, RobotRoot, Tilt, YcbRoot
+from smartx.cli.options import (
+    Backend,
+    ImageSize,
+    Objects,
+    Renderer,
+    Robot,
+    RobotRoot,
+    Runtime,
+    Tilt,
+    YcbRoot,
+)
 from smartx.core.errors import SmartxError
 from smartx.evaluation.config import SweepOptions, list_text
 
@@ -54,6 +64,7 @@ def evaluate(
     max_steps: MaxSteps = D.max_steps,
     segmenter: Segmenter = D.segmenter,
     model: Model = D.model,
+    runtime: Runtime = D.runtime,
     seed: Annotated[
         int, typer.Option(help="Base seed; each episode's seed derives from it, the scene and the setting.")
     ] = D.seed,

@@ -7,7 +7,18 @@ from typing import Annotated
 
 import typer
 
-from smartx.cli.options import Backend, Cameras, ImageSize, Objects, Renderer, Robot, RobotRoot, Tilt, YcbRoot
+from smartx.cli.options import (
+    Backend,
+    Cameras,
+    ImageSize,
+    Objects,
+    Renderer,
+    Robot,
+    RobotRoot,
+    Runtime,
+    Tilt,
+    YcbRoot,
+)
 from smartx.decision.config import StrategyConfig
 from smartx.episode.loop import EpisodeConfig
 from smartx.episode.options import IMAGE_SIZE
@@ -122,6 +133,7 @@ def explore(
     ] = EpisodeConfig.budget,
     segmenter: Segmenter = EpisodeConfig.segmenter,
     model: Model = None,
+    runtime: Runtime = EpisodeConfig.runtime,
     seed: Annotated[
         int, typer.Option(help="Episode seed (random directions, baselines, oracle noise).")
     ] = EpisodeConfig.seed,
@@ -159,6 +171,7 @@ def explore(
         budget=budget,
         segmenter=segmenter,
         model=model,
+        runtime=runtime,
         seed=seed,
         backend=backend,
         robot=robot,

@@ -175,6 +175,12 @@ def bench_cmd(
         str, typer.Option(help="Segmenter for the step timings (auto: the shipped model with YCB objects).")
     ] = EpisodeConfig.segmenter,
     model: Annotated[Path | None, typer.Option(help="Checkpoint for --segmenter unet.")] = None,
+    runtime: Annotated[
+        str,
+        typer.Option(
+            help="Comma-separated segmenter runtimes (torch, openvino, auto), timed in turns on the same scenes, each stage's ratio printed."
+        ),
+    ] = EpisodeConfig.runtime,
     compare: Annotated[
         str | None,
         typer.Option(
@@ -191,6 +197,11 @@ def bench_cmd(
         raise SmartxError(f"--repeats must be at least 1, got {repeats}")
     if rounds < 1:
         raise SmartxError(f"--rounds must be at least 1, got {rounds}")
+    from smartx.perception.segmentation.runtime import check_runtime
+
+    runtimes = tuple(dict.fromkeys(check_runtime(r.strip()) for r in runtime.split(",") if r.strip()))
+    if not 1 <= len(runtimes) <= 2:
+        raise SmartxError(f"--runtime must name one or two runtimes, got {runtime!r}")
     if json_out:
         check_output_file(json_out, "--json")
     check_cache()
@@ -213,6 +224,10 @@ def bench_cmd(
             segmenter,
             "--steps" if steps else "--no-steps",
         ]
+        if len(runtimes) > 1:
+            raise SmartxError("--compare times one --runtime on both sides; give one")
+        if runtimes != ("torch",):  # a checkout older than the option knows torch alone
+            args += ["--runtime", runtimes[0]]
         for flag, value in (("--ycb-root", ycb_root), ("--robot-root", robot_root), ("--model", model)):
             if value is not None:
                 args += [flag, str(Path(value).resolve())]
@@ -248,6 +263,7 @@ def bench_cmd(
         steps=steps,
         segmenter=segmenter,
         model=model,
+        runtimes=runtimes,
     )
     print_table(rows, _console())
     if json_out:

@@ -45,3 +45,10 @@ Tilt = Annotated[
     typer.Option("--tilt", help="Side-camera tilt from vertical, degrees (authors' code 30; paper text 60)."),
 ]
 ImageSize = Annotated[str, typer.Option("--image-size", help="640x480 or 1440x1024 (the paper's).")]
+Runtime = Annotated[
+    str,
+    typer.Option(
+        "--runtime",
+        help="Where the unet segmenter's network runs: torch, openvino (pip install 'smartx[fast]'; an INT8 IR exported beside the checkpoint if it passed its gates, else the checkpoint converted) or auto (OpenVINO where it is installed and faster).",
+    ),
+]

@@ -7,6 +7,7 @@ from typing import Annotated
 
 import typer
 
+from smartx.cli.options import Runtime
 from smartx.core.errors import SmartxError
 from smartx.decision.config import StrategyConfig
 from smartx.episode.loop import EpisodeConfig
@@ -48,6 +49,7 @@ def recognise_frames_cmd(
     seed: Annotated[
         int, typer.Option(help="Seed of the strategy's random choices (as an episode's --seed).")
     ] = StrategyConfig.seed,
+    runtime: Runtime = EpisodeConfig.runtime,
     merge_h: Annotated[
         float | None,
         typer.Option("--merge-h", help="Merge threshold h in metres (recognition's default when not given)."),
@@ -84,6 +86,9 @@ def recognise_frames_cmd(
     if merge_h is not None and not 0 < merge_h < 1:
         raise SmartxError(f"--merge-h must be in (0, 1) metres, got {merge_h}")
     check_seed(seed)
+    from smartx.episode.options import segmenter_runtime
+
+    runtime = segmenter_runtime(runtime, segmenter, model)
     check_output_dir(out)
     from smartx.perception.recognition.fusion import FUSIONS, RecognitionConfig
 
@@ -102,7 +107,7 @@ def recognise_frames_cmd(
     from smartx.decision.strategies.registry import create_strategy
     from smartx.perception.segmentation.registry import open_segmenter
 
-    seg = open_segmenter(segmenter, resolve_catalogue(), model=model, seed=seed)
+    seg = open_segmenter(segmenter, resolve_catalogue(), model=model, seed=seed, runtime=runtime)
     if seg.uses_ground_truth:  # auto falls back to the oracle when no model is installed
         raise SmartxError(
             f"no trained segmenter to use ({seg.describe().get('chosen_by', seg.name)}); pass --model CHECKPOINT"

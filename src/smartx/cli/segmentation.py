@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from smartx.cli.options import Backend, Cameras, ImageSize, Objects, Renderer, Tilt, YcbRoot
+from smartx.cli.options import Backend, Cameras, ImageSize, Objects, Renderer, Runtime, Tilt, YcbRoot
 from smartx.episode.loop import EpisodeConfig
 from smartx.episode.options import IMAGE_SIZE
 from smartx.sim.config import BackendConfig, RigConfig
@@ -20,6 +20,7 @@ def register(app: typer.Typer) -> None:
     app.command("make-dataset")(make_dataset_cmd)
     app.command("train-seg")(train_seg_cmd)
     app.command("eval-seg")(eval_seg_cmd)
+    app.command("export-seg")(export_seg_cmd)
 
 
 def make_dataset_cmd(
@@ -252,6 +253,7 @@ def eval_seg_cmd(
             help="Grouping: squared output pixels a vote to a centre of a class the pixel doubts counts farther (unet; 0: class-agnostic) [default: 144]."
         ),
     ] = None,
+    runtime: Runtime = EpisodeConfig.runtime,
 ) -> None:
     """Mask AP50, AP@[.5:.95], per-class AP50 and per-view count F1 of a segmenter."""
     import json
@@ -264,9 +266,9 @@ def eval_seg_cmd(
         raise SmartxError(f"--class-penalty must be 0 or more, got {class_penalty}")
     factory = load("segmenter", segmenter)
     if segmenter == "oracle":
-        if model is not None or input_size is not None or class_penalty is not None:
+        if model is not None or input_size is not None or class_penalty is not None or runtime != "torch":
             raise SmartxError(
-                "--model, --input-size and --class-penalty are for the unet segmenter, not the oracle"
+                "--model, --input-size, --class-penalty and --runtime are for the unet segmenter, not the oracle"
             )
         seg = factory(seed=seed)
     else:
@@ -276,6 +278,7 @@ def eval_seg_cmd(
             threads=threads,
             input_size=_size(input_size) if input_size else None,
             class_penalty=class_penalty,
+            runtime=runtime,
         )
     res = evaluate_segmenter(
         seg,
@@ -320,3 +323,64 @@ def eval_seg_cmd(
     console.print(table)
     console.print(per)
     console.print(mixed)
+
+
+def export_seg_cmd(
+    model: Annotated[
+        Path | None, typer.Option(help="unet checkpoint [default: the shipped assets/models/segmenter.pt].")
+    ] = None,
+    runtime: Annotated[
+        str, typer.Option(help="The runtime to export for: openvino (torch runs the checkpoint itself).")
+    ] = EpisodeConfig.runtime,
+    int8: Annotated[
+        bool, typer.Option("--int8", help="Quantise to INT8 (NNCF post-training; needs --calibration).")
+    ] = False,
+    calibration: Annotated[
+        Path | None,
+        typer.Option(
+            help="Dataset (make-dataset) whose views calibrate INT8: training views, never the test split."
+        ),
+    ] = None,
+    calibration_views: Annotated[int, typer.Option(help="Calibrate on the first N views.")] = 300,
+    heads_fp32: Annotated[
+        bool, typer.Option("--heads-fp32", help="Keep the three heads' convolutions in fp32.")
+    ] = False,
+    gate_data: Annotated[
+        Path | None,
+        typer.Option(
+            help="Held-out dataset on which the IR is scored against torch fp32 (AP50 and count F1 within 0.01, no class's AP50 0.03 lower); without it the gates are unmeasured and --runtime openvino converts the checkpoint instead."
+        ),
+    ] = None,
+    out: Annotated[
+        Path | None,
+        typer.Option(
+            help="The IR's .xml (.bin and .json beside it) [default: <checkpoint>.int8.xml beside it]."
+        ),
+    ] = None,
+) -> None:
+    """Export the segmenter as an OpenVINO IR (fp32 or INT8), with its sha256 and the gates it passed."""
+    import json
+
+    from smartx.core.errors import SmartxError
+    from smartx.perception.segmentation.model import default_checkpoint
+    from smartx.training.export import export_seg
+
+    if runtime != "openvino":
+        raise SmartxError(
+            f"export-seg --runtime {runtime}: only openvino needs an export (torch runs the checkpoint); pass --runtime openvino"
+        )
+    if model is not None and not model.is_file():
+        raise SmartxError(f"--model {model} does not exist")
+    path, record = export_seg(
+        model or default_checkpoint(),
+        out,
+        int8=int8,
+        calibration=calibration,
+        calibration_views=calibration_views,
+        gate_data=gate_data,
+        ignore_heads=heads_fp32,
+        progress=typer.echo,
+    )
+    gates = record["gates"]
+    typer.echo(json.dumps({k: gates.get(k) for k in ("passed", "checks", "reference", "ir", "worst_class")}))
+    typer.echo(f"wrote {path} (sha256 {record['xml_sha256']}) and its .bin (sha256 {record['bin_sha256']})")

@@ -63,7 +63,11 @@ class PushExploreEnv(gym.Env):
         # One segmenter for every episode: its (oracle) noise is seeded by the config and
         # the view's content, so it needs no reseeding per episode.
         self.segmenter = open_segmenter(
-            self.config.segmenter, self.catalogue, model=self.config.model, seed=self.config.segmenter_seed
+            self.config.segmenter,
+            self.catalogue,
+            model=self.config.model,
+            seed=self.config.segmenter_seed,
+            runtime=self.config.runtime,
         )
         self.default_scene, self.level = scene, level
         self.reward_kind, self.push_cost, self.maps, self.render_mode = (

@@ -70,7 +70,11 @@ class Explorer:
         )
         self.strategy = self._new_strategy()  # an unknown name fails before anything opens
         self.segmenter = segmenter or open_segmenter(
-            config.segmenter, self.catalogue, model=config.model, seed=config.segmenter_seed
+            config.segmenter,
+            self.catalogue,
+            model=config.model,
+            seed=config.segmenter_seed,
+            runtime=config.runtime,
         )
         self.recognition_config = (
             RecognitionConfig(fusion=config.fusion)

@@ -38,6 +38,9 @@ class EpisodeConfig:
     stop_changes: int = StrategyConfig.stop_changes
     segmenter: str = "auto"  # auto: the shipped model with YCB objects, the oracle with proxies
     model: str | None = None  # checkpoint for the unet segmenter; None = the shipped one
+    # where the unet's network runs: torch | openvino | auto (segmentation/runtime.py); the
+    # CLI resolves auto before a run, so records and sweep keys name what ran
+    runtime: str = "torch"
     seed: int = 0
     backend: str = "pybullet"
     backend_config: BackendConfig = BackendConfig()
@@ -76,6 +79,9 @@ class EpisodeConfig:
 
         if self.combine not in COMBINES:
             raise SmartxError(f"unknown --combine {self.combine!r}; use one of {', '.join(COMBINES)}")
+        from smartx.perception.segmentation.runtime import check_runtime
+
+        check_runtime(self.runtime)
 
     @property
     def segmenter_seed(self) -> int:
@@ -85,6 +91,8 @@ class EpisodeConfig:
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
+        if d["runtime"] == "torch":  # what every record before the option ran: keys stay
+            del d["runtime"]
         d["backend_config"] = {
             k: (str(v) if isinstance(v, Path) else v) for k, v in d["backend_config"].items()
         }

@@ -54,6 +54,7 @@ def episode_config(
     stop_changes: int = EpisodeConfig.stop_changes,
     segmenter: str = EpisodeConfig.segmenter,
     model: str | Path | None = EpisodeConfig.model,
+    runtime: str = EpisodeConfig.runtime,
     seed: int = EpisodeConfig.seed,
     backend: str = EpisodeConfig.backend,
     robot: str = BackendConfig.robot,
@@ -85,6 +86,7 @@ def episode_config(
         raise SmartxError(f"--model {model} does not exist")
     if merge_h is not None and not 0 < merge_h < 1:  # also refuses nan and inf
         raise SmartxError(f"--merge-h must be in (0, 1) metres, got {merge_h}")
+    runtime = segmenter_runtime(runtime, segmenter, model)
     return EpisodeConfig(
         strategy=strategy,
         threshold=threshold,
@@ -92,6 +94,7 @@ def episode_config(
         budget=budget,
         segmenter=segmenter,
         model=str(model) if model else None,
+        runtime=runtime,
         seed=seed,
         backend=backend,
         backend_config=backend_config(robot, renderer, robot_root),
@@ -102,3 +105,18 @@ def episode_config(
         combine=combine,
         stop_changes=stop_changes,
     )
+
+
+def segmenter_runtime(runtime: str, segmenter: str, model: str | Path | None) -> str:
+    """``runtime`` with auto resolved for this segmenter and checkpoint (torch for the oracle,
+    which runs no network), so a record and a sweep's keys name the runtime that ran."""
+    from smartx.perception.segmentation.runtime import check_runtime, resolve
+
+    check_runtime(runtime)
+    if runtime != "auto":
+        return runtime
+    if segmenter == "oracle":
+        return "torch"
+    from smartx.perception.segmentation.registry import SHIPPED_MODEL
+
+    return resolve(runtime, model or SHIPPED_MODEL)

@@ -26,6 +26,7 @@ class BenchRow:
     runs: int
     target_s: float | None = None
     unit: str = "s"  # "s", "MB", or "share" (a fraction of the runs)
+    runtime: str = ""  # the segmenter's (runtime.py), on the rows it changes
 
     @property
     def verdict(self) -> str:
@@ -142,13 +143,15 @@ def step_rows(
     segmenter: str = "auto",
     model: Path | None = None,
     objects: str = "ycb",
+    runtimes: tuple[str, ...] = ("torch",),
 ) -> list[BenchRow]:
-    """Per-stage medians of exploration steps on a hard scene (smart strategy, 5 views)."""
+    """Per-stage medians of exploration steps on a hard scene (smart strategy, 5 views), per
+    segmenter runtime: their episodes alternate, so a busy machine slows each alike."""
     from smartx.episode.loop import EpisodeConfig, run_episode
     from smartx.perception.segmentation.registry import open_segmenter
 
     cat = resolve_catalogue(ycb_root, objects)
-    seg = open_segmenter(segmenter, cat, model=model)
+    segs = {rt: open_segmenter(segmenter, cat, model=model, runtime=rt) for rt in runtimes}
     # A threshold no map reaches and no stop rule: every episode runs the full number of steps.
     cfg = EpisodeConfig(
         strategy="smart",
@@ -158,21 +161,30 @@ def step_rows(
         backend=backend,
         pictures=False,
     )
-    steps: list = []
+    steps: dict[str, list] = {rt: [] for rt in runtimes}
     # Smart may find no executable push on a scene (every candidate refused): take the next one.
     for seed in BENCH_SCENE_SEEDS:
         with open_scene(backend, BackendConfig(), cat) as scene:
             spec = generate_scene(scene, "hard", seed, object_set=cat.object_set)
-        episode = run_episode(spec, cfg, catalogue=cat, segmenter=seg)
-        steps = [s for s in episode["steps"] if s.get("push")]  # the step that stops pushes nothing
-        if steps:
+        for _ in range(2 if len(runtimes) > 1 else 1):
+            for rt, seg in segs.items():
+                episode = run_episode(spec, cfg, catalogue=cat, segmenter=seg)
+                steps[rt] += [s for s in episode["steps"] if s.get("push")]  # the stop step pushes nothing
+        if all(steps.values()):
             break
-    if not steps:
+        steps = {rt: [] for rt in runtimes}
+    if not all(steps.values()):
         raise SmartxError(
             f"bench: smart found no executable push on the hard scenes of seeds {', '.join(map(str, BENCH_SCENE_SEEDS))}"
         )
-    name = seg.describe()["name"]
-    views = cfg.rig.cameras
+    rows = []
+    for rt, seg in segs.items():
+        rows += _stage_rows(backend, steps[rt], seg.describe()["name"], cfg.rig.cameras, rt)
+    rows += fixed_look_rows(backend, spec, cat, segs, CameraRig.build(cfg.rig), 2 * repeats)
+    return rows
+
+
+def _stage_rows(backend: str, steps: list, name: str, views: int, runtime: str) -> list[BenchRow]:
     rows = []
     for stage, label, target in (
         ("render", "step: render 5 views", None),
@@ -184,7 +196,12 @@ def step_rows(
     ):
         rows.append(
             BenchRow(
-                label, backend, statistics.median(s["timings"][stage] for s in steps), len(steps), target
+                label,
+                backend,
+                statistics.median(s["timings"][stage] for s in steps),
+                len(steps),
+                target,
+                runtime=runtime,
             )
         )
     perception = [
@@ -197,6 +214,16 @@ def step_rows(
             statistics.median(perception),
             len(steps),
             0.5,
+            runtime=runtime,
+        )
+    )
+    rows.append(
+        BenchRow(
+            "step: the whole step",
+            backend,
+            statistics.median(sum(s["timings"].values()) for s in steps),
+            len(steps),
+            runtime=runtime,
         )
     )
     per_view = [s["timings"]["segment"] / views for s in steps]
@@ -207,29 +234,41 @@ def step_rows(
             statistics.median(per_view),
             len(steps),
             0.06 if name != "oracle" else None,
+            runtime=runtime,
         )
     )
-    rows.append(fixed_look_row(backend, spec, cat, seg, CameraRig.build(cfg.rig), 2 * repeats))
     return rows
 
 
-def fixed_look_row(backend: str, spec, cat, seg, rig, repeats: int) -> BenchRow:
-    """The segmenter alone on one look at the scene as generated, the same input every
-    time: under ``--compare`` with two segmenters the steps' views differ once their
-    pushes do, these do not."""
+def fixed_look_rows(backend: str, spec, cat, segs: dict, rig, repeats: int) -> list[BenchRow]:
+    """Each segmenter alone on one look at the scene as generated, the same input every
+    time, the runtimes taking turns: under ``--compare`` with two segmenters the steps'
+    views differ once their pushes do, these do not."""
     with open_scene(backend, BackendConfig(), cat) as scene:
         scene.load(spec)
         look = scene.observe(rig)
-    seg.segment(look)  # warm-up: the first call sets up kernels for the input size
-    name = seg.describe()["name"]
-    per_view = _median(lambda i: seg.segment(look), repeats) / len(look.views)
-    return BenchRow(
-        f"segment one 640x480 view, one fixed look ({name})",
-        backend,
-        per_view,
-        repeats,
-        0.06 if name != "oracle" else None,
-    )
+    times: dict[str, list[float]] = {rt: [] for rt in segs}
+    for seg in segs.values():
+        seg.segment(look)  # warm-up: the first call sets up kernels for the input size
+    for _ in range(repeats):
+        for rt, seg in segs.items():
+            t = time.perf_counter()
+            seg.segment(look)
+            times[rt].append((time.perf_counter() - t) / len(look.views))
+    rows = []
+    for rt, seg in segs.items():
+        name = seg.describe()["name"]
+        rows.append(
+            BenchRow(
+                f"segment one 640x480 view, one fixed look ({name})",
+                backend,
+                statistics.median(times[rt]),
+                repeats,
+                0.06 if name != "oracle" else None,
+                runtime=rt,
+            )
+        )
+    return rows
 
 
 def run_bench(
@@ -243,6 +282,7 @@ def run_bench(
     segmenter: str = "auto",
     model: Path | None = None,
     objects: str = "ycb",
+    runtimes: tuple[str, ...] = ("torch",),
 ) -> list[BenchRow]:
     rows: list[BenchRow] = []
     # pybullet first: its EGL plugin renders black once MuJoCo's EGL context ran in the process
@@ -251,7 +291,7 @@ def run_bench(
             console.print(f"[dim]timing {backend}...[/dim]")
         rows += scene_rows(backend, robots, repeats, ycb_root, robot_root, objects)
         if steps:
-            rows += step_rows(backend, repeats, ycb_root, segmenter, model, objects)
+            rows += step_rows(backend, repeats, ycb_root, segmenter, model, objects, runtimes)
     # One bench process does what one evaluate worker does (scene, renderer, segmenter, episode).
     rows.append(
         BenchRow(
@@ -273,19 +313,33 @@ def _fmt(value: float, unit: str) -> str:
 def print_table(rows: list[BenchRow], console) -> None:
     from rich.table import Table
 
-    from smartx.core.host import describe, host
+    from smartx.core.host import cpu_flags, describe, host
 
     table = Table(title=f"smartx bench (medians, seconds) on {describe(host())}")
-    for col in ("what", "backend", "median", "target", "", "runs"):
+    for col in ("what", "backend", "runtime", "median", "target", "", "runs"):
         table.add_column(col)
     for r in rows:
         target = "" if r.target_s is None else f"< {_fmt(r.target_s, r.unit)}"
-        table.add_row(r.what, r.backend, _fmt(r.median_s, r.unit), target, r.verdict, str(r.runs))
-    backends = sorted({r.backend for r in rows if "," not in r.backend})
+        table.add_row(r.what, r.backend, r.runtime, _fmt(r.median_s, r.unit), target, r.verdict, str(r.runs))
     console.print(table)
+    flags = sorted(cpu_flags() & SPEED_FLAGS)
+    console.print(f"CPU flags: {' '.join(flags) or 'none of ' + ', '.join(sorted(SPEED_FLAGS))}")
+    backends = sorted({r.backend for r in rows if "," not in r.backend})
     if len(backends) == 2:
-        a, b = backends
-        for what in dict.fromkeys(r.what for r in rows):
-            pair = {r.backend: r.median_s for r in rows if r.what == what}
-            if len(pair) == 2 and pair[b] > 0:
-                console.print(f"{what}: {a}/{b} = {pair[a] / pair[b]:.2f}x")
+        _ratios(rows, backends, lambda r: r.backend, console)
+    runtimes = list(dict.fromkeys(r.runtime for r in rows if r.runtime))
+    if len(runtimes) == 2:
+        for backend in backends:
+            _ratios([r for r in rows if r.backend == backend], runtimes, lambda r: r.runtime, console)
+
+
+SPEED_FLAGS = frozenset({"avx2", "avx512f", "avx512_vnni", "avx_vnni", "avx512_bf16", "amx_bf16", "amx_int8"})
+
+
+def _ratios(rows: list[BenchRow], sides: list[str], side, console) -> None:
+    """``what: a/b = ratio`` for every row measured on both sides."""
+    a, b = sides
+    for what in dict.fromkeys(r.what for r in rows):
+        pair = {side(r): r.median_s for r in rows if r.what == what}
+        if len(pair) == 2 and pair[b] > 0:
+            console.print(f"{what}: {a}/{b} = {pair[a] / pair[b]:.2f}x")

@@ -57,6 +57,7 @@ class SweepOptions:
     max_steps: int = EpisodeConfig.max_steps
     segmenter: str = EpisodeConfig.segmenter
     model: Path | None = None
+    runtime: str = EpisodeConfig.runtime
     seed: int = EpisodeConfig.seed
     backend: str = EpisodeConfig.backend
     robot: str = BackendConfig.robot
@@ -85,6 +86,7 @@ _STRS = {
     "executor",
     "ray_address",
     "segmenter",
+    "runtime",
     "backend",
     "robot",
     "renderer",
@@ -252,6 +254,7 @@ def _base(o: SweepOptions) -> EpisodeConfig:
         max_steps=o.max_steps,
         segmenter=o.segmenter,
         model=o.model,
+        runtime=o.runtime,
         seed=o.seed,
         backend=o.backend,
         robot=o.robot,

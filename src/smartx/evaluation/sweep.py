@@ -136,12 +136,17 @@ def run_job(job: Job) -> dict[str, Any]:
         cache_key = (
             job.config.segmenter,
             job.config.model,
+            job.config.runtime,
             cat.object_set,
             job.config.segmenter_seed if oracle else None,
         )
         if cache_key not in _SEGMENTERS:  # loading a model per episode would dominate short episodes
             _SEGMENTERS[cache_key] = open_segmenter(
-                job.config.segmenter, cat, model=job.config.model, seed=job.config.segmenter_seed
+                job.config.segmenter,
+                cat,
+                model=job.config.model,
+                seed=job.config.segmenter_seed,
+                runtime=job.config.runtime,
             )
         episode = EpisodeRecord.from_dict(
             loop.run_episode(spec, job.config, out=None, catalogue=cat, segmenter=_SEGMENTERS[cache_key])

@@ -32,6 +32,7 @@ from torch import nn
 
 from smartx.catalogue.classes import NUM_CLASSES, class_names
 from smartx.core.errors import SmartxError
+from smartx.core.files import file_sha256
 from smartx.perception.segmentation.base import SCORE_THRESHOLD, Instances, mask_boxes
 from smartx.sim.scene import Observation
 
@@ -463,12 +464,18 @@ class UNetSegmenter:
         score_threshold: float = SCORE_THRESHOLD,
         input_size: tuple[int, int] | None = None,
         class_penalty: float | None = None,
+        runtime: str = "auto",
+        ir: str | Path | None = None,
     ):
         """``input_size`` (width, height): resize views to this instead of the size the
         checkpoint was trained at (the network is fully convolutional; thin objects gain
-        from a larger one, at a cost in time)."""
+        from a larger one, at a cost in time). ``runtime``: torch, openvino or auto
+        (``runtime.py``); ``ir``: an OpenVINO IR of this checkpoint to run, gates or not."""
+        from smartx.perception.segmentation.runtime import read_ir_info, resolve
+
         if device.startswith("cuda") and not torch.cuda.is_available():
             raise SmartxError("--device cuda asked for, but torch sees no CUDA device")
+        self.runtime = resolve(runtime, checkpoint, device) if ir is None else "openvino"
         model, ckpt = load_model(checkpoint)
         if input_size is not None:
             model.config = replace(
@@ -478,7 +485,24 @@ class UNetSegmenter:
         post = PostConfig(score_threshold=float(score_threshold))
         if class_penalty is not None:
             post = replace(post, class_penalty=float(class_penalty))
-        self._setup(fuse_for_inference(model), ckpt, str(checkpoint), device, post, for_inference=True)
+        torch_path = self.runtime == "torch"
+        self._setup(fuse_for_inference(model), ckpt, str(checkpoint), device, post, for_inference=torch_path)
+        if not torch_path:
+            from smartx.perception.segmentation.runtime import OpenVinoNetwork, usable_ir
+
+            if ir is not None and input_size is not None:
+                raise SmartxError(f"OpenVINO IR {ir} runs at the size it was calibrated at: no --input-size")
+            # an IR is calibrated at its size: another input size converts the checkpoint
+            info = read_ir_info(ir) if ir is not None else None if input_size else usable_ir(checkpoint)
+            if info is not None and info.checkpoint_sha256 != file_sha256(checkpoint):
+                raise SmartxError(f"OpenVINO IR {ir} was exported from another checkpoint than {checkpoint}")
+            config = self.model.config
+            self.model = (  # the torch network goes: only the compiled one is kept
+                OpenVinoNetwork.from_ir(info, config)
+                if info is not None
+                else OpenVinoNetwork.from_network(self.model, config, str(checkpoint))
+            )
+            self.autocast, self.input_dtype = False, torch.float32
 
     @classmethod
     def from_model(
@@ -490,7 +514,7 @@ class UNetSegmenter:
     ) -> UNetSegmenter:
         """Wrap a network in memory (validation during training) without a file."""
         self = cls.__new__(cls)
-        self.parameters = count_parameters(model)
+        self.parameters, self.runtime = count_parameters(model), "torch"
         self._setup(
             model, ckpt, "(in memory)", device, PostConfig(score_threshold=float(score_threshold))
         )  # unfused: training goes on with it
@@ -543,6 +567,17 @@ class UNetSegmenter:
                 self.model, self.autocast, self.input_dtype = fast, False, dtype
 
     @property
+    def precision(self) -> str:
+        """fp32 or bf16; an INT8 IR's quantised layers add "int8+" (its other layers fp32 or bf16)."""
+        from smartx.core.host import bf16
+
+        if self.runtime == "openvino":
+            return ("int8+" if getattr(self.model, "precision", "") == "int8" else "") + (
+                "bf16" if bf16() else "fp32"
+            )
+        return "bf16" if self.autocast or self.input_dtype == torch.bfloat16 else "fp32"
+
+    @property
     def input_size(self) -> tuple[int, int]:
         return (self.model.config.input_width, self.model.config.input_height)
 
@@ -560,19 +595,15 @@ class UNetSegmenter:
     def uses_depth(self) -> bool:
         return self.model.config.depth
 
-    @torch.inference_mode()
-    def predict(
+    def network_inputs(
         self, rgbs: list[np.ndarray], names: list[str] | None = None, heights: list[np.ndarray] | None = None
-    ) -> list[Instances]:
-        """Instances of each view; an RGB-D model also needs each view's ``heights``
-        (``lite.height_channel`` at the view's size)."""
+    ) -> torch.Tensor:
+        """The views as the network's input batch (B, C, H, W), checked, resized and normalised."""
         import cv2
 
         names = names or [str(i) for i in range(len(rgbs))]
         for rgb, n in zip(rgbs, names):
             self._check(rgb, n)
-        if not rgbs:
-            return []
         if self.uses_depth and (heights is None or len(heights) != len(rgbs)):
             raise SmartxError(f"{self.checkpoint} is an RGB-D model: every view needs its depth")
         w, h = self.input_size
@@ -584,7 +615,22 @@ class UNetSegmenter:
                 np.stack([cv2.resize(z, (w, h), interpolation=cv2.INTER_AREA) for z in heights])
             )[:, None].to(self.device)
         x = normalise(torch.from_numpy(batch).permute(0, 3, 1, 2).to(self.device), height)
-        x = x.to(self.input_dtype).contiguous(memory_format=torch.channels_last)
+        return x.to(self.input_dtype).contiguous(memory_format=torch.channels_last)
+
+    def observation_inputs(self, observation: Observation) -> torch.Tensor:
+        views = observation.views
+        heights = [view_height(v) for v in views] if self.uses_depth else None
+        return self.network_inputs([v.rgb for v in views], [v.name for v in views], heights)
+
+    @torch.inference_mode()
+    def predict(
+        self, rgbs: list[np.ndarray], names: list[str] | None = None, heights: list[np.ndarray] | None = None
+    ) -> list[Instances]:
+        """Instances of each view; an RGB-D model also needs each view's ``heights``
+        (``lite.height_channel`` at the view's size)."""
+        if not rgbs:
+            return []
+        x = self.network_inputs(rgbs, names, heights)
         # On a CPU one view at a time: one view's activations stay in the caches, five
         # views' spill out of them. The same outputs to the bit, and faster (MODEL_CARD.md).
         outputs = []  # (semantic, centre, offset) of each view
@@ -625,6 +671,8 @@ class UNetSegmenter:
             "score_threshold": self.post.score_threshold,
             "class_penalty": self.post.class_penalty,
             "device": str(self.device),
+            "runtime": self.runtime,
+            "precision": self.precision,
             "trained": {k: meta[k] for k in ("epochs", "train_seconds", "seed", "train_data") if k in meta},
         }
 
@@ -665,6 +713,7 @@ def create(
     threads: int | None = None,
     input_size: tuple[int, int] | None = None,
     class_penalty: float | None = None,
+    runtime: str = "auto",
     **options: Any,
 ) -> UNetSegmenter:
     """Entry point ``smartx.segmenters: unet``; without a checkpoint, the shipped model.
@@ -674,7 +723,7 @@ def create(
     """
     if options:
         raise SmartxError(
-            f"unknown unet segmenter option(s): {', '.join(sorted(options))} (known: checkpoint, device, score_threshold, threads, input_size, class_penalty)"
+            f"unknown unet segmenter option(s): {', '.join(sorted(options))} (known: checkpoint, device, score_threshold, threads, input_size, class_penalty, runtime)"
         )
     set_threads(threads)
     return UNetSegmenter(
@@ -683,6 +732,7 @@ def create(
         score_threshold=score_threshold,
         input_size=input_size,
         class_penalty=class_penalty,
+        runtime=runtime,
     )
 
 

@@ -34,14 +34,18 @@ def checkpoint_for(name: str, catalogue: Catalogue, model: str | Path | None = N
     return Path(model) if model else SHIPPED_MODEL
 
 
-def open_segmenter(name: str, catalogue: Catalogue, model: str | Path | None = None, seed: int = 0):
+def open_segmenter(
+    name: str, catalogue: Catalogue, model: str | Path | None = None, seed: int = 0, runtime: str = "torch"
+):
     """The segmenter ``name``. ``auto`` picks the shipped model for the YCB set and the
-    oracle for proxies: the model was trained on YCB meshes and knows nothing else."""
+    oracle for proxies: the model was trained on YCB meshes and knows nothing else.
+    ``runtime`` (runtime.py) is the unet's; the oracle runs no network and ignores it."""
     if name == "auto":
         checkpoint = checkpoint_for(name, catalogue, model)
         if checkpoint is not None:
             return Explained(
-                load("segmenter", "unet")(checkpoint=checkpoint), "auto: YCB objects -> trained model"
+                load("segmenter", "unet")(checkpoint=checkpoint, runtime=runtime),
+                "auto: YCB objects -> trained model",
             )
         why = (
             "proxy objects, which the trained model has never seen"
@@ -54,4 +58,8 @@ def open_segmenter(name: str, catalogue: Catalogue, model: str | Path | None = N
     factory = load("segmenter", name)
     if name == "oracle":
         return factory(seed=seed)
+    if name == "unet":
+        return factory(checkpoint=checkpoint_for(name, catalogue, model), runtime=runtime)
+    if runtime != "torch":  # another package's segmenter takes checkpoint= only
+        raise SmartxError(f"--runtime {runtime} is the unet segmenter's; {name!r} chooses its own")
     return factory(checkpoint=checkpoint_for(name, catalogue, model))
