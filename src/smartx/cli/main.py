@@ -226,8 +226,8 @@ def bench_cmd(
         ]
         if len(runtimes) > 1:
             raise SmartxError("--compare times one --runtime on both sides; give one")
-        if runtimes != ("torch",):  # a checkout older than the option knows torch alone
-            args += ["--runtime", runtimes[0]]
+        if ",".join(runtimes) != "torch":  # a checkout older than the option knows torch alone
+            args += ["--runtime", ",".join(runtimes)]
         for flag, value in (("--ycb-root", ycb_root), ("--robot-root", robot_root), ("--model", model)):
             if value is not None:
                 args += [flag, str(Path(value).resolve())]

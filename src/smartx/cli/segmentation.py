@@ -345,6 +345,15 @@ def export_seg_cmd(
     heads_fp32: Annotated[
         bool, typer.Option("--heads-fp32", help="Keep the three heads' convolutions in fp32.")
     ] = False,
+    validation: Annotated[
+        Path | None,
+        typer.Option(
+            help="Validation dataset for NNCF's accuracy control (--int8): layers go back to fp32 until AP50 there is within --max-drop of fp32's. Not the test split."
+        ),
+    ] = None,
+    max_drop: Annotated[
+        float, typer.Option(help="With --validation: the AP50 the INT8 IR may lose there.")
+    ] = 0.005,
     gate_data: Annotated[
         Path | None,
         typer.Option(
@@ -379,6 +388,8 @@ def export_seg_cmd(
         calibration_views=calibration_views,
         gate_data=gate_data,
         ignore_heads=heads_fp32,
+        validation=validation,
+        max_drop=max_drop,
         progress=typer.echo,
     )
     gates = record["gates"]

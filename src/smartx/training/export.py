@@ -56,6 +56,45 @@ def calibration_inputs(segmenter, data: str | Path, views: int) -> list[np.ndarr
     return inputs[:views]
 
 
+def ap50_validation(segmenter, data: str | Path, views: int):
+    """NNCF's accuracy control on a validation dataset: its items (a view's network input, its
+    COCO image record, its size) and a validation function giving mask AP50 on the items given."""
+    from smartx.perception.segmentation.model import head_activations, instances_from_outputs
+    from smartx.training.dataset import load_coco, observations
+    from smartx.training.eval_seg import _rle, coco_eval
+
+    coco, _ = load_coco(data)
+    items: list[tuple[np.ndarray, dict[str, Any], tuple[int, int]]] = []
+    for images, obs in observations(data):
+        x = segmenter.observation_inputs(obs).float()
+        items += [
+            (np.ascontiguousarray(v.numpy()), im, view.rgb.shape[:2])
+            for v, im, view in zip(x.split(1), images, obs.views)
+        ]
+        if len(items) >= views:
+            break
+
+    def ap50(compiled, chosen) -> tuple[float, None]:
+        detections, ids = [], set()
+        for x, im, hw in chosen:
+            result = compiled(x)
+            sem, cen, off = head_activations({o.get_any_name(): result[o] for o in compiled.outputs})
+            inst = instances_from_outputs(sem[0], cen[0], off[0], hw, segmenter.post)
+            ids.add(im["id"])
+            detections += [
+                {"image_id": im["id"], "category_id": int(c), "segmentation": _rle(m), "score": float(p)}
+                for m, c, p in zip(inst.masks, inst.labels, inst.scores)
+            ]
+        gt = {
+            "images": [im for _, im, _ in chosen],
+            "annotations": [a for a in coco["annotations"] if a["image_id"] in ids],
+            "categories": coco["categories"],
+        }
+        return coco_eval(gt, detections)["ap50"], None
+
+    return items[:views], ap50
+
+
 def gate_results(reference: dict[str, Any], candidate: dict[str, Any]) -> dict[str, Any]:
     """How ``candidate`` scores against ``reference`` (eval-seg results) on the gates."""
     classes = {
@@ -87,6 +126,8 @@ def export_seg(
     calibration_views: int = 300,
     gate_data: str | Path | None = None,
     ignore_heads: bool = False,
+    validation: str | Path | None = None,
+    max_drop: float = 0.005,
     progress=None,
 ) -> tuple[Path, dict[str, Any]]:
     """Write ``out`` (.xml + .bin + .json sidecar; default beside the checkpoint) and return it
@@ -109,7 +150,15 @@ def export_seg(
         raise SmartxError("--calibration is for --int8")
     if calibration_views < 1:
         raise SmartxError(f"--calibration-views must be at least 1, got {calibration_views}")
-    for option, folder in (("--calibration", calibration), ("--gate-data", gate_data)):
+    if validation is not None and not int8:
+        raise SmartxError("--validation (NNCF's accuracy control) is for --int8")
+    if not 0 < max_drop < 1:
+        raise SmartxError(f"--max-drop must be in (0, 1) AP50, got {max_drop}")
+    for option, folder in (
+        ("--calibration", calibration),
+        ("--gate-data", gate_data),
+        ("--validation", validation),
+    ):
         if folder is not None and not (Path(folder) / "annotations.json").is_file():
             raise SmartxError(f"{option} {folder} is not a dataset (no annotations.json)")
     say = progress or (lambda text: None)
@@ -140,12 +189,22 @@ def export_seg(
         inputs = calibration_inputs(reference, calibration, calibration_views)
         say(f"calibrating on {len(inputs)} views of {calibration}")
         ignored = nncf.IgnoredScope(patterns=[".*head.*"]) if ignore_heads else None
-        ov_model = nncf.quantize(
-            ov_model,
-            nncf.Dataset(inputs),
-            subset_size=len(inputs),
-            **({"ignored_scope": ignored} if ignored is not None else {}),
-        )
+        if validation is None:
+            ov_model = nncf.quantize(
+                ov_model, nncf.Dataset(inputs), subset_size=len(inputs), ignored_scope=ignored
+            )
+        else:  # layers go back to fp32, the most harmful first, until AP50 there is within max_drop
+            say(f"accuracy control on {validation}: AP50 within {max_drop}")
+            items, ap50 = ap50_validation(reference, validation, calibration_views)
+            ov_model = nncf.quantize_with_accuracy_control(
+                ov_model,
+                nncf.Dataset(inputs),
+                nncf.Dataset(items, lambda item: item[0]),
+                ap50,
+                max_drop=max_drop,
+                subset_size=len(inputs),
+                ignored_scope=ignored,
+            )
         record.update(
             nncf=nncf.__version__,
             calibration={
@@ -153,6 +212,13 @@ def export_seg(
                 "annotations_sha256": file_sha256(Path(calibration) / "annotations.json"),
                 "views": len(inputs),
                 "heads_in_fp32": ignore_heads,
+                "accuracy_control": None
+                if validation is None
+                else {
+                    "data": str(validation),
+                    "annotations_sha256": file_sha256(Path(validation) / "annotations.json"),
+                    "max_drop_ap50": max_drop,
+                },
                 "seconds": round(time.perf_counter() - t, 1),
             },
         )

@@ -394,6 +394,14 @@ def group_instances(
     return ids, values[keep].astype(np.float32), probs.astype(np.float32)
 
 
+def head_activations(out: dict[str, Any]) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """The heads' raw outputs (tensors or arrays, batch first) -> class probabilities, centre
+    heatmap in [0, 1] and offsets in output pixels, what the grouping reads."""
+    sem, cen, off = (torch.as_tensor(out[k]).float() for k in ("semantic", "center", "offset"))
+    # NCHW: the numpy views of the grouping need no copy
+    return torch.softmax(sem, 1).contiguous().cpu(), torch.sigmoid(cen).cpu(), (off * OFFSET_SCALE).cpu()
+
+
 def instances_from_outputs(
     sem_prob: torch.Tensor,
     center: torch.Tensor,
@@ -489,7 +497,8 @@ class UNetSegmenter:
         if class_penalty is not None:
             post = replace(post, class_penalty=float(class_penalty))
         torch_path = self.runtime == "torch"
-        self._setup(fuse_for_inference(model), ckpt, str(checkpoint), device, post, for_inference=torch_path)
+        fused = fuse_for_inference(model)
+        self._setup(fused, ckpt, str(checkpoint), device, post, for_inference=torch_path)
         if not torch_path:
             from smartx.perception.segmentation.runtime import OpenVinoNetwork, usable_ir
 
@@ -499,11 +508,10 @@ class UNetSegmenter:
             info = read_ir_info(ir) if ir is not None else None if input_size else usable_ir(checkpoint)
             if info is not None and info.checkpoint_sha256 != file_sha256(checkpoint):
                 raise SmartxError(f"OpenVINO IR {ir} was exported from another checkpoint than {checkpoint}")
-            config = self.model.config
             self.model = (  # the torch network goes: only the compiled one is kept
-                OpenVinoNetwork.from_ir(info, config)
+                OpenVinoNetwork.from_ir(info, fused.config)
                 if info is not None
-                else OpenVinoNetwork.from_network(self.model, config, str(checkpoint))
+                else OpenVinoNetwork.from_network(fused, fused.config, str(checkpoint))
             )
             self.autocast, self.input_dtype = False, torch.float32
 
@@ -640,12 +648,7 @@ class UNetSegmenter:
         for batch in x.split(1) if self.device.type == "cpu" else (x,):
             with torch.autocast(self.device.type, dtype=torch.bfloat16, enabled=self.autocast):
                 out = self.model(batch)
-            sem = (
-                torch.softmax(out["semantic"].float(), 1).contiguous().cpu()
-            )  # NCHW now: the numpy views below need no copy
-            cen = torch.sigmoid(out["center"].float()).cpu()
-            off = (out["offset"].float() * OFFSET_SCALE).cpu()
-            outputs += zip(sem, cen, off)
+            outputs += zip(*head_activations(out))
         return [
             instances_from_outputs(sem, cen, off, rgb.shape[:2], self.post)
             for (sem, cen, off), rgb in zip(outputs, rgbs)
