@@ -348,12 +348,9 @@ def export_seg_cmd(
     validation: Annotated[
         Path | None,
         typer.Option(
-            help="Validation dataset for NNCF's accuracy control (--int8): layers go back to fp32 until AP50 there is within --max-drop of fp32's. Not the test split."
+            help="Validation dataset for NNCF's accuracy control (--int8): layers go back to fp32 until AP50 and each class's AP50 there are within the gates of fp32's. Not the test split."
         ),
     ] = None,
-    max_drop: Annotated[
-        float, typer.Option(help="With --validation: the AP50 the INT8 IR may lose there.")
-    ] = 0.005,
     gate_data: Annotated[
         Path | None,
         typer.Option(
@@ -389,7 +386,6 @@ def export_seg_cmd(
         gate_data=gate_data,
         ignore_heads=heads_fp32,
         validation=validation,
-        max_drop=max_drop,
         progress=typer.echo,
     )
     gates = record["gates"]

@@ -56,9 +56,11 @@ def calibration_inputs(segmenter, data: str | Path, views: int) -> list[np.ndarr
     return inputs[:views]
 
 
-def ap50_validation(segmenter, data: str | Path, views: int):
+def gate_validation(segmenter, fp32_model, data: str | Path, views: int):
     """NNCF's accuracy control on a validation dataset: its items (a view's network input, its
-    COCO image record, its size) and a validation function giving mask AP50 on the items given."""
+    COCO image record, its size) and a validation function giving the margin by which a model
+    passes the AP50 and per-class AP50 gates against ``fp32_model`` there (0: just passes; the
+    fp32 model itself has ``GATES["ap50"]``). Count F1 is left to the gates."""
     from smartx.perception.segmentation.model import head_activations, instances_from_outputs
     from smartx.training.dataset import load_coco, observations
     from smartx.training.eval_seg import _rle, coco_eval
@@ -73,8 +75,9 @@ def ap50_validation(segmenter, data: str | Path, views: int):
         ]
         if len(items) >= views:
             break
+    items = items[:views]
 
-    def ap50(compiled, chosen) -> tuple[float, None]:
+    def scores(compiled, chosen) -> dict[str, Any]:
         detections, ids = [], set()
         for x, im, hw in chosen:
             result = compiled(x)
@@ -90,9 +93,19 @@ def ap50_validation(segmenter, data: str | Path, views: int):
             "annotations": [a for a in coco["annotations"] if a["image_id"] in ids],
             "categories": coco["categories"],
         }
-        return coco_eval(gt, detections)["ap50"], None
+        return coco_eval(gt, detections)
 
-    return items[:views], ap50
+    ov = _openvino()
+    reference = scores(ov.Core().compile_model(fp32_model, "CPU", {"INFERENCE_PRECISION_HINT": "f32"}), items)
+
+    def margin(compiled, chosen) -> tuple[float, None]:
+        got = scores(compiled, chosen)
+        if len(chosen) != len(items):  # NNCF's first call probes one item
+            return got["ap50"], None
+        worst = min(got["per_class"].get(k, 0.0) - ap for k, ap in reference["per_class"].items())
+        return min(got["ap50"] - reference["ap50"] + GATES["ap50"], worst + GATES["class_ap50"]), None
+
+    return items, margin
 
 
 def gate_results(reference: dict[str, Any], candidate: dict[str, Any]) -> dict[str, Any]:
@@ -127,7 +140,6 @@ def export_seg(
     gate_data: str | Path | None = None,
     ignore_heads: bool = False,
     validation: str | Path | None = None,
-    max_drop: float = 0.005,
     progress=None,
 ) -> tuple[Path, dict[str, Any]]:
     """Write ``out`` (.xml + .bin + .json sidecar; default beside the checkpoint) and return it
@@ -152,8 +164,6 @@ def export_seg(
         raise SmartxError(f"--calibration-views must be at least 1, got {calibration_views}")
     if validation is not None and not int8:
         raise SmartxError("--validation (NNCF's accuracy control) is for --int8")
-    if not 0 < max_drop < 1:
-        raise SmartxError(f"--max-drop must be in (0, 1) AP50, got {max_drop}")
     for option, folder in (
         ("--calibration", calibration),
         ("--gate-data", gate_data),
@@ -193,15 +203,15 @@ def export_seg(
             ov_model = nncf.quantize(
                 ov_model, nncf.Dataset(inputs), subset_size=len(inputs), ignored_scope=ignored
             )
-        else:  # layers go back to fp32, the most harmful first, until AP50 there is within max_drop
-            say(f"accuracy control on {validation}: AP50 within {max_drop}")
-            items, ap50 = ap50_validation(reference, validation, calibration_views)
+        else:  # layers go back to fp32, the most harmful first, until the gates pass there
+            say(f"accuracy control on {validation}: AP50 and each class's within the gates of fp32")
+            items, margin = gate_validation(reference, ov_model, validation, calibration_views)
             ov_model = nncf.quantize_with_accuracy_control(
                 ov_model,
                 nncf.Dataset(inputs),
                 nncf.Dataset(items, lambda item: item[0]),
-                ap50,
-                max_drop=max_drop,
+                margin,
+                max_drop=GATES["ap50"],  # fp32's own margin: the INT8 model must keep a margin of 0 or more
                 subset_size=len(inputs),
                 ignored_scope=ignored,
             )
@@ -217,7 +227,10 @@ def export_seg(
                 else {
                     "data": str(validation),
                     "annotations_sha256": file_sha256(Path(validation) / "annotations.json"),
-                    "max_drop_ap50": max_drop,
+                    "views": min(
+                        calibration_views,
+                        len(json.loads((Path(validation) / "annotations.json").read_text())["images"]),
+                    ),
                 },
                 "seconds": round(time.perf_counter() - t, 1),
             },
