@@ -77,7 +77,7 @@ def gate_validation(segmenter, fp32_model, data: str | Path, views: int):
             break
     items = items[:views]
 
-    def scores(compiled, chosen) -> dict[str, Any]:
+    def scores(compiled, chosen: list) -> dict[str, Any]:
         detections, ids = [], set()
         for x, im, hw in chosen:
             result = compiled(x)
@@ -99,6 +99,7 @@ def gate_validation(segmenter, fp32_model, data: str | Path, views: int):
     reference = scores(ov.Core().compile_model(fp32_model, "CPU", {"INFERENCE_PRECISION_HINT": "f32"}), items)
 
     def margin(compiled, chosen) -> tuple[float, None]:
+        chosen = list(chosen)  # NNCF passes an iterator
         got = scores(compiled, chosen)
         if len(chosen) != len(items):  # NNCF's first call probes one item
             return got["ap50"], None
@@ -199,6 +200,7 @@ def export_seg(
         inputs = calibration_inputs(reference, calibration, calibration_views)
         say(f"calibrating on {len(inputs)} views of {calibration}")
         ignored = nncf.IgnoredScope(patterns=[".*head.*"]) if ignore_heads else None
+        items: list = []
         if validation is None:
             ov_model = nncf.quantize(
                 ov_model, nncf.Dataset(inputs), subset_size=len(inputs), ignored_scope=ignored
@@ -227,10 +229,7 @@ def export_seg(
                 else {
                     "data": str(validation),
                     "annotations_sha256": file_sha256(Path(validation) / "annotations.json"),
-                    "views": min(
-                        calibration_views,
-                        len(json.loads((Path(validation) / "annotations.json").read_text())["images"]),
-                    ),
+                    "views": len(items),
                 },
                 "seconds": round(time.perf_counter() - t, 1),
             },

@@ -579,13 +579,9 @@ class UNetSegmenter:
 
     @property
     def precision(self) -> str:
-        """fp32 or bf16; an INT8 IR's quantised layers add "int8+" (its other layers fp32 or bf16)."""
-        from smartx.core.host import bf16
-
+        """fp32 or bf16; "int8+fp32" for an INT8 IR (its other layers in fp32)."""
         if self.runtime == "openvino":
-            return ("int8+" if getattr(self.model, "precision", "") == "int8" else "") + (
-                "bf16" if bf16() else "fp32"
-            )
+            return "int8+fp32" if getattr(self.model, "precision", "") == "int8" else "fp32"
         return "bf16" if self.autocast or self.input_dtype == torch.bfloat16 else "fp32"
 
     @property

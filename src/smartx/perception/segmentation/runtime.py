@@ -6,6 +6,8 @@ beside it (``smartx export-seg``: ``<checkpoint>.int8.xml`` + ``.bin`` + ``.json
 its accuracy gates, otherwise the checkpoint converted in memory (fp32 weights: the same
 outputs as torch to ~1e-5). ``auto`` takes OpenVINO where it is installed and either an IR
 passed its gates or the CPU lacks native bf16 (where torch's bf16 path is the fast one).
+OpenVINO computes in fp32 on every CPU (an INT8 IR's other layers too).
+OpenVINO computes in fp32 on every CPU (an INT8 IR's other layers too).
 
 An IR is data, never code: OpenVINO builds only its own operations (a program must add an
 extension library itself, and smartx never does), and before one is compiled its two files
@@ -136,8 +138,6 @@ class OpenVinoNetwork:
     def __init__(self, model: Any, config: Any, precision: str, source: str) -> None:
         import torch
 
-        from smartx.core.host import bf16
-
         ov = _openvino()
         self.config, self.precision, self.source = config, precision, source
         shape = [1, config.in_channels, config.input_height, config.input_width]
@@ -150,8 +150,9 @@ class OpenVinoNetwork:
             "CPU",
             {
                 "INFERENCE_NUM_THREADS": torch.get_num_threads(),
-                # the torch path's rule (core.host.bf16): the same precision on the same machine
-                "INFERENCE_PRECISION_HINT": "bf16" if bf16() else "f32",
+                # f32 on every CPU: torch fp32's numbers (OpenVINO's own bf16 lost a class 0.05
+                # AP50 on the test split, where torch's bf16 path keeps within 0.03)
+                "INFERENCE_PRECISION_HINT": "f32",
                 "PERFORMANCE_HINT": "LATENCY",
                 "ENABLE_CPU_PINNING": False,  # sweep workers share the cores
             },
