@@ -266,10 +266,12 @@ def eval_seg_cmd(
         raise SmartxError(f"--class-penalty must be 0 or more, got {class_penalty}")
     factory = load("segmenter", segmenter)
     if segmenter == "oracle":
-        if model is not None or input_size is not None or class_penalty is not None or runtime != "torch":
+        if model is not None or input_size is not None or class_penalty is not None:
             raise SmartxError(
-                "--model, --input-size, --class-penalty and --runtime are for the unet segmenter, not the oracle"
+                "--model, --input-size and --class-penalty are for the unet segmenter, not the oracle"
             )
+        if runtime != "torch":
+            raise SmartxError("--runtime is for the unet segmenter; the oracle runs no network")
         seg = factory(seed=seed)
     else:
         seg = factory(
