@@ -349,6 +349,7 @@ def test_a_command_line_option_overrides_the_sweep_file(tmp_path, monkeypatch):
         ("max-steps = 500\n", "key 'max_steps': --max-steps must be in 0..200"),
         ('strategies = ["smart", 3]\n', "key 'strategies': must be a list of strings"),
         ('segmenter = "nope"\n', "key 'segmenter': unknown segmenter 'nope'"),
+        ('runtime = "tpu"\n', "key 'runtime': --runtime must be one of auto, torch, openvino"),
         ("max_steps = 3\nmax-steps = 4\n", "given twice"),
         ("max_steps = = 3\n", "not TOML"),
     ],
