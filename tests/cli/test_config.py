@@ -271,6 +271,11 @@ def test_episode_config_copies_of_perception_defaults_are_equal():
 
     assert EpisodeConfig().lam == UncertaintyConfig().lam
     assert EpisodeConfig().fusion == RecognitionConfig().fusion
+    from smartx.perception.segmentation.model import UNetSegmenter, create
+    from smartx.perception.segmentation.registry import open_segmenter
+
+    for func in (create, UNetSegmenter, open_segmenter):  # the segmenter's runtime knob
+        assert _param(func, "runtime") == EpisodeConfig().runtime, func
 
 
 # ---- sweep files --------------------------------------------------------------------------

@@ -475,7 +475,7 @@ class UNetSegmenter:
         score_threshold: float = SCORE_THRESHOLD,
         input_size: tuple[int, int] | None = None,
         class_penalty: float | None = None,
-        runtime: str = "auto",
+        runtime: str = "torch",
         ir: str | Path | None = None,
     ):
         """``input_size`` (width, height): resize views to this instead of the size the
@@ -715,7 +715,7 @@ def create(
     threads: int | None = None,
     input_size: tuple[int, int] | None = None,
     class_penalty: float | None = None,
-    runtime: str = "auto",
+    runtime: str = "torch",
     **options: Any,
 ) -> UNetSegmenter:
     """Entry point ``smartx.segmenters: unet``; without a checkpoint, the shipped model.
