@@ -89,6 +89,7 @@ nav:
       - Fusion v2: experiments/2026-12-fusion-v2.md
       - Performance passes: experiments/2026-12-performance.md
       - Object map and error evidence: experiments/2026-12-object-map.md
+      - Segmenter runtimes: experiments/runtime.md
       - Aimed pushes: experiments/aimed-pushes.md
       - Error evidence: experiments/error-evidence.md
       - Fusion settings: experiments/fusion.md

@@ -96,6 +96,7 @@ SAME = {
             "budget",
             "segmenter",
             "model",
+            "runtime",
             "seed",
             "backend",
             "merge_h",
@@ -119,6 +120,11 @@ SAME = {
     ("recognise", "strategy"): lambda: _field(EpisodeConfig, "strategy"),
     ("recognise", "segmenter"): lambda: _field(EpisodeConfig, "segmenter"),
     ("recognise", "model"): lambda: _field(EpisodeConfig, "model"),
+    ("recognise", "runtime"): lambda: _field(EpisodeConfig, "runtime"),
+    ("eval-seg", "runtime"): lambda: _field(EpisodeConfig, "runtime"),
+    ("bench", "runtime"): lambda: _field(EpisodeConfig, "runtime"),
+    ("export-seg", "runtime"): lambda: _field(EpisodeConfig, "runtime"),
+    ("export-seg", "model"): lambda: _field(EpisodeConfig, "model"),
     ("recognise", "seed"): lambda: _field(StrategyConfig, "seed"),
     ("recognise", "merge_h"): lambda: _field(EpisodeConfig, "merge_h"),
     ("recognise", "fusion"): lambda: _recognition_default("fusion"),
@@ -225,7 +231,16 @@ def test_sweep_options_default_to_the_plan_and_episode_fields():
         plan.cameras,
         plan.fusions,
     )
-    for name in ("max_steps", "segmenter", "seed", "backend", "merge_h", "stop_changes", "combine"):
+    for name in (
+        "max_steps",
+        "segmenter",
+        "runtime",
+        "seed",
+        "backend",
+        "merge_h",
+        "stop_changes",
+        "combine",
+    ):
         assert getattr(o, name) == getattr(ep, name), name
     assert (o.robot, o.renderer, o.tilt) == (
         BackendConfig().robot,
@@ -256,6 +271,11 @@ def test_episode_config_copies_of_perception_defaults_are_equal():
 
     assert EpisodeConfig().lam == UncertaintyConfig().lam
     assert EpisodeConfig().fusion == RecognitionConfig().fusion
+    from smartx.perception.segmentation.model import UNetSegmenter, create
+    from smartx.perception.segmentation.registry import open_segmenter
+
+    for func in (create, UNetSegmenter, open_segmenter):  # the segmenter's runtime knob
+        assert _param(func, "runtime") == EpisodeConfig().runtime, func
 
 
 # ---- sweep files --------------------------------------------------------------------------
@@ -334,6 +354,7 @@ def test_a_command_line_option_overrides_the_sweep_file(tmp_path, monkeypatch):
         ("max-steps = 500\n", "key 'max_steps': --max-steps must be in 0..200"),
         ('strategies = ["smart", 3]\n', "key 'strategies': must be a list of strings"),
         ('segmenter = "nope"\n', "key 'segmenter': unknown segmenter 'nope'"),
+        ('runtime = "tpu"\n', "key 'runtime': --runtime must be one of auto, torch, openvino"),
         ("max_steps = 3\nmax-steps = 4\n", "given twice"),
         ("max_steps = = 3\n", "not TOML"),
     ],

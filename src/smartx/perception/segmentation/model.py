@@ -32,7 +32,8 @@ from torch import nn
 
 from smartx.catalogue.classes import NUM_CLASSES, class_names
 from smartx.core.errors import SmartxError
-from smartx.perception.segmentation.base import SCORE_THRESHOLD, Instances, mask_boxes
+from smartx.core.files import file_sha256
+from smartx.perception.segmentation.base import SCORE_THRESHOLD, Instances
 from smartx.sim.scene import Observation
 
 if TYPE_CHECKING:
@@ -393,6 +394,14 @@ def group_instances(
     return ids, values[keep].astype(np.float32), probs.astype(np.float32)
 
 
+def head_activations(out: dict[str, Any]) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """The heads' raw outputs (tensors or arrays, batch first) -> class probabilities, centre
+    heatmap in [0, 1] and offsets in output pixels, what the grouping reads."""
+    sem, cen, off = (torch.as_tensor(out[k]).float() for k in ("semantic", "center", "offset"))
+    # NCHW: the numpy views of the grouping need no copy
+    return torch.softmax(sem, 1).contiguous().cpu(), torch.sigmoid(cen).cpu(), (off * OFFSET_SCALE).cpu()
+
+
 def instances_from_outputs(
     sem_prob: torch.Tensor,
     center: torch.Tensor,
@@ -426,11 +435,14 @@ def instances_from_outputs(
     masks = np.zeros((len(kept_ids), H, W), bool)
     fg = np.zeros((len(kept_ids), H, W), np.float32)
     boxes = np.zeros((len(kept_ids), 4), np.int32)
-    low_boxes = mask_boxes(ids[None] == kept_ids[:, None, None])
+    from scipy.ndimage import find_objects
+
+    low_boxes = find_objects(ids + 1)  # one pass over the id map: each id's bounding slices
     sx, sy = W / w, H / h
     for j, k in enumerate(kept_ids):
         # Compare only inside the low-resolution box scaled up (plus a pixel of rounding).
-        bx0, by0, bx1, by1 = low_boxes[j]
+        rows, cols = low_boxes[k]  # every kept id has pixels (min_area)
+        bx0, by0, bx1, by1 = cols.start, rows.start, cols.stop, rows.stop
         X0, Y0 = max(0, int(bx0 * sx) - 1), max(0, int(by0 * sy) - 1)
         X1, Y1 = min(W, int(np.ceil(bx1 * sx)) + 1), min(H, int(np.ceil(by1 * sy)) + 1)
         m = big_ids[Y0:Y1, X0:X1] == k
@@ -463,12 +475,18 @@ class UNetSegmenter:
         score_threshold: float = SCORE_THRESHOLD,
         input_size: tuple[int, int] | None = None,
         class_penalty: float | None = None,
+        runtime: str = "torch",
+        ir: str | Path | None = None,
     ):
         """``input_size`` (width, height): resize views to this instead of the size the
         checkpoint was trained at (the network is fully convolutional; thin objects gain
-        from a larger one, at a cost in time)."""
+        from a larger one, at a cost in time). ``runtime``: torch, openvino or auto
+        (``runtime.py``); ``ir``: an OpenVINO IR of this checkpoint to run, gates or not."""
+        from smartx.perception.segmentation.runtime import read_ir_info, resolve
+
         if device.startswith("cuda") and not torch.cuda.is_available():
             raise SmartxError("--device cuda asked for, but torch sees no CUDA device")
+        self.runtime = resolve(runtime, checkpoint, device) if ir is None else "openvino"
         model, ckpt = load_model(checkpoint)
         if input_size is not None:
             model.config = replace(
@@ -478,7 +496,24 @@ class UNetSegmenter:
         post = PostConfig(score_threshold=float(score_threshold))
         if class_penalty is not None:
             post = replace(post, class_penalty=float(class_penalty))
-        self._setup(fuse_for_inference(model), ckpt, str(checkpoint), device, post, for_inference=True)
+        torch_path = self.runtime == "torch"
+        fused = fuse_for_inference(model)
+        self._setup(fused, ckpt, str(checkpoint), device, post, for_inference=torch_path)
+        if not torch_path:
+            from smartx.perception.segmentation.runtime import OpenVinoNetwork, usable_ir
+
+            if ir is not None and input_size is not None:
+                raise SmartxError(f"OpenVINO IR {ir} runs at the size it was calibrated at: no --input-size")
+            # an IR is calibrated at its size: another input size converts the checkpoint
+            info = read_ir_info(ir) if ir is not None else None if input_size else usable_ir(checkpoint)
+            if info is not None and info.checkpoint_sha256 != file_sha256(checkpoint):
+                raise SmartxError(f"OpenVINO IR {ir} was exported from another checkpoint than {checkpoint}")
+            self.model = (  # the torch network goes: only the compiled one is kept
+                OpenVinoNetwork.from_ir(info, fused.config)
+                if info is not None
+                else OpenVinoNetwork.from_network(fused, fused.config, str(checkpoint))
+            )
+            self.autocast, self.input_dtype = False, torch.float32
 
     @classmethod
     def from_model(
@@ -490,7 +525,7 @@ class UNetSegmenter:
     ) -> UNetSegmenter:
         """Wrap a network in memory (validation during training) without a file."""
         self = cls.__new__(cls)
-        self.parameters = count_parameters(model)
+        self.parameters, self.runtime = count_parameters(model), "torch"
         self._setup(
             model, ckpt, "(in memory)", device, PostConfig(score_threshold=float(score_threshold))
         )  # unfused: training goes on with it
@@ -543,6 +578,13 @@ class UNetSegmenter:
                 self.model, self.autocast, self.input_dtype = fast, False, dtype
 
     @property
+    def precision(self) -> str:
+        """fp32 or bf16; "int8+fp32" for an INT8 IR (its other layers in fp32)."""
+        if self.runtime == "openvino":
+            return "int8+fp32" if getattr(self.model, "precision", "") == "int8" else "fp32"
+        return "bf16" if self.autocast or self.input_dtype == torch.bfloat16 else "fp32"
+
+    @property
     def input_size(self) -> tuple[int, int]:
         return (self.model.config.input_width, self.model.config.input_height)
 
@@ -560,19 +602,15 @@ class UNetSegmenter:
     def uses_depth(self) -> bool:
         return self.model.config.depth
 
-    @torch.inference_mode()
-    def predict(
+    def network_inputs(
         self, rgbs: list[np.ndarray], names: list[str] | None = None, heights: list[np.ndarray] | None = None
-    ) -> list[Instances]:
-        """Instances of each view; an RGB-D model also needs each view's ``heights``
-        (``lite.height_channel`` at the view's size)."""
+    ) -> torch.Tensor:
+        """The views as the network's input batch (B, C, H, W), checked, resized and normalised."""
         import cv2
 
         names = names or [str(i) for i in range(len(rgbs))]
         for rgb, n in zip(rgbs, names):
             self._check(rgb, n)
-        if not rgbs:
-            return []
         if self.uses_depth and (heights is None or len(heights) != len(rgbs)):
             raise SmartxError(f"{self.checkpoint} is an RGB-D model: every view needs its depth")
         w, h = self.input_size
@@ -584,7 +622,22 @@ class UNetSegmenter:
                 np.stack([cv2.resize(z, (w, h), interpolation=cv2.INTER_AREA) for z in heights])
             )[:, None].to(self.device)
         x = normalise(torch.from_numpy(batch).permute(0, 3, 1, 2).to(self.device), height)
-        x = x.to(self.input_dtype).contiguous(memory_format=torch.channels_last)
+        return x.to(self.input_dtype).contiguous(memory_format=torch.channels_last)
+
+    def observation_inputs(self, observation: Observation) -> torch.Tensor:
+        views = observation.views
+        heights = [view_height(v) for v in views] if self.uses_depth else None
+        return self.network_inputs([v.rgb for v in views], [v.name for v in views], heights)
+
+    @torch.inference_mode()
+    def predict(
+        self, rgbs: list[np.ndarray], names: list[str] | None = None, heights: list[np.ndarray] | None = None
+    ) -> list[Instances]:
+        """Instances of each view; an RGB-D model also needs each view's ``heights``
+        (``lite.height_channel`` at the view's size)."""
+        if not rgbs:
+            return []
+        x = self.network_inputs(rgbs, names, heights)
         # On a CPU one view at a time: one view's activations stay in the caches, five
         # views' spill out of them. The same outputs to the bit, and faster
         # (docs/experiments/2026-12-segmenter-rounds.md, "One view at a time").
@@ -592,12 +645,7 @@ class UNetSegmenter:
         for batch in x.split(1) if self.device.type == "cpu" else (x,):
             with torch.autocast(self.device.type, dtype=torch.bfloat16, enabled=self.autocast):
                 out = self.model(batch)
-            sem = (
-                torch.softmax(out["semantic"].float(), 1).contiguous().cpu()
-            )  # NCHW now: the numpy views below need no copy
-            cen = torch.sigmoid(out["center"].float()).cpu()
-            off = (out["offset"].float() * OFFSET_SCALE).cpu()
-            outputs += zip(sem, cen, off)
+            outputs += zip(*head_activations(out))
         return [
             instances_from_outputs(sem, cen, off, rgb.shape[:2], self.post)
             for (sem, cen, off), rgb in zip(outputs, rgbs)
@@ -626,6 +674,8 @@ class UNetSegmenter:
             "score_threshold": self.post.score_threshold,
             "class_penalty": self.post.class_penalty,
             "device": str(self.device),
+            "runtime": self.runtime,
+            "precision": self.precision,
             "trained": {k: meta[k] for k in ("epochs", "train_seconds", "seed", "train_data") if k in meta},
         }
 
@@ -666,6 +716,7 @@ def create(
     threads: int | None = None,
     input_size: tuple[int, int] | None = None,
     class_penalty: float | None = None,
+    runtime: str = "torch",
     **options: Any,
 ) -> UNetSegmenter:
     """Entry point ``smartx.segmenters: unet``; without a checkpoint, the shipped model.
@@ -675,7 +726,7 @@ def create(
     """
     if options:
         raise SmartxError(
-            f"unknown unet segmenter option(s): {', '.join(sorted(options))} (known: checkpoint, device, score_threshold, threads, input_size, class_penalty)"
+            f"unknown unet segmenter option(s): {', '.join(sorted(options))} (known: checkpoint, device, score_threshold, threads, input_size, class_penalty, runtime)"
         )
     set_threads(threads)
     return UNetSegmenter(
@@ -684,6 +735,7 @@ def create(
         score_threshold=score_threshold,
         input_size=input_size,
         class_penalty=class_penalty,
+        runtime=runtime,
     )
 
 
