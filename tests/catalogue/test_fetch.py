@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 
 from smartx.catalogue.classes import Catalogue, class_by_name, classes
-from smartx.catalogue.fetch import DEFAULT_BASE_URL, STAGING, archive_name
+from smartx.catalogue.fetch import DEFAULT_BASE_URL, STAGING, archive_name, expected_files
 
 pytestmark = pytest.mark.slow
 
@@ -196,7 +196,7 @@ def test_an_archive_with_a_changed_file_is_not_installed(server, tmp_path, capsy
 
     src = ycb_root() / "011_banana" / "google_16k"
     files = {p.name: p.read_bytes() for p in src.iterdir() if p.is_file()}
-    files["textured.obj"] = files["textured.obj"].replace(b"v ", b"v  ", 1)
+    files["textured.obj"] = files["textured.obj"].replace(b"v ", b"v\t", 1)  # same size, other bytes
     server.files[archive_name("011_banana")] = _tgz("011_banana", files)
     root = tmp_path / "ycb"
     code, _, err = _cli(
@@ -207,6 +207,44 @@ def test_an_archive_with_a_changed_file_is_not_installed(server, tmp_path, capsy
     assert (
         not any((root / STAGING).glob("*")) if (root / STAGING).exists() else True
     )  # the bad archive is gone: fetched afresh next time
+
+
+def test_only_the_listed_files_are_installed_and_an_extra_one_is_never_written(server, tmp_path, capsys):
+    from conftest import ycb_root
+
+    src = ycb_root() / "025_mug" / "google_16k"
+    files = {p.name: p.read_bytes() for p in src.iterdir() if p.is_file()}
+    files["extra.bin"] = bytes(8 << 20)  # not in the manifest: a stand-in for a 1 GiB payload
+    files["025_mug/run_me.sh"] = b"#!/bin/sh\n"
+    server.files[archive_name("025_mug")] = _tgz("025_mug", files)
+    root = tmp_path / "ycb"
+    code, _, err = _cli(
+        ["assets", "fetch", "--root", root, "--base-url", server.url, "--classes", "mug"], capsys
+    )
+    assert code == 0, err
+    _verified(root, ["mug"])
+    installed = sorted(p.name for p in (root / "025_mug").rglob("*") if p.is_file())
+    assert installed == sorted(Path(rel).name for rel in expected_files("025_mug"))
+    assert not list(tmp_path.rglob("extra.bin")) and not list(tmp_path.rglob("run_me.sh"))
+
+
+def test_a_listed_member_larger_than_the_manifest_says_is_cut_off_and_nothing_installed(
+    server, tmp_path, capsys
+):
+    from conftest import ycb_root
+
+    src = ycb_root() / "025_mug" / "google_16k"
+    files = {p.name: p.read_bytes() for p in src.iterdir() if p.is_file()}
+    files["textured.obj"] += b"#" * (64 << 20)  # the listed name, 64 MiB too many
+    server.files[archive_name("025_mug")] = _tgz("025_mug", files)
+    root = tmp_path / "ycb"
+    code, _, err = _cli(
+        ["assets", "fetch", "--root", root, "--base-url", server.url, "--classes", "mug"], capsys
+    )
+    assert code == 2 and "025_mug/google_16k/textured.obj' is larger than the" in err, err
+    assert len(err.strip().splitlines()) == 1
+    assert not (root / "025_mug").exists()
+    assert sum(p.stat().st_size for p in tmp_path.rglob("*") if p.is_file()) < 20 << 20  # nothing unpacked stays
 
 
 def test_an_archive_reaching_outside_is_refused(server, tmp_path, capsys):

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import shutil
 from collections.abc import Callable
 from pathlib import Path
 
@@ -40,18 +39,20 @@ def build_subset(root: Path, out: Path, on_class: Callable[[str], None] | None =
     except OSError as e:
         raise SmartxError(f"--out {out}: cannot create the folder ({e.strerror})") from None
     sources: dict[str, str] = {}
+    source_bytes: dict[str, int] = {}  # what assets fetch unpacks of each archive, at most
     for c in classes():
         src = root / c.folder / "google_16k"
         derive_object(src, out / c.folder)
         for name in RAW_FILES:
             if (src / name).exists():
                 sources[f"{c.folder}/google_16k/{name}"] = file_sha256(src / name)
+                source_bytes[f"{c.folder}/google_16k/{name}"] = (src / name).stat().st_size
         if on_class:
             on_class(c.name)
     csv_src = load_classes_csv()
     if csv_src.resolve() != (out / "classes.csv").resolve():
-        shutil.copyfile(csv_src, out / "classes.csv")
-    (out / ATTRIBUTION).write_text(ATTRIBUTION_TEXT.format(faces=VISUAL_FACES))
+        write_atomic(out / "classes.csv", csv_src.read_bytes())
+    write_atomic(out / ATTRIBUTION, ATTRIBUTION_TEXT.format(faces=VISUAL_FACES))
     files = ["classes.csv", ATTRIBUTION] + [
         f"{c.folder}/{n}" for c in classes() for n in OBJECT_FILES if (out / c.folder / n).exists()
     ]
@@ -61,6 +62,7 @@ def build_subset(root: Path, out: Path, on_class: Callable[[str], None] | None =
         "licence": "CC-BY-4.0 (YCB Object and Model Set; see ATTRIBUTION.md)",
         "files": {f: {"sha256": file_sha256(out / f), "bytes": (out / f).stat().st_size} for f in files},
         "sources": sources,
+        "source_bytes": source_bytes,
     }
     write_atomic(out / MANIFEST, json.dumps(manifest, indent=1, sort_keys=True) + "\n")
     return out / MANIFEST

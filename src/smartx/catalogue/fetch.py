@@ -4,9 +4,9 @@ For each class: skip it when its files are already there and match the subset ma
 ``sources`` checksums; else download ``<id>_<name>_google_16k.tgz`` to a ``.part`` file
 (continued with an HTTP Range request when a previous run was cut off and the server
 allows it), check the archive's sha256 when one is known (``--sha256-file``), unpack it
-with ``safe_io.safe_extract`` into a staging folder, verify the extracted files against
-the manifest, and only then move the class folder into the root. A class that fails
-leaves nothing in the root; the others go on.
+with ``safe_io.safe_extract`` into a staging folder (only the files the manifest lists, each
+at most its listed size), verify them by their sha256, and only then move the class folder
+into the root. A class that fails leaves nothing in the root; the others go on.
 """
 
 from __future__ import annotations
@@ -76,13 +76,14 @@ def read_sha256_file(path: Path) -> dict[str, str]:
 
 
 def expected_files(folder: str) -> dict[str, dict]:
-    """The manifest's raw-file checksums of one class, keyed ``<folder>/google_16k/<file>``."""
+    """The manifest's raw-file checksums and sizes of one class, keyed ``<folder>/google_16k/<file>``."""
     from smartx.catalogue.classes import SUBSET
     from smartx.catalogue.ycb_subset import RAW_FILES, read_manifest
 
-    sources = read_manifest(SUBSET).get("sources", {})
+    manifest = read_manifest(SUBSET)
+    sources, sizes = manifest.get("sources", {}), manifest.get("source_bytes", {})
     names = [f"{folder}/google_16k/{n}" for n in RAW_FILES]
-    return {n: {"sha256": sources[n]} for n in names if n in sources}
+    return {n: {"sha256": sources[n], "bytes": sizes[n]} for n in names if n in sources}
 
 
 def damage(root: Path, folder: str) -> list:
@@ -156,11 +157,12 @@ def _fetch_class(
     shutil.rmtree(unpacked, ignore_errors=True)  # a previous run's, killed half-way
     try:
         # The real server publishes no archive checksums: without --sha256-file the archive is
-        # unpacked unchecked (safe_extract still refuses links, '..', absolute names), and what
-        # comes out is verified file by file below before anything reaches the root.
-        safe_extract(archive, unpacked, sha256=sha256s.get(name))
-        if not (unpacked / folder / "google_16k").is_dir():
-            raise SmartxError(f"{name}: holds no {folder}/google_16k/ folder; not a google_16k archive")
+        # opened unchecked (safe_extract still refuses links, '..', absolute names), only the
+        # files the manifest lists come out, none larger than its size, and each is verified
+        # by its sha256 below before anything reaches the root. The checksums are what make a
+        # plain-http source safe.
+        listed = {rel: entry["bytes"] for rel, entry in expected_files(folder).items()}
+        safe_extract(archive, unpacked, sha256=sha256s.get(name), only=listed)
         bad = damage(unpacked, folder)
         if bad:
             d = bad[0]
@@ -224,7 +226,8 @@ def download(
             )
         got = have
         try:
-            with open(part, "ab" if resumed else "wb") as f:
+            flags = os.O_WRONLY | os.O_CREAT | os.O_NOFOLLOW | (os.O_APPEND if resumed else os.O_TRUNC)
+            with os.fdopen(os.open(part, flags, 0o644), "wb") as f:  # a link planted there is refused
                 while True:
                     block = response.read(CHUNK)
                     if not block:

@@ -5,10 +5,16 @@ entry): the name must stay under the folder it is relative to. ``safe_extract`` 
 tar or zip archive only after its sha256 matches and only when every member is a plain
 file or folder whose name stays inside the target: absolute names, ``..``, links and
 devices are refused before anything is written, and the archive lands all at once.
+``extract_listed`` unpacks only the members a manifest names, each within its size.
+``read_json`` / ``loads_json`` are the one JSON reader of files someone else made: bytes
+that are not UTF-8, numbers Python refuses to parse, nesting that exhausts the stack and
+a wrong top-level type are each one line naming the file. ``image_size`` reads a PNG's or
+an NPY's header, so an image's size is checked before a byte of it is decoded.
 """
 
 from __future__ import annotations
 
+import json
 import os
 import re
 import shutil
@@ -17,9 +23,91 @@ import tarfile
 import tempfile
 import zipfile
 from pathlib import Path, PureWindowsPath
+from typing import Any
 
 from smartx.core.errors import SmartxError
 from smartx.core.files import file_sha256
+
+
+MAX_JSON_BYTES = 64 << 20  # more than any file smartx writes (a 20,000-image COCO file is ~40 MB)
+MAX_MEMBER_BYTES = 8 << 30  # an unlisted archive's member: a bomb stops here, not at a full disk
+_KINDS = {dict: "a JSON object", list: "a JSON list"}
+
+
+def regular_file(path: str | Path, what: str) -> Path:
+    """``path`` if it is a regular file; a one-line error saying what it is instead."""
+    path = Path(path)
+    if not path.exists():
+        raise SmartxError(f"{what} {path} does not exist")
+    if not path.is_file():
+        kind = "a folder" if path.is_dir() else "not a regular file (a FIFO, device or socket)"
+        raise SmartxError(f"{what} {path} is {kind}")
+    return path
+
+
+def loads_json(data: str | bytes, source: str, expect: type | None = dict) -> Any:
+    """Parse untrusted JSON; every way it can fail is one ``SmartxError`` naming ``source``."""
+    try:
+        text = data.decode("utf-8") if isinstance(data, bytes) else data
+        value = json.loads(text)
+    except UnicodeDecodeError:
+        raise SmartxError(f"{source}: not UTF-8 text") from None
+    except json.JSONDecodeError as e:
+        raise SmartxError(f"{source}: not valid JSON ({e.msg} at line {e.lineno})") from None
+    except ValueError as e:  # an integer of more digits than Python converts (4,300)
+        raise SmartxError(f"{source}: a number too large to read ({str(e).split(';')[0]})") from None
+    except RecursionError:
+        raise SmartxError(f"{source}: JSON nested too deeply") from None
+    if expect is not None and not isinstance(value, expect):
+        raise SmartxError(f"{source}: expected {_KINDS.get(expect, expect.__name__)}, got {_json_kind(value)}")
+    return value
+
+
+def _json_kind(value: Any) -> str:
+    for kind, name in ((dict, "an object"), (list, "a list"), (str, "a string"), (bool, "true/false")):
+        if isinstance(value, kind):
+            return name
+    return "null" if value is None else "a number"
+
+
+def read_json(
+    path: str | Path, what: str = "file", expect: type | None = dict, max_bytes: int = MAX_JSON_BYTES
+) -> Any:
+    """``loads_json`` of a file, which must be a regular file of at most ``max_bytes``."""
+    path = regular_file(path, what)
+    try:
+        size = path.stat().st_size
+        if size > max_bytes:
+            raise SmartxError(f"{path}: {size} bytes is too large for a {what} (at most {max_bytes})")
+        data = path.read_bytes()
+    except OSError as e:
+        raise SmartxError(f"{path}: cannot be read ({e.strerror})") from None
+    return loads_json(data, str(path), expect)
+
+
+def image_size(data: bytes, source: str) -> tuple[int, int]:
+    """(width, height) from a PNG's IHDR or an NPY's header, before anything is decoded."""
+    import struct
+
+    if data[:8] == b"\x89PNG\r\n\x1a\n" and data[12:16] == b"IHDR" and len(data) >= 24:
+        width, height = struct.unpack(">II", data[16:24])
+        return width, height
+    if data[:6] == b"\x93NUMPY":
+        import io
+
+        import numpy as np
+
+        f = io.BytesIO(data)
+        try:
+            major, _ = np.lib.format.read_magic(f)
+            read = np.lib.format.read_array_header_1_0 if major == 1 else np.lib.format.read_array_header_2_0
+            shape = read(f)[0]
+        except (ValueError, SyntaxError, OSError, TypeError) as e:
+            raise SmartxError(f"{source}: not a numpy array file ({str(e).splitlines()[0][:120]})") from None
+        if len(shape) != 2:
+            raise SmartxError(f"{source}: expected a 2-D array, got shape {shape}")
+        return shape[1], shape[0]
+    raise SmartxError(f"{source}: not a PNG or NPY file")
 
 
 def _name_problem(name: object) -> str | None:
@@ -51,13 +139,18 @@ def resolve_inside(folder: str | Path, name: object, what: str = "file name") ->
     raise SmartxError(f"{what} {name!r} {problem}; refused")
 
 
-def safe_extract(archive: str | Path, dest: str | Path, *, sha256: str | None) -> Path:
+def safe_extract(
+    archive: str | Path, dest: str | Path, *, sha256: str | None, only: dict[str, int] | None = None
+) -> Path:
     """Unpack a tar (any compression) or zip ``archive`` into ``dest`` and return ``dest``.
 
     ``sha256`` is the digest the archive must have; it is checked before the archive is
-    opened. Pass None only for an archive this machine made itself. ``dest`` must be
-    missing or empty: members go to a hidden folder beside it, which becomes ``dest`` only
-    when every member is out, so a refused or broken archive leaves nothing behind."""
+    opened. Pass None only for an archive this machine made itself. ``only`` (member name ->
+    its size in bytes) unpacks those members alone, each a plain file of at most its size
+    (counted as it is unpacked, not as the archive claims); the others are never written.
+    ``dest`` must be missing or empty: members go to a hidden folder beside it, which
+    becomes ``dest`` only when every member is out, so a refused or broken archive leaves
+    nothing behind."""
     archive, dest = Path(archive), Path(dest)
     if not archive.is_file():
         raise SmartxError(f"archive {archive} does not exist")
@@ -75,9 +168,9 @@ def safe_extract(archive: str | Path, dest: str | Path, *, sha256: str | None) -
     os.chmod(tmp, 0o755)  # mkdtemp's 0o700 would become dest's mode
     try:
         if zipfile.is_zipfile(archive):
-            _extract_zip(archive, tmp)
+            _extract_zip(archive, tmp, only)
         elif tarfile.is_tarfile(archive):
-            _extract_tar(archive, tmp)
+            _extract_tar(archive, tmp, only)
         else:
             raise SmartxError(f"archive {archive} is neither a tar nor a zip file")
         if dest.exists():
@@ -111,7 +204,29 @@ def _check_target(archive: Path, tmp: Path, name: str, is_dir: bool) -> Path:
     return resolve_inside(tmp, name, f"archive {archive}: member")
 
 
-def _extract_tar(archive: Path, tmp: Path) -> None:
+def _copy_capped(archive: Path, name: str, src, target: Path, cap: int) -> None:
+    """Copy a member's bytes, refusing it the moment it passes ``cap``."""
+    got = 0
+    with open(target, "wb") as out:
+        for block in iter(lambda: src.read(1 << 20), b""):
+            got += len(block)
+            if got > cap:
+                raise _refuse(archive, name, f"is larger than the {cap} bytes listed for it")
+            out.write(block)
+    os.chmod(target, 0o644)
+
+
+def _listed(archive: Path, only: dict[str, int], names: list[str]) -> None:
+    """Every listed member is there once."""
+    missing = sorted(set(only) - set(names))
+    if missing:
+        raise SmartxError(f"archive {archive}: has no member {missing[0]!r}; not extracting")
+    twice = sorted({n for n in names if n in only and names.count(n) > 1})
+    if twice:
+        raise _refuse(archive, twice[0], "appears twice")
+
+
+def _extract_tar(archive: Path, tmp: Path, only: dict[str, int] | None = None) -> None:
     with tarfile.open(archive, "r:*") as tf:
         members = tf.getmembers()
         for m in members:  # every member is checked before the first one is written
@@ -123,13 +238,25 @@ def _extract_tar(archive: Path, tmp: Path) -> None:
             if not (m.isfile() or m.isdir()):
                 raise _refuse(archive, m.name, "is a device, fifo or other special file")
             _check_target(archive, tmp, m.name, m.isdir())
+        if only is not None:
+            _listed(archive, only, [m.name for m in members])
+            for m in members:
+                if m.name in only:
+                    if not m.isfile():
+                        raise _refuse(archive, m.name, "is not a plain file")
+                    target = _check_target(archive, tmp, m.name, False)
+                    target.parent.mkdir(parents=True, exist_ok=True)
+                    src = tf.extractfile(m)
+                    assert src is not None  # a plain file
+                    _copy_capped(archive, m.name, src, target, only[m.name])
+            return
         if hasattr(tarfile, "data_filter"):  # Python >= 3.11.4: the standard library checks again
             tf.extractall(tmp, members=members, filter="data")
         else:
             tf.extractall(tmp, members=members)
 
 
-def _extract_zip(archive: Path, tmp: Path) -> None:
+def _extract_zip(archive: Path, tmp: Path, only: dict[str, int] | None = None) -> None:
     with zipfile.ZipFile(archive) as zf:
         infos = zf.infolist()
         for info in infos:
@@ -143,12 +270,18 @@ def _extract_zip(archive: Path, tmp: Path) -> None:
             if kind and kind not in (stat.S_IFREG, stat.S_IFDIR):
                 raise _refuse(archive, info.filename, "is a device, fifo or other special file")
             _check_target(archive, tmp, info.filename, info.is_dir())
+        if only is not None:
+            _listed(archive, only, [i.filename for i in infos])
         for info in infos:  # written by hand, not extractall: zipfile silently rewrites bad names
+            if only is not None and info.filename not in only:
+                continue
             target = _check_target(archive, tmp, info.filename, info.is_dir())
             if info.is_dir():
+                if only is not None:
+                    raise _refuse(archive, info.filename, "is not a plain file")
                 target.mkdir(parents=True, exist_ok=True)
                 continue
             target.parent.mkdir(parents=True, exist_ok=True)
-            with zf.open(info) as src, open(target, "wb") as out:
-                shutil.copyfileobj(src, out)
-            os.chmod(target, 0o644)
+            cap = only[info.filename] if only is not None else MAX_MEMBER_BYTES
+            with zf.open(info) as src:
+                _copy_capped(archive, info.filename, src, target, cap)
