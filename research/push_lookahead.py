@@ -501,7 +501,7 @@ def picture(folder: Path, tag: str, depth: int, out: Path) -> None:
     from smartx.sim.camera import TopDownGrid
     from smartx.sim.scene import Push
     from smartx.viz.pictures import heat
-    from smartx.viz.render import write_png
+    from smartx.core.files import write_png
 
     grid = TopDownGrid()
     data = json.loads((folder / f"{tag}.json").read_text())

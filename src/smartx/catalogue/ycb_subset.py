@@ -31,7 +31,7 @@ from typing import cast
 import numpy as np
 
 from smartx.core.errors import SmartxError
-from smartx.core.files import file_sha256
+from smartx.core.files import file_sha256, write_atomic
 
 VISUAL_FACES = 2000  # decimation target: renders ~3x faster, looks nearly the same
 DERIVE_VERSION = 2  # bump when derived files change; part of cache keys and the manifest
@@ -110,12 +110,12 @@ def derive_object(src: Path, out: Path) -> None:
         _write_obj(tmp / "visual.obj", new_v, new_f, new_uv, "texture_map.png" if texture.exists() else None)
         if texture.exists():
             _copy_texture(texture, tmp / "texture_map.png")
-        (tmp / "collision.obj").write_text(hull_obj_text(pieces))
+        write_atomic(tmp / "collision.obj", hull_obj_text(pieces))
         meta = {
             "half_extents": [round(float(v), 6) for v in (hi - lo) / 2],
             "centre": [round(float(v), 6) for v in centre],
         }
-        (tmp / "meta.json").write_text(json.dumps(meta, indent=1) + "\n")
+        write_atomic(tmp / "meta.json", json.dumps(meta, indent=1) + "\n")
         if out.exists():
             shutil.rmtree(out)
         tmp.rename(out)
@@ -128,9 +128,12 @@ def _copy_texture(src: Path, dst: Path) -> None:
     """The published PNG, byte for byte, once it is known to decode."""
     import cv2
 
-    if cv2.imread(str(src), cv2.IMREAD_UNCHANGED) is None:
+    import numpy as np
+
+    data = src.read_bytes()
+    if cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED) is None:
         raise SmartxError(f"{src}: cannot read the texture")
-    shutil.copyfile(src, dst)
+    write_atomic(dst, data)
 
 
 def _decimate(verts, faces, uv, target):
@@ -156,7 +159,7 @@ def _decimate(verts, faces, uv, target):
 def _write_obj(path: Path, verts, faces, uv, texture_name: str | None) -> None:
     lines = []
     if texture_name:
-        (path.parent / "visual.mtl").write_text(f"newmtl material_0\nKd 1 1 1\nmap_Kd {texture_name}\n")
+        write_atomic(path.parent / "visual.mtl", f"newmtl material_0\nKd 1 1 1\nmap_Kd {texture_name}\n")
         lines += ["mtllib visual.mtl", "usemtl material_0"]
     # 10 µm and 1e-5 of a texture: below anything a 640x480 render resolves, 15 % smaller.
     lines += [f"v {x:.5f} {y:.5f} {z:.5f}" for x, y, z in verts]
@@ -165,7 +168,7 @@ def _write_obj(path: Path, verts, faces, uv, texture_name: str | None) -> None:
         lines += [f"f {a + 1}/{a + 1} {b + 1}/{b + 1} {c + 1}/{c + 1}" for a, b, c in faces]
     else:
         lines += [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in faces]
-    path.write_text("\n".join(lines) + "\n")
+    write_atomic(path, "\n".join(lines) + "\n")
 
 
 def hull_obj_text(pieces: list[np.ndarray]) -> str:

@@ -284,6 +284,7 @@ def main() -> None:
     from typer import Abort, TyperException
 
     from smartx.core.errors import Interrupted
+    from smartx.core.files import DISK_FULL, DiskFull
 
     signal.signal(signal.SIGTERM, _terminate_as_interrupt)
     try:
@@ -295,6 +296,9 @@ def main() -> None:
     except Interrupted as e:
         print(e, file=sys.stderr)
         sys.exit(130)
+    except DiskFull as e:  # the environment's, not the input's: what was written is whole
+        print(f"error: {e}", file=sys.stderr)
+        sys.exit(1)
     except SmartxError as e:
         print(f"error: {e}", file=sys.stderr)
         sys.exit(2)
@@ -309,6 +313,9 @@ def main() -> None:
         _show_usage_error(e)
         sys.exit(e.exit_code)
     except OSError as e:
+        if e.errno in DISK_FULL:
+            print(f"error: {DiskFull(e.filename or 'a file', e)}", file=sys.stderr)
+            sys.exit(1)
         if e.filename is None:
             _internal_error(e)
         print(f"error: {e.filename}: {e.strerror or e}", file=sys.stderr)  # the environment: a path, a disk

@@ -130,28 +130,23 @@ def recognise_frames_cmd(
 
 
 def _write_outputs(out: Path, frames, result, record: dict) -> None:
-    """Both files or neither: the picture goes to a temporary name first."""
+    """Both files or neither: everything is encoded in memory before the first is written."""
     import json
-    import os
 
-    from smartx.core.files import write_atomic
-    from smartx.viz.pictures import step_picture
+    from smartx.core.files import png_bytes, write_atomic
+    from smartx.viz.pictures import step_image
 
-    out.mkdir(parents=True, exist_ok=True)
-    tmp = out / f".{OUT_PICTURE}.{os.getpid()}.tmp.png"
-    try:
-        step_picture(
-            tmp,
+    picture = png_bytes(
+        step_image(
             frames.observation(),
             result.uncertainty,
             result.grid,
             result.decision,
             executed=result.push is not None,
         )  # green: the push to make
-        write_atomic(out / OUT_JSON, json.dumps(record, indent=1, sort_keys=True) + "\n")
-        os.replace(tmp, out / OUT_PICTURE)
-    finally:
-        tmp.unlink(missing_ok=True)
+    )
+    write_atomic(out / OUT_JSON, json.dumps(record, indent=1, sort_keys=True) + "\n")
+    write_atomic(out / OUT_PICTURE, picture)
 
 
 def register(app: typer.Typer) -> None:

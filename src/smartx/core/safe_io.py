@@ -85,6 +85,25 @@ def read_json(
     return loads_json(data, str(path), expect)
 
 
+def read_json_lines(path: str | Path, what: str = "file") -> list[tuple[int, Any]]:
+    """(line number, value) of every line of a JSON-lines file that parses as an object; a
+    torn or damaged line (a writer killed mid-line, a bad byte) is skipped, not fatal."""
+    path = Path(path)
+    if not path.exists():
+        return []
+    regular_file(path, what)
+    rows = []
+    for number, line in enumerate(path.read_bytes().decode("utf-8", errors="replace").splitlines(), 1):
+        if not line.strip():
+            continue
+        try:
+            value = loads_json(line, f"{path} line {number}")
+        except SmartxError:
+            continue
+        rows.append((number, value))
+    return rows
+
+
 def image_size(data: bytes, source: str) -> tuple[int, int]:
     """(width, height) from a PNG's IHDR or an NPY's header, before anything is decoded."""
     import struct

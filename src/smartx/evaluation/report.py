@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from smartx.core.files import write_atomic
+from smartx.core.files import write_atomic, write_figure
 from smartx.scoring.anytime import (
     RANDOM_LEVELS,
     AnytimePoint,
@@ -806,13 +806,7 @@ def breakdown_by_push_figure(rows: list[StepBreakdownRow], path: Path) -> Path:
 
 
 def _save(fig, path: Path) -> Path:
-    import matplotlib.pyplot as plt
-
-    tmp = path.with_name(f".{path.name}.tmp.png")
-    fig.savefig(tmp, dpi=110)
-    plt.close(fig)
-    tmp.replace(path)
-    return path
+    return write_figure(path, fig, dpi=110)
 
 
 def write_report(records: list[dict], out: Path, meta: dict) -> tuple[list[SummaryRow], list[dict]]:

@@ -20,7 +20,10 @@ from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import Any
 
+from smartx.core import files
 from smartx.core.errors import SmartxError
+from smartx.core.files import append_line
+from smartx.core.safe_io import loads_json, read_json_lines
 from smartx.episode.records import EpisodeRecord, check_schema_version
 
 ROW_SCHEMA_VERSION = 1
@@ -165,13 +168,7 @@ class SweepRow:
 
     @classmethod
     def from_json(cls, text: str, source: str = "results record") -> SweepRow:
-        try:
-            data = json.loads(text)
-        except json.JSONDecodeError as e:
-            raise SmartxError(f"{source}: not valid JSON ({e.msg})") from None
-        if not isinstance(data, dict):
-            raise SmartxError(f"{source}: expected a JSON object")
-        return cls.from_dict(data, source)
+        return cls.from_dict(loads_json(text, source), source)
 
 
 _ID = ("key", "fingerprint", "config_hash", "scene", "scene_sha256", "level", "strategy", "setting")
@@ -180,15 +177,9 @@ _ID = ("key", "fingerprint", "config_hash", "scene", "scene_sha256", "level", "s
 def read_records(path: Path) -> list[dict[str, Any]]:
     """Every complete record, as dicts; a torn last line (a crash mid-write) is ignored. A
     record newer than this smartx reads is a one-line error naming the file and line."""
-    if not path.exists():
-        return []
     records = []
-    for number, line in enumerate(path.read_bytes().decode("utf-8", errors="replace").splitlines(), 1):
-        try:
-            rec = json.loads(line)
-        except json.JSONDecodeError:
-            continue
-        if isinstance(rec, dict) and "key" in rec:
+    for number, rec in read_json_lines(path, "results file"):
+        if "key" in rec:
             check_schema_version(rec, ROW_SCHEMA_VERSION, f"{path} line {number}")
             records.append(rec)
     return records
@@ -197,49 +188,12 @@ def read_records(path: Path) -> list[dict[str, Any]]:
 def append_record(path: Path, record: SweepRow | dict[str, Any]) -> None:
     if isinstance(record, SweepRow):
         record = record.to_dict()
-    line = json.dumps(record, sort_keys=True) + "\n"
-    with open(path, "a") as f:  # one write of a whole line, flushed to disk
-        f.write(line)
-        f.flush()
-        os.fsync(f.fileno())
+    append_line(path, json.dumps(record, sort_keys=True))
 
 
 def heal_tail(path: Path) -> bool:
-    """Mend a last line that has no newline (a writer died mid-line), so the next append
-    starts a line of its own instead of joining the fragment: a whole record gets its
-    newline, a fragment is cut. True when it changed the file."""
-    if not path.exists():
-        return False
-    with open(path, "rb+") as f:
-        size = f.seek(0, os.SEEK_END)
-        if size == 0:
-            return False
-        f.seek(size - 1)
-        if f.read(1) == b"\n":
-            return False
-        # the start of the torn line: after the last newline, read backwards in blocks
-        end, start = size, 0
-        while end > 0:
-            begin = max(0, end - 65536)
-            f.seek(begin)
-            cut = f.read(end - begin).rfind(b"\n")
-            if cut >= 0:
-                start = begin + cut + 1
-                break
-            end = begin
-        f.seek(start)
-        try:
-            whole = "key" in json.loads(f.read())
-        except (json.JSONDecodeError, UnicodeDecodeError, TypeError):
-            whole = False
-        if whole:
-            f.seek(0, os.SEEK_END)
-            f.write(b"\n")
-        else:
-            f.truncate(start)
-        f.flush()
-        os.fsync(f.fileno())
-    return True
+    """``core.files.heal_tail`` for records: a last line is whole when it holds a key."""
+    return files.heal_tail(path, lambda rec: isinstance(rec, dict) and "key" in rec)
 
 
 def one_per_key(records: list[dict[str, Any]]) -> list[dict[str, Any]]:

@@ -30,6 +30,7 @@ from typing import TypeGuard
 import numpy as np
 
 from smartx.core.errors import SmartxError
+from smartx.core.files import write_atomic
 from smartx.sim.scene import Intrinsics, Observation, View, Workspace
 
 FRAMES_FILE = "frames.json"
@@ -80,15 +81,13 @@ def write_frames(
 ) -> list[str]:
     """Write every view's RGB and depth and ``frames.json`` into ``folder`` (which the caller
     makes atomic: ``render`` writes into a temporary folder); returns the names written."""
-    import cv2
+    from smartx.core.files import write_png
 
     names, entries = [], []
     for view in views:
         rgb_name, depth_name = f"{view.name}_rgb.png", f"{view.name}_depth_mm.png"
-        if not cv2.imwrite(str(folder / rgb_name), np.ascontiguousarray(view.rgb[..., ::-1])):
-            raise OSError(f"could not write {folder / rgb_name}")
-        if not cv2.imwrite(str(folder / depth_name), depth_to_mm(view.depth)):
-            raise OSError(f"could not write {folder / depth_name}")
+        write_png(folder / rgb_name, view.rgb)
+        write_png(folder / depth_name, depth_to_mm(view.depth))
         i = view.intrinsics
         entries.append(
             {
@@ -118,7 +117,7 @@ def write_frames(
     text = re.sub(
         r"\[[^\[\]{}]*\]", lambda m: json.dumps(json.loads(m.group(0))), json.dumps(doc, indent=1)
     )  # a matrix row on one line
-    (folder / FRAMES_FILE).write_text(text + "\n")
+    write_atomic(folder / FRAMES_FILE, text + "\n")
     return [*names, FRAMES_FILE]
 
 

@@ -30,6 +30,7 @@ import numpy as np
 
 from smartx.catalogue.classes import NUM_CLASSES, class_by_name, class_names
 from smartx.core.errors import SmartxError
+from smartx.core.files import write_png
 from smartx.core.safe_io import resolve_inside
 from smartx.sim.frames import depth_to_mm, mm_to_depth
 from smartx.sim.generate import LEVELS
@@ -102,17 +103,6 @@ def _atomic_json(path: Path, data: Any) -> None:
     write_atomic(path, json.dumps(data, separators=(",", ":")) + "\n")
 
 
-def _write_png(path: Path, array: np.ndarray) -> None:
-    import cv2
-
-    path.parent.mkdir(parents=True, exist_ok=True)
-    img = array[..., ::-1] if array.ndim == 3 else array  # cv2 writes BGR
-    tmp = path.with_name(f".{path.stem}.tmp.png")
-    if not cv2.imwrite(str(tmp), np.ascontiguousarray(img)):
-        raise SmartxError(f"could not write {path}")
-    tmp.replace(path)
-
-
 def view_annotations(
     seg: np.ndarray, object_classes: dict[int, str], image_id: int, min_area: int
 ) -> list[dict[str, Any]]:
@@ -176,9 +166,9 @@ class CocoWriter:
         **extra: Any,
     ) -> None:
         rel = f"images/{stem}.png"
-        _write_png(self.root / rel, view.rgb)
+        write_png(self.root / rel, view.rgb)
         if view.depth is not None:
-            _write_png(self.root / "depth" / f"{stem}.png", depth_to_mm(view.depth))
+            write_png(self.root / "depth" / f"{stem}.png", depth_to_mm(view.depth))
         self.images.append(image_entry(image_id, rel, view, depth_file=f"depth/{stem}.png", **extra))
         self.annotations.extend(view_annotations(view.seg, object_classes, image_id, min_area))
 

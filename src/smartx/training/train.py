@@ -31,6 +31,8 @@ from typing import TYPE_CHECKING, Any, cast
 import numpy as np
 
 from smartx.core.errors import SmartxError
+from smartx.core.files import append_line, heal_tail, write_figure
+from smartx.core.safe_io import read_json_lines
 from smartx.training.config import TrainConfig
 
 if TYPE_CHECKING:
@@ -139,7 +141,7 @@ def _plot(log_path: Path, png: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    rows = [json.loads(l) for l in log_path.read_text().splitlines() if l.strip()]
+    rows = [row for _, row in read_json_lines(log_path, "training log")]
     steps = [r for r in rows if r.get("kind") == "step"]
     vals = [r for r in rows if r.get("kind") == "epoch" and r.get("val_ap50") is not None]
     fig, ax = plt.subplots(figsize=(7, 4))
@@ -166,10 +168,7 @@ def _plot(log_path: Path, png: Path) -> None:
         ax2.set_ylabel("validation mask AP50")
         ax2.legend(loc="upper right")
     fig.tight_layout()
-    tmp = png.with_name(f".{png.stem}.tmp.png")
-    fig.savefig(tmp, dpi=100)
-    plt.close(fig)
-    tmp.replace(png)
+    write_figure(png, fig, dpi=100)
 
 
 def train(
@@ -255,6 +254,7 @@ def train(
     }  # batch: done in this epoch
     if resume:
         state.update(_restored_state(ckpt_path, model, opt, config))
+        heal_tail(log_path)  # a run killed mid-line: the next row must not join its fragment
     steps_per_epoch = len(train_set) // config.batch_size
     run = _Run(
         state=state,
@@ -354,8 +354,7 @@ class _Run:
 
     def log(self, row: dict[str, Any]) -> None:
         self.out.mkdir(parents=True, exist_ok=True)
-        with open(self.out / LOG, "a") as f:
-            f.write(json.dumps(row) + "\n")
+        append_line(self.out / LOG, json.dumps(row))
 
     def progress(self) -> float:
         """The schedule's position in [0, 1]: steps done, or the time budget spent, whichever is further."""

@@ -9,7 +9,7 @@ import numpy as np
 
 from smartx.sim.camera import TopDownGrid, view_points
 from smartx.sim.scene import Observation
-from smartx.viz.render import write_png
+from smartx.core.files import write_png
 
 PANEL_H = 500
 
@@ -45,6 +45,11 @@ def _cell_xy(cell) -> tuple[int, int]:
 
 
 def step_picture(path: Path, obs: Observation, unc, grid: TopDownGrid, decision, executed: bool) -> None:
+    write_png(path, step_image(obs, unc, grid, decision, executed))
+
+
+def step_image(obs: Observation, unc, grid: TopDownGrid, decision, executed: bool) -> np.ndarray:
+    """Overhead RGB | uncertainty heat map | top-down view with the push, as one RGB image."""
     overhead = obs.views[0].rgb
     scale = PANEL_H / overhead.shape[0]
     panel1 = cv2.resize(overhead, (int(overhead.shape[1] * scale), PANEL_H), interpolation=cv2.INTER_AREA)
@@ -72,4 +77,4 @@ def step_picture(path: Path, obs: Observation, unc, grid: TopDownGrid, decision,
     label = f"peak U {peak:.2f}  " + (decision.reason or "")
     cv2.putText(panel3, label[:70], (8, 22), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (255, 255, 255), 1, cv2.LINE_AA)
     sep = np.full((PANEL_H, 6, 3), 255, np.uint8)
-    write_png(path, np.concatenate([panel1, sep, panel2, sep, panel3], axis=1))
+    return np.concatenate([panel1, sep, panel2, sep, panel3], axis=1)

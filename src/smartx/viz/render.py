@@ -14,6 +14,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from smartx.core.files import write_png
 from smartx.sim.camera import CameraRig, TopDownGrid, height_map
 from smartx.sim.config import BackendConfig, RigConfig
 from smartx.sim.scene import SceneSpec, View
@@ -50,11 +51,6 @@ def colour_heights(hm: np.ndarray, top: float | None = None) -> np.ndarray:
     ].copy()
     img[hm <= 0] = 30
     return img
-
-
-def write_png(path: Path, rgb: np.ndarray) -> None:
-    if not cv2.imwrite(str(path), rgb[..., ::-1] if rgb.ndim == 3 else rgb):
-        raise OSError(f"could not write {path}")
 
 
 def view_images(view: View) -> dict[str, np.ndarray]:

@@ -252,11 +252,13 @@ def make_checkpoint(
 
 def save_checkpoint(ckpt: dict[str, Any], path: str | Path) -> None:
     """Atomic write: an interrupted save never leaves a truncated checkpoint."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    torch.save(ckpt, tmp)
-    tmp.replace(path)
+    import io
+
+    from smartx.core.files import write_atomic
+
+    buf = io.BytesIO()
+    torch.save(ckpt, buf)
+    write_atomic(path, buf.getvalue())
 
 
 def read_checkpoint(path: str | Path) -> dict[str, Any]:
