@@ -31,6 +31,7 @@ import numpy as np
 
 from smartx.core.errors import SmartxError
 from smartx.core.files import write_atomic
+from smartx.core.safe_io import read_json
 from smartx.sim.scene import Intrinsics, Observation, View, Workspace
 
 FRAMES_FILE = "frames.json"
@@ -38,6 +39,10 @@ FORMAT = "smartx-frames"
 VERSION = 1
 MAX_VIEWS = 16
 MAX_SIDE = 8192  # pixels: larger than any RGB-D camera, small enough to refuse a bomb early
+MAX_VIEW_PIXELS = 4096 * 3072  # one view: the largest RGB-D colour camera's (Azure Kinect)
+MAX_LOOK_PIXELS = 4 * MAX_VIEW_PIXELS  # all views of one look: ~2 GB through the pipeline
+MAX_WORKSPACE = 10.0  # metres a side: a table, not a field (the top-down grid is 2 mm cells)
+MAX_FOCAL = 1e5  # pixels: a 0.4-degree field of view across 640 pixels
 MAX_JSON_BYTES = 1 << 20
 MAX_IMAGE_BYTES = 256 << 20
 NAME = re.compile(r"[A-Za-z0-9_.-]{1,64}")
@@ -133,22 +138,9 @@ def read_frames(folder: str | Path) -> Frames:
             f"frames folder {folder} does not exist" if not folder.exists() else f"{folder} is not a folder"
         )
     path = folder / FRAMES_FILE
-    if not path.is_file():
+    if not path.exists():
         raise SmartxError(f"{folder} has no {FRAMES_FILE} (see the README, 'Recognising recorded frames')")
-    if path.stat().st_size > MAX_JSON_BYTES:
-        raise SmartxError(
-            f"{path}: {path.stat().st_size} bytes is too large for a frames file (at most {MAX_JSON_BYTES})"
-        )
-    try:
-        doc = json.loads(path.read_bytes().decode("utf-8"))
-    except UnicodeDecodeError:
-        raise SmartxError(f"{path}: not UTF-8 text") from None
-    except json.JSONDecodeError as e:
-        raise SmartxError(f"{path}: not valid JSON ({e.msg} at line {e.lineno})") from None
-    except RecursionError:
-        raise SmartxError(f"{path}: JSON nested too deeply") from None
-    if not isinstance(doc, dict):
-        raise SmartxError(f"{path}: expected a JSON object")
+    doc = read_json(path, "frames file", max_bytes=MAX_JSON_BYTES)
     if doc.get("format") != FORMAT:
         raise SmartxError(f"{path}: format: expected {FORMAT!r}, got {doc.get('format')!r}")
     version = doc.get("version")
@@ -161,13 +153,20 @@ def read_frames(folder: str | Path) -> Frames:
     entries = doc.get("views")
     if not isinstance(entries, list) or not 1 <= len(entries) <= MAX_VIEWS:
         raise SmartxError(f"{path}: views: expected a list of 1 to {MAX_VIEWS} views")
-    views, seen = [], set()
+    # Every entry and the sizes it claims are checked before an image is opened.
+    metas, seen = [], set()
     for k, entry in enumerate(entries):
-        view = _view(folder, path, f"views[{k}]", entry)
-        if view.name in seen:
-            raise SmartxError(f"{path}: views[{k}].name: {view.name!r} appears twice")
-        seen.add(view.name)
-        views.append(view)
+        meta = _view_meta(folder, path, f"views[{k}]", entry)
+        if meta[0] in seen:
+            raise SmartxError(f"{path}: views[{k}].name: {meta[0]!r} appears twice")
+        seen.add(meta[0])
+        metas.append(meta)
+    pixels = sum(intr.width * intr.height for _, intr, *_ in metas)
+    if pixels > MAX_LOOK_PIXELS:
+        raise SmartxError(
+            f"{path}: views: {pixels} pixels in all, more than one look may hold ({MAX_LOOK_PIXELS})"
+        )
+    views = [_view(folder, path, f"views[{k}]", meta) for k, meta in enumerate(metas)]
     return Frames(tuple(views), workspace, folder)
 
 
@@ -175,7 +174,7 @@ def _is_int(v) -> TypeGuard[int]:
     return isinstance(v, int) and not isinstance(v, bool)
 
 
-def _number(v, where: str, positive: bool = False) -> float:
+def _number(v, where: str, positive: bool = False, most: float | None = None) -> float:
     if (
         isinstance(v, bool)
         or not isinstance(v, (int, float))
@@ -183,6 +182,8 @@ def _number(v, where: str, positive: bool = False) -> float:
         or (positive and v <= 0)
     ):
         raise SmartxError(f"{where}: expected a finite{' positive' if positive else ''} number, got {v!r}")
+    if most is not None and v > most:
+        raise SmartxError(f"{where}: expected at most {most:g}, got {v!r}")
     return float(v)
 
 
@@ -192,13 +193,14 @@ def _workspace(data, path: Path) -> Workspace:
     default = Workspace()
     return Workspace(
         *(
-            _number(data.get(k, getattr(default, k)), f"{path}: workspace.{k}", positive=True)
+            _number(data.get(k, getattr(default, k)), f"{path}: workspace.{k}", positive=True, most=MAX_WORKSPACE)
             for k in ("size_x", "size_y")
         )
     )
 
 
-def _view(folder: Path, path: Path, where: str, entry) -> View:
+def _view_meta(folder: Path, path: Path, where: str, entry) -> tuple[str, Intrinsics, np.ndarray, Path, Path]:
+    """A view's name, intrinsics, pose and image files, checked; no image is opened."""
     from smartx.core.safe_io import resolve_inside
 
     at = f"{path}: {where}"
@@ -215,9 +217,16 @@ def _view(folder: Path, path: Path, where: str, entry) -> View:
         raise SmartxError(f"{at}.name: expected 1-64 letters, digits, '_', '-' or '.', got {name!r}")
     intr = _intrinsics(entry["intrinsics"], f"{at}.intrinsics")
     pose = _pose(entry["T_world_cam"], f"{at}.T_world_cam")
+    rgb = resolve_inside(folder, entry["rgb"], f"{at}.rgb")
+    return name, intr, pose, rgb, resolve_inside(folder, entry["depth"], f"{at}.depth")
+
+
+def _view(folder: Path, path: Path, where: str, meta: tuple[str, Intrinsics, np.ndarray, Path, Path]) -> View:
+    name, intr, pose, rgb_file, depth_file = meta
+    at = f"{path}: {where}"
     shape = (intr.height, intr.width)
-    rgb = _read_rgb(resolve_inside(folder, entry["rgb"], f"{at}.rgb"), f"{at}.rgb", shape)
-    depth = _read_depth(resolve_inside(folder, entry["depth"], f"{at}.depth"), f"{at}.depth", shape)
+    rgb = _read_rgb(rgb_file, f"{at}.rgb", shape)
+    depth = _read_depth(depth_file, f"{at}.depth", shape)
     # Recorded frames have no instance ids: a constant "unknown" image stands in for View.seg,
     # and the oracle (the only reader of it) is refused before it could see one.
     seg = np.broadcast_to(np.int32(-1), shape)
@@ -233,8 +242,18 @@ def _intrinsics(data, at: str) -> Intrinsics:
             raise SmartxError(
                 f"{at}.{k}: expected a whole number of pixels in 1..{MAX_SIDE}, got {data[k]!r}"
             )
-    fx, fy = (_number(data[k], f"{at}.{k}", positive=True) for k in ("fx", "fy"))
+    if data["width"] * data["height"] > MAX_VIEW_PIXELS:
+        raise SmartxError(
+            f"{at}: {data['width']}x{data['height']} is more pixels than one view may have ({MAX_VIEW_PIXELS})"
+        )
+    fx, fy = (_number(data[k], f"{at}.{k}", positive=True, most=MAX_FOCAL) for k in ("fx", "fy"))
+    if min(fx, fy) < 1:
+        raise SmartxError(f"{at}: fx and fy must be at least 1 pixel, got {fx:g} and {fy:g}")
+    # the principal point lies on the image or near it (a crop moves it off, not by a frame)
     cx, cy = (_number(data[k], f"{at}.{k}") for k in ("cx", "cy"))
+    for k, v, side in (("cx", cx, data["width"]), ("cy", cy, data["height"])):
+        if not -side <= v <= 2 * side:
+            raise SmartxError(f"{at}.{k}: expected a pixel position in [-{side}, {2 * side}], got {v:g}")
     return Intrinsics(data["width"], data["height"], fx, fy, cx, cy)
 
 
@@ -252,46 +271,49 @@ def _pose(data, at: str) -> np.ndarray:
     return T
 
 
-def _read_image(file: Path, at: str, flags: int) -> np.ndarray:
-    import cv2
+def image_bytes(file: Path, at: str, shape: tuple[int, int]) -> bytes:
+    """A PNG's or NPY's bytes once its header says it is ``shape`` (height, width): a bomb
+    (a few MB that decode to gigabytes) is refused before a pixel is decoded."""
+    from smartx.core.safe_io import image_size, regular_file
 
-    if not file.is_file():
-        raise SmartxError(f"{at}: {file} does not exist")
+    regular_file(file, f"{at}:")
     size = file.stat().st_size
     if size > MAX_IMAGE_BYTES:
         raise SmartxError(f"{at}: {file} is {size} bytes, more than {MAX_IMAGE_BYTES}")
-    data = np.frombuffer(file.read_bytes(), np.uint8)
-    img = cv2.imdecode(data, flags) if data.size else None
+    data = file.read_bytes()
+    width, height = image_size(data, f"{at}: {file}")
+    if (height, width) != shape:
+        raise SmartxError(f"{at}: {file} is {width}x{height}, the intrinsics say {shape[1]}x{shape[0]}")
+    return data
+
+
+def read_png(file: Path, at: str, shape: tuple[int, int]) -> np.ndarray:
+    """A PNG of ``shape`` as OpenCV decodes it, unchanged (BGR(A) or one channel)."""
+    import cv2
+
+    data = np.frombuffer(image_bytes(file, at, shape), np.uint8)
+    img = cv2.imdecode(data, cv2.IMREAD_UNCHANGED)
     if img is None:
         raise SmartxError(f"{at}: {file} is not an image OpenCV can read")
     return img
 
 
-def _check_shape(img: np.ndarray, shape: tuple[int, int], file: Path, at: str) -> None:
-    if img.shape[:2] != shape:
-        raise SmartxError(
-            f"{at}: {file} is {img.shape[1]}x{img.shape[0]}, the intrinsics say {shape[1]}x{shape[0]}"
-        )
-
-
 def _read_rgb(file: Path, at: str, shape: tuple[int, int]) -> np.ndarray:
-    import cv2
-
-    img = _read_image(file, at, cv2.IMREAD_UNCHANGED)
+    img = read_png(file, at, shape)
     if img.dtype != np.uint8 or img.ndim != 3 or img.shape[2] not in (3, 4):
         raise SmartxError(
             f"{at}: {file} must be 8-bit colour (RGB or RGBA), got {img.dtype} with {1 if img.ndim == 2 else img.shape[2]} channel(s)"
         )
-    _check_shape(img, shape, file, at)
     return np.ascontiguousarray(img[..., 2::-1])  # OpenCV's BGR(A) -> RGB
 
 
 def _read_depth(file: Path, at: str, shape: tuple[int, int]) -> np.ndarray:
     if file.suffix.lower() == ".npy":
-        if not file.is_file():
-            raise SmartxError(f"{at}: {file} does not exist")
+        import io
+
+        data = image_bytes(file, at, shape)
         try:
-            depth = np.load(file, allow_pickle=False)  # data only: a pickled object is refused
+            depth = np.load(io.BytesIO(data), allow_pickle=False)  # data only: a pickled object is refused
         except (ValueError, OSError, EOFError) as e:
             raise SmartxError(
                 f"{at}: {file} is not a numpy array file ({str(e).splitlines()[0][:120]})"
@@ -300,16 +322,12 @@ def _read_depth(file: Path, at: str, shape: tuple[int, int]) -> np.ndarray:
             raise SmartxError(
                 f"{at}: {file} must hold a 2-D array of floats in metres, got {depth.dtype} with shape {depth.shape}"
             )
-        _check_shape(depth, shape, file, at)
         depth = depth.astype(np.float32)
         valid = np.isfinite(depth) & (depth > 0)
         return np.where(valid, depth, np.float32(np.inf)).astype(np.float32)  # smartx's "nothing here"
-    import cv2
-
-    img = _read_image(file, at, cv2.IMREAD_UNCHANGED)
+    img = read_png(file, at, shape)
     if img.ndim != 2 or img.dtype != np.uint16:
         raise SmartxError(
             f"{at}: {file} must be a single-channel 16-bit PNG in millimetres, got {img.dtype} with {1 if img.ndim == 2 else img.shape[2]} channel(s)"
         )
-    _check_shape(img, shape, file, at)
     return mm_to_depth(img)
