@@ -498,10 +498,10 @@ def picture(folder: Path, tag: str, depth: int, out: Path) -> None:
     each random push (thick) and its twin (thin) drawn with the errors it left."""
     import cv2
 
+    from smartx.core.files import write_png
     from smartx.sim.camera import TopDownGrid
     from smartx.sim.scene import Push
     from smartx.viz.pictures import heat
-    from smartx.core.files import write_png
 
     grid = TopDownGrid()
     data = json.loads((folder / f"{tag}.json").read_text())

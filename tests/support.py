@@ -57,3 +57,19 @@ def slab(cx: float, cy: float, sx: float, sy: float, sz: float) -> np.ndarray:
     z = np.arange(0.006, sz + 1e-9, 0.004)
     X, Y, Z = np.meshgrid(*g, z, indexing="ij")
     return voxel_downsample(np.stack([X.ravel(), Y.ravel(), Z.ravel()], axis=1).astype(np.float32), 0.005)
+
+
+def bomb_png(width: int, height: int) -> bytes:
+    import struct
+    import zlib
+
+    """A valid 8-bit RGB PNG of width x height zeros: a few MB that decode to gigabytes."""
+
+    def chunk(kind: bytes, data: bytes) -> bytes:
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+
+    row = b"\0" * (1 + 3 * width)
+    z = zlib.compressobj(9)
+    body = b"".join(z.compress(row) for _ in range(height)) + z.flush()
+    ihdr = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
+    return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IDAT", body) + chunk(b"IEND", b"")

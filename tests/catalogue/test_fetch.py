@@ -244,7 +244,9 @@ def test_a_listed_member_larger_than_the_manifest_says_is_cut_off_and_nothing_in
     assert code == 2 and "025_mug/google_16k/textured.obj' is larger than the" in err, err
     assert len(err.strip().splitlines()) == 1
     assert not (root / "025_mug").exists()
-    assert sum(p.stat().st_size for p in tmp_path.rglob("*") if p.is_file()) < 20 << 20  # nothing unpacked stays
+    assert (
+        sum(p.stat().st_size for p in tmp_path.rglob("*") if p.is_file()) < 20 << 20
+    )  # nothing unpacked stays
 
 
 def test_an_archive_reaching_outside_is_refused(server, tmp_path, capsys):

@@ -49,7 +49,9 @@ def test_write_atomic_replaces_a_link_at_the_target_instead_of_writing_through_i
 
 
 # Writing outside core.files: the calls that open a file by name and follow a link there.
-WRITERS = re.compile(r"\.savefig\(|cv2\.imwrite\(|\.write_text\(|\.write_bytes\(|np\.save\(|copyfile\(|open\([^)]*[\"'][wax]b?[\"']")
+WRITERS = re.compile(
+    r"\.savefig\(|cv2\.imwrite\(|\.write_text\(|\.write_bytes\(|np\.save\(|copyfile\(|open\([^)]*[\"'][wax]b?[\"']"
+)
 ALLOWED = {
     "src/smartx/core/safe_io.py": "members land in a private mkdtemp folder",
     "src/smartx/cli/main.py": "the traceback file comes from mkstemp (O_EXCL, random name)",
@@ -151,7 +153,16 @@ def test_generate_scenes_on_a_full_disk_exits_1_with_one_line_and_keeps_whole_sc
     (small_disk / "fill").write_bytes(b"\0" * ((1 << 20) - (12 << 10)))  # room for one scene or so
     out = small_disk / "scenes"
     code, _, err = run_main(
-        monkeypatch, "generate-scenes", "--level", "easy", "--count", "5", "--objects", "proxy", "--out", str(out)
+        monkeypatch,
+        "generate-scenes",
+        "--level",
+        "easy",
+        "--count",
+        "5",
+        "--objects",
+        "proxy",
+        "--out",
+        str(out),
     )
     assert code == 1, err
     assert err.strip().splitlines()[-1].startswith("error: no space left on device writing ")

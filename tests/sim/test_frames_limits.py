@@ -4,31 +4,17 @@ bomb, or views adding up to more than one look may hold, is refused in one line,
 from __future__ import annotations
 
 import json
-import struct
 import time
-import zlib
 from pathlib import Path
 
 import numpy as np
 import pytest
+from support import bomb_png
 
 from smartx.core.errors import SmartxError
 from smartx.core.files import write_png
 from smartx.sim.frames import FRAMES_FILE, MAX_LOOK_PIXELS, MAX_VIEW_PIXELS, read_frames, write_frames
 from smartx.sim.scene import View, Workspace
-
-
-def bomb_png(width: int, height: int) -> bytes:
-    """A valid 8-bit RGB PNG of width x height zeros: a few MB that decode to gigabytes."""
-
-    def chunk(kind: bytes, data: bytes) -> bytes:
-        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
-
-    row = b"\0" * (1 + 3 * width)
-    z = zlib.compressobj(9)
-    body = b"".join(z.compress(row) for _ in range(height)) + z.flush()
-    ihdr = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
-    return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IDAT", body) + chunk(b"IEND", b"")
 
 
 def _frames(tmp_path: Path, n: int = 1, size=(64, 48)) -> Path:

@@ -127,7 +127,6 @@ def derive_object(src: Path, out: Path) -> None:
 def _copy_texture(src: Path, dst: Path) -> None:
     """The published PNG, byte for byte, once it is known to decode."""
     import cv2
-
     import numpy as np
 
     data = src.read_bytes()

@@ -28,7 +28,6 @@ from typing import Any
 from smartx.core.errors import SmartxError
 from smartx.core.files import file_sha256
 
-
 MAX_JSON_BYTES = 64 << 20  # more than any file smartx writes (a 20,000-image COCO file is ~40 MB)
 MAX_MEMBER_BYTES = 8 << 30  # an unlisted archive's member: a bomb stops here, not at a full disk
 _KINDS = {dict: "a JSON object", list: "a JSON list"}
@@ -59,7 +58,9 @@ def loads_json(data: str | bytes, source: str, expect: type | None = dict) -> An
     except RecursionError:
         raise SmartxError(f"{source}: JSON nested too deeply") from None
     if expect is not None and not isinstance(value, expect):
-        raise SmartxError(f"{source}: expected {_KINDS.get(expect, expect.__name__)}, got {_json_kind(value)}")
+        raise SmartxError(
+            f"{source}: expected {_KINDS.get(expect, expect.__name__)}, got {_json_kind(value)}"
+        )
     return value
 
 

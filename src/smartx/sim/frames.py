@@ -193,7 +193,9 @@ def _workspace(data, path: Path) -> Workspace:
     default = Workspace()
     return Workspace(
         *(
-            _number(data.get(k, getattr(default, k)), f"{path}: workspace.{k}", positive=True, most=MAX_WORKSPACE)
+            _number(
+                data.get(k, getattr(default, k)), f"{path}: workspace.{k}", positive=True, most=MAX_WORKSPACE
+            )
             for k in ("size_x", "size_y")
         )
     )

@@ -7,9 +7,9 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from smartx.core.files import write_png
 from smartx.sim.camera import TopDownGrid, view_points
 from smartx.sim.scene import Observation
-from smartx.core.files import write_png
 
 PANEL_H = 500
 

@@ -32,7 +32,7 @@ from torch import nn
 
 from smartx.catalogue.classes import NUM_CLASSES, class_names
 from smartx.core.errors import SmartxError
-from smartx.perception.segmentation.base import SCORE_THRESHOLD, Instances, mask_boxes
+from smartx.perception.segmentation.base import SCORE_THRESHOLD, Instances
 from smartx.sim.scene import Observation
 
 if TYPE_CHECKING:
@@ -428,11 +428,14 @@ def instances_from_outputs(
     masks = np.zeros((len(kept_ids), H, W), bool)
     fg = np.zeros((len(kept_ids), H, W), np.float32)
     boxes = np.zeros((len(kept_ids), 4), np.int32)
-    low_boxes = mask_boxes(ids[None] == kept_ids[:, None, None])
+    from scipy.ndimage import find_objects
+
+    low_boxes = find_objects(ids + 1)  # one pass over the id map: each id's bounding slices
     sx, sy = W / w, H / h
     for j, k in enumerate(kept_ids):
         # Compare only inside the low-resolution box scaled up (plus a pixel of rounding).
-        bx0, by0, bx1, by1 = low_boxes[j]
+        rows, cols = low_boxes[k]  # every kept id has pixels (min_area)
+        bx0, by0, bx1, by1 = cols.start, rows.start, cols.stop, rows.stop
         X0, Y0 = max(0, int(bx0 * sx) - 1), max(0, int(by0 * sy) - 1)
         X1, Y1 = min(W, int(np.ceil(bx1 * sx)) + 1), min(H, int(np.ceil(by1 * sy)) + 1)
         m = big_ids[Y0:Y1, X0:X1] == k
