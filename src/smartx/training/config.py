@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, replace
 
 from smartx.core.errors import SmartxError
@@ -42,6 +43,14 @@ class TrainConfig:
     log_every: int = 20  # steps
 
     def __post_init__(self) -> None:
+        if not re.fullmatch(r"cpu|cuda(:\d{1,2})?", self.device):
+            raise SmartxError(f"--device must be cpu, cuda or cuda:N, got {self.device!r}")
+        from smartx.perception.segmentation.model import MAX_INPUT_SIDE
+
+        if not (32 <= self.input_width <= MAX_INPUT_SIDE and 32 <= self.input_height <= MAX_INPUT_SIDE):
+            raise SmartxError(
+                f"--input-size {self.input_width}x{self.input_height}: each side must be in 32..{MAX_INPUT_SIDE}"
+            )
         if self.epochs < 1:
             raise SmartxError(f"--epochs must be at least 1, got {self.epochs}")
         if self.minutes is not None and self.minutes <= 0:

@@ -31,8 +31,8 @@ import numpy as np
 from smartx.catalogue.classes import NUM_CLASSES, class_by_name, class_names
 from smartx.core.errors import SmartxError
 from smartx.core.files import write_png
-from smartx.core.safe_io import resolve_inside
-from smartx.sim.frames import depth_to_mm, mm_to_depth
+from smartx.core.safe_io import read_json, resolve_inside
+from smartx.sim.frames import MAX_SIDE, depth_to_mm, mm_to_depth
 from smartx.sim.generate import LEVELS
 from smartx.sim.scene import Intrinsics, Lighting, Observation, View
 
@@ -308,14 +308,14 @@ def _resume(out: Path, config: DatasetConfig, writer: CocoWriter) -> tuple[set[i
     manifest_path = out / MANIFEST
     if not manifest_path.exists():
         return set(), {}
-    old = json.loads(manifest_path.read_text())
+    old = read_json(manifest_path, "dataset manifest")
     if old.get("config") != config.identity():
         raise SmartxError(
             f"{out} holds a dataset made with other settings (see {MANIFEST}); use another --out"
         )
     done: set[int] = set()
     if (out / ANNOTATIONS).exists():
-        coco = json.loads((out / ANNOTATIONS).read_text())
+        coco = read_json(out / ANNOTATIONS, "COCO annotations file")
         writer.images, writer.annotations = coco["images"], coco["annotations"]
         done = {im["scene"] for im in writer.images}
     return done, old.get("scenes", {})
@@ -376,39 +376,124 @@ def annotations_path(data: str | Path) -> Path:
     return path
 
 
+_INT, _NUM, _STR = {"type": "integer"}, {"type": "number"}, {"type": "string"}
+_SIDE = {"type": "integer", "minimum": 1, "maximum": MAX_SIDE}
+COCO_SCHEMA: dict[str, Any] = {  # what smartx reads of a COCO instance file, and its bounds
+    "type": "object",
+    "required": ["images", "annotations", "categories"],
+    "properties": {
+        "images": {
+            "type": "array",
+            "minItems": 1,
+            "items": {
+                "type": "object",
+                "required": ["id", "file_name", "width", "height"],
+                "properties": {
+                    "id": _INT,
+                    "file_name": _STR,
+                    "depth_file": _STR,
+                    "width": _SIDE,
+                    "height": _SIDE,
+                    "view": _STR,
+                    "scene": _INT,
+                    "render": _INT,
+                    "intrinsics": {"type": "array", "items": _NUM, "minItems": 4, "maxItems": 4},
+                    "T_world_cam": {
+                        "type": "array",
+                        "minItems": 4,
+                        "maxItems": 4,
+                        "items": {"type": "array", "items": _NUM, "minItems": 4, "maxItems": 4},
+                    },
+                },
+            },
+        },
+        "annotations": {
+            "type": "array",
+            "items": {
+                "type": "object",
+                "required": ["id", "image_id", "category_id", "segmentation"],
+                "properties": {
+                    "id": _INT,
+                    "image_id": _INT,
+                    "object_id": _INT,
+                    "category_id": {"type": "integer", "minimum": 1, "maximum": NUM_CLASSES},
+                    "segmentation": {
+                        "type": "object",
+                        "required": ["size", "counts"],
+                        "properties": {
+                            "size": {"type": "array", "items": _SIDE, "minItems": 2, "maxItems": 2},
+                            "counts": {"type": "string", "pattern": "^[0-o]*$"},
+                        },
+                    },
+                    "iscrowd": {"enum": [0, 1]},
+                    "area": _NUM,
+                    "bbox": {"type": "array", "items": _NUM, "minItems": 4, "maxItems": 4},
+                },
+            },
+        },
+        "categories": {
+            "type": "array",
+            "items": {"type": "object", "required": ["id", "name"], "properties": {"id": _INT, "name": _STR}},
+        },
+    },
+}
+
+
 def load_coco(data: str | Path) -> tuple[dict[str, Any], Path]:
-    """The validated COCO dict and the folder its file names are relative to."""
+    """The validated COCO dict and the folder its file names are relative to: the schema
+    (``COCO_SCHEMA``), then what a schema cannot say (ids that refer, masks the size of their
+    image; pycocotools refuses runs that do not cover the mask when it decodes one)."""
+    import jsonschema
+
+    from smartx.core.safe_io import read_json
+    from smartx.sim.frames import MAX_VIEW_PIXELS
+
     path = annotations_path(data)
-    try:
-        coco = json.loads(path.read_text())
-    except json.JSONDecodeError as e:
-        raise SmartxError(f"{path}: not valid JSON ({e.msg} at line {e.lineno})") from None
-    for key in ("images", "annotations", "categories"):
-        if not isinstance(coco.get(key), list):
-            raise SmartxError(f"{path}: not a COCO instance file (no '{key}' list)")
-    if not coco["images"]:
-        raise SmartxError(f"{path}: the dataset has no images")
+    coco = read_json(path, "COCO annotations file")
+    error = jsonschema.exceptions.best_match(jsonschema.Draft202012Validator(COCO_SCHEMA).iter_errors(coco))
+    if error is not None:
+        where = "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in error.absolute_path).lstrip(".")
+        raise SmartxError(f"{path}: {where or 'top level'}: {error.message[:200]}")
     names = {c["id"]: c["name"] for c in coco["categories"]}
     expected = dict(enumerate(class_names(), start=1))
     if names != expected:
         raise SmartxError(f"{path}: categories differ from the catalogue's 27 classes")
+    sizes = {}
     for i, im in enumerate(coco["images"]):  # names from the file stay in its folder
-        if not isinstance(im, dict):
-            raise SmartxError(f"{path}: images[{i}] is not an object")
-        resolve_inside(path.parent, im.get("file_name"), f"{path}: images[{i}].file_name")
+        at = f"{path}: images[{i}]"
+        if im["id"] in sizes:
+            raise SmartxError(f"{at}.id: {im['id']} appears twice")
+        if im["width"] * im["height"] > MAX_VIEW_PIXELS:
+            raise SmartxError(f"{at}: {im['width']}x{im['height']} is more pixels than a view may have")
+        sizes[im["id"]] = [im["height"], im["width"]]
+        resolve_inside(path.parent, im["file_name"], f"{at}.file_name")
         if im.get("depth_file"):
-            resolve_inside(path.parent, im["depth_file"], f"{path}: images[{i}].depth_file")
+            resolve_inside(path.parent, im["depth_file"], f"{at}.depth_file")
+    for i, a in enumerate(coco["annotations"]):
+        at = f"{path}: annotations[{i}]"
+        if a["image_id"] not in sizes:
+            raise SmartxError(f"{at}.image_id: no image has id {a['image_id']}")
+        rle, size = a["segmentation"], sizes[a["image_id"]]
+        if rle["size"] != size:
+            raise SmartxError(f"{at}.segmentation.size: {rle['size']}, its image is {size}")
     return coco, path.parent
 
 
-def read_rgb(root: Path, image: dict[str, Any]) -> np.ndarray:
-    import cv2
+def _read_png(root: Path, image: dict[str, Any], field: str) -> np.ndarray:
+    """A dataset image, sized from its header (the image entry's) before it is decoded."""
+    from smartx.sim.frames import read_png
 
-    path = resolve_inside(root, image.get("file_name"), "image file_name")
-    bgr = cv2.imread(str(path), cv2.IMREAD_COLOR)
-    if bgr is None:
-        raise SmartxError(f"cannot read image {path}")
-    return np.ascontiguousarray(bgr[..., ::-1])
+    path = resolve_inside(root, image.get(field), f"image {field}")
+    return read_png(path, f"image {image.get('id')} {field}", (image["height"], image["width"]))
+
+
+def read_rgb(root: Path, image: dict[str, Any]) -> np.ndarray:
+    img = _read_png(root, image, "file_name")
+    if img.ndim != 3 or img.dtype != np.uint8:
+        raise SmartxError(
+            f"image {image.get('file_name')}: expected 8-bit colour, got {img.dtype} {img.shape}"
+        )
+    return np.ascontiguousarray(img[..., 2::-1])  # BGR(A) -> RGB
 
 
 def id_map(image: dict[str, Any], anns: list[dict[str, Any]]) -> np.ndarray:
@@ -417,7 +502,10 @@ def id_map(image: dict[str, Any], anns: list[dict[str, Any]]) -> np.ndarray:
 
     ids = np.full((image["height"], image["width"]), -1, np.int32)
     for k, a in enumerate(anns):
-        ids[mask_util.decode(a["segmentation"]).astype(bool)] = k
+        try:
+            ids[mask_util.decode(a["segmentation"]).astype(bool)] = k
+        except ValueError as e:  # runs that do not add up to the mask's size
+            raise SmartxError(f"annotation {a.get('id')}: segmentation: {e}") from None
     return ids
 
 
@@ -431,7 +519,6 @@ def group_annotations(coco: dict[str, Any]) -> dict[int, list[dict[str, Any]]]:
 def observations(data: str | Path) -> Iterator[tuple[list[dict[str, Any]], Observation]]:
     """Rebuild an Observation per (scene, render) — views with rgb, depth, ground-truth
     ids and cameras — so any Segmenter, the oracle included, can run on a dataset."""
-    import cv2
 
     coco, root = load_coco(data)
     by_image = group_annotations(coco)
@@ -454,10 +541,7 @@ def observations(data: str | Path) -> Iterator[tuple[list[dict[str, Any]], Obser
                 resolve_inside(root, im["depth_file"], "image depth_file") if im.get("depth_file") else None
             )
             if depth_path is not None and depth_path.exists():
-                png = cv2.imread(str(depth_path), cv2.IMREAD_UNCHANGED)
-                if png is None:
-                    raise SmartxError(f"cannot read depth image {depth_path}")
-                depth = mm_to_depth(png)
+                depth = mm_to_depth(_read_png(root, im, "depth_file"))
             fx, fy, cx, cy = im.get(
                 "intrinsics", [im["width"], im["width"], im["width"] / 2, im["height"] / 2]
             )
@@ -683,16 +767,12 @@ def noisy_depth(depth: np.ndarray, sigma_m: float, rng: np.random.Generator) -> 
 
 def read_height(root: Path, image: dict[str, Any]) -> np.ndarray:
     """The height channel of a dataset view (its depth PNG, intrinsics and pose)."""
-    import cv2
 
     from smartx.perception.segmentation.lite import height_channel
 
     if not image.get("depth_file"):
         raise SmartxError(f"image {image.get('file_name')} has no depth_file: an RGB-D model needs depth")
-    path = resolve_inside(root, image["depth_file"], "image depth_file")
-    png = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
-    if png is None:
-        raise SmartxError(f"cannot read depth image {path}")
+    png = _read_png(root, image, "depth_file")
     fx, fy, cx, cy = image["intrinsics"]
     return height_channel(mm_to_depth(png), fx, fy, cx, cy, np.asarray(image["T_world_cam"], np.float64))
 

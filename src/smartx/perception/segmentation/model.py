@@ -32,7 +32,7 @@ from torch import nn
 
 from smartx.catalogue.classes import NUM_CLASSES, class_names
 from smartx.core.errors import SmartxError
-from smartx.perception.segmentation.base import SCORE_THRESHOLD, Instances
+from smartx.perception.segmentation.base import SCORE_THRESHOLD, Instances, mask_boxes
 from smartx.sim.scene import Observation
 
 if TYPE_CHECKING:
@@ -46,6 +46,9 @@ HEADS = ("full", "light")  # lite0's stride-2 tail (ModelConfig.head)
 OFFSET_SCALE = 16.0  # offsets are predicted in units of 16 input pixels: keeps targets ~O(1)
 MEAN = (0.485, 0.456, 0.406)
 STD = (0.229, 0.224, 0.225)
+
+
+MAX_INPUT_SIDE = 4096  # pixels a side: a batch of 8 such views is gigabytes a layer
 
 
 @dataclass(frozen=True)
@@ -80,6 +83,9 @@ class ModelConfig:
             raise SmartxError(f"--head must be one of {', '.join(HEADS)}, got {self.head!r}")
         if self.head != "full" and self.encoder != "lite0":
             raise SmartxError(f"--head {self.head} is built for --encoder lite0 only")
+        sides = (self.input_width, self.input_height)
+        if not all(isinstance(v, int) and 32 <= v <= MAX_INPUT_SIDE for v in sides):
+            raise SmartxError(f"input size {sides[0]}x{sides[1]}: each side must be in 32..{MAX_INPUT_SIDE}")
         f = 32 if self.encoder == "lite0" else self.stem * 2 ** (len(self.widths) - 1)
         if self.input_width % f or self.input_height % f:
             raise SmartxError(f"input size {self.input_width}x{self.input_height} must be divisible by {f}")
@@ -267,13 +273,17 @@ def read_checkpoint(path: str | Path) -> dict[str, Any]:
         raise SmartxError(f"checkpoint {path} does not exist")
     import pickle
     import re
+    import warnings
 
     from torch.torch_version import TorchVersion
 
     try:
         # Data only: unpickling may build tensors and plain containers, never call code.
         # TorchVersion (a str) is allowed because every checkpoint's metadata records it.
-        with torch.serialization.safe_globals([TorchVersion]):
+        with torch.serialization.safe_globals([TorchVersion]), warnings.catch_warnings():
+            warnings.simplefilter(
+                "ignore", UserWarning
+            )  # torch's note on a foreign pickle: we refuse it anyway
             ckpt = torch.load(path, map_location="cpu", weights_only=True)
     except pickle.UnpicklingError as e:
         found = re.search(r"GLOBAL ([\w.]+)", str(e))  # what the file asked to import or call
@@ -303,6 +313,16 @@ def read_checkpoint(path: str | Path) -> dict[str, Any]:
     if names != expected:
         raise SmartxError(
             f"checkpoint {path} was trained on other class names (first difference: {next(a for a, b in zip(names, expected) if a != b)!r})"
+        )
+    for key in ("metadata", "hyper_params"):  # read with .get() everywhere: a list would crash it
+        if not isinstance(ckpt.get(key, {}), dict):
+            raise SmartxError(f"checkpoint {path}: {key} is {type(ckpt[key]).__name__}, not a dictionary")
+    size = ckpt.get("input_size", (384, 288))
+    if not (isinstance(size, (list, tuple)) and len(size) == 2 and all(type(v) is int for v in size)):
+        raise SmartxError(f"checkpoint {path}: input_size must be [width, height] in pixels, got {size!r}")
+    if not all(32 <= v <= MAX_INPUT_SIDE for v in size):
+        raise SmartxError(
+            f"checkpoint {path}: input_size {size[0]}x{size[1]}: each side must be in 32..{MAX_INPUT_SIDE}"
         )
     return ckpt
 
@@ -428,14 +448,11 @@ def instances_from_outputs(
     masks = np.zeros((len(kept_ids), H, W), bool)
     fg = np.zeros((len(kept_ids), H, W), np.float32)
     boxes = np.zeros((len(kept_ids), 4), np.int32)
-    from scipy.ndimage import find_objects
-
-    low_boxes = find_objects(ids + 1)  # one pass over the id map: each id's bounding slices
+    low_boxes = mask_boxes(ids[None] == kept_ids[:, None, None])
     sx, sy = W / w, H / h
     for j, k in enumerate(kept_ids):
         # Compare only inside the low-resolution box scaled up (plus a pixel of rounding).
-        rows, cols = low_boxes[k]  # every kept id has pixels (min_area)
-        bx0, by0, bx1, by1 = cols.start, rows.start, cols.stop, rows.stop
+        bx0, by0, bx1, by1 = low_boxes[j]
         X0, Y0 = max(0, int(bx0 * sx) - 1), max(0, int(by0 * sy) - 1)
         X1, Y1 = min(W, int(np.ceil(bx1 * sx)) + 1), min(H, int(np.ceil(by1 * sy)) + 1)
         m = big_ids[Y0:Y1, X0:X1] == k
