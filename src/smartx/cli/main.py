@@ -101,8 +101,11 @@ def generate_scenes_cmd(
     backend: Backend = EpisodeConfig.backend,
     ycb_root: YcbRoot = None,
     objects: Objects = "ycb",
+    overwrite: Annotated[
+        bool, typer.Option(help="Replace scenes in --out of another level, seed or object set.")
+    ] = False,
 ) -> None:
-    """Generate dense clutters as SceneSpec JSON files (resumable: existing scenes are kept)."""
+    """Generate dense clutters as SceneSpec JSON files (resumable: this batch's scenes already in --out are kept; another batch's are refused unless --overwrite)."""
     from rich.progress import Progress
 
     from smartx.catalogue.classes import resolve_catalogue
@@ -127,7 +130,9 @@ def generate_scenes_cmd(
             removed += len(spec.removed) if spec else 0
             progress.advance(task)
 
-        paths = generate_scenes(scene, out, level, count, seed, object_set=cat.object_set, on_scene=done)
+        paths = generate_scenes(
+            scene, out, level, count, seed, object_set=cat.object_set, on_scene=done, overwrite=overwrite
+        )
     console.print(
         f"wrote {len(paths)} scenes to {out} (object set: {cat.describe()}; {removed} objects left the workspace and were removed)"
     )

@@ -214,8 +214,11 @@ def generate_scenes(
     settings: GeneratorSettings = GeneratorSettings(),
     object_set: str = "proxy",
     on_scene: Callable[[int, SceneSpec | None], None] | None = None,
+    overwrite: bool = False,
 ) -> list[Path]:
-    """Write ``scene_0000.json``... to ``out``; files already there with the same seed are kept."""
+    """Write ``scene_0000.json``... to ``out``; files already there with the same level, seed
+    and object set are kept. A file there of another kind is refused before anything is
+    generated, unless ``overwrite``."""
     if level not in LEVELS:
         raise SmartxError(f"unknown level {level!r}; choose from {', '.join(LEVELS)}")
     if count < 1:
@@ -224,17 +227,12 @@ def generate_scenes(
 
     check_seed(seed)
     check_output_dir(out)
+    kept = _kept(Path(out), level, count, seed, object_set, overwrite)
     paths = []
     for i in range(count):
         path = Path(out) / f"scene_{i:04d}.json"
         s = scene_seed(seed, i)
-        existing = _existing(path)
-        if (
-            existing is not None
-            and existing.seed == s
-            and existing.level == level
-            and existing.object_set == object_set
-        ):
+        if i in kept:
             spec = None  # resumed: already generated
         else:
             spec = generate_scene(scene, level, s, settings, object_set)
@@ -246,10 +244,26 @@ def generate_scenes(
     return paths
 
 
-def _existing(path: Path) -> SceneSpec | None:
-    if not path.exists():
-        return None
-    try:
-        return SceneSpec.load(path)
-    except SmartxError:
-        return None
+def _kept(out: Path, level: str, count: int, seed: int, object_set: str, overwrite: bool) -> set[int]:
+    """The indices whose file is already this batch's scene; another scene there is refused
+    (one line naming it) unless ``overwrite``."""
+    kept = set()
+    for i in range(count):
+        path = out / f"scene_{i:04d}.json"
+        if not path.exists() and not path.is_symlink():
+            continue
+        try:
+            old = SceneSpec.load(path)
+        except SmartxError as e:
+            if overwrite:
+                continue
+            raise SmartxError(f"{e}; it would be replaced: use another --out, or --overwrite") from None
+        if (old.level, old.seed, old.object_set) == (level, scene_seed(seed, i), object_set):
+            kept.add(i)
+        elif not overwrite:
+            raise SmartxError(
+                f"{path} is another batch's scene (level {old.level}, seed {old.seed}, object set {old.object_set}); "
+                f"this one (--level {level} --seed {seed}, object set {object_set}) would replace it: "
+                "use another --out, or --overwrite"
+            )
+    return kept
