@@ -11,7 +11,9 @@ pytestmark = pytest.mark.slow
 
 
 def _gen(monkeypatch, out, *args):
-    return run_main(monkeypatch, "generate-scenes", "--count", "2", "--objects", "proxy", "--out", str(out), *args)
+    return run_main(
+        monkeypatch, "generate-scenes", "--count", "2", "--objects", "proxy", "--out", str(out), *args
+    )
 
 
 def _files(out):

@@ -62,7 +62,7 @@ COCO_DAMAGE = [
     (_set("annotations", 0, "image_id", value=12345), "annotations[0].image_id: no image has id 12345"),
     (_set("annotations", 0, "segmentation", "size", value=[4, 4]), "annotations[0].segmentation.size"),
     (_set("images", 0, "id", value="one"), "images[0].id: 'one' is not of type 'integer'"),
-    (_set("images", value=[]), "images: [] should be non-empty"),
+    (_set("images", value=[]), "the dataset has no images"),
 ]
 
 

@@ -86,6 +86,53 @@ def read_json(
     return loads_json(data, str(path), expect)
 
 
+def fits(value: Any, hint: Any) -> bool:
+    """Whether a JSON value has the type a dataclass field is annotated with (int, float,
+    str, bool, None, Any, unions, list[...] and dict[...] of them)."""
+    import types
+    import typing
+
+    origin, args = typing.get_origin(hint), typing.get_args(hint)
+    if hint is Any:
+        return True
+    if origin in (typing.Union, types.UnionType):
+        return any(fits(value, a) for a in args)
+    if hint is type(None):
+        return value is None
+    if hint in (int, float):  # JSON has one kind of number; bool is not one
+        kinds = (int,) if hint is int else (int, float)
+        return isinstance(value, kinds) and not isinstance(value, bool)
+    if origin is list or hint is list:
+        return (
+            isinstance(value, list) and all(fits(v, args[0]) for v in value)
+            if args
+            else isinstance(value, list)
+        )
+    if origin is dict or hint is dict:
+        if not isinstance(value, dict):
+            return False
+        return not args or all(fits(k, args[0]) and fits(v, args[1]) for k, v in value.items())
+    return isinstance(value, hint)
+
+
+def check_fields(data: dict, kind: type, source: str, required: tuple[str, ...] = ()) -> None:
+    """``data``'s values for ``kind``'s fields have their annotated types; ``required`` are there."""
+    import typing
+
+    missing = [k for k in required if k not in data]
+    if missing:
+        raise SmartxError(f"{source}: no {', '.join(repr(k) for k in missing)}")
+    for name, hint in typing.get_type_hints(kind).items():
+        if name in data and not fits(data[name], hint):
+            shown = repr(data[name])
+            shown = shown if len(shown) <= 40 else shown[:37] + "..."
+            raise SmartxError(f"{source}: {name}: expected {_hint_name(hint)}, got {shown}")
+
+
+def _hint_name(hint: Any) -> str:
+    return getattr(hint, "__name__", None) or str(hint).replace("typing.", "")
+
+
 def read_json_lines(path: str | Path, what: str = "file") -> list[tuple[int, Any]]:
     """(line number, value) of every line of a JSON-lines file that parses as an object; a
     torn or damaged line (a writer killed mid-line, a bad byte) is skipped, not fatal."""

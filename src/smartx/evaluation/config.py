@@ -11,7 +11,9 @@ relative to the working folder, as on the command line.
 
 from __future__ import annotations
 
+import importlib.util
 import json
+import os
 import tomllib
 from dataclasses import asdict, dataclass, fields, replace
 from pathlib import Path
@@ -203,8 +205,14 @@ def check_options(o: SweepOptions) -> None:
 
     if o.executor not in ("local", "ray"):
         raise SmartxError(f"--executor must be local or ray, got {o.executor!r}")
-    if o.workers < 1:
-        raise SmartxError(f"--workers must be at least 1, got {o.workers}")
+    most = 4 * (os.cpu_count() or 1)  # more processes than that only thrash
+    if not 1 <= o.workers <= most:
+        raise SmartxError(f"--workers must be in 1..{most} (4 x this machine's cores), got {o.workers}")
+    if o.executor == "ray" and importlib.util.find_spec("ray") is None:
+        raise SmartxError("--executor ray needs Ray: pip install 'smartx[ray]'")
+    if o.budgets is not None and any(not 0 <= b <= o.max_steps for b in o.budgets):
+        bad = next(b for b in o.budgets if not 0 <= b <= o.max_steps)
+        raise SmartxError(f"--budgets must be in 0..{o.max_steps} (--max-steps), got {bad}")
     check_seed(o.seed)
     check_output_dir(o.out)
 

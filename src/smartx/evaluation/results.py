@@ -23,7 +23,7 @@ from typing import Any
 from smartx.core import files
 from smartx.core.errors import SmartxError
 from smartx.core.files import append_line
-from smartx.core.safe_io import loads_json, read_json_lines
+from smartx.core.safe_io import check_fields, loads_json, read_json_lines
 from smartx.episode.records import EpisodeRecord, check_schema_version
 
 ROW_SCHEMA_VERSION = 1
@@ -180,9 +180,28 @@ def read_records(path: Path) -> list[dict[str, Any]]:
     records = []
     for number, rec in read_json_lines(path, "results file"):
         if "key" in rec:
-            check_schema_version(rec, ROW_SCHEMA_VERSION, f"{path} line {number}")
+            check_record(rec, f"{path} line {number}")
             records.append(rec)
     return records
+
+
+def check_record(rec: dict[str, Any], source: str) -> None:
+    """A line's fields have the types ``SweepRow`` writes; those every reader needs are there."""
+    check_schema_version(rec, ROW_SCHEMA_VERSION, source)
+    missing = [k for k in (*_ID, "status") if k not in rec]
+    if missing:
+        raise SmartxError(f"{source}: no {', '.join(repr(k) for k in missing)}")
+    wrong = next((k for k in _ID if not isinstance(rec[k], str)), None)
+    if wrong:
+        raise SmartxError(f"{source}: {wrong}: expected a string, got {rec[wrong]!r:.40}")
+    if rec["status"] not in ("ok", "failed"):
+        raise SmartxError(f"{source}: status: expected 'ok' or 'failed', got {rec['status']!r}")
+    if rec["status"] == "ok":
+        check_fields(
+            rec, Finished, source, required=("tp", "fp", "fn", "motions", "step_counts", "step_truth")
+        )
+    else:
+        check_fields(rec, Failure, source)
 
 
 def append_record(path: Path, record: SweepRow | dict[str, Any]) -> None:

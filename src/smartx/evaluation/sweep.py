@@ -21,6 +21,7 @@ from typing import Any
 from smartx.core.errors import SmartxError
 from smartx.core.files import file_sha256
 from smartx.core.host import host
+from smartx.core.safe_io import read_json
 from smartx.core.version import __version__
 from smartx.episode.loop import EpisodeConfig, episode_seed
 from smartx.episode.records import EpisodeRecord
@@ -631,11 +632,10 @@ def report_records(out: Path) -> tuple[list[dict], dict]:
     records = read_records(results)
     meta: dict = {}
     if meta_path.exists():
-        try:
-            meta = json.loads(meta_path.read_text())
-        except (json.JSONDecodeError, UnicodeDecodeError):
-            raise SmartxError(f"{meta_path} is damaged (not JSON); rerun the sweep to rewrite it") from None
+        meta = read_json(meta_path, "sweep file")
     fingerprint = meta.get("fingerprint")
+    if fingerprint is not None and not isinstance(fingerprint, str):
+        raise SmartxError(f"{meta_path}: fingerprint: expected a string; rerun the sweep to rewrite it")
     if fingerprint is None:
         kinds = {r.get("fingerprint") for r in records}
         if len(kinds) > 1:

@@ -384,7 +384,6 @@ COCO_SCHEMA: dict[str, Any] = {  # what smartx reads of a COCO instance file, an
     "properties": {
         "images": {
             "type": "array",
-            "minItems": 1,
             "items": {
                 "type": "object",
                 "required": ["id", "file_name", "width", "height"],
@@ -454,6 +453,8 @@ def load_coco(data: str | Path) -> tuple[dict[str, Any], Path]:
     if error is not None:
         where = "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in error.absolute_path).lstrip(".")
         raise SmartxError(f"{path}: {where or 'top level'}: {error.message[:200]}")
+    if not coco["images"]:
+        raise SmartxError(f"{path}: the dataset has no images")
     names = {c["id"]: c["name"] for c in coco["categories"]}
     expected = dict(enumerate(class_names(), start=1))
     if names != expected:
