@@ -229,13 +229,17 @@ def _compute_vhacd(obj: Path) -> list[np.ndarray]:
 
 
 def read_manifest(folder: Path) -> dict:
+    from smartx.core.safe_io import read_json
+
     path = Path(folder) / MANIFEST
     try:
-        data = json.loads(path.read_text())
+        data = read_json(path, "asset manifest")
         files = data["files"]
         if not isinstance(files, dict):
             raise TypeError("files is not an object")
-    except FileNotFoundError:
+    except SmartxError as e:
+        if path.exists():
+            raise SmartxError(f"{e} (not a smartx asset manifest)") from None
         raise SmartxError(
             f"{path}: missing (the embedded YCB subset is incomplete; rebuild it with 'smartx assets build')"
         ) from None

@@ -196,6 +196,16 @@ def bench_cmd(
         raise SmartxError(f"--repeats must be at least 1, got {repeats}")
     if rounds < 1:
         raise SmartxError(f"--rounds must be at least 1, got {rounds}")
+    from smartx.core.plugins import available
+    from smartx.sim.pushing import ROBOTS
+
+    backends, robot_names = [b for b in backend.split(",") if b], [r for r in robots.split(",") if r]
+    for option, text, names, known in (
+        ("--backend", backend, backends, available("backend")),
+        ("--robots", robots, robot_names, ROBOTS),
+    ):  # before the first measurement, not after seconds of it
+        if not names or set(names) - set(known):
+            raise SmartxError(f"{option} must be a comma-separated list of {', '.join(known)}, got {text!r}")
     if json_out:
         check_output_file(json_out, "--json")
     check_cache()
@@ -243,8 +253,8 @@ def bench_cmd(
             )
         return
     rows = run_bench(
-        [b for b in backend.split(",") if b],
-        [r for r in robots.split(",") if r],
+        backends,
+        robot_names,
         repeats,
         ycb_root,
         robot_root,
@@ -288,7 +298,7 @@ def main() -> None:
 
     from typer import Abort, TyperException
 
-    from smartx.core.errors import Interrupted
+    from smartx.core.errors import Interrupted, UserCodeError
     from smartx.core.files import DISK_FULL, DiskFull
 
     signal.signal(signal.SIGTERM, _terminate_as_interrupt)
@@ -301,6 +311,10 @@ def main() -> None:
     except Interrupted as e:
         print(e, file=sys.stderr)
         sys.exit(130)
+    except UserCodeError as e:
+        where = _save_traceback(e.__cause__ or e)
+        print(f"error: {e} ({where})", file=sys.stderr)
+        sys.exit(2)
     except DiskFull as e:  # the environment's, not the input's: what was written is whole
         print(f"error: {e}", file=sys.stderr)
         sys.exit(1)
@@ -338,20 +352,34 @@ def _show_usage_error(e) -> None:
         e.show()
 
 
-def _internal_error(e: BaseException) -> None:
-    """A bug: one line on the terminal, the whole traceback in a file to attach to a report."""
+TRACEBACKS_KEPT = 20
+
+
+def _save_traceback(e: BaseException) -> str:
+    """Write ``e``'s traceback to a new private file (mkstemp: O_EXCL, mode 0600), keeping this
+    user's last ``TRACEBACKS_KEPT``; returns where it went, for the one line."""
+    import os
     import tempfile
     import traceback
 
     text = "".join(traceback.format_exception(e))
-    first = (str(e).splitlines() or [""])[0]
+    folder = Path(tempfile.gettempdir())
     try:
+        mine = [p for p in folder.glob("smartx-traceback-*.txt") if p.lstat().st_uid == os.getuid()]
+        for old in sorted(mine, key=lambda p: p.lstat().st_mtime)[: max(0, len(mine) - TRACEBACKS_KEPT + 1)]:
+            old.unlink(missing_ok=True)
         fd, path = tempfile.mkstemp(prefix="smartx-traceback-", suffix=".txt")
         with open(fd, "w") as f:
             f.write(text)
-        where = f"traceback saved to {path}"
+        return f"traceback saved to {path}"
     except OSError:
         sys.stderr.write(text)
-        where = "traceback above"
+        return "traceback above"
+
+
+def _internal_error(e: BaseException) -> None:
+    """A bug: one line on the terminal, the whole traceback in a file to attach to a report."""
+    first = (str(e).splitlines() or [""])[0]
+    where = _save_traceback(e)
     print(f"internal error: {type(e).__name__}: {first} ({where}; please report it)", file=sys.stderr)
     sys.exit(1)

@@ -12,7 +12,7 @@ import importlib
 from collections.abc import Callable
 from typing import Any
 
-from smartx.core.errors import SmartxError
+from smartx.core.errors import SmartxError, UserCodeError
 from smartx.decision.actions import push_of
 from smartx.decision.config import StrategyConfig
 from smartx.decision.observations import observation_of
@@ -64,7 +64,12 @@ class PolicyStrategy:
             "step": ctx.step,
             "blocked": ctx.blocked,
         }
-        push = push_of(self.policy(obs, info), ctx.grid)
+        try:
+            action = self.policy(obs, info)
+        except Exception as e:  # the user's code, not ours: say so, keep its traceback
+            first = (str(e).splitlines() or [""])[0]
+            raise UserCodeError(f"your policy {self.name} raised {type(e).__name__}: {first}") from e
+        push = push_of(action, ctx.grid)
         return Decision(push, f"{self.name}: " + ("stop" if push is None else "push"), peak_uncertainty=peak)
 
 

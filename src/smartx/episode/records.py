@@ -176,7 +176,6 @@ class EpisodeRecord:
 
 
 def _loads(text: str, source: str) -> Any:
-    try:
-        return json.loads(text)
-    except json.JSONDecodeError as e:
-        raise SmartxError(f"{source}: not valid JSON ({e.msg} at line {e.lineno})") from None
+    from smartx.core.safe_io import loads_json
+
+    return loads_json(text, source)

@@ -82,17 +82,12 @@ class SceneSpec:
         return hashlib.sha256(text.encode()).hexdigest()
 
     @staticmethod
-    def from_json(text: str, source: str = "scene") -> SceneSpec:
+    def from_json(text: str | bytes, source: str = "scene") -> SceneSpec:
         """Parse and validate: the JSON Schema (``scene_schema()``), then what a schema
         cannot say. Every problem is a one-line ``SmartxError`` naming ``source`` and the field."""
-        try:
-            data = json.loads(text)
-        except json.JSONDecodeError as e:
-            raise SmartxError(f"{source}: not valid JSON ({e.msg} at line {e.lineno})") from None
-        except RecursionError:
-            raise SmartxError(f"{source}: not a scene (JSON nested too deeply)") from None
-        if not isinstance(data, dict):
-            raise SmartxError(f"{source}: expected a JSON object")
+        from smartx.core.safe_io import loads_json
+
+        data = loads_json(text, source)
         version = data.get("schema_version")
         if isinstance(version, int) and not isinstance(version, bool) and version > SCHEMA_VERSION:
             raise SmartxError(
@@ -108,6 +103,7 @@ class SceneSpec:
                 class_by_name(o["class_name"])
             except SmartxError as e:
                 raise SmartxError(f"{source}: objects[{i}].class_name: {e}") from None
+        _check_apart(data["objects"], source)
         return SceneSpec(
             objects=tuple(
                 ObjectSpec(o["class_name"], _vec(o["position"], 3), _vec(o["quaternion"], 4))
@@ -129,22 +125,18 @@ class SceneSpec:
 
     @staticmethod
     def load(path: str | Path) -> SceneSpec:
-        path = Path(path)
-        if not path.exists():
-            raise SmartxError(f"scene file {path} does not exist")
-        if not path.is_file():
-            raise SmartxError(f"scene file {path} is not a file")
+        from smartx.core.safe_io import regular_file
+
+        path = regular_file(path, "scene file")
         try:
             if path.stat().st_size > MAX_SCENE_BYTES:
                 raise SmartxError(
                     f"{path}: {path.stat().st_size} bytes is too large for a scene file (at most {MAX_SCENE_BYTES})"
                 )
-            text = path.read_bytes().decode("utf-8")
-        except UnicodeDecodeError:
-            raise SmartxError(f"{path}: not a scene file (not UTF-8 text)") from None
+            data = path.read_bytes()
         except OSError as e:
             raise SmartxError(f"{path}: cannot be read ({e.strerror})") from None
-        return SceneSpec.from_json(text, source=str(path))
+        return SceneSpec.from_json(data, source=str(path))
 
 
 MAX_OBJECTS = 50  # the schema's objects.maxItems; the densest level has 20
@@ -220,8 +212,62 @@ def _check_physics(data: dict, ws: Workspace, source: str) -> None:
                 )
 
 
+OVERLAP = 0.25  # of the thinner object's smallest side: centres closer than this interpenetrate
+
+
+def _check_apart(objects: list[dict], source: str) -> None:
+    """No two objects start inside each other: one centre within a quarter of the thinner
+    object's smallest side of another's cannot be a resting clutter (it would count twice)."""
+    import numpy as np
+
+    from smartx.catalogue.classes import class_by_name
+
+    if len(objects) < 2:
+        return
+    centres = np.array([o["position"] for o in objects], float)
+    thin = np.array([min(class_by_name(o["class_name"]).extents) for o in objects])
+    gaps = np.linalg.norm(centres[:, None] - centres[None], axis=2)
+    limit = OVERLAP * np.minimum(thin[:, None], thin[None])
+    np.fill_diagonal(gaps, np.inf)
+    close = np.argwhere(gaps < limit)
+    if len(close):
+        i, j = sorted(close[0].tolist())
+        raise SmartxError(
+            f"{source}: objects[{i}] and objects[{j}] ({objects[i]['class_name']}, {objects[j]['class_name']}) "
+            f"start {1000 * gaps[i, j]:.1f} mm apart: inside each other; move them apart"
+        )
+
+
 @overload
 def _vec(value: Any, n: Literal[3]) -> tuple[float, float, float]: ...
+
+
+OVERLAP = 0.25  # of the thinner object's smallest side: centres closer than this interpenetrate
+
+
+def _check_apart(objects: list[dict], source: str) -> None:
+    """No two objects start inside each other: one centre within a quarter of the thinner
+    object's smallest side of another's cannot be a resting clutter (it would count twice)."""
+    import numpy as np
+
+    from smartx.catalogue.classes import class_by_name
+
+    if len(objects) < 2:
+        return
+    centres = np.array([o["position"] for o in objects], float)
+    thin = np.array([min(class_by_name(o["class_name"]).extents) for o in objects])
+    gaps = np.linalg.norm(centres[:, None] - centres[None], axis=2)
+    limit = OVERLAP * np.minimum(thin[:, None], thin[None])
+    np.fill_diagonal(gaps, np.inf)
+    close = np.argwhere(gaps < limit)
+    if len(close):
+        i, j = sorted(close[0].tolist())
+        raise SmartxError(
+            f"{source}: objects[{i}] and objects[{j}] ({objects[i]['class_name']}, {objects[j]['class_name']}) "
+            f"start {1000 * gaps[i, j]:.1f} mm apart: inside each other; move them apart"
+        )
+
+
 @overload
 def _vec(value: Any, n: Literal[4]) -> tuple[float, float, float, float]: ...
 def _vec(value: Any, n: int) -> tuple[float, ...]:
