@@ -185,23 +185,25 @@ def read_records(path: Path) -> list[dict[str, Any]]:
     return records
 
 
-def check_record(rec: dict[str, Any], source: str) -> None:
-    """A line's fields have the types ``SweepRow`` writes; those every reader needs are there."""
+REPORTED = ("scene", "scene_sha256", "level", "strategy", "setting")  # what a report reads of every row
+SCORED = ("tp", "fp", "fn", "motions")  # and of every finished one
+
+
+def check_record(rec: dict[str, Any], source: str, required: tuple[str, ...] = ()) -> None:
+    """A line's fields have the types ``SweepRow`` writes, and it has ``key``, ``status`` and
+    ``required`` (``REPORTED``: what a report needs; ``SCORED`` too for a finished row)."""
     check_schema_version(rec, ROW_SCHEMA_VERSION, source)
-    missing = [k for k in (*_ID, "status") if k not in rec]
+    missing = [k for k in ("key", "status", *required) if k not in rec]
+    if rec.get("status") == "ok" and required:
+        missing += [k for k in SCORED if k not in rec]
     if missing:
         raise SmartxError(f"{source}: no {', '.join(repr(k) for k in missing)}")
-    wrong = next((k for k in _ID if not isinstance(rec[k], str)), None)
+    wrong = next((k for k in (*_ID, "status") if k in rec and not isinstance(rec[k], str)), None)
     if wrong:
         raise SmartxError(f"{source}: {wrong}: expected a string, got {rec[wrong]!r:.40}")
     if rec["status"] not in ("ok", "failed"):
-        raise SmartxError(f"{source}: status: expected 'ok' or 'failed', got {rec['status']!r}")
-    if rec["status"] == "ok":
-        check_fields(
-            rec, Finished, source, required=("tp", "fp", "fn", "motions", "step_counts", "step_truth")
-        )
-    else:
-        check_fields(rec, Failure, source)
+        raise SmartxError(f"{source}: status: expected 'ok' or 'failed', got {rec['status']!r:.40}")
+    check_fields(rec, Finished if rec["status"] == "ok" else Failure, source)
 
 
 def append_record(path: Path, record: SweepRow | dict[str, Any]) -> None:

@@ -27,11 +27,13 @@ from smartx.episode.loop import EpisodeConfig, episode_seed
 from smartx.episode.records import EpisodeRecord
 from smartx.evaluation.config import SweepPlan  # defined beside the options it is planned from
 from smartx.evaluation.results import (
+    REPORTED,
     Failure,
     Finished,
     SweepLock,
     SweepRow,
     append_record,
+    check_record,
     heal_tail,
     of_config,
     read_records,
@@ -644,6 +646,8 @@ def report_records(out: Path) -> tuple[list[dict], dict]:
             )
         fingerprint = next(iter(kinds), None)
     mine = of_config(records, fingerprint) if fingerprint is not None else []
+    for rec in mine:
+        check_record(rec, f"{results}: record {rec['key']!r}", REPORTED)
     if not mine:
         raise SmartxError(f"{results} holds no records" + (" of the config in sweep.json" if records else ""))
     return mine, meta

@@ -313,12 +313,15 @@ def _resume(out: Path, config: DatasetConfig, writer: CocoWriter) -> tuple[set[i
         raise SmartxError(
             f"{out} holds a dataset made with other settings (see {MANIFEST}); use another --out"
         )
+    scenes = old.get("scenes", {})
+    if not isinstance(scenes, dict):
+        raise SmartxError(f"{manifest_path}: scenes: expected an object; use another --out")
     done: set[int] = set()
     if (out / ANNOTATIONS).exists():
-        coco = read_json(out / ANNOTATIONS, "COCO annotations file")
+        coco, _ = load_coco(out)
         writer.images, writer.annotations = coco["images"], coco["annotations"]
-        done = {im["scene"] for im in writer.images}
-    return done, old.get("scenes", {})
+        done = {im["scene"] for im in writer.images if "scene" in im}
+    return done, scenes
 
 
 def _write_scene(

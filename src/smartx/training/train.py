@@ -135,6 +135,14 @@ def _batches(dataset, order: np.ndarray, batch_size: int):
         yield _collate([dataset[int(i)] for i in order[s : s + batch_size]])
 
 
+STEP_KEYS = ("loss", "semantic", "offset", "center")  # what every step row of the log holds
+
+
+def _numbers(row: dict[str, Any], *keys: str) -> bool:
+    """The row has these keys, all numbers: a damaged row is left out of the plot."""
+    return all(isinstance(row.get(k), (int, float)) and not isinstance(row.get(k), bool) for k in keys)
+
+
 def _plot(log_path: Path, png: Path) -> None:
     import matplotlib
 
@@ -142,18 +150,19 @@ def _plot(log_path: Path, png: Path) -> None:
     import matplotlib.pyplot as plt
 
     rows = [row for _, row in read_json_lines(log_path, "training log")]
-    steps = [r for r in rows if r.get("kind") == "step"]
-    vals = [r for r in rows if r.get("kind") == "epoch" and r.get("val_ap50") is not None]
+    steps = [r for r in rows if r.get("kind") == "step" and _numbers(r, "step", *STEP_KEYS)]
+    vals = [r for r in rows if r.get("kind") == "epoch" and _numbers(r, "step", "val_ap50")]
     fig, ax = plt.subplots(figsize=(7, 4))
     if steps:
         x = [r["step"] for r in steps]
         for key in ("loss", "semantic", "offset"):
             ax.plot(x, [r[key] for r in steps], label=key)
-        ax.plot(x, [r["center"] * r.get("center_weight", 1) for r in steps], label="centre (weighted)")
+        weight = [r["center_weight"] if _numbers(r, "center_weight") else 1 for r in steps]
+        ax.plot(x, [r["center"] * w for r, w in zip(steps, weight)], label="centre (weighted)")
         if "kd_semantic" in steps[-1]:  # a distilling run (--teacher): how far from the teacher
             ax.plot(
                 x,
-                [r.get("kd_semantic", float("nan")) for r in steps],
+                [r["kd_semantic"] if _numbers(r, "kd_semantic") else float("nan") for r in steps],
                 "--",
                 label="semantic KL to the teacher",
             )
