@@ -73,3 +73,27 @@ def bomb_png(width: int, height: int) -> bytes:
     body = b"".join(z.compress(row) for _ in range(height)) + z.flush()
     ihdr = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
     return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IDAT", body) + chunk(b"IEND", b"")
+
+
+def tiny_frames(tmp_path, n: int = 1, size=(64, 48)):
+    """A frames folder of ``n`` blank views: what ``smartx recognise`` reads."""
+    from smartx.sim.camera import CameraRig
+    from smartx.sim.frames import write_frames
+    from smartx.sim.scene import View, Workspace
+
+    folder = tmp_path / "frames"
+    folder.mkdir()
+    rig = CameraRig.build(RigConfig(cameras=n, width=size[0], height=size[1]))
+    views = [
+        View(
+            c.name,
+            np.zeros((size[1], size[0], 3), np.uint8),
+            np.full((size[1], size[0]), 0.5, np.float32),
+            np.zeros((size[1], size[0]), np.int32),
+            c.intrinsics,
+            c.T_world_cam,
+        )
+        for c in rig.cameras
+    ]
+    write_frames(views, folder, Workspace(1.2, 0.8))
+    return folder

@@ -330,7 +330,7 @@ def test_a_command_line_option_overrides_the_sweep_file(tmp_path, monkeypatch):
         ("max_stepz = 3\n", "unknown key 'max_stepz'"),
         ('max_steps = "8"\n', "key 'max_steps': must be an integer"),
         ("thresholds = [0.6, true]\n", "key 'thresholds': must be a list of numbers"),
-        ("workers = 0\n", "key 'workers': --workers must be at least 1"),
+        ("workers = 0\n", "key 'workers': --workers must be in 1.."),
         ("max-steps = 500\n", "key 'max_steps': --max-steps must be in 0..200"),
         ('strategies = ["smart", 3]\n', "key 'strategies': must be a list of strings"),
         ('segmenter = "nope"\n', "key 'segmenter': unknown segmenter 'nope'"),

@@ -9,34 +9,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from support import bomb_png
+from support import bomb_png, tiny_frames
 
 from smartx.core.errors import SmartxError
 from smartx.core.files import write_png
-from smartx.sim.frames import FRAMES_FILE, MAX_LOOK_PIXELS, MAX_VIEW_PIXELS, read_frames, write_frames
-from smartx.sim.scene import View, Workspace
-
-
-def _frames(tmp_path: Path, n: int = 1, size=(64, 48)) -> Path:
-    from smartx.sim.camera import CameraRig
-    from smartx.sim.config import RigConfig
-
-    folder = tmp_path / "frames"
-    folder.mkdir()
-    rig = CameraRig.build(RigConfig(cameras=n, width=size[0], height=size[1]))
-    views = [
-        View(
-            c.name,
-            np.zeros((size[1], size[0], 3), np.uint8),
-            np.full((size[1], size[0]), 0.5, np.float32),
-            np.zeros((size[1], size[0]), np.int32),
-            c.intrinsics,
-            c.T_world_cam,
-        )
-        for c in rig.cameras
-    ]
-    write_frames(views, folder, Workspace(1.2, 0.8))
-    return folder
+from smartx.sim.frames import FRAMES_FILE, MAX_LOOK_PIXELS, MAX_VIEW_PIXELS, read_frames
 
 
 def _doc(folder: Path) -> dict:
@@ -44,7 +21,7 @@ def _doc(folder: Path) -> dict:
 
 
 def test_a_png_bomb_is_refused_from_its_header_before_it_is_decoded(tmp_path):
-    folder = _frames(tmp_path)
+    folder = tiny_frames(tmp_path)
     (folder / "overhead_rgb.png").write_bytes(bomb_png(30000, 30000))  # ~2.6 MB, 2.7 GB decoded
     start = time.perf_counter()
     with pytest.raises(SmartxError, match=r"is 30000x30000, the intrinsics say 64x48"):
@@ -53,7 +30,7 @@ def test_a_png_bomb_is_refused_from_its_header_before_it_is_decoded(tmp_path):
 
 
 def test_a_bomb_the_intrinsics_agree_with_is_refused_by_the_per_view_cap(tmp_path):
-    folder = _frames(tmp_path)
+    folder = tiny_frames(tmp_path)
     doc = _doc(folder)
     doc["views"][0]["intrinsics"].update(width=8192, height=8192, cx=4096, cy=4096)
     (folder / FRAMES_FILE).write_text(json.dumps(doc))
@@ -62,7 +39,7 @@ def test_a_bomb_the_intrinsics_agree_with_is_refused_by_the_per_view_cap(tmp_pat
 
 
 def test_views_adding_up_to_more_than_one_look_are_refused_before_any_image_is_read(tmp_path, monkeypatch):
-    folder = _frames(tmp_path, n=5)
+    folder = tiny_frames(tmp_path, n=5)
     doc = _doc(folder)
     for v in doc["views"]:
         v["intrinsics"].update(width=4096, height=3072, cx=2048, cy=1536)
@@ -76,7 +53,7 @@ def test_views_adding_up_to_more_than_one_look_are_refused_before_any_image_is_r
 
 
 def test_an_npy_depth_of_the_wrong_shape_is_refused_from_its_header(tmp_path):
-    folder = _frames(tmp_path)
+    folder = tiny_frames(tmp_path)
     np.save(folder / "d.npy", np.zeros((2, 3), np.float32))
     doc = _doc(folder)
     doc["views"][0]["depth"] = "d.npy"
@@ -95,7 +72,7 @@ def test_an_npy_depth_of_the_wrong_shape_is_refused_from_its_header(tmp_path):
     ],
 )
 def test_frames_json_numbers_have_upper_bounds(tmp_path, field, value, says):
-    folder = _frames(tmp_path)
+    folder = tiny_frames(tmp_path)
     doc = _doc(folder)
     node = doc
     for k in field[:-1]:
@@ -110,7 +87,7 @@ def test_frames_json_numbers_have_upper_bounds(tmp_path, field, value, says):
 def test_a_folder_or_fifo_where_a_png_should_be_says_what_it_is(tmp_path, kind):
     import os
 
-    folder = _frames(tmp_path)
+    folder = tiny_frames(tmp_path)
     (folder / "overhead_rgb.png").unlink()
     if kind == "folder":
         (folder / "overhead_rgb.png").mkdir()

@@ -94,7 +94,7 @@ def test_binary_unreadable_and_huge_files_are_one_line_errors(tmp_path):
         f.truncate(17 * 2**20)
     for name, says in (
         ("png.json", "not UTF-8"),
-        ("folder.json", "not a file"),
+        ("folder.json", "is a folder"),
         ("huge.json", "too large"),
         ("missing.json", "does not exist"),
     ):

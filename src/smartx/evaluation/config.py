@@ -144,6 +144,8 @@ def read_sweep_file(path: Path) -> tuple[dict[str, Any], str]:
         raise SmartxError(f"--config {path}: not UTF-8 text") from None
     except tomllib.TOMLDecodeError as e:
         raise SmartxError(f"--config {path}: not TOML: {e}") from None
+    except (ValueError, RecursionError) as e:  # a number of more digits than Python converts, deep nesting
+        raise SmartxError(f"--config {path}: not TOML smartx can read ({type(e).__name__})") from None
     values: dict[str, Any] = {}
     for key, value in raw.items():
         name = key.replace("-", "_")
@@ -210,9 +212,6 @@ def check_options(o: SweepOptions) -> None:
         raise SmartxError(f"--workers must be in 1..{most} (4 x this machine's cores), got {o.workers}")
     if o.executor == "ray" and importlib.util.find_spec("ray") is None:
         raise SmartxError("--executor ray needs Ray: pip install 'smartx[ray]'")
-    if o.budgets is not None and any(not 0 <= b <= o.max_steps for b in o.budgets):
-        bad = next(b for b in o.budgets if not 0 <= b <= o.max_steps)
-        raise SmartxError(f"--budgets must be in 0..{o.max_steps} (--max-steps), got {bad}")
     check_seed(o.seed)
     check_output_dir(o.out)
 
@@ -222,6 +221,10 @@ def plan_sweep(o: SweepOptions) -> tuple[SweepPlan, EpisodeConfig]:
     check_options(o)
     if o.scenes is None:
         raise SmartxError("--scenes is required (or --report-only)")
+    # the final options together: a budget over --max-steps would stop there, labelled wrongly
+    bad = [b for b in o.budgets or () if not 0 <= b <= o.max_steps]
+    if bad:
+        raise SmartxError(f"--budgets must be in 0..{o.max_steps} (--max-steps), got {bad[0]}")
     return _plan(o), _base(o)
 
 

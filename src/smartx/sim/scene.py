@@ -242,32 +242,6 @@ def _check_apart(objects: list[dict], source: str) -> None:
 def _vec(value: Any, n: Literal[3]) -> tuple[float, float, float]: ...
 
 
-OVERLAP = 0.25  # of the thinner object's smallest side: centres closer than this interpenetrate
-
-
-def _check_apart(objects: list[dict], source: str) -> None:
-    """No two objects start inside each other: one centre within a quarter of the thinner
-    object's smallest side of another's cannot be a resting clutter (it would count twice)."""
-    import numpy as np
-
-    from smartx.catalogue.classes import class_by_name
-
-    if len(objects) < 2:
-        return
-    centres = np.array([o["position"] for o in objects], float)
-    thin = np.array([min(class_by_name(o["class_name"]).extents) for o in objects])
-    gaps = np.linalg.norm(centres[:, None] - centres[None], axis=2)
-    limit = OVERLAP * np.minimum(thin[:, None], thin[None])
-    np.fill_diagonal(gaps, np.inf)
-    close = np.argwhere(gaps < limit)
-    if len(close):
-        i, j = sorted(close[0].tolist())
-        raise SmartxError(
-            f"{source}: objects[{i}] and objects[{j}] ({objects[i]['class_name']}, {objects[j]['class_name']}) "
-            f"start {1000 * gaps[i, j]:.1f} mm apart: inside each other; move them apart"
-        )
-
-
 @overload
 def _vec(value: Any, n: Literal[4]) -> tuple[float, float, float, float]: ...
 def _vec(value: Any, n: int) -> tuple[float, ...]:

@@ -83,6 +83,10 @@ class ModelConfig:
             raise SmartxError(f"--head must be one of {', '.join(HEADS)}, got {self.head!r}")
         if self.head != "full" and self.encoder != "lite0":
             raise SmartxError(f"--head {self.head} is built for --encoder lite0 only")
+        if not (1 <= len(self.widths) <= 8 and all(type(v) is int and 1 <= v <= 1024 for v in self.widths)):
+            raise SmartxError(f"widths must be 1 to 8 channel counts in 1..1024, got {list(self.widths)}")
+        if type(self.stem) is not int or not 1 <= self.stem <= 8:
+            raise SmartxError(f"stem must be a whole number in 1..8, got {self.stem!r}")
         sides = (self.input_width, self.input_height)
         if not all(isinstance(v, int) and 32 <= v <= MAX_INPUT_SIDE for v in sides):
             raise SmartxError(f"input size {sides[0]}x{sides[1]}: each side must be in 32..{MAX_INPUT_SIDE}")
@@ -304,7 +308,11 @@ def read_checkpoint(path: str | Path) -> dict[str, Any]:
         raise SmartxError(
             f"checkpoint {path} is architecture {ckpt.get('architecture')!r}; this smartx builds {' or '.join(map(repr, ARCHITECTURES.values()))}"
         )
-    names = list(ckpt.get("class_names", []))
+    names = ckpt.get("class_names", [])
+    if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
+        raise SmartxError(
+            f"checkpoint {path}: class_names must be a list of names, got {type(names).__name__}"
+        )
     expected = ["background", *class_names()]
     if len(names) != len(expected):
         raise SmartxError(
@@ -348,9 +356,9 @@ def model_from_checkpoint(ckpt: dict[str, Any], source: str = "checkpoint") -> N
     model = build_model(config)
     try:
         model.load_state_dict(ckpt["state_dict"])
-    except (RuntimeError, KeyError) as e:
+    except (RuntimeError, KeyError, TypeError, AttributeError) as e:
         raise SmartxError(
-            f"{source}: weights do not fit the architecture ({str(e).splitlines()[0]})"
+            f"{source}: weights do not fit the architecture ({(str(e).splitlines() or [''])[0]})"
         ) from None
     return model
 
