@@ -336,6 +336,8 @@ def test_a_command_line_option_overrides_the_sweep_file(tmp_path, monkeypatch):
         ('segmenter = "nope"\n', "key 'segmenter': unknown segmenter 'nope'"),
         ("max_steps = 3\nmax-steps = 4\n", "given twice"),
         ("max_steps = = 3\n", "not TOML"),
+        ("workers = " + "9" * 5000 + "\n", "not TOML smartx can read"),
+        ("budgets = " + "[" * 5000 + "]" * 5000 + "\n", "not TOML smartx can read"),
     ],
 )
 def test_a_bad_sweep_file_is_one_line_naming_file_and_key(tmp_path, monkeypatch, text, words):
