@@ -61,8 +61,9 @@ def check_base_url(url: str) -> str:
 
 def read_sha256_file(path: Path) -> dict[str, str]:
     """``sha256sum`` lines (``<hex>  <archive name>``) -> {archive name: hex}."""
-    if not path.is_file():
-        raise SmartxError(f"--sha256-file {path} does not exist")
+    from smartx.core.safe_io import regular_file
+
+    regular_file(path, "--sha256-file")
     sums = {}
     for n, line in enumerate(path.read_text(errors="replace").splitlines(), 1):
         line = line.strip()

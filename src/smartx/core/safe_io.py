@@ -133,6 +133,14 @@ def _hint_name(hint: Any) -> str:
     return getattr(hint, "__name__", None) or str(hint).replace("typing.", "")
 
 
+def json_field(path) -> str:
+    """A JSON Schema error's path as a field name: ``objects[3].position``."""
+    out = ""
+    for part in path:
+        out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
+    return out or "(top level)"
+
+
 def read_json_lines(path: str | Path, what: str = "file") -> list[tuple[int, Any]]:
     """(line number, value) of every line of a JSON-lines file that parses as an object; a
     torn or damaged line (a writer killed mid-line, a bad byte) is skipped, not fatal."""

@@ -134,7 +134,9 @@ def from_cli(values: dict[str, Any]) -> dict[str, Any]:
 def read_sweep_file(path: Path) -> tuple[dict[str, Any], str]:
     """The options a sweep file sets, typed and each checked alone, and the file's text.
     An unknown key, a wrong type or a bad value is a one-line error naming file and key."""
-    path = Path(path)
+    from smartx.core.safe_io import regular_file
+
+    path = regular_file(path, "--config")  # a FIFO would block the read
     try:
         text = path.read_bytes().decode("utf-8")
         raw = tomllib.loads(text)

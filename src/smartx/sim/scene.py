@@ -161,15 +161,10 @@ def _validator():
     return Draft202012Validator(schema)
 
 
-def _field(path) -> str:
-    out = ""
-    for part in path:
-        out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
-    return out or "(top level)"
-
-
 def _check_schema(data: dict, source: str) -> None:
     from jsonschema.exceptions import best_match
+
+    from smartx.core.safe_io import json_field
 
     error = best_match(_validator().iter_errors(data))
     if error is None:
@@ -181,7 +176,7 @@ def _check_schema(data: dict, source: str) -> None:
         message = f"unknown field{'s' if len(unknown) > 1 else ''} {', '.join(map(repr, unknown))} (known: {', '.join(sorted(allowed))})"
     elif error.validator in ("minItems", "maxItems") and list(error.absolute_path) == ["objects"]:
         message = f"{len(error.instance)} objects; a scene holds 1 to {MAX_OBJECTS}"
-    raise SmartxError(f"{source}: {_field(error.absolute_path)}: {message[:300]}")
+    raise SmartxError(f"{source}: {json_field(error.absolute_path)}: {message[:300]}")
 
 
 def _check_physics(data: dict, ws: Workspace, source: str) -> None:

@@ -31,7 +31,7 @@ import numpy as np
 from smartx.catalogue.classes import NUM_CLASSES, class_by_name, class_names
 from smartx.core.errors import SmartxError
 from smartx.core.files import write_png
-from smartx.core.safe_io import read_json, resolve_inside
+from smartx.core.safe_io import json_field, read_json, resolve_inside
 from smartx.sim.frames import MAX_SIDE, depth_to_mm, mm_to_depth
 from smartx.sim.generate import LEVELS
 from smartx.sim.scene import Intrinsics, Lighting, Observation, View
@@ -445,17 +445,16 @@ def load_coco(data: str | Path) -> tuple[dict[str, Any], Path]:
     """The validated COCO dict and the folder its file names are relative to: the schema
     (``COCO_SCHEMA``), then what a schema cannot say (ids that refer, masks the size of their
     image; pycocotools refuses runs that do not cover the mask when it decodes one)."""
-    import jsonschema
+    from jsonschema import Draft202012Validator
+    from jsonschema.exceptions import best_match
 
-    from smartx.core.safe_io import read_json
     from smartx.sim.frames import MAX_VIEW_PIXELS
 
     path = annotations_path(data)
     coco = read_json(path, "COCO annotations file")
-    error = jsonschema.exceptions.best_match(jsonschema.Draft202012Validator(COCO_SCHEMA).iter_errors(coco))
+    error = best_match(Draft202012Validator(COCO_SCHEMA).iter_errors(coco))
     if error is not None:
-        where = "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in error.absolute_path).lstrip(".")
-        raise SmartxError(f"{path}: {where or 'top level'}: {error.message[:200]}")
+        raise SmartxError(f"{path}: {json_field(error.absolute_path)}: {error.message[:200]}")
     if not coco["images"]:
         raise SmartxError(f"{path}: the dataset has no images")
     names = {c["id"]: c["name"] for c in coco["categories"]}

@@ -272,9 +272,9 @@ def save_checkpoint(ckpt: dict[str, Any], path: str | Path) -> None:
 
 
 def read_checkpoint(path: str | Path) -> dict[str, Any]:
-    path = Path(path)
-    if not path.is_file():
-        raise SmartxError(f"checkpoint {path} does not exist")
+    from smartx.core.safe_io import regular_file
+
+    path = regular_file(path, "checkpoint")  # a FIFO would block torch.load
     import pickle
     import re
     import warnings
