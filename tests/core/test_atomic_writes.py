@@ -172,3 +172,60 @@ def test_generate_scenes_on_a_full_disk_exits_1_with_one_line_and_keeps_whole_sc
     for scene in out.glob("*.json"):
         SceneSpec.load(scene)  # every scene kept is whole
     assert not list(out.glob(".*"))  # no temporary file left
+
+
+def _frames(folder: Path) -> None:
+    from support import tiny_frames
+
+    tiny_frames(folder)
+
+
+def _checkpoint(folder: Path) -> None:
+    from smartx.perception.segmentation.model import (
+        ModelConfig,
+        PanopticUNet,
+        make_checkpoint,
+        save_checkpoint,
+    )
+
+    net = PanopticUNet(ModelConfig(widths=(8, 16, 32), input_width=64, input_height=48))
+    save_checkpoint(make_checkpoint(net, {}), folder / "model.pt")
+
+
+def _dataset(folder: Path) -> None:
+    from smartx.training.dataset import write_synthetic_dataset
+
+    write_synthetic_dataset(folder / "data", scenes=1, seed=0, objects=2, width=64, height=48, min_area=10)
+
+
+def _figure(folder: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from smartx.core.files import write_figure
+
+    write_figure(folder / "plot.png", plt.figure(), dpi=50)
+
+
+@pytest.mark.parametrize("writer", [_frames, _checkpoint, _dataset, _figure])
+def test_each_writer_opens_its_files_only_through_write_atomic(tmp_path, monkeypatch, writer):
+    import secrets
+
+    calls = []
+    real = secrets.token_hex
+    monkeypatch.setattr(secrets, "token_hex", lambda n: calls.append(n) or real(n))
+    opened = []
+    real_open = os.open
+
+    def watch(path, flags, *a, **k):
+        if flags & os.O_WRONLY:
+            opened.append((str(path), flags))
+        return real_open(path, flags, *a, **k)
+
+    monkeypatch.setattr(os, "open", watch)
+    writer(tmp_path)
+    written = [p for p in tmp_path.rglob("*") if p.is_file()]
+    assert written and len(calls) >= len(written)  # one random name per file
+    assert all(f & os.O_EXCL and f & os.O_NOFOLLOW for _, f in opened), opened
