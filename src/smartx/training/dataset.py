@@ -413,7 +413,7 @@ COCO_SCHEMA: dict[str, Any] = {  # what smartx reads of a COCO instance file, an
             "type": "array",
             "items": {
                 "type": "object",
-                "required": ["id", "image_id", "category_id", "segmentation"],
+                "required": ["id", "image_id", "category_id", "segmentation", "area", "iscrowd"],  # mask AP's
                 "properties": {
                     "id": _INT,
                     "image_id": _INT,
@@ -428,7 +428,7 @@ COCO_SCHEMA: dict[str, Any] = {  # what smartx reads of a COCO instance file, an
                         },
                     },
                     "iscrowd": {"enum": [0, 1]},
-                    "area": _NUM,
+                    "area": {"type": "number", "minimum": 0},
                     "bbox": {"type": "array", "items": _NUM, "minItems": 4, "maxItems": 4},
                 },
             },
