@@ -92,7 +92,8 @@ def write_figure(path: str | Path, fig: Any, dpi: int) -> Path:
 def append_line(path: str | Path, line: str) -> None:
     """Append one whole line (``line`` has no newline), flushed to disk."""
     try:
-        with open(path, "a") as f:  # one write of a whole line
+        fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_APPEND | os.O_NOFOLLOW, 0o666)
+        with os.fdopen(fd, "w") as f:  # one write of a whole line, never through a link
             f.write(line + "\n")
             f.flush()
             os.fsync(f.fileno())
@@ -100,7 +101,7 @@ def append_line(path: str | Path, line: str) -> None:
         raise disk_full(e, path) from None
 
 
-def heal_tail(path: str | Path, whole: Callable[[Any], bool] = lambda rec: True) -> bool:
+def heal_tail(path: str | Path, whole: Callable[[Any], bool] = lambda rec: isinstance(rec, dict)) -> bool:
     """Mend a last line that has no newline (a writer died mid-line), so the next append
     starts a line of its own instead of joining the fragment: a line that parses as JSON and
     is ``whole`` gets its newline, a fragment is cut. True when it changed the file."""
