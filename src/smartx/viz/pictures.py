@@ -83,18 +83,9 @@ def map_panel(base: np.ndarray, grid: TopDownGrid, objects, weights, push=None) 
     return img
 
 
-def step_picture(
-    path: Path,
-    obs: Observation,
-    unc,
-    grid: TopDownGrid,
-    decision,
-    executed: bool,
-    objects=None,
-    weights=None,
-    answer: str = "",
-) -> None:
-    write_png(path, step_image(obs, unc, grid, decision, executed, objects, weights, answer))
+def step_picture(path: Path, *args, **kwargs) -> None:
+    """``step_image(*args, **kwargs)`` written to ``path``."""
+    write_png(path, step_image(*args, **kwargs))
 
 
 def step_image(
