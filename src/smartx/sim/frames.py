@@ -139,7 +139,7 @@ def read_frames(folder: str | Path) -> Frames:
         )
     path = folder / FRAMES_FILE
     if not path.exists():
-        raise SmartxError(f"{folder} has no {FRAMES_FILE} (see the README, 'Recognising recorded frames')")
+        raise SmartxError(f"{folder} has no {FRAMES_FILE} (its format: docs/concepts/frames-format.md)")
     doc = read_json(path, "frames file", max_bytes=MAX_JSON_BYTES)
     if doc.get("format") != FORMAT:
         raise SmartxError(f"{path}: format: expected {FORMAT!r}, got {doc.get('format')!r}")
