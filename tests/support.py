@@ -57,3 +57,43 @@ def slab(cx: float, cy: float, sx: float, sy: float, sz: float) -> np.ndarray:
     z = np.arange(0.006, sz + 1e-9, 0.004)
     X, Y, Z = np.meshgrid(*g, z, indexing="ij")
     return voxel_downsample(np.stack([X.ravel(), Y.ravel(), Z.ravel()], axis=1).astype(np.float32), 0.005)
+
+
+def bomb_png(width: int, height: int) -> bytes:
+    import struct
+    import zlib
+
+    """A valid 8-bit RGB PNG of width x height zeros: a few MB that decode to gigabytes."""
+
+    def chunk(kind: bytes, data: bytes) -> bytes:
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+
+    row = b"\0" * (1 + 3 * width)
+    z = zlib.compressobj(9)
+    body = b"".join(z.compress(row) for _ in range(height)) + z.flush()
+    ihdr = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
+    return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IDAT", body) + chunk(b"IEND", b"")
+
+
+def tiny_frames(tmp_path, n: int = 1, size=(64, 48)):
+    """A frames folder of ``n`` blank views: what ``smartx recognise`` reads."""
+    from smartx.sim.camera import CameraRig
+    from smartx.sim.frames import write_frames
+    from smartx.sim.scene import View, Workspace
+
+    folder = tmp_path / "frames"
+    folder.mkdir()
+    rig = CameraRig.build(RigConfig(cameras=n, width=size[0], height=size[1]))
+    views = [
+        View(
+            c.name,
+            np.zeros((size[1], size[0], 3), np.uint8),
+            np.full((size[1], size[0]), 0.5, np.float32),
+            np.zeros((size[1], size[0]), np.int32),
+            c.intrinsics,
+            c.T_world_cam,
+        )
+        for c in rig.cameras
+    ]
+    write_frames(views, folder, Workspace(1.2, 0.8))
+    return folder

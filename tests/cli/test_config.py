@@ -350,13 +350,15 @@ def test_a_command_line_option_overrides_the_sweep_file(tmp_path, monkeypatch):
         ("max_stepz = 3\n", "unknown key 'max_stepz'"),
         ('max_steps = "8"\n', "key 'max_steps': must be an integer"),
         ("thresholds = [0.6, true]\n", "key 'thresholds': must be a list of numbers"),
-        ("workers = 0\n", "key 'workers': --workers must be at least 1"),
+        ("workers = 0\n", "key 'workers': --workers must be in 1.."),
         ("max-steps = 500\n", "key 'max_steps': --max-steps must be in 0..200"),
         ('strategies = ["smart", 3]\n', "key 'strategies': must be a list of strings"),
         ('segmenter = "nope"\n', "key 'segmenter': unknown segmenter 'nope'"),
         ('runtime = "tpu"\n', "key 'runtime': --runtime must be one of auto, torch, openvino"),
         ("max_steps = 3\nmax-steps = 4\n", "given twice"),
         ("max_steps = = 3\n", "not TOML"),
+        ("workers = " + "9" * 5000 + "\n", "not TOML smartx can read"),
+        ("budgets = " + "[" * 5000 + "]" * 5000 + "\n", "not TOML smartx can read"),
     ],
 )
 def test_a_bad_sweep_file_is_one_line_naming_file_and_key(tmp_path, monkeypatch, text, words):

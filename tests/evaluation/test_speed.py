@@ -196,6 +196,7 @@ def test_bench_steps_take_the_next_scene_when_smart_cannot_push(monkeypatch):
         "segment": 0.5,
         "lift_merge": 0.1,
         "uncertainty": 0.1,
+        "answer": 0.02,  # bench's episodes answer with the object map
         "decide": 0.01,
         "push_settle": 0.4,
     }

@@ -119,8 +119,11 @@ def generate_scenes_cmd(
     backend: Backend = EpisodeConfig.backend,
     ycb_root: YcbRoot = None,
     objects: Objects = "ycb",
+    overwrite: Annotated[
+        bool, typer.Option(help="Replace scenes in --out of another level, seed or object set.")
+    ] = False,
 ) -> None:
-    """Generate dense clutters as SceneSpec JSON files (resumable: existing scenes are kept)."""
+    """Generate dense clutters as SceneSpec JSON files (resumable: this batch's scenes already in --out are kept; another batch's are refused unless --overwrite)."""
     from rich.progress import Progress
 
     from smartx.catalogue.classes import resolve_catalogue
@@ -145,7 +148,9 @@ def generate_scenes_cmd(
             removed += len(spec.removed) if spec else 0
             progress.advance(task)
 
-        paths = generate_scenes(scene, out, level, count, seed, object_set=cat.object_set, on_scene=done)
+        paths = generate_scenes(
+            scene, out, level, count, seed, object_set=cat.object_set, on_scene=done, overwrite=overwrite
+        )
     console.print(
         f"wrote {len(paths)} scenes to {out} (object set: {cat.describe()}; {removed} objects left the workspace and were removed)"
     )
@@ -220,6 +225,16 @@ def bench_cmd(
     runtimes = tuple(dict.fromkeys(check_runtime(r.strip()) for r in runtime.split(",") if r.strip()))
     if not 1 <= len(runtimes) <= 2:
         raise SmartxError(f"--runtime must name one or two runtimes, got {runtime!r}")
+    from smartx.core.plugins import available
+    from smartx.sim.pushing import ROBOTS
+
+    backends, robot_names = [b for b in backend.split(",") if b], [r for r in robots.split(",") if r]
+    for option, text, names, known in (
+        ("--backend", backend, backends, available("backend")),
+        ("--robots", robots, robot_names, ROBOTS),
+    ):  # before the first measurement, not after seconds of it
+        if not names or set(names) - set(known):
+            raise SmartxError(f"{option} must be a comma-separated list of {', '.join(known)}, got {text!r}")
     if json_out:
         check_output_file(json_out, "--json")
     check_cache()
@@ -271,8 +286,8 @@ def bench_cmd(
             )
         return
     rows = run_bench(
-        [b for b in backend.split(",") if b],
-        [r for r in robots.split(",") if r],
+        backends,
+        robot_names,
         repeats,
         ycb_root,
         robot_root,
@@ -317,7 +332,8 @@ def main() -> None:
 
     from typer import Abort, TyperException
 
-    from smartx.core.errors import Interrupted
+    from smartx.core.errors import Interrupted, UserCodeError
+    from smartx.core.files import DISK_FULL, DiskFull
 
     signal.signal(signal.SIGTERM, _terminate_as_interrupt)
     try:
@@ -329,6 +345,13 @@ def main() -> None:
     except Interrupted as e:
         print(e, file=sys.stderr)
         sys.exit(130)
+    except UserCodeError as e:
+        where = _save_traceback(e.__cause__ or e)
+        print(f"error: {e} ({where})", file=sys.stderr)
+        sys.exit(2)
+    except DiskFull as e:  # the environment's, not the input's: what was written is whole
+        print(f"error: {e}", file=sys.stderr)
+        sys.exit(1)
     except SmartxError as e:
         print(f"error: {e}", file=sys.stderr)
         sys.exit(2)
@@ -343,6 +366,9 @@ def main() -> None:
         _show_usage_error(e)
         sys.exit(e.exit_code)
     except OSError as e:
+        if e.errno in DISK_FULL:
+            print(f"error: {DiskFull(e.filename or 'a file', e)}", file=sys.stderr)
+            sys.exit(1)
         if e.filename is None:
             _internal_error(e)
         print(f"error: {e.filename}: {e.strerror or e}", file=sys.stderr)  # the environment: a path, a disk
@@ -360,20 +386,34 @@ def _show_usage_error(e) -> None:
         e.show()
 
 
-def _internal_error(e: BaseException) -> None:
-    """A bug: one line on the terminal, the whole traceback in a file to attach to a report."""
+TRACEBACKS_KEPT = 20
+
+
+def _save_traceback(e: BaseException) -> str:
+    """Write ``e``'s traceback to a new private file (mkstemp: O_EXCL, mode 0600), keeping this
+    user's last ``TRACEBACKS_KEPT``; returns where it went, for the one line."""
+    import os
     import tempfile
     import traceback
 
     text = "".join(traceback.format_exception(e))
-    first = (str(e).splitlines() or [""])[0]
+    folder = Path(tempfile.gettempdir())
     try:
+        mine = [p for p in folder.glob("smartx-traceback-*.txt") if p.lstat().st_uid == os.getuid()]
+        for old in sorted(mine, key=lambda p: p.lstat().st_mtime)[: max(0, len(mine) - TRACEBACKS_KEPT + 1)]:
+            old.unlink(missing_ok=True)
         fd, path = tempfile.mkstemp(prefix="smartx-traceback-", suffix=".txt")
         with open(fd, "w") as f:
             f.write(text)
-        where = f"traceback saved to {path}"
+        return f"traceback saved to {path}"
     except OSError:
         sys.stderr.write(text)
-        where = "traceback above"
+        return "traceback above"
+
+
+def _internal_error(e: BaseException) -> None:
+    """A bug: one line on the terminal, the whole traceback in a file to attach to a report."""
+    first = (str(e).splitlines() or [""])[0]
+    where = _save_traceback(e)
     print(f"internal error: {type(e).__name__}: {first} ({where}; please report it)", file=sys.stderr)
     sys.exit(1)

@@ -11,7 +11,9 @@ relative to the working folder, as on the command line.
 
 from __future__ import annotations
 
+import importlib.util
 import json
+import os
 import tomllib
 from dataclasses import asdict, dataclass, fields, replace
 from pathlib import Path
@@ -134,7 +136,9 @@ def from_cli(values: dict[str, Any]) -> dict[str, Any]:
 def read_sweep_file(path: Path) -> tuple[dict[str, Any], str]:
     """The options a sweep file sets, typed and each checked alone, and the file's text.
     An unknown key, a wrong type or a bad value is a one-line error naming file and key."""
-    path = Path(path)
+    from smartx.core.safe_io import regular_file
+
+    path = regular_file(path, "--config")  # a FIFO would block the read
     try:
         text = path.read_bytes().decode("utf-8")
         raw = tomllib.loads(text)
@@ -144,6 +148,8 @@ def read_sweep_file(path: Path) -> tuple[dict[str, Any], str]:
         raise SmartxError(f"--config {path}: not UTF-8 text") from None
     except tomllib.TOMLDecodeError as e:
         raise SmartxError(f"--config {path}: not TOML: {e}") from None
+    except (ValueError, RecursionError) as e:  # a number of more digits than Python converts, deep nesting
+        raise SmartxError(f"--config {path}: not TOML smartx can read ({type(e).__name__})") from None
     values: dict[str, Any] = {}
     for key, value in raw.items():
         name = key.replace("-", "_")
@@ -205,8 +211,11 @@ def check_options(o: SweepOptions) -> None:
 
     if o.executor not in ("local", "ray"):
         raise SmartxError(f"--executor must be local or ray, got {o.executor!r}")
-    if o.workers < 1:
-        raise SmartxError(f"--workers must be at least 1, got {o.workers}")
+    most = 4 * (os.cpu_count() or 1)  # more processes than that only thrash
+    if not 1 <= o.workers <= most:
+        raise SmartxError(f"--workers must be in 1..{most} (4 x this machine's cores), got {o.workers}")
+    if o.executor == "ray" and importlib.util.find_spec("ray") is None:
+        raise SmartxError("--executor ray needs Ray: pip install 'smartx[ray]'")
     check_seed(o.seed)
     check_output_dir(o.out)
 
@@ -216,6 +225,10 @@ def plan_sweep(o: SweepOptions) -> tuple[SweepPlan, EpisodeConfig]:
     check_options(o)
     if o.scenes is None:
         raise SmartxError("--scenes is required (or --report-only)")
+    # the final options together: a budget over --max-steps would stop there, labelled wrongly
+    bad = [b for b in o.budgets or () if not 0 <= b <= o.max_steps]
+    if bad:
+        raise SmartxError(f"--budgets must be in 0..{o.max_steps} (--max-steps), got {bad[0]}")
     return _plan(o), _base(o)
 
 

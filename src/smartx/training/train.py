@@ -31,6 +31,8 @@ from typing import TYPE_CHECKING, Any, cast
 import numpy as np
 
 from smartx.core.errors import SmartxError
+from smartx.core.files import append_line, heal_tail, write_figure
+from smartx.core.safe_io import read_json_lines
 from smartx.training.config import TrainConfig
 
 if TYPE_CHECKING:
@@ -133,25 +135,34 @@ def _batches(dataset, order: np.ndarray, batch_size: int):
         yield _collate([dataset[int(i)] for i in order[s : s + batch_size]])
 
 
+STEP_KEYS = ("loss", "semantic", "offset", "center")  # what every step row of the log holds
+
+
+def _numbers(row: dict[str, Any], *keys: str) -> bool:
+    """The row has these keys, all numbers: a damaged row is left out of the plot."""
+    return all(isinstance(row.get(k), (int, float)) and not isinstance(row.get(k), bool) for k in keys)
+
+
 def _plot(log_path: Path, png: Path) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    rows = [json.loads(l) for l in log_path.read_text().splitlines() if l.strip()]
-    steps = [r for r in rows if r.get("kind") == "step"]
-    vals = [r for r in rows if r.get("kind") == "epoch" and r.get("val_ap50") is not None]
+    rows = [row for _, row in read_json_lines(log_path, "training log")]
+    steps = [r for r in rows if r.get("kind") == "step" and _numbers(r, "step", *STEP_KEYS)]
+    vals = [r for r in rows if r.get("kind") == "epoch" and _numbers(r, "step", "val_ap50")]
     fig, ax = plt.subplots(figsize=(7, 4))
     if steps:
         x = [r["step"] for r in steps]
         for key in ("loss", "semantic", "offset"):
             ax.plot(x, [r[key] for r in steps], label=key)
-        ax.plot(x, [r["center"] * r.get("center_weight", 1) for r in steps], label="centre (weighted)")
+        weight = [r["center_weight"] if _numbers(r, "center_weight") else 1 for r in steps]
+        ax.plot(x, [r["center"] * w for r, w in zip(steps, weight)], label="centre (weighted)")
         if "kd_semantic" in steps[-1]:  # a distilling run (--teacher): how far from the teacher
             ax.plot(
                 x,
-                [r.get("kd_semantic", float("nan")) for r in steps],
+                [r["kd_semantic"] if _numbers(r, "kd_semantic") else float("nan") for r in steps],
                 "--",
                 label="semantic KL to the teacher",
             )
@@ -166,10 +177,7 @@ def _plot(log_path: Path, png: Path) -> None:
         ax2.set_ylabel("validation mask AP50")
         ax2.legend(loc="upper right")
     fig.tight_layout()
-    tmp = png.with_name(f".{png.stem}.tmp.png")
-    fig.savefig(tmp, dpi=100)
-    plt.close(fig)
-    tmp.replace(png)
+    write_figure(png, fig, dpi=100)
 
 
 def train(
@@ -255,6 +263,7 @@ def train(
     }  # batch: done in this epoch
     if resume:
         state.update(_restored_state(ckpt_path, model, opt, config))
+        heal_tail(log_path)  # a run killed mid-line: the next row must not join its fragment
     steps_per_epoch = len(train_set) // config.batch_size
     run = _Run(
         state=state,
@@ -354,8 +363,7 @@ class _Run:
 
     def log(self, row: dict[str, Any]) -> None:
         self.out.mkdir(parents=True, exist_ok=True)
-        with open(self.out / LOG, "a") as f:
-            f.write(json.dumps(row) + "\n")
+        append_line(self.out / LOG, json.dumps(row))
 
     def progress(self) -> float:
         """The schedule's position in [0, 1]: steps done, or the time budget spent, whichever is further."""

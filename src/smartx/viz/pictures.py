@@ -8,9 +8,9 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from smartx.core.files import write_png
 from smartx.sim.camera import TopDownGrid, view_points
 from smartx.sim.scene import Observation
-from smartx.viz.render import write_png
 
 PANEL_H = 500
 
@@ -88,8 +88,12 @@ def map_panel(base: np.ndarray, grid: TopDownGrid, objects, weights, push=None) 
     return img
 
 
-def step_picture(
-    path: Path,
+def step_picture(path: Path, *args, **kwargs) -> None:
+    """``step_image(*args, **kwargs)`` written to ``path``."""
+    write_png(path, step_image(*args, **kwargs))
+
+
+def step_image(
     obs: Observation,
     unc,
     grid: TopDownGrid,
@@ -98,9 +102,9 @@ def step_picture(
     objects=None,
     weights=None,
     answer: str = "",
-) -> None:
-    """The step's picture; with ``objects`` and ``weights`` (each one's chance of not being a
-    duplicate, as the answer counts it), a fourth panel of the objects, ``answer`` on it."""
+) -> np.ndarray:
+    """The step's picture as one RGB image; with ``objects`` and ``weights`` (each one's chance
+    of not being a duplicate, as the answer counts it), a fourth panel of the objects, ``answer`` on it."""
     overhead = obs.views[0].rgb
     scale = PANEL_H / overhead.shape[0]
     panel1 = cv2.resize(overhead, (int(overhead.shape[1] * scale), PANEL_H), interpolation=cv2.INTER_AREA)
@@ -135,4 +139,4 @@ def step_picture(
             panel4, answer[:80], (8, 22), cv2.FONT_HERSHEY_SIMPLEX, 0.5, (255, 255, 255), 1, cv2.LINE_AA
         )
         panels += [sep, panel4]
-    write_png(path, np.concatenate(panels, axis=1))
+    return np.concatenate(panels, axis=1)

@@ -49,6 +49,9 @@ MEAN = (0.485, 0.456, 0.406)
 STD = (0.229, 0.224, 0.225)
 
 
+MAX_INPUT_SIDE = 4096  # pixels a side: a batch of 8 such views is gigabytes a layer
+
+
 @dataclass(frozen=True)
 class ModelConfig:
     widths: tuple[int, ...] = (16, 32, 64, 128, 192)  # channels per level, strides stem * 1, 2, 4, 8, 16
@@ -81,6 +84,13 @@ class ModelConfig:
             raise SmartxError(f"--head must be one of {', '.join(HEADS)}, got {self.head!r}")
         if self.head != "full" and self.encoder != "lite0":
             raise SmartxError(f"--head {self.head} is built for --encoder lite0 only")
+        if not (1 <= len(self.widths) <= 8 and all(type(v) is int and 1 <= v <= 1024 for v in self.widths)):
+            raise SmartxError(f"widths must be 1 to 8 channel counts in 1..1024, got {list(self.widths)}")
+        if type(self.stem) is not int or not 1 <= self.stem <= 8:
+            raise SmartxError(f"stem must be a whole number in 1..8, got {self.stem!r}")
+        sides = (self.input_width, self.input_height)
+        if not all(isinstance(v, int) and 32 <= v <= MAX_INPUT_SIDE for v in sides):
+            raise SmartxError(f"input size {sides[0]}x{sides[1]}: each side must be in 32..{MAX_INPUT_SIDE}")
         f = 32 if self.encoder == "lite0" else self.stem * 2 ** (len(self.widths) - 1)
         if self.input_width % f or self.input_height % f:
             raise SmartxError(f"input size {self.input_width}x{self.input_height} must be divisible by {f}")
@@ -253,26 +263,32 @@ def make_checkpoint(
 
 def save_checkpoint(ckpt: dict[str, Any], path: str | Path) -> None:
     """Atomic write: an interrupted save never leaves a truncated checkpoint."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    torch.save(ckpt, tmp)
-    tmp.replace(path)
+    import io
+
+    from smartx.core.files import write_atomic
+
+    buf = io.BytesIO()
+    torch.save(ckpt, buf)
+    write_atomic(path, buf.getvalue())
 
 
 def read_checkpoint(path: str | Path) -> dict[str, Any]:
-    path = Path(path)
-    if not path.is_file():
-        raise SmartxError(f"checkpoint {path} does not exist")
+    from smartx.core.safe_io import regular_file
+
+    path = regular_file(path, "checkpoint")  # a FIFO would block torch.load
     import pickle
     import re
+    import warnings
 
     from torch.torch_version import TorchVersion
 
     try:
         # Data only: unpickling may build tensors and plain containers, never call code.
         # TorchVersion (a str) is allowed because every checkpoint's metadata records it.
-        with torch.serialization.safe_globals([TorchVersion]):
+        with torch.serialization.safe_globals([TorchVersion]), warnings.catch_warnings():
+            warnings.simplefilter(
+                "ignore", UserWarning
+            )  # torch's note on a foreign pickle: we refuse it anyway
             ckpt = torch.load(path, map_location="cpu", weights_only=True)
     except pickle.UnpicklingError as e:
         found = re.search(r"GLOBAL ([\w.]+)", str(e))  # what the file asked to import or call
@@ -293,7 +309,11 @@ def read_checkpoint(path: str | Path) -> dict[str, Any]:
         raise SmartxError(
             f"checkpoint {path} is architecture {ckpt.get('architecture')!r}; this smartx builds {' or '.join(map(repr, ARCHITECTURES.values()))}"
         )
-    names = list(ckpt.get("class_names", []))
+    names = ckpt.get("class_names", [])
+    if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
+        raise SmartxError(
+            f"checkpoint {path}: class_names must be a list of names, got {type(names).__name__}"
+        )
     expected = ["background", *class_names()]
     if len(names) != len(expected):
         raise SmartxError(
@@ -302,6 +322,16 @@ def read_checkpoint(path: str | Path) -> dict[str, Any]:
     if names != expected:
         raise SmartxError(
             f"checkpoint {path} was trained on other class names (first difference: {next(a for a, b in zip(names, expected) if a != b)!r})"
+        )
+    for key in ("metadata", "hyper_params"):  # read with .get() everywhere: a list would crash it
+        if not isinstance(ckpt.get(key, {}), dict):
+            raise SmartxError(f"checkpoint {path}: {key} is {type(ckpt[key]).__name__}, not a dictionary")
+    size = ckpt.get("input_size", (384, 288))
+    if not (isinstance(size, (list, tuple)) and len(size) == 2 and all(type(v) is int for v in size)):
+        raise SmartxError(f"checkpoint {path}: input_size must be [width, height] in pixels, got {size!r}")
+    if not all(32 <= v <= MAX_INPUT_SIDE for v in size):
+        raise SmartxError(
+            f"checkpoint {path}: input_size {size[0]}x{size[1]}: each side must be in 32..{MAX_INPUT_SIDE}"
         )
     return ckpt
 
@@ -327,9 +357,9 @@ def model_from_checkpoint(ckpt: dict[str, Any], source: str = "checkpoint") -> N
     model = build_model(config)
     try:
         model.load_state_dict(ckpt["state_dict"])
-    except (RuntimeError, KeyError) as e:
+    except (RuntimeError, KeyError, TypeError, AttributeError) as e:
         raise SmartxError(
-            f"{source}: weights do not fit the architecture ({str(e).splitlines()[0]})"
+            f"{source}: weights do not fit the architecture ({(str(e).splitlines() or [''])[0]})"
         ) from None
     return model
 
