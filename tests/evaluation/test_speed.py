@@ -278,7 +278,13 @@ def test_bench_times_two_runtimes_in_turns_and_prints_their_ratio(monkeypatch):
         ran.append(segmenter.runtime)
         segment = 0.5 if segmenter.runtime == "torch" else 0.2
         timings = dict(
-            render=0.3, segment=segment, lift_merge=0.1, uncertainty=0.1, decide=0.01, push_settle=0.4
+            render=0.3,
+            segment=segment,
+            lift_merge=0.1,
+            uncertainty=0.1,
+            answer=0.02,  # bench's episodes answer with the object map
+            decide=0.01,
+            push_settle=0.4,
         )
         return {"steps": [{"push": {"start": [0, 0]}, "timings": timings}]}
 

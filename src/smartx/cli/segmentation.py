@@ -94,33 +94,18 @@ def make_dataset_cmd(
 def _read_recipe(ctx: typer.Context, path: Path | None) -> Path | None:
     """Set the command's defaults from a recipe file: each key is checked and converted as its
     option would be, so a bad one is a one-line error naming the file and the key."""
-    import tomllib
-
     from smartx.core.errors import SmartxError
+    from smartx.core.safe_io import read_option_file
 
     if path is None:
         return None
-    try:
-        raw = tomllib.loads(path.read_bytes().decode("utf-8"))
-    except OSError as e:
-        raise SmartxError(f"--config {path}: {e.strerror or e}") from None
-    except (UnicodeDecodeError, tomllib.TOMLDecodeError) as e:
-        raise SmartxError(f"--config {path}: not TOML: {e}") from None
     params = {p.name: p for p in ctx.command.params if p.name not in (None, "recipe")}
-    defaults: dict[str, object] = {}
-    for key, value in raw.items():
-        name = key.replace("-", "_")
-        if name not in params:
-            raise SmartxError(
-                f"{path}: unknown key {key!r}; the keys are train-seg's options: {', '.join(params)}"
-            )
-        if name in defaults:
-            raise SmartxError(f"{path}: key {key!r} is given twice (with dashes and with underscores)")
+    defaults, _ = read_option_file(path, list(params), "train-seg")
+    for name, value in defaults.items():
         if params[name].multiple != isinstance(value, list) or isinstance(value, dict):
             raise SmartxError(
-                f"{path}: key {key!r} must be {'an array' if params[name].multiple else 'one value'}"
+                f"{path}: key {name!r} must be {'an array' if params[name].multiple else 'one value'}"
             )
-        defaults[name] = value
     ctx.default_map = {**(ctx.default_map or {}), **defaults}
     return path
 

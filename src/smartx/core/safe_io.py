@@ -64,6 +64,37 @@ def loads_json(data: str | bytes, source: str, expect: type | None = dict) -> An
     return value
 
 
+def read_option_file(path: str | Path, names, command: str) -> tuple[dict[str, Any], str]:
+    """A TOML file of a command's options (``names``; dashes or underscores): each key's
+    value under its option's name, and the file's text. Every way the file can be wrong is
+    one ``SmartxError`` naming it (and the key)."""
+    import tomllib
+
+    path = regular_file(path, "--config")  # a FIFO would block the read
+    try:
+        text = path.read_bytes().decode("utf-8")
+        raw = tomllib.loads(text)
+    except OSError as e:
+        raise SmartxError(f"--config {path}: {e.strerror or e}") from None
+    except UnicodeDecodeError:
+        raise SmartxError(f"--config {path}: not UTF-8 text") from None
+    except tomllib.TOMLDecodeError as e:
+        raise SmartxError(f"--config {path}: not TOML: {e}") from None
+    except (ValueError, RecursionError) as e:  # a number of more digits than Python converts, deep nesting
+        raise SmartxError(f"--config {path}: not TOML smartx can read ({type(e).__name__})") from None
+    values: dict[str, Any] = {}
+    for key, value in raw.items():
+        name = key.replace("-", "_")
+        if name not in names:
+            raise SmartxError(
+                f"{path}: unknown key {key!r}; the keys are {command}'s options: {', '.join(names)}"
+            )
+        if name in values:
+            raise SmartxError(f"{path}: key {key!r} is given twice (with dashes and with underscores)")
+        values[name] = value
+    return values, text
+
+
 def _json_kind(value: Any) -> str:
     for kind, name in ((dict, "an object"), (list, "a list"), (str, "a string"), (bool, "true/false")):
         if isinstance(value, kind):

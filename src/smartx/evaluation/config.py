@@ -14,7 +14,6 @@ from __future__ import annotations
 import importlib.util
 import json
 import os
-import tomllib
 from dataclasses import asdict, dataclass, fields, replace
 from pathlib import Path
 from typing import Any
@@ -136,33 +135,15 @@ def from_cli(values: dict[str, Any]) -> dict[str, Any]:
 def read_sweep_file(path: Path) -> tuple[dict[str, Any], str]:
     """The options a sweep file sets, typed and each checked alone, and the file's text.
     An unknown key, a wrong type or a bad value is a one-line error naming file and key."""
-    from smartx.core.safe_io import regular_file
+    from smartx.core.safe_io import read_option_file
 
-    path = regular_file(path, "--config")  # a FIFO would block the read
-    try:
-        text = path.read_bytes().decode("utf-8")
-        raw = tomllib.loads(text)
-    except OSError as e:
-        raise SmartxError(f"--config {path}: {e.strerror or e}") from None
-    except UnicodeDecodeError:
-        raise SmartxError(f"--config {path}: not UTF-8 text") from None
-    except tomllib.TOMLDecodeError as e:
-        raise SmartxError(f"--config {path}: not TOML: {e}") from None
-    except (ValueError, RecursionError) as e:  # a number of more digits than Python converts, deep nesting
-        raise SmartxError(f"--config {path}: not TOML smartx can read ({type(e).__name__})") from None
+    raw, text = read_option_file(path, OPTION_NAMES, "smartx evaluate")
     values: dict[str, Any] = {}
-    for key, value in raw.items():
-        name = key.replace("-", "_")
-        if name not in OPTION_NAMES:
-            raise SmartxError(
-                f"{path}: unknown key {key!r}; the keys are smartx evaluate's options: {', '.join(OPTION_NAMES)}"
-            )
-        if name in values:
-            raise SmartxError(f"{path}: key {key!r} is given twice (with dashes and with underscores)")
+    for name, value in raw.items():
         try:
             values[name] = _typed(name, value)
         except SmartxError as e:
-            raise SmartxError(f"{path}: key {key!r}: {e}") from None
+            raise SmartxError(f"{path}: key {name!r}: {e}") from None
     for name, value in values.items():  # each value alone, the others at their defaults
         try:
             _check_alone(replace(SweepOptions(), **{name: value}))
