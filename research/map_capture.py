@@ -22,14 +22,15 @@ from pathlib import Path
 import numpy as np
 
 
-def episode_configs(scene_paths: list[Path], strategies: list[str], pushes: int):
+def episode_configs(scene_paths: list[Path], strategies: list[str], pushes: int, cameras: int = 5):
     """(path, strategy, config) of the episodes ``smartx evaluate --thresholds 0 --stop-changes 0
-    --budgets N --max-steps N`` runs."""
+    --budgets N --max-steps N --cameras C`` runs."""
     from smartx.episode.loop import EpisodeConfig, episode_seed
     from smartx.evaluation.sweep import BUDGETED, setting_label
     from smartx.sim.scene import SceneSpec
 
     base = EpisodeConfig(max_steps=pushes, stop_changes=0, pictures=False)
+    base = replace(base, rig=replace(base.rig, cameras=cameras))
     for path in scene_paths:
         sha = SceneSpec.load(path).sha256()
         for strategy in strategies:
@@ -98,7 +99,7 @@ def capture_look(ex, look) -> tuple[dict[str, np.ndarray], dict]:
     return arrays, meta
 
 
-def run(scenes: Path, strategies: list[str], pushes: int, out: Path) -> None:
+def run(scenes: Path, strategies: list[str], pushes: int, out: Path, cameras: int = 5) -> None:
     import torch
 
     from smartx.episode.explorer import Explorer
@@ -108,7 +109,7 @@ def run(scenes: Path, strategies: list[str], pushes: int, out: Path) -> None:
     out.mkdir(parents=True, exist_ok=True)
     paths = sorted(scenes.rglob("scene_*.json"))
     segmenter = None
-    for path, strategy, cfg in episode_configs(paths, strategies, pushes):
+    for path, strategy, cfg in episode_configs(paths, strategies, pushes, cameras):
         name = f"{path.parent.name}__{path.stem}__{strategy}"
         if (out / f"{name}.json").exists():  # resumable: the json is written last
             continue
@@ -152,9 +153,10 @@ def main() -> None:
     ap.add_argument("scenes", type=Path)
     ap.add_argument("--strategies", default="smart,random")
     ap.add_argument("--pushes", type=int, default=8)
+    ap.add_argument("--cameras", type=int, default=5)
     ap.add_argument("--out", type=Path, required=True)
     args = ap.parse_args()
-    run(args.scenes, args.strategies.split(","), args.pushes, args.out)
+    run(args.scenes, args.strategies.split(","), args.pushes, args.out, args.cameras)
 
 
 if __name__ == "__main__":
