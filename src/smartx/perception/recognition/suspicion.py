@@ -92,7 +92,7 @@ def error_chance(evidence, kinds) -> np.ndarray:
     return 1.0 - clean
 
 
-COUNTED = "counted_duplicate"  # the duplicate model refitted on every look of pushed episodes
+COUNTED = "counted_duplicate"  # refitted on every look of pushed episodes, 5 cameras (with 2 it drops right objects)
 
 
 def distinct_chance(recognition, instances, height_map, grid, config) -> np.ndarray:
