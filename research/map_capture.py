@@ -22,7 +22,9 @@ from pathlib import Path
 import numpy as np
 
 
-def episode_configs(scene_paths: list[Path], strategies: list[str], pushes: int, cameras: int = 5):
+def episode_configs(
+    scene_paths: list[Path], strategies: list[str], pushes: int, cameras: int = 5, backend: str = "pybullet"
+):
     """(path, strategy, config) of the episodes ``smartx evaluate --thresholds 0 --stop-changes 0
     --budgets N --max-steps N --cameras C`` runs."""
     from smartx.episode.loop import EpisodeConfig, episode_seed
@@ -30,7 +32,7 @@ def episode_configs(scene_paths: list[Path], strategies: list[str], pushes: int,
     from smartx.sim.scene import SceneSpec
 
     base = EpisodeConfig(max_steps=pushes, stop_changes=0, pictures=False)
-    base = replace(base, rig=replace(base.rig, cameras=cameras))
+    base = replace(base, rig=replace(base.rig, cameras=cameras), backend=backend)
     for path in scene_paths:
         sha = SceneSpec.load(path).sha256()
         for strategy in strategies:
@@ -99,7 +101,9 @@ def capture_look(ex, look) -> tuple[dict[str, np.ndarray], dict]:
     return arrays, meta
 
 
-def run(scenes: Path, strategies: list[str], pushes: int, out: Path, cameras: int = 5) -> None:
+def run(
+    scenes: Path, strategies: list[str], pushes: int, out: Path, cameras: int = 5, backend: str = "pybullet"
+) -> None:
     import torch
 
     from smartx.episode.explorer import Explorer
@@ -109,7 +113,7 @@ def run(scenes: Path, strategies: list[str], pushes: int, out: Path, cameras: in
     out.mkdir(parents=True, exist_ok=True)
     paths = sorted(scenes.rglob("scene_*.json"))
     segmenter = None
-    for path, strategy, cfg in episode_configs(paths, strategies, pushes, cameras):
+    for path, strategy, cfg in episode_configs(paths, strategies, pushes, cameras, backend):
         name = f"{path.parent.name}__{path.stem}__{strategy}"
         if (out / f"{name}.json").exists():  # resumable: the json is written last
             continue
@@ -154,9 +158,10 @@ def main() -> None:
     ap.add_argument("--strategies", default="smart,random")
     ap.add_argument("--pushes", type=int, default=8)
     ap.add_argument("--cameras", type=int, default=5)
+    ap.add_argument("--backend", default="pybullet")
     ap.add_argument("--out", type=Path, required=True)
     args = ap.parse_args()
-    run(args.scenes, args.strategies.split(","), args.pushes, args.out, args.cameras)
+    run(args.scenes, args.strategies.split(","), args.pushes, args.out, args.cameras, args.backend)
 
 
 if __name__ == "__main__":
