@@ -63,7 +63,7 @@ Fusion = Annotated[
 Combine = Annotated[
     str,
     typer.Option(
-        help="The answer after each look: median (each class's lower median count over every look so far; the default), last (the last look alone, as the paper), evidence (objects counted by their chance of not being a duplicate) or map (an object map: the median object by object, with those chances); evidence and map are calibrated for the 5-camera rig."
+        help="The answer after each look: median (each class's lower median count over every look so far; the default), last (the last look alone, as the paper), evidence (objects counted by their chance of not being a duplicate) or map (an object map: the median object by object, with those chances); evidence and map are calibrated for the 5-camera pybullet rig."
     ),
 ]
 StopChanges = Annotated[
