@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from smartx.perception.recognition.fusion import RecognisedObject
-from smartx.perception.recognition.looks import combine_counts
+from smartx.perception.recognition.looks import chance_counts, combine_counts
 from smartx.perception.recognition.object_map import MapConfig, ObjectMap
 from smartx.perception.recognition.suspicion import COUNTED
 from smartx.scoring.metrics import score_counts
@@ -102,27 +102,13 @@ def weights(look: Look, merge: bool = False) -> np.ndarray:
     return w + _p_kind(look, "merge") if merge else w
 
 
-def _corrected(look: Look, merge: bool = False) -> dict[str, float]:
-    out: dict[str, float] = {}
-    for o, q in zip(look.objects, weights(look, merge)):
-        out[o.class_name] = out.get(o.class_name, 0.0) + float(q)
-    return out
-
-
-def rule_evidence(
-    ep: Episode, reduce=lambda v: sorted(v)[(len(v) - 1) // 2], merge: bool = False
-) -> list[dict[str, int]]:
-    answers, looks = [], []
-    for lk in ep.looks:
-        looks.append(_corrected(lk, merge))
-        names = sorted(set().union(*looks))
-        ans = {}
-        for c in names:
-            k = int(np.floor(reduce([x.get(c, 0.0) for x in looks]) + 0.5))
-            if k > 0:
-                ans[c] = k
-        answers.append(ans)
-    return answers
+def rule_evidence(ep: Episode, merge: bool = False) -> list[dict[str, int]]:
+    """``--combine evidence``, look by look (``merge``: a candidate that also adds each object's
+    chance of holding a second one)."""
+    looks = [
+        chance_counts([o.class_name for o in lk.objects], weights(lk, merge).tolist()) for lk in ep.looks
+    ]
+    return [combine_counts(looks[: i + 1], "evidence") for i in range(len(looks))]
 
 
 def rule_map_evidence(

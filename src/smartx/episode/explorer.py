@@ -24,7 +24,7 @@ from smartx.core.timer import Timer
 from smartx.core.version import __version__
 from smartx.decision.propose import Perception, choose_push, perceive
 from smartx.episode.records import EpisodeRecord, EpisodeScore, SceneInfo, StepRecord
-from smartx.perception.recognition.looks import chance_counts, combine_counts
+from smartx.perception.recognition.looks import BY_CHANCE, chance_counts, combine_counts
 from smartx.perception.recognition.object_map import ObjectMap
 from smartx.perception.recognition.suspicion import distinct_chance
 from smartx.sim.camera import CameraRig, TopDownGrid
@@ -122,7 +122,8 @@ class Explorer:
         self._look: Perception | None = None
         self.object_map = ObjectMap(self.grid) if self.config.combine == "map" else None
         self._chances: list[dict[str, float]] = []  # per distinct look: counts by distinct chance
-        self._stages = (*STAGES, "answer") if self.config.combine in ("evidence", "map") else STAGES
+        self._by_chance = self.config.combine in BY_CHANCE
+        self._stages = (*STAGES, "answer") if self._by_chance else STAGES
         return self.observe()
 
     def observe(self) -> Perception:
@@ -142,7 +143,7 @@ class Explorer:
                 self.grid,
                 self._timer,
             )
-            if self.config.combine in ("evidence", "map"):
+            if self._by_chance:
                 with self._timer("answer"):
                     self._add_to_answer(self._look)
         return self._look
@@ -230,7 +231,7 @@ class Explorer:
 
             name = f"step_{step:02d}.png"
             drawn = {}
-            if self.config.combine in ("evidence", "map"):
+            if self._by_chance:
                 n = sum(record.counts.values())
                 drawn = {
                     "objects": look.recognition.objects,

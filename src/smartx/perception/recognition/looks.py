@@ -20,6 +20,7 @@ COMBINES = (
 )  # median: the lower median of each class's counts over the looks; last: the last look's;
 # evidence: the median of counts in which each object counts by its chance of not being a
 # duplicate (suspicion.distinct_chance); map: object by object (object_map.py, with those chances)
+BY_CHANCE = ("evidence", "map")  # the rules that read each object's distinct chance
 
 
 def combine_counts(looks: Sequence[Mapping[str, float]], rule: str = "median") -> dict[str, int]:

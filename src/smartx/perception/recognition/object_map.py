@@ -64,7 +64,8 @@ class ObjectMap:
     def __init__(self, grid: TopDownGrid | None = None, config: MapConfig = MapConfig()) -> None:
         self.grid = grid or TopDownGrid()
         self.config = config
-        self.looks: list[_Look] = []
+        self._last: _Look | None = None  # linking reads the previous look only
+        self._looks = 0
         self._parent: list[int] = []
         self._node_look: list[int] = []
         self._node_class: list[str] = []
@@ -105,14 +106,14 @@ class ObjectMap:
         for c, w in zip(look.classes, weights if weights is not None else [1.0] * len(objects)):
             look.nodes.append(len(self._parent))
             self._parent.append(len(self._parent))
-            self._node_look.append(len(self.looks))
+            self._node_look.append(self._looks)
             self._node_class.append(c)
             self._node_weight.append(float(w))
-        if self.looks:
-            self._link(self.looks[-1], look, push)
+        if self._last is not None:
+            self._link(self._last, look, push)
         else:
             self.disturbed.append(0)
-        self.looks.append(look)
+        self._last, self._looks = look, self._looks + 1
         return self.counts()
 
     def _link(self, prev: _Look, look: _Look, push: Push | None) -> None:
@@ -228,7 +229,7 @@ class ObjectMap:
 
     def counts(self) -> dict[str, int]:
         """Per class, the sum over groups of each group's lower median weight since it appeared, rounded."""
-        now = len(self.looks)
+        now = self._looks
         total: dict[str, float] = {}
         for nodes in self.groups().values():
             first = min(self._node_look[n] for n in nodes)

@@ -14,6 +14,7 @@ from importlib import resources
 import numpy as np
 
 from smartx.core.errors import SmartxError
+from smartx.perception.recognition.evidence import look_evidence
 
 MODEL_FILE = "error_evidence_model.json"
 
@@ -98,8 +99,6 @@ COUNTED = "counted_duplicate"  # refitted on every look of pushed episodes, 5 ca
 def distinct_chance(recognition, instances, height_map, grid, config) -> np.ndarray:
     """Each recognised object's chance of being an object of its own, not a duplicate of a
     neighbour: what ``--combine evidence`` and ``map`` count it as."""
-    from smartx.perception.recognition.evidence import look_evidence
-
     if not recognition.objects:
         return np.zeros(0)
     evidence = look_evidence(
