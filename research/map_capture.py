@@ -23,16 +23,21 @@ import numpy as np
 
 
 def episode_configs(
-    scene_paths: list[Path], strategies: list[str], pushes: int, cameras: int = 5, backend: str = "pybullet"
+    scene_paths: list[Path],
+    strategies: list[str],
+    pushes: int,
+    cameras: int = 5,
+    backend: str = "pybullet",
+    segmenter: str = "auto",
 ):
     """(path, strategy, config) of the episodes ``smartx evaluate --thresholds 0 --stop-changes 0
-    --budgets N --max-steps N --cameras C`` runs."""
+    --budgets N --max-steps N --cameras C --segmenter S`` runs."""
     from smartx.episode.loop import EpisodeConfig, episode_seed
     from smartx.evaluation.sweep import BUDGETED, setting_label
     from smartx.sim.scene import SceneSpec
 
     base = EpisodeConfig(max_steps=pushes, stop_changes=0, pictures=False)
-    base = replace(base, rig=replace(base.rig, cameras=cameras), backend=backend)
+    base = replace(base, rig=replace(base.rig, cameras=cameras), backend=backend, segmenter=segmenter)
     for path in scene_paths:
         sha = SceneSpec.load(path).sha256()
         for strategy in strategies:
@@ -102,7 +107,13 @@ def capture_look(ex, look) -> tuple[dict[str, np.ndarray], dict]:
 
 
 def run(
-    scenes: Path, strategies: list[str], pushes: int, out: Path, cameras: int = 5, backend: str = "pybullet"
+    scenes: Path,
+    strategies: list[str],
+    pushes: int,
+    out: Path,
+    cameras: int = 5,
+    backend: str = "pybullet",
+    segmenter_name: str = "auto",
 ) -> None:
     import torch
 
@@ -113,7 +124,7 @@ def run(
     out.mkdir(parents=True, exist_ok=True)
     paths = sorted(scenes.rglob("scene_*.json"))
     segmenter = None
-    for path, strategy, cfg in episode_configs(paths, strategies, pushes, cameras, backend):
+    for path, strategy, cfg in episode_configs(paths, strategies, pushes, cameras, backend, segmenter_name):
         name = f"{path.parent.name}__{path.stem}__{strategy}"
         if (out / f"{name}.json").exists():  # resumable: the json is written last
             continue
@@ -159,9 +170,20 @@ def main() -> None:
     ap.add_argument("--pushes", type=int, default=8)
     ap.add_argument("--cameras", type=int, default=5)
     ap.add_argument("--backend", default="pybullet")
+    ap.add_argument(
+        "--segmenter", default="auto", help="auto, unet or oracle (the ceiling: ground-truth masks + noise)"
+    )
     ap.add_argument("--out", type=Path, required=True)
     args = ap.parse_args()
-    run(args.scenes, args.strategies.split(","), args.pushes, args.out, args.cameras, args.backend)
+    run(
+        args.scenes,
+        args.strategies.split(","),
+        args.pushes,
+        args.out,
+        args.cameras,
+        args.backend,
+        args.segmenter,
+    )
 
 
 if __name__ == "__main__":

@@ -76,7 +76,7 @@ def test_episode_counts_combine_the_looks_and_last_keeps_the_paper_rule():
     assert median["config"]["combine"] == "median" and last["config"]["combine"] == "last"
 
 
-def test_evidence_counts_each_object_by_its_chance_and_rounds_the_median():
+def test_evidence_counts_each_object_by_its_chance_and_rounds_the_mean_up_from_a_third():
     from smartx.perception.recognition.looks import chance_counts
 
     # three mugs, the third a likely duplicate in two looks of three; the bowl sure each time
@@ -86,6 +86,13 @@ def test_evidence_counts_each_object_by_its_chance_and_rounds_the_median():
         chance_counts(["mug", "mug", "mug", "bowl"], [0.9, 1.0, 0.9, 1.0]),
     ]
     assert looks[0] == {"mug": 2.1, "bowl": 1.0}
-    assert combine_counts(looks, "evidence") == {"bowl": 1, "mug": 2}  # medians 2.1 and 1.0, rounded
+    assert combine_counts(looks, "evidence") == {"bowl": 1, "mug": 2}  # means 2.3 and 0.98
     assert combine_counts(looks[2:], "evidence") == {"bowl": 1, "mug": 3}
     assert combine_counts([chance_counts(["spoon"], [0.3])], "evidence") == {}  # rounds to none
+    assert combine_counts([chance_counts(["spoon"], [0.4])], "evidence") == {"spoon": 1}
+    # a class seen in one look of three is left out, in two of three it counts (the median agrees)
+    assert combine_counts([{"cup": 1.0}, {}, {}], "evidence") == {}
+    assert combine_counts([{"cup": 1.0}, {"cup": 1.0}, {}], "evidence") == {"cup": 1}
+    # where the median takes the smaller of two counts, the mean keeps the object half the looks saw
+    two = [{"mug": 2.0}, {"mug": 3.0}]
+    assert combine_counts(two, "median") == {"mug": 2} and combine_counts(two, "evidence") == {"mug": 3}

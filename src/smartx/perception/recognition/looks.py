@@ -18,9 +18,13 @@ COMBINES = (
     "evidence",
     "map",
 )  # median: the lower median of each class's counts over the looks; last: the last look's;
-# evidence: the median of counts in which each object counts by its chance of not being a
+# evidence: the mean of counts in which each object counts by its chance of not being a
 # duplicate (suspicion.distinct_chance); map: object by object (object_map.py, with those chances)
 BY_CHANCE = ("evidence", "map")  # the rules that read each object's distinct chance
+# Chance counts run low (a right object keeps only its chance of not being a duplicate), so the
+# evidence answer rounds up from .35: the middle of the flat best range (.1-.25 added) on the
+# calibration episodes, cross-validated (docs/experiments/2026-12-object-map.md).
+EVIDENCE_ROUND_UP_FROM = 0.35
 
 
 def combine_counts(looks: Sequence[Mapping[str, float]], rule: str = "median") -> dict[str, int]:
@@ -34,7 +38,7 @@ def combine_counts(looks: Sequence[Mapping[str, float]], rule: str = "median") -
     if rule == "last":
         return {c: int(n) for c, n in looks[-1].items()}
     if rule == "evidence":
-        return per_class(looks, lambda v: math.floor(lower_median(v) + 0.5))
+        return per_class(looks, lambda v: math.floor(sum(v) / len(v) + 1.0 - EVIDENCE_ROUND_UP_FROM))
     return per_class(looks, lower_median)
 
 
