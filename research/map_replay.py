@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -20,7 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from smartx.perception.recognition.fusion import RecognisedObject
-from smartx.perception.recognition.looks import chance_counts, combine_counts
+from smartx.perception.recognition.looks import chance_counts, combine_counts, per_class
 from smartx.perception.recognition.object_map import MapConfig, ObjectMap
 from smartx.perception.recognition.suspicion import COUNTED
 from smartx.scoring.metrics import score_counts
@@ -178,6 +179,135 @@ def table(episodes: list[Episode], rules: list[str], ks: list[int], seed: int = 
     return "\n".join(lines)
 
 
+REDUCTIONS: dict[str, Callable[[list[float]], float]] = {
+    "lower median": lambda v: sorted(v)[(len(v) - 1) // 2],
+    "mean": lambda v: sum(v) / len(v),
+    "upper quartile": lambda v: sorted(v)[int(0.75 * (len(v) - 1))],
+    "upper median": lambda v: sorted(v)[len(v) // 2],
+}
+
+
+def rule_reduced(reduce: Callable[[list[float]], float], offset: float, merge: bool = False):
+    """Each class's chance counts over the looks so far reduced by ``reduce``, plus ``offset``,
+    rounded (``--combine evidence`` is ``mean`` + 0.15)."""
+
+    def rule(ep: Episode) -> list[dict[str, int]]:
+        looks = [
+            chance_counts([o.class_name for o in lk.objects], weights(lk, merge).tolist()) for lk in ep.looks
+        ]
+        return [
+            per_class(looks[: i + 1], lambda v: math.floor(reduce(v) + offset + 0.5))
+            for i in range(len(looks))
+        ]
+
+    return rule
+
+
+def cross_validate(episodes: list[Episode]) -> None:
+    """Replace every look's duplicate chances by those of a model fitted on the other half of
+    the scenes (alternate scenes in sorted order): calibration numbers that are not in-sample."""
+    from error_evidence import matrix, predict
+
+    scenes = sorted({ep.scene for ep in episodes})
+    fold = {sc: i % 2 for i, sc in enumerate(scenes)}
+    for f in (0, 1):
+        model = fit_duplicates([ep for ep in episodes if fold[ep.scene] != f])
+        for ep in episodes:
+            if fold[ep.scene] == f:
+                for lk in ep.looks:
+                    rows = [{"evidence": e} for e in lk.meta["evidence"]]
+                    lk.meta["p_" + COUNTED] = predict(model, matrix(rows)) if rows else np.zeros(0)
+
+
+def calibrate(episodes: list[Episode], ks: list[int]) -> str:
+    """The evidence answer's reduction and offset: mean F1 over the budgets after the first
+    look and over the strategies, duplicate chances cross-validated."""
+    cross_validate(episodes)
+    strategies = sorted({ep.strategy for ep in episodes})
+
+    def mean_f1(rule) -> float:
+        res = scores(episodes, rule, ks)
+        return float(
+            np.mean(
+                [f1(np.sum([v for (st, _), v in res.items() if st == s], axis=0)[1:]) for s in strategies]
+            )
+        )
+
+    offsets = (0.0, 0.1, 0.15, 0.2, 0.3)
+    lines = [
+        f"median answer: {mean_f1(rule_median):.2f} (mean F1 after {', '.join(map(str, ks[1:]))} pushes)",
+        "",
+        "| reduction | " + " | ".join(f"+{o}" for o in offsets) + " |",
+        "|---" * (1 + len(offsets)) + "|",
+    ]
+    for merge in (False, True):
+        for name, reduce in REDUCTIONS.items():
+            cells = [f"{mean_f1(rule_reduced(reduce, o, merge)):.2f}" for o in offsets]
+            lines.append(f"| {name}{', merge chance added' if merge else ''} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def stop_rules(episodes: list[Episode], rule: str = "evidence") -> str:
+    """A stop rule read from the looks' error evidence, against fixed budgets: stop at the
+    first look whose expected number of wrong objects (the sum of each object's chance of
+    being wrong) is under a threshold; pooled F1 of ``rule``'s answer there and the mean
+    number of pushes, per strategy."""
+    lines = ["| strategy | stop | mean pushes | F1 |", "|---|---|---|---|"]
+    for s in sorted({ep.strategy for ep in episodes}):
+        eps = [ep for ep in episodes if ep.strategy == s]
+        answers = [RULES[rule](ep) for ep in eps]
+        wrong = [[float(_p_kind(lk, "wrong").sum()) if lk.objects else 0.0 for lk in ep.looks] for ep in eps]
+
+        def pooled(stops: list[int]) -> float:
+            t = np.sum(
+                [
+                    (lambda sc: (sc.tp, sc.fp, sc.fn))(score_counts(a[i], ep.truth))
+                    for a, i, ep in zip(answers, stops, eps)
+                ],
+                axis=0,
+            )
+            return float(f1(np.asarray(t, float)))
+
+        for k in (1, 2, 3, 4, 6, 8):
+            stops = [min(k, len(a) - 1) for a in answers]
+            lines.append(f"| {s} | after {k} pushes | {np.mean(stops):.2f} | {pooled(stops):.1f} |")
+        for tau in (0.5, 1.0, 2.0, 3.0):
+            stops = [next((i for i, w in enumerate(ws) if w < tau), len(ws) - 1) for ws in wrong]
+            lines.append(
+                f"| {s} | expected wrong objects < {tau} | {np.mean(stops):.2f} | {pooled(stops):.1f} |"
+            )
+    return "\n".join(lines)
+
+
+def versus(episodes: list[Episode], rules: list[str], ks: list[int], seed: int = 0) -> str:
+    """Every pair of strategies, each rule's answer: F1 differences paired by scene, with
+    95 % bootstrap intervals over scenes."""
+    strategies = sorted({ep.strategy for ep in episodes})
+    lines = ["| rule | strategies | " + " | ".join(f"k={k}" for k in ks) + " |", "|---" * (2 + len(ks)) + "|"]
+    rng = np.random.default_rng(seed)
+    for r in rules:
+        res = scores(episodes, RULES[r], ks)
+        scenes = sorted({sc for (_, sc) in res if all((s, sc) in res for s in strategies)})
+        idx = rng.integers(0, len(scenes), (2000, len(scenes)))
+        stack = {s: np.stack([res[(s, sc)] for sc in scenes]) for s in strategies}
+        for i, a in enumerate(strategies):
+            for b in strategies[:i] + strategies[i + 1 :]:
+                if (a, b) not in {
+                    ("smart", "random"),
+                    ("smart-evidence", "random"),
+                    ("smart-evidence", "smart"),
+                }:
+                    continue
+                cells = []
+                for ki in range(len(ks)):
+                    d = f1(stack[a][:, ki].sum(0)) - f1(stack[b][:, ki].sum(0))
+                    boot = f1(stack[a][idx, ki].sum(1)) - f1(stack[b][idx, ki].sum(1))
+                    lo, hi = np.percentile(boot, [2.5, 97.5])
+                    cells.append(f"{d:+.1f} [{lo:+.1f}, {hi:+.1f}]")
+                lines.append(f"| {r} | {a} − {b} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
 def fit_duplicates(episodes: list[Episode], l2: float = 1.0) -> dict:
     """The duplicate model refitted on every look of ``episodes`` (pushed clutter as well as
     the first look): each object's evidence, labelled by the breakdown (scoring only)."""
@@ -205,8 +335,27 @@ def main() -> None:
     ap.add_argument(
         "--fit", type=Path, help=f"refit the {COUNTED} model on FOLDER's looks into this model file (JSON)"
     )
+    ap.add_argument(
+        "--calibrate",
+        action="store_true",
+        help="choose the evidence answer's reduction and offset on FOLDER (duplicate model cross-validated)",
+    )
+    ap.add_argument(
+        "--stop", action="store_true", help="stop rules read from the error evidence, against budgets"
+    )
+    ap.add_argument("--versus", action="store_true", help="strategies against each other, paired by scene")
     args = ap.parse_args()
     episodes = list(load(args.folder))
+    ks = [int(k) for k in args.ks.split(",")]
+    if args.calibrate:
+        print(calibrate(episodes, ks))
+        return
+    if args.versus:
+        print(versus(episodes, args.rules.split(","), ks))
+        return
+    if args.stop:
+        print(stop_rules(episodes))
+        return
     if args.fit:
         doc = json.loads(args.fit.read_text())
         model = fit_duplicates(episodes)
@@ -215,7 +364,7 @@ def main() -> None:
         args.fit.write_text(json.dumps(doc, indent=1) + "\n")
         return
     print(f"{len(episodes)} episodes")
-    print(table(episodes, args.rules.split(","), [int(k) for k in args.ks.split(",")]))
+    print(table(episodes, args.rules.split(","), ks))
 
 
 if __name__ == "__main__":
