@@ -32,6 +32,7 @@ CONFIG = EpisodeConfig(
 
 
 def _make(**kw):
+    kw.setdefault("full_info", True)
     return gym.make(ENV_ID, scene=SPEC, config=CONFIG, objects="proxy", **kw)
 
 
@@ -42,28 +43,111 @@ def env():
     e.close()
 
 
-def test_gymnasium_env_checker_passes():
+@pytest.mark.parametrize("obs_mode", ["maps", "rgbd", "state"])
+def test_gymnasium_env_checker_passes(obs_mode):
     from gymnasium.utils.env_checker import check_env
 
-    e = _make()
+    e = _make(obs_mode=obs_mode, full_info=False)
     try:
         check_env(e.unwrapped)
     finally:
         e.close()
 
 
-def test_observation_holds_views_and_maps_and_no_ground_truth(env):
+def test_maps_are_block_maxima_of_the_full_maps_and_no_ground_truth(env):
     obs, info = env.reset(seed=1)
-    assert set(obs) == {"views", "uncertainty", "height"} and set(obs["views"]) == {"overhead", "side1"}
-    assert (
-        obs["views"]["overhead"]["rgb"].shape == (72, 96, 3)
-        and obs["views"]["overhead"]["depth"].dtype == np.float32
-    )
-    assert obs["uncertainty"].shape == (500, 750) and obs["uncertainty"].max() > 0
+    look = env.unwrapped._look
+    assert set(obs) == {"height", "uncertainty"} and obs["uncertainty"].shape == (50, 75)
     assert env.observation_space.contains(obs)
-    assert "seg" not in obs["views"]["overhead"]  # the ground-truth ids never reach an observation
+    full = np.clip(look.uncertainty.total, 0, 100).astype(np.float32)
+    assert obs["uncertainty"].max() == full.max() > 0  # a peak survives the 10x10 blocks
+    assert obs["uncertainty"][3, 7] == full[30:40, 70:80].max()
     assert info["ground_truth"] == {"cracker_box": 1, "foam_brick": 1, "tomato_soup_can": 1}
     assert info["counts"] == info["perception"].counts
+
+
+def test_rgbd_and_state_observations():
+    e = _make(obs_mode="rgbd", view_shape=(36, 48), full_info=False)
+    try:
+        obs, _ = e.reset(seed=1)
+        assert set(obs) == {"overhead_rgb", "overhead_depth", "side1_rgb", "side1_depth"}
+        assert obs["overhead_rgb"].shape == (36, 48, 3) and obs["overhead_rgb"].dtype == np.uint8
+        assert obs["side1_depth"].shape == (36, 48) and obs["side1_depth"].max() > 0
+        assert "overhead_seg" not in obs  # the ground-truth ids never reach an observation
+        assert e.observation_space.contains(obs)
+    finally:
+        e.close()
+    e = _make(obs_mode="state", full_info=True)
+    try:
+        obs, info = e.reset(seed=1)
+        from smartx.envs.push_explore import STATE_EXTRA, state_classes
+
+        names = state_classes()
+        vec = obs["state"]
+        assert vec.shape == (len(names) + len(STATE_EXTRA),) and e.observation_space.contains(obs)
+        assert {n: int(vec[i]) for i, n in enumerate(names) if vec[i]} == info["counts"]
+        assert vec[len(names)] == 0 and math.isclose(vec[-2], info["max_uncertainty"], rel_tol=1e-6)
+    finally:
+        e.close()
+
+
+def test_bad_options_are_one_line():
+    with pytest.raises(SmartxError, match="unknown obs_mode"):
+        _make(obs_mode="pixels")
+    with pytest.raises(SmartxError, match="map_shape .* must divide the 500x750 grid"):
+        _make(map_shape=(64, 64))
+    with pytest.raises(SmartxError, match="view_shape must be two positive integers"):
+        _make(view_shape=(0, 5))
+
+
+def test_info_is_flat_numbers_and_the_time_limit_is_registered():
+    assert gym.spec(ENV_ID).max_episode_steps == 20
+    e = _make(full_info=False)
+    try:
+        _, info = e.reset(seed=1)
+        assert info["pushes_made"] == 0 and not info["pushed"] and info["true_objects"] == 3
+        assert all(isinstance(v, int | float | bool) for v in info.values())
+        assert "perception" not in info and "ground_truth" not in info
+    finally:
+        e.close()
+
+
+def test_make_vec_stacks_info_when_one_env_pushes_and_the_other_does_not():
+    """The crash of issue 47: gymnasium's _add_info met None in one env, a dict in the other."""
+    envs = gym.make_vec(
+        ENV_ID, num_envs=2, vectorization_mode="sync", scene=SPEC, config=CONFIG, objects="proxy"
+    )
+    try:
+        obs, info = envs.reset(seed=4)
+        assert obs["uncertainty"].shape == (2, 50, 75)
+        off = action_of(Push((0.0, 0.42), math.pi / 2, 0.3))  # ends off the table: refused
+        actions = np.stack([action_of(Push((-0.2, 0.0), 0.0, 0.1)), off])
+        obs, reward, terminated, truncated, info = envs.step(actions)
+        assert list(info["pushed"]) == [True, False] and list(info["refused"]) == [0, 1]
+        assert info["pushes_made"].tolist() == [1, 0] and reward[1] == 0.0
+    finally:
+        envs.close()
+
+
+def test_render_and_record_video(tmp_path):
+    pytest.importorskip("moviepy")
+    from gymnasium.wrappers import RecordVideo
+
+    e = RecordVideo(
+        _make(render_mode="rgb_array", full_info=False),
+        str(tmp_path / "videos"),
+        episode_trigger=lambda i: True,
+    )
+    try:
+        e.reset(seed=2)
+        frame = e.render()
+        assert frame.ndim == 3 and frame.dtype == np.uint8 and frame.shape[2] == 3
+        e.step(action_of(Push((-0.2, 0.0), 0.0, 0.1)))
+        e.step(action_of(None))
+    finally:
+        e.close()
+    videos = list((tmp_path / "videos").glob("*.mp4"))
+    assert len(videos) == 1 and videos[0].stat().st_size > 1000
 
 
 def test_rewards_are_the_change_they_name(env):

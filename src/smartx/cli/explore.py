@@ -156,6 +156,12 @@ def explore(
     combine: Combine = EpisodeConfig.combine,
     stop_changes: StopChanges = EpisodeConfig.stop_changes,
     pictures: Annotated[bool, typer.Option(help="Write one picture per step.")] = EpisodeConfig.pictures,
+    video: Annotated[
+        Path | None,
+        typer.Option(
+            help="Also write the episode as a video, a step a second: PATH.mp4 (MPEG-4), or PATH.gif (written instead of an MP4 where OpenCV has no MPEG-4 encoder). Needs the step pictures."
+        ),
+    ] = None,
 ) -> None:
     """Explore one clutter: observe, segment, recognise, push where uncertainty is highest, repeat."""
     from rich.console import Console
@@ -189,7 +195,12 @@ def explore(
         combine=combine,
     )
     from smartx.core.checks import check_cache, check_output_dir
+    from smartx.core.errors import SmartxError
 
+    if video is not None and not pictures:
+        raise SmartxError("--video is made of the step pictures: drop --no-pictures")
+    if video is not None and video.suffix.lower() not in (".mp4", ".gif"):
+        raise SmartxError(f"--video {video}: the file must end in .mp4 or .gif")
     check_output_dir(out)
     check_cache()
     cat = resolve_catalogue(ycb_root, objects)
@@ -206,6 +217,10 @@ def explore(
         )
     show_episode(episode, console)
     console.print(f"object set: {cat.describe()}; wrote {out / 'episode.json'}")
+    if video is not None:
+        from smartx.viz.video import episode_video
+
+        console.print(f"wrote the video {episode_video(out, episode, video)}")
 
 
 def demo(

@@ -9,6 +9,7 @@ adapters (``smartx.envs.adapters``, ``smartx.decision.policy``) and the action e
 from __future__ import annotations
 
 ENV_ID = "smartx/PushExplore-v0"
+MAX_EPISODE_STEPS = 20  # gymnasium's TimeLimit: the paper's 20 pushes (refused tries count as steps)
 
 
 def register() -> None:
@@ -16,7 +17,11 @@ def register() -> None:
     import gymnasium
 
     if ENV_ID not in gymnasium.registry:
-        gymnasium.register(id=ENV_ID, entry_point="smartx.envs.push_explore:PushExploreEnv")
+        gymnasium.register(
+            id=ENV_ID,
+            entry_point="smartx.envs.push_explore:PushExploreEnv",
+            max_episode_steps=MAX_EPISODE_STEPS,
+        )
 
 
 try:  # registered where gymnasium is installed; the adapters work without it

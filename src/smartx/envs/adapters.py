@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from smartx.core.errors import SmartxError
 from smartx.decision.actions import action_of
 from smartx.decision.config import StrategyConfig
 from smartx.decision.strategies.base import Decision, StepContext, Strategy
@@ -15,9 +16,10 @@ from smartx.decision.strategies.registry import create_strategy
 
 
 class StrategyPolicy:
-    """A strategy as a policy on ``smartx/PushExplore-v0``. It decides from
-    ``info["perception"]`` (what the views say; no ground truth), ``info["pushes"]`` and
-    ``info["blocked"]`` (the starts the env refused), with its own generator seeded by ``seed`` (as an episode's)."""
+    """A strategy as a policy on ``smartx/PushExplore-v0`` made with ``full_info=True``. It
+    decides from ``info["perception"]`` (what the views say; no ground truth), ``info["pushes"]``
+    and ``info["blocked"]`` (the starts the env refused), with its own generator seeded by
+    ``seed`` (as an episode's)."""
 
     def __init__(
         self, strategy: str | Strategy = "smart", config: StrategyConfig | None = None, seed: int = 0
@@ -28,6 +30,8 @@ class StrategyPolicy:
         self.last: Decision | None = None  # the decision behind the last action, for pictures and logs
 
     def __call__(self, observation: dict, info: dict) -> np.ndarray:
+        if "perception" not in info:
+            raise SmartxError("StrategyPolicy decides from the env's full info: make it with full_info=True")
         p = info["perception"]
         pushes = tuple(info.get("pushes", ()))
         ctx = StepContext(

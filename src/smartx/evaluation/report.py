@@ -768,8 +768,9 @@ def _finish_f1_plot(fig, ax, xlabel: str, title: str, path: Path, legend_size: i
 
 
 def breakdown_by_push_figure(rows: list[StepBreakdownRow], path: Path) -> Path:
-    """Stacked bars: each kind of error in the look after k pushes, one panel per strategy
-    and setting that pushed (``breakdown_by_push``)."""
+    """Stacked bars: each kind of error in the look after k pushes, summed over the n
+    episodes that made k pushes (n on each bar), one panel per strategy and setting that
+    pushed (``breakdown_by_push``)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -795,11 +796,22 @@ def breakdown_by_push_figure(rows: list[StepBreakdownRow], path: Path) -> Path:
             vals = np.array([r.counts.get(kind, 0) for r in sel], float)
             ax.bar(ks, vals, 0.8, bottom=bottom, label=kind.replace("_", " "))
             bottom += vals
+        for k, total, r in zip(ks, bottom, sel):  # episodes stop at different k: say how many are in each bar
+            ax.annotate(
+                f"n={r.episodes}",
+                (k, total),
+                ha="center",
+                va="bottom",
+                fontsize=6,
+                xytext=(0, 1),
+                textcoords="offset points",
+            )
+        ax.margins(y=0.08)
         ax.set_title(f"{NAMES.get(strategy, strategy)} ({setting})", fontsize=9)
         ax.set_xlabel("pushes (k)")
         ax.set_xticks(ks)
         ax.grid(axis="y", alpha=0.3)
-    axes[0][0].set_ylabel("errors in the look after k pushes")
+    axes[0][0].set_ylabel("errors in the look after k pushes\n(summed over the n episodes that reached k)")
     axes[0][-1].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0))
     fig.tight_layout()
     return _save(fig, path)

@@ -102,15 +102,21 @@ def step_image(
     objects=None,
     weights=None,
     answer: str = "",
+    step: int | None = None,
+    counts: dict[str, int] | None = None,
 ) -> np.ndarray:
-    """The step's picture as one RGB image; with ``objects`` and ``weights`` (each one's chance
-    of not being a duplicate, as the answer counts it), a fourth panel of the objects, ``answer`` on it."""
+    """The step's picture as one RGB image: a header (the step, the counts), the titled panels
+    (overhead view | uncertainty with its colour bar | top-down view with the push) and the
+    decision's reason, wrapped, below. With ``objects`` and ``weights`` (each one's chance of
+    not being a duplicate, as the answer counts it), a fourth panel of the objects, ``answer`` its title."""
     overhead = obs.views[0].rgb
     scale = PANEL_H / overhead.shape[0]
     panel1 = cv2.resize(overhead, (int(overhead.shape[1] * scale), PANEL_H), interpolation=cv2.INTER_AREA)
-    # Cells are tiny (2 mm): blur a little so the map reads at a glance; the max stays printed.
+    # Cells are tiny (2 mm): blur a little so the map reads at a glance; the peak stays printed.
     u = unc.total
-    panel2 = heat(cv2.GaussianBlur(u.astype(np.float32), (0, 0), 2.0))
+    blurred = cv2.GaussianBlur(np.nan_to_num(u).astype(np.float32), (0, 0), 2.0)
+    top = max(float(blurred.max()), 1e-6)
+    panel2 = heat(blurred, top)
     panel3 = top_down_rgb(obs, grid)
     window = getattr(decision, "window", None)
     if window is not None:
@@ -128,15 +134,66 @@ def step_image(
     target = getattr(decision, "target_cell", None)
     if target is not None:
         cv2.circle(panel3, _cell_xy(target), 8, (255, 255, 255), 2)
-    peak = decision.peak_uncertainty if decision.peak_uncertainty is not None else float(u.max())
-    label = f"peak U {peak:.2f}  " + (decision.reason or "")
-    cv2.putText(panel3, label[:70], (8, 22), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (255, 255, 255), 1, cv2.LINE_AA)
-    sep = np.full((PANEL_H, 6, 3), 255, np.uint8)
-    panels = [panel1, sep, panel2, sep, panel3]
+    peak = (
+        decision.peak_uncertainty if decision.peak_uncertainty is not None else float(np.nan_to_num(u).max())
+    )
+    push_words = "no push" if push is None else ("push (green)" if executed else "push refused (red)")
+    panels = [
+        _titled(panel1, "overhead camera"),
+        _titled(
+            np.concatenate([panel2, colour_bar(top)], axis=1), f"uncertainty (blurred 4 mm), peak {peak:.2f}"
+        ),
+        _titled(panel3, f"top-down view, {push_words}"),
+    ]
     if objects is not None and weights is not None:
         panel4 = map_panel(top_down_rgb(obs, grid), grid, objects, weights, push)
-        cv2.putText(
-            panel4, answer[:80], (8, 22), cv2.FONT_HERSHEY_SIMPLEX, 0.5, (255, 255, 255), 1, cv2.LINE_AA
-        )
-        panels += [sep, panel4]
-    return np.concatenate(panels, axis=1)
+        panels.append(_titled(panel4, answer or "objects (green: counted, red: duplicates)"))
+    sep = np.full((panels[0].shape[0], 6, 3), 255, np.uint8)
+    body = np.concatenate([x for p in panels for x in (p, sep)][:-1], axis=1)
+    head = f"step {step}" if step is not None else "step"
+    if counts is not None:
+        head += f": {sum(counts.values())} objects recognised"
+    header = _text_band(
+        [head, ", ".join(f"{n} {c}" for c, n in sorted(counts.items())) if counts else ""],
+        body.shape[1],
+        0.7,
+    )
+    footer = _text_band([decision.reason or ""], body.shape[1], 0.55)
+    return np.concatenate([header, body, footer], axis=0)
+
+
+FONT = cv2.FONT_HERSHEY_SIMPLEX
+TITLE_H = 30
+
+
+def _titled(panel: np.ndarray, title: str) -> np.ndarray:
+    """``panel`` under a dark band with ``title`` in it (cut to the panel's width)."""
+    band = np.full((TITLE_H, panel.shape[1], 3), 30, np.uint8)
+    fits = max(4, int(panel.shape[1] / 10.5))  # characters of FONT at 0.55 in the panel's width
+    text = title if len(title) <= fits else title[: fits - 3] + "..."
+    cv2.putText(band, text, (8, 21), FONT, 0.55, (255, 255, 255), 1, cv2.LINE_AA)
+    return np.concatenate([band, panel], axis=0)
+
+
+def _text_band(paragraphs: list[str], width: int, size: float) -> np.ndarray:
+    """White lines on black, each paragraph wrapped to ``width`` pixels."""
+    import textwrap
+
+    per_line = max(10, int(width / (19 * size)))  # FONT's mean character width is about 19 px at 1.0
+    lines = [line for p in paragraphs if p for line in textwrap.wrap(p, per_line)] or [""]
+    step = int(34 * size) + 6
+    band = np.zeros((step * len(lines) + 10, width, 3), np.uint8)
+    for i, line in enumerate(lines):
+        cv2.putText(band, line, (8, step * (i + 1)), FONT, size, (255, 255, 255), 1, cv2.LINE_AA)
+    return band
+
+
+def colour_bar(top: float, height: int = PANEL_H, width: int = 64) -> np.ndarray:
+    """The heat map's scale, 0 at the bottom and ``top`` at the top, labelled."""
+    bar = np.zeros((height, width, 3), np.uint8)
+    ramp = heat(np.linspace(top, 0.0, height - 20)[:, None].repeat(16, axis=1), top)
+    bar[10:-10, 4:20] = ramp
+    for frac in (0.0, 0.5, 1.0):
+        y = int(10 + (1 - frac) * (height - 21))
+        cv2.putText(bar, f"{frac * top:.2g}", (23, y + 5), FONT, 0.42, (255, 255, 255), 1, cv2.LINE_AA)
+    return bar

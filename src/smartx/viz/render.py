@@ -57,6 +57,39 @@ def view_images(view: View) -> dict[str, np.ndarray]:
     return {"rgb": view.rgb, "depth": colour_depth(view.depth), "ids": colour_ids(view.seg)}
 
 
+COLUMNS = {
+    "rgb": "RGB",
+    "depth": "depth (red near, blue far)",
+    "ids": "object ids (ground truth)",
+}
+
+
+def overview(views: list[View] | tuple[View, ...]) -> np.ndarray:
+    """One row per view (its name on it), one column per kind of picture (titled), half size."""
+    rows = []
+    for v in views:
+        tiles = [
+            cv2.resize(img, None, fx=0.5, fy=0.5, interpolation=cv2.INTER_AREA)
+            for img in view_images(v).values()
+        ]
+        _label(tiles[0], v.name)
+        rows.append(np.concatenate(tiles, axis=1))
+    width = rows[0].shape[1] // len(COLUMNS)
+    band = np.full((34, rows[0].shape[1], 3), 30, np.uint8)
+    for i, title in enumerate(COLUMNS.values()):
+        cv2.putText(
+            band, title, (i * width + 8, 23), cv2.FONT_HERSHEY_SIMPLEX, 0.6, (255, 255, 255), 1, cv2.LINE_AA
+        )
+    return np.concatenate([band, *rows], axis=0)
+
+
+def _label(img: np.ndarray, text: str) -> None:
+    """``text`` in the top-left corner, white on a dark box, readable on any picture."""
+    (w, h), _ = cv2.getTextSize(text, cv2.FONT_HERSHEY_SIMPLEX, 0.6, 1)
+    cv2.rectangle(img, (0, 0), (w + 12, h + 14), (30, 30, 30), -1)
+    cv2.putText(img, text, (6, h + 7), cv2.FONT_HERSHEY_SIMPLEX, 0.6, (255, 255, 255), 1, cv2.LINE_AA)
+
+
 PREVIEWS = (
     "depth",
     "ids",
@@ -96,10 +129,7 @@ def render_scene_pngs(
         hm = height_map(obs.views, TopDownGrid())
         write_png(tmp / "heightmap.png", colour_heights(hm))
         names.append("heightmap.png")
-        sheet = np.concatenate(
-            [np.concatenate(list(view_images(v).values()), axis=1) for v in obs.views], axis=0
-        )
-        write_png(tmp / "overview.png", cv2.resize(sheet, None, fx=0.5, fy=0.5, interpolation=cv2.INTER_AREA))
+        write_png(tmp / "overview.png", overview(obs.views))
         names.append("overview.png")
         for n in names:
             (tmp / n).replace(out / n)
