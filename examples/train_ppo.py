@@ -44,6 +44,7 @@ def train(steps: int = 256, n_steps: int = 64, seed: int = 0, out: Path | None =
     model.learn(total_timesteps=steps)
     envs.close()
     if out is not None:
+        Path(out).mkdir(parents=True, exist_ok=True)
         model.save(Path(out) / "ppo_push_explore")
     vec = gym.make_vec(ENV_ID, num_envs=2, vectorization_mode="sync", **kwargs)
     try:

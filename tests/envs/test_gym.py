@@ -142,6 +142,8 @@ def test_render_and_record_video(tmp_path):
         e.reset(seed=2)
         frame = e.render()
         assert frame.ndim == 3 and frame.dtype == np.uint8 and frame.shape[2] == 3
+        e.step(action_of(Push((0.0, 0.42), math.pi / 2, 0.3)))  # refused: drawn red
+        assert e.render().shape == frame.shape  # one size every step: what video writers take
         e.step(action_of(Push((-0.2, 0.0), 0.0, 0.1)))
         e.step(action_of(None))
     finally:

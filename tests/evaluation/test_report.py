@@ -287,6 +287,18 @@ def test_errors_by_kind_are_summed_per_strategy_after_each_push(tmp_path):
     assert (tmp_path / "breakdown_steps.png").stat().st_size > 1000
 
 
+def test_the_breakdown_figure_says_how_many_episodes_each_bar_sums(monkeypatch, tmp_path):
+    import smartx.evaluation.report as report
+    from smartx.evaluation.report import StepBreakdownRow, breakdown_by_push_figure
+
+    figures = []
+    monkeypatch.setattr(report, "_save", lambda fig, path: figures.append(fig) or path)
+    rows = [StepBreakdownRow("smart", "-", k, {"hidden": 3 - k}, n) for k, n in enumerate((4, 3, 1))]
+    breakdown_by_push_figure(rows, tmp_path / "b.png")
+    (ax,) = [a for a in figures[0].axes if a.patches]
+    assert [t.get_text() for t in ax.texts] == ["n=4", "n=3", "n=1"]
+
+
 def test_reports_order_and_group_the_levels_the_generator_knows():
     from smartx.evaluation import per_scene, report
     from smartx.scoring.anytime import in_level

@@ -25,9 +25,16 @@ def observation_of(
     }
     if maps:
         assert uncertainty is not None and height is not None, "the maps are made from both"
-        obs["uncertainty"] = np.clip(np.nan_to_num(uncertainty, nan=0.0), 0.0, U_MAX).astype(np.float32)
-        obs["height"] = np.clip(np.nan_to_num(height, nan=0.0), H_MIN, H_MAX).astype(np.float32)
+        obs |= maps_of(uncertainty, height)
     return obs
+
+
+def maps_of(uncertainty: np.ndarray, height: np.ndarray) -> dict[str, np.ndarray]:
+    """The two maps, clipped to their spaces' bounds (NaN: 0), as float32 copies."""
+    return {
+        "uncertainty": np.clip(np.nan_to_num(uncertainty, nan=0.0), 0.0, U_MAX).astype(np.float32),
+        "height": np.clip(np.nan_to_num(height, nan=0.0), H_MIN, H_MAX).astype(np.float32),
+    }
 
 
 def _depth(depth: np.ndarray, far: float) -> np.ndarray:

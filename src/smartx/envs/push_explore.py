@@ -41,13 +41,14 @@ from gymnasium import spaces
 
 from smartx.core.errors import SmartxError
 from smartx.decision.actions import SIZE, push_of
-from smartx.decision.observations import H_MAX, H_MIN, U_MAX, observation_of
+from smartx.decision.observations import H_MAX, H_MIN, U_MAX, maps_of, observation_of
 from smartx.decision.propose import MAX_PUSH_RETRIES, disc
 from smartx.episode.loop import EpisodeConfig
 from smartx.sim.generate import LEVELS
 from smartx.sim.scene import SceneSpec
 
 REWARDS = ("f1", "uncertainty")
+RENDER_HEIGHT = 68 + 29 + 30 + 500 + 34  # step_image with three header lines and a one-line caption
 OBS_MODES = ("maps", "rgbd", "state")
 MAP_SHAPE = (50, 75)  # 2 cm cells: 10x10 blocks of the 2 mm grid
 VIEW_SHAPE = (120, 160)  # a quarter of the 640x480 views, per side
@@ -215,6 +216,9 @@ class PushExploreEnv(gym.Env):
             step=len(self.explorer.pushes),
             counts=look.counts,
         )
+        # every frame one size, as video writers want: room for a third header line (many classes)
+        height = RENDER_HEIGHT
+        image = np.pad(image[:height], ((0, max(0, height - image.shape[0])), (0, 0), (0, 0)))
         return cv2.resize(image, None, fx=0.5, fy=0.5, interpolation=cv2.INTER_AREA)
 
     def close(self) -> None:
@@ -259,7 +263,7 @@ class PushExploreEnv(gym.Env):
 
     def _observation(self, look) -> dict[str, np.ndarray]:
         if self.obs_mode == "maps":
-            full = observation_of(look.observation.views, look.uncertainty.total, look.height_map, True)
+            full = maps_of(look.uncertainty.total, look.height_map)
             return {k: _block_max(full[k], self.map_shape) for k in ("height", "uncertainty")}
         if self.obs_mode == "rgbd":
             views = observation_of(look.observation.views, None, None, False, self._far)["views"]

@@ -152,9 +152,12 @@ def step_image(
     body = np.concatenate([x for p in panels for x in (p, sep)][:-1], axis=1)
     head = f"step {step}" if step is not None else "step"
     if counts is not None:
-        head += f": {sum(counts.values())} objects recognised"
+        head += f": {sum(counts.values())} objects counted"
     header = _text_band(
-        [head, ", ".join(f"{n} {c}" for c, n in sorted(counts.items())) if counts else ""],
+        [
+            head,
+            ", ".join(f"{n} {c}" for c, n in sorted(counts.items())) if counts else "",
+        ],  # two lines at least
         body.shape[1],
         0.7,
     )
@@ -176,11 +179,12 @@ def _titled(panel: np.ndarray, title: str) -> np.ndarray:
 
 
 def _text_band(paragraphs: list[str], width: int, size: float) -> np.ndarray:
-    """White lines on black, each paragraph wrapped to ``width`` pixels."""
+    """White lines on black, each paragraph wrapped to ``width`` pixels (an empty one: a blank
+    line, so bands of the same paragraphs keep their height)."""
     import textwrap
 
     per_line = max(10, int(width / (19 * size)))  # FONT's mean character width is about 19 px at 1.0
-    lines = [line for p in paragraphs if p for line in textwrap.wrap(p, per_line)] or [""]
+    lines = [line for p in paragraphs for line in (textwrap.wrap(p, per_line) or [""])]  # "": a blank line
     step = int(34 * size) + 6
     band = np.zeros((step * len(lines) + 10, width, 3), np.uint8)
     for i, line in enumerate(lines):
