@@ -141,7 +141,8 @@ def step_image(
     panels = [
         _titled(panel1, "overhead camera"),
         _titled(
-            np.concatenate([panel2, colour_bar(top)], axis=1), f"uncertainty (blurred 4 mm), peak {peak:.2f}"
+            np.concatenate([panel2, colour_bar(top)], axis=1),
+            f"uncertainty (bar: blurred 4 mm), peak {peak:.2f}",
         ),
         _titled(panel3, f"top-down view, {push_words}"),
     ]
