@@ -280,3 +280,20 @@ def test_a_policy_that_does_not_load_is_one_line(tmp_path):
     with pytest.raises(SmartxError, match="policy:MODULE:FUNCTION"):
         check_strategy("policy:justamodule")
     check_strategy("policy:smartx.envs.examples:through_peak")
+
+
+def test_the_example_policy_reads_maps_of_any_shape():
+    from smartx.envs.examples import through_peak
+    from smartx.envs.push_explore import _block_max
+
+    u = np.zeros((500, 750), np.float32)
+    u[123, 456] = 5.0  # x = -0.75 + 456.5 * 0.002 = 0.163, y = 0.5 - 123.5 * 0.002 = 0.253
+    full = push_of(through_peak({"uncertainty": u}, {}))
+    small = push_of(through_peak({"uncertainty": _block_max(u, (50, 75))}, {}))
+    assert full is not None and small is not None
+    assert np.allclose(
+        np.array(full.start) + 0.05 * np.array([math.cos(full.angle), math.sin(full.angle)]),
+        (0.163, 0.253),
+        atol=1e-6,
+    )
+    assert np.allclose(small.start, full.start, atol=0.015)  # the 2 cm block's centre, not the cell's

@@ -148,6 +148,7 @@ def _write_outputs(out: Path, frames, result, record: dict) -> None:
             result.grid,
             result.decision,
             executed=result.push is not None,
+            counts=result.counts,
         )  # green: the push to make
     )
     write_atomic(out / OUT_JSON, json.dumps(record, indent=1, sort_keys=True) + "\n")

@@ -151,7 +151,7 @@ def step_image(
         panels.append(_titled(panel4, answer or "objects (green: counted, red: duplicates)"))
     sep = np.full((panels[0].shape[0], 6, 3), 255, np.uint8)
     body = np.concatenate([x for p in panels for x in (p, sep)][:-1], axis=1)
-    head = f"step {step}" if step is not None else "step"
+    head = f"step {step}" if step is not None else "this look"
     if counts is not None:
         head += f": {sum(counts.values())} objects counted"
     header = _text_band(
