@@ -12,7 +12,7 @@ from smartx.decision.strategies.base import Decision
 from smartx.sim.camera import TopDownGrid
 from smartx.sim.scene import Intrinsics, Observation, Push, View
 from smartx.viz import video
-from smartx.viz.pictures import PANEL_H, TITLE_H, colour_bar, step_image
+from smartx.viz.pictures import PANEL_H, TITLE_H, colour_bar, step_image, step_image_height
 from smartx.viz.render import overview
 
 GRID = TopDownGrid()
@@ -61,7 +61,7 @@ def test_a_step_picture_has_a_header_titles_a_colour_bar_and_a_wrapped_caption()
     long = step_image(obs, unc, GRID, Decision(push, long_reason), True, step=3, counts={"mug": 2})
     assert short.shape[1] == long.shape[1] and long.shape[0] > short.shape[0]  # the caption wraps
     header, footer = 68, 34  # two lines of 29 px at 0.7 and one of 24 at 0.55, each band + 10 px
-    assert short.shape[0] == header + TITLE_H + PANEL_H + footer
+    assert short.shape[0] == header + TITLE_H + PANEL_H + footer == step_image_height()
     assert _rows_with_text(short[:header]) == 2  # the step and its count; the counts per class
     titles = short[header : header + TITLE_H, :300]  # the first panel's title: white on a dark band
     assert titles.mean() < 80 and _rows_with_text(titles) == 1

@@ -48,7 +48,6 @@ from smartx.sim.generate import LEVELS
 from smartx.sim.scene import SceneSpec
 
 REWARDS = ("f1", "uncertainty")
-RENDER_HEIGHT = 68 + 29 + 30 + 500 + 34  # step_image with three header lines and a one-line caption
 OBS_MODES = ("maps", "rgbd", "state")
 MAP_SHAPE = (50, 75)  # 2 cm cells: 10x10 blocks of the 2 mm grid
 VIEW_SHAPE = (120, 160)  # a quarter of the 640x480 views, per side
@@ -204,7 +203,7 @@ class PushExploreEnv(gym.Env):
         if self.render_mode != "rgb_array" or self.explorer is None:
             return None
         from smartx.decision.strategies.base import Decision
-        from smartx.viz.pictures import step_image
+        from smartx.viz.pictures import step_image, step_image_height
 
         look = self._look
         image = step_image(
@@ -217,7 +216,7 @@ class PushExploreEnv(gym.Env):
             counts=look.counts,
         )
         # every frame one size, as video writers want: room for a third header line (many classes)
-        height = RENDER_HEIGHT
+        height = step_image_height(header_lines=3)
         image = np.pad(image[:height], ((0, max(0, height - image.shape[0])), (0, 0), (0, 0)))
         return cv2.resize(image, None, fx=0.5, fy=0.5, interpolation=cv2.INTER_AREA)
 

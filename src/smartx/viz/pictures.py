@@ -160,14 +160,27 @@ def step_image(
             ", ".join(f"{n} {c}" for c, n in sorted(counts.items())) if counts else "",
         ],  # two lines at least
         body.shape[1],
-        0.7,
+        HEADER_SIZE,
     )
-    footer = _text_band([decision.reason or ""], body.shape[1], 0.55)
+    footer = _text_band([decision.reason or ""], body.shape[1], CAPTION_SIZE)
     return np.concatenate([header, body, footer], axis=0)
 
 
 FONT = cv2.FONT_HERSHEY_SIMPLEX
 TITLE_H = 30
+HEADER_SIZE, CAPTION_SIZE = 0.7, 0.55  # font scales of the header and the caption
+
+
+def band_height(lines: int, size: float) -> int:
+    """The height of a text band of ``lines`` lines at font scale ``size``."""
+    return (int(34 * size) + 6) * lines + 10
+
+
+def step_image_height(header_lines: int = 2, caption_lines: int = 1) -> int:
+    """A step picture's height for that many lines of header and caption."""
+    return (
+        band_height(header_lines, HEADER_SIZE) + TITLE_H + PANEL_H + band_height(caption_lines, CAPTION_SIZE)
+    )
 
 
 def _titled(panel: np.ndarray, title: str) -> np.ndarray:
@@ -187,7 +200,7 @@ def _text_band(paragraphs: list[str], width: int, size: float) -> np.ndarray:
     per_line = max(10, int(width / (19 * size)))  # FONT's mean character width is about 19 px at 1.0
     lines = [line for p in paragraphs for line in (textwrap.wrap(p, per_line) or [""])]  # "": a blank line
     step = int(34 * size) + 6
-    band = np.zeros((step * len(lines) + 10, width, 3), np.uint8)
+    band = np.zeros((band_height(len(lines), size), width, 3), np.uint8)
     for i, line in enumerate(lines):
         cv2.putText(band, line, (8, step * (i + 1)), FONT, size, (255, 255, 255), 1, cv2.LINE_AA)
     return band
