@@ -308,6 +308,44 @@ def versus(episodes: list[Episode], rules: list[str], ks: list[int], seed: int =
     return "\n".join(lines)
 
 
+def under_counts(episodes: list[Episode], rule: str, ks: list[int]) -> str:
+    """What the answer's under-counts are, from the breakdown of the look it was given at
+    (SCORING ONLY): of a class's missing objects, how many that look missed (visible, not
+    found), merged into another object or had hidden from every camera; the rest, the looks
+    saw and the combination lost."""
+    lines = [
+        "| strategy | k | under-counts | missed | merged | hidden | lost by the answer |",
+        "|---" * 7 + "|",
+    ]
+    for s in sorted({ep.strategy for ep in episodes}):
+        for k in ks:
+            tot = np.zeros(5, int)
+            for ep in (e for e in episodes if e.strategy == s):
+                answers = RULES[rule](ep)
+                i = min(k, len(answers) - 1)
+                meta = ep.looks[i].meta
+                owners = meta["truth_objects"]
+
+                def by_class(ids: list[int]) -> dict[str, int]:
+                    out: dict[str, int] = {}
+                    for j in ids:
+                        if str(j) in owners:
+                            out[owners[str(j)][0]] = out.get(owners[str(j)][0], 0) + 1
+                    return out
+
+                kinds = [by_class(meta[f"truth_{x}"]) for x in ("missed", "merged", "hidden")]
+                for c, t in ep.truth.items():
+                    d = t - answers[i].get(c, 0)
+                    if d > 0:  # each missing object explained once, in this order
+                        row, left = [d], d
+                        for kd in kinds:
+                            row.append(min(left, kd.get(c, 0)))
+                            left -= row[-1]
+                        tot += np.array([*row, left])
+            lines.append(f"| {s} | {k} | " + " | ".join(str(v) for v in tot) + " |")
+    return "\n".join(lines)
+
+
 def fit_duplicates(episodes: list[Episode], l2: float = 1.0) -> dict:
     """The duplicate model refitted on every look of ``episodes`` (pushed clutter as well as
     the first look): each object's evidence, labelled by the breakdown (scoring only)."""
@@ -343,12 +381,18 @@ def main() -> None:
     ap.add_argument(
         "--stop", action="store_true", help="stop rules read from the error evidence, against budgets"
     )
+    ap.add_argument(
+        "--under", action="store_true", help="what the first rule's under-counts are (scoring only)"
+    )
     ap.add_argument("--versus", action="store_true", help="strategies against each other, paired by scene")
     args = ap.parse_args()
     episodes = list(load(args.folder))
     ks = [int(k) for k in args.ks.split(",")]
     if args.calibrate:
         print(calibrate(episodes, ks))
+        return
+    if args.under:
+        print(under_counts(episodes, args.rules.split(",")[0], ks))
         return
     if args.versus:
         print(versus(episodes, args.rules.split(","), ks))
