@@ -190,6 +190,10 @@ BAD = [
     ),
     (_set(["views", 0, "T_world_cam", 3], [0, 0, 1, 1]), "last row"),
     (_set(["views", 0, "T_world_cam"], [[1, 0, 0]]), "4x4"),
+    (
+        lambda f: _edit(f, lambda d: d["views"][1].pop("T_world_cam")),
+        "views[1].T_world_cam: missing; a frames folder of several views needs every view's pose",
+    ),
     (_set(["views", 1, "name"], "overhead"), "appears twice"),
     (_set(["views", 0, "name"], "a/b"), "views[0].name"),
     (_set(["workspace", "size_x"], "wide"), "workspace.size_x"),
@@ -361,3 +365,64 @@ def test_render_writes_the_frames_format(rendered):
         assert mm.dtype == np.uint16 and np.array_equal(mm, depth_to_mm(view.depth))
         assert np.array_equal(cv2.imread(str(folder / entry["rgb"]))[..., ::-1], view.rgb)
         assert "ids" not in json.dumps(entry)  # the ground truth image is a preview only
+
+
+# --- without poses: the table plane places the camera ---------------------------------
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("view", ["overhead", "side1"])
+def test_a_view_without_its_pose_counts_what_it_counts_with_the_true_pose(rendered, view, tmp_path):
+    """The issue's test: a frames folder without poses gives the counts of the true poses
+    (within one object) on a rendered scene, from one camera looking straight down or tilted."""
+    one = [v for v in rendered["obs"].views if v.name == view]
+    posed, unposed = tmp_path / "posed", tmp_path / "unposed"
+    for folder, poses in ((posed, True), (unposed, False)):
+        folder.mkdir()
+        write_frames(one, folder, rendered["spec"].workspace, poses=poses)
+    with_pose, fitted = read_frames(posed), read_frames(unposed)
+    assert with_pose.table_fit is None and fitted.table_fit is not None
+    true_height = float(one[0].T_world_cam[2, 3])
+    assert fitted.table_fit.camera_height == pytest.approx(true_height, abs=0.01)
+    a = _propose(with_pose, rendered["segmenter"]).counts
+    b = _propose(fitted, rendered["segmenter"]).counts
+    assert sum(a.values()) >= 5
+    assert sum(abs(a.get(k, 0) - b.get(k, 0)) for k in {*a, *b}) <= 1, (a, b)
+
+
+@pytest.mark.slow
+def test_frames_import_then_recognise_reports_the_fit(rendered, tmp_path, capsys):
+    """``smartx frames import`` of colour/depth pairs (RealSense-style JSON, millimetres), one
+    look and a sequence of looks; ``recognise`` says what it fitted in recognition.json."""
+    view = rendered["obs"].views[0]
+    src = tmp_path / "recorded"
+    src.mkdir()
+    for k in range(2):
+        cv2.imwrite(str(src / f"{k:06d}-color.png"), view.rgb[..., ::-1])
+        cv2.imwrite(str(src / f"{k:06d}-depth.png"), depth_to_mm(view.depth))
+    i = view.intrinsics
+    (src / "camera.json").write_text(
+        json.dumps({"width": i.width, "height": i.height, "fx": i.fx, "fy": i.fy, "ppx": i.cx, "ppy": i.cy})
+    )
+    args = ["frames", "import", src, tmp_path / "looks", "--intrinsics", src / "camera.json"]
+    assert _cli(args) == 0
+    looks = sorted(p.name for p in (tmp_path / "looks").iterdir())
+    assert looks == ["000000", "000001"]
+    doc = json.loads((tmp_path / "looks" / "000000" / FRAMES_FILE).read_text())
+    assert "T_world_cam" not in doc["views"][0] and "workspace" not in doc
+    one = tmp_path / "one"
+    (one / "in").mkdir(parents=True)
+    for f in ("000000-color.png", "000000-depth.png"):
+        shutil.copy(src / f, one / "in" / f)
+    assert _cli(["frames", "import", one / "in", one / "frames", "--intrinsics", src / "camera.json"]) == 0
+    assert (one / "frames" / FRAMES_FILE).exists()
+    assert _cli(["frames", "import", one / "in", one / "frames", "--intrinsics", src / "camera.json"]) == 2
+    assert "exists and is not empty" in capsys.readouterr().err
+
+    out = tmp_path / "out"
+    assert _cli(["recognise", tmp_path / "looks" / "000000", "--out", out, "--seed", SEED]) == 0
+    record = json.loads((out / "recognition.json").read_text())
+    fit = record["table_fit"]
+    assert fit["camera_height"] == pytest.approx(float(view.T_world_cam[2, 3]), abs=0.01)
+    assert 0.2 < fit["inlier_share"] < 1 and fit["tilt_deg"] < 2
+    assert sum(record["counts"].values()) >= 5

@@ -312,10 +312,11 @@ def _register_subsystems() -> None:
     from smartx.cli import assets as fetch_cli
     from smartx.cli import evaluate as evaluate_cli
     from smartx.cli import explore as explore_cli
+    from smartx.cli import frames as frames_cli
     from smartx.cli import recognise as recognise_cli
     from smartx.cli import segmentation as segmentation_cli
 
-    for module in (explore_cli, recognise_cli, segmentation_cli, evaluate_cli):
+    for module in (explore_cli, recognise_cli, segmentation_cli, evaluate_cli, frames_cli):
         module.register(app)
     fetch_cli.register(assets_app)  # smartx assets fetch
 

@@ -117,6 +117,8 @@ def recognise_frames_cmd(
     with console.status(f"recognising {len(frames.views)} views..."):
         result = propose(frames.observation(), frames.workspace, seg, strat, rec_cfg, seed=seed)
     record = {"frames": str(frames_dir), **proposal_dict(result, seg.describe(), strategy)}
+    if frames.table_fit is not None:  # no pose given: the world frame is on the fitted table
+        record["table_fit"] = frames.table_fit.to_dict()
     _write_outputs(out, frames, result, record)
 
     table = Table(title=f"{frames_dir}: {len(frames.views)} views, segmenter {seg.name}")
@@ -128,6 +130,12 @@ def recognise_frames_cmd(
         f"{record['objects_recognised']} objects; peak uncertainty {record['max_uncertainty']:.3f}"
     )
     console.print(table)
+    if frames.table_fit is not None:
+        fit = frames.table_fit
+        console.print(
+            f"no camera pose given: fitted the table plane ({fit.inlier_share:.0%} of the depth on it, "
+            f"camera {fit.camera_height:.2f} m above it, tilted {fit.tilt_deg:.0f} degrees)"
+        )
     print(
         json.dumps({"push": record["push"], "reason": record["reason"]})
     )  # plain JSON on stdout, for scripts

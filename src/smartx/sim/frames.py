@@ -14,6 +14,11 @@ points to world points. Depth is the distance along the optical axis: a 16-bit P
 millimetres (0: no reading) or a ``.npy`` of floats in metres (0, NaN or inf: none).
 The first view is the one the height map is taken from: put the overhead camera first.
 
+``T_world_cam`` is optional for a folder of one view (a hand-placed camera knows its
+intrinsics, not its pose): the table plane is then fitted to the depth (``table_plane.py``)
+and the world frame put on it, z up, the origin under the objects; ``Frames.table_fit``
+says what was fitted. Several views need every pose: one view's table cannot place another.
+
 Only RGB and depth are read; a frames folder carries no ground truth, so nothing read here
 can reach the oracle.
 """
@@ -23,7 +28,7 @@ from __future__ import annotations
 import json
 import math
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TypeGuard
 
@@ -33,6 +38,7 @@ from smartx.core.errors import SmartxError
 from smartx.core.files import write_atomic
 from smartx.core.safe_io import read_json
 from smartx.sim.scene import Intrinsics, Observation, View, Workspace
+from smartx.sim.table_plane import TableFit, fit_table
 
 FRAMES_FILE = "frames.json"
 FORMAT = "smartx-frames"
@@ -57,6 +63,7 @@ class Frames:
     views: tuple[View, ...]
     workspace: Workspace
     source: Path
+    table_fit: TableFit | None = None  # the fitted pose of a view given none
 
     def observation(self) -> Observation:
         return Observation(self.views, renderer=RENDERER)  # no object_classes: no ground truth
@@ -82,10 +89,15 @@ def mm_to_depth(mm: np.ndarray) -> np.ndarray:
 
 
 def write_frames(
-    views: tuple[View, ...] | list[View], folder: Path, workspace: Workspace = Workspace()
+    views: tuple[View, ...] | list[View],
+    folder: Path,
+    workspace: Workspace | None = Workspace(),
+    poses: bool = True,
 ) -> list[str]:
     """Write every view's RGB and depth and ``frames.json`` into ``folder`` (which the caller
-    makes atomic: ``render`` writes into a temporary folder); returns the names written."""
+    makes atomic: ``render`` writes into a temporary folder); returns the names written.
+    ``poses=False`` leaves ``T_world_cam`` out (one view: recognise fits the table);
+    ``workspace=None`` leaves the workspace out (the default's)."""
     from smartx.core.files import write_png
 
     names, entries = [], []
@@ -94,31 +106,29 @@ def write_frames(
         write_png(folder / rgb_name, view.rgb)
         write_png(folder / depth_name, depth_to_mm(view.depth))
         i = view.intrinsics
-        entries.append(
-            {
-                "name": view.name,
-                "rgb": rgb_name,
-                "depth": depth_name,
-                "intrinsics": {
-                    "width": i.width,
-                    "height": i.height,
-                    "fx": i.fx,
-                    "fy": i.fy,
-                    "cx": i.cx,
-                    "cy": i.cy,
-                },
-                "T_world_cam": [
-                    [round(float(v), 9) + 0.0 for v in row] for row in np.asarray(view.T_world_cam)
-                ],  # + 0.0: no "-0.0"
-            }
-        )
+        entry = {
+            "name": view.name,
+            "rgb": rgb_name,
+            "depth": depth_name,
+            "intrinsics": {
+                "width": i.width,
+                "height": i.height,
+                "fx": i.fx,
+                "fy": i.fy,
+                "cx": i.cx,
+                "cy": i.cy,
+            },
+        }
+        if poses:
+            entry["T_world_cam"] = [
+                [round(float(v), 9) + 0.0 for v in row] for row in np.asarray(view.T_world_cam)
+            ]  # + 0.0: no "-0.0"
+        entries.append(entry)
         names += [rgb_name, depth_name]
-    doc = {
-        "format": FORMAT,
-        "version": VERSION,
-        "workspace": {"size_x": workspace.size_x, "size_y": workspace.size_y},
-        "views": entries,
-    }
+    doc: dict = {"format": FORMAT, "version": VERSION}
+    if workspace is not None:
+        doc["workspace"] = {"size_x": workspace.size_x, "size_y": workspace.size_y}
+    doc["views"] = entries
     text = re.sub(
         r"\[[^\[\]{}]*\]", lambda m: json.dumps(json.loads(m.group(0))), json.dumps(doc, indent=1)
     )  # a matrix row on one line
@@ -166,8 +176,18 @@ def read_frames(folder: str | Path) -> Frames:
         raise SmartxError(
             f"{path}: views: {pixels} pixels in all, more than one look may hold ({MAX_LOOK_PIXELS})"
         )
+    unposed = [k for k, meta in enumerate(metas) if meta[2] is None]
+    if unposed and len(metas) > 1:
+        raise SmartxError(
+            f"{path}: views[{unposed[0]}].T_world_cam: missing; a frames folder of several views needs every view's pose "
+            "(only a single view's can be fitted to the table)"
+        )
     views = [_view(folder, path, f"views[{k}]", meta) for k, meta in enumerate(metas)]
-    return Frames(tuple(views), workspace, folder)
+    fit = None
+    if unposed:
+        fit = fit_table(views[0].depth, views[0].intrinsics, f"{path}: views[0].depth")
+        views[0] = replace(views[0], T_world_cam=fit.T_world_cam)
+    return Frames(tuple(views), workspace, folder, fit)
 
 
 def _is_int(v) -> TypeGuard[int]:
@@ -201,14 +221,16 @@ def _workspace(data, path: Path) -> Workspace:
     )
 
 
-def _view_meta(folder: Path, path: Path, where: str, entry) -> tuple[str, Intrinsics, np.ndarray, Path, Path]:
-    """A view's name, intrinsics, pose and image files, checked; no image is opened."""
+def _view_meta(
+    folder: Path, path: Path, where: str, entry
+) -> tuple[str, Intrinsics, np.ndarray | None, Path, Path]:
+    """A view's name, intrinsics, pose (None: to fit) and image files, checked; no image is opened."""
     from smartx.core.safe_io import resolve_inside
 
     at = f"{path}: {where}"
     if not isinstance(entry, dict):
         raise SmartxError(f"{at}: expected an object")
-    missing = [k for k in ("name", "rgb", "depth", "intrinsics", "T_world_cam") if k not in entry]
+    missing = [k for k in ("name", "rgb", "depth", "intrinsics") if k not in entry]
     if missing:
         raise SmartxError(f"{at}: missing {', '.join(missing)}")
     unknown = sorted(set(entry) - {"name", "rgb", "depth", "intrinsics", "T_world_cam"})
@@ -218,12 +240,14 @@ def _view_meta(folder: Path, path: Path, where: str, entry) -> tuple[str, Intrin
     if not isinstance(name, str) or not NAME.fullmatch(name):
         raise SmartxError(f"{at}.name: expected 1-64 letters, digits, '_', '-' or '.', got {name!r}")
     intr = _intrinsics(entry["intrinsics"], f"{at}.intrinsics")
-    pose = _pose(entry["T_world_cam"], f"{at}.T_world_cam")
+    pose = _pose(entry["T_world_cam"], f"{at}.T_world_cam") if "T_world_cam" in entry else None
     rgb = resolve_inside(folder, entry["rgb"], f"{at}.rgb")
     return name, intr, pose, rgb, resolve_inside(folder, entry["depth"], f"{at}.depth")
 
 
-def _view(folder: Path, path: Path, where: str, meta: tuple[str, Intrinsics, np.ndarray, Path, Path]) -> View:
+def _view(
+    folder: Path, path: Path, where: str, meta: tuple[str, Intrinsics, np.ndarray | None, Path, Path]
+) -> View:
     name, intr, pose, rgb_file, depth_file = meta
     at = f"{path}: {where}"
     shape = (intr.height, intr.width)
@@ -232,7 +256,7 @@ def _view(folder: Path, path: Path, where: str, meta: tuple[str, Intrinsics, np.
     # Recorded frames have no instance ids: a constant "unknown" image stands in for View.seg,
     # and the oracle (the only reader of it) is refused before it could see one.
     seg = np.broadcast_to(np.int32(-1), shape)
-    return View(name, rgb, depth, seg, intr, pose)
+    return View(name, rgb, depth, seg, intr, np.eye(4) if pose is None else pose)  # None: fitted next
 
 
 def _intrinsics(data, at: str) -> Intrinsics:
