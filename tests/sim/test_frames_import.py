@@ -19,7 +19,11 @@ LAYOUTS = [
     {"width": 64, "height": 48, "fx": 50, "fy": 51, "cx": 31.5, "cy": 23.5},
     {"width": 64, "height": 48, "fx": 50, "fy": 51, "ppx": 31.5, "ppy": 23.5},  # RealSense
     {"width": 64, "height": 48, "K": [[50, 0, 31.5], [0, 51, 23.5], [0, 0, 1]]},
-    {"width": 64, "height": 48, "camera_matrix": {"rows": 3, "cols": 3, "data": [50, 0, 31.5, 0, 51, 23.5, 0, 0, 1]}},
+    {
+        "width": 64,
+        "height": 48,
+        "camera_matrix": {"rows": 3, "cols": 3, "data": [50, 0, 31.5, 0, 51, 23.5, 0, 0, 1]},
+    },
     {"width": 64, "height": 48, "intrinsic_matrix": [50, 0, 0, 0, 51, 0, 31.5, 23.5, 1]},  # Open3D
 ]
 
@@ -47,7 +51,14 @@ def test_depth_scale_and_one_look(tmp_path):
         tmp_path / "out"
     ]
     doc = json.loads((tmp_path / "out" / FRAMES_FILE).read_text())
-    assert doc["views"][0]["intrinsics"] == {"width": 64, "height": 48, "fx": 50.0, "fy": 51.0, "cx": 31.5, "cy": 23.5}
+    assert doc["views"][0]["intrinsics"] == {
+        "width": 64,
+        "height": 48,
+        "fx": 50.0,
+        "fy": 51.0,
+        "cx": 31.5,
+        "cy": 23.5,
+    }
     mm = cv2.imread(str(tmp_path / "out" / doc["views"][0]["depth"]), cv2.IMREAD_UNCHANGED)
     assert mm[1, 1] == 800 and mm[0, 0] == 0  # millimetres; no reading stays none
 

@@ -11,6 +11,7 @@ from smartx.cli.options import Runtime
 from smartx.core.errors import SmartxError
 from smartx.decision.config import StrategyConfig
 from smartx.episode.loop import EpisodeConfig
+from smartx.perception.recognition.open_set import OPEN_SET
 
 OUT_JSON = "recognition.json"
 OUT_PICTURE = "uncertainty.png"
@@ -49,6 +50,13 @@ def recognise_frames_cmd(
     seed: Annotated[
         int, typer.Option(help="Seed of the strategy's random choices (as an episode's --seed).")
     ] = StrategyConfig.seed,
+    open_set: Annotated[
+        bool,
+        typer.Option(
+            "--open-set/--closed-set",
+            help=f"Count what no catalogue class explains as unknown (agreement under {OPEN_SET}, or too large for its class) instead of forcing it into the nearest class.",
+        ),
+    ] = False,
     runtime: Runtime = EpisodeConfig.runtime,
     merge_h: Annotated[
         float | None,
@@ -94,8 +102,8 @@ def recognise_frames_cmd(
 
     if fusion not in FUSIONS:
         raise SmartxError(f"unknown --fusion {fusion!r}; use one of {', '.join(FUSIONS)}")
-    rec_cfg = (
-        RecognitionConfig(fusion=fusion) if merge_h is None else RecognitionConfig(h=merge_h, fusion=fusion)
+    rec_cfg = RecognitionConfig(
+        **({} if merge_h is None else {"h": merge_h}), fusion=fusion, open_set=OPEN_SET if open_set else 0.0
     )
 
     from smartx.sim.frames import read_frames
@@ -126,6 +134,8 @@ def recognise_frames_cmd(
     table.add_column("count", justify="right")
     for name, n in result.counts.items():
         table.add_row(name, str(n))
+    if open_set:
+        table.add_row("[dim]unknown[/dim]", f"[dim]{record['unknown']}[/dim]")
     table.caption = (
         f"{record['objects_recognised']} objects; peak uncertainty {record['max_uncertainty']:.3f}"
     )
@@ -156,6 +166,8 @@ def _write_outputs(out: Path, frames, result, record: dict) -> None:
             result.grid,
             result.decision,
             executed=result.push is not None,
+            instances=result.instances,
+            recognition=result.recognition,
         )  # green: the push to make
     )
     write_atomic(out / OUT_JSON, json.dumps(record, indent=1, sort_keys=True) + "\n")

@@ -170,6 +170,7 @@ class Proposal:
     uncertainty: Any  # uncertainty.UncertaintyMap
     decision: Any  # strategies.base.Decision
     grid: TopDownGrid
+    instances: tuple = ()  # per view, segmentation.base.Instances (the picture outlines them)
 
     @property
     def push(self) -> Push | None:
@@ -191,7 +192,7 @@ def propose(
     decision is the episode's first."""
     p = perceive(obs, workspace, segmenter, recognition_config, uncertainty_config)
     choice = choose_push(p, strategy, np.random.default_rng(seed), tuple(previous_pushes))
-    return Proposal(p.counts, p.recognition, p.uncertainty, choice.decision, p.grid)
+    return Proposal(p.counts, p.recognition, p.uncertainty, choice.decision, p.grid, p.instances)
 
 
 def disc(grid: TopDownGrid, xy: tuple[float, float], radius: float) -> np.ndarray:
@@ -207,14 +208,17 @@ def proposal_dict(p: Proposal, segmenter_description: dict, strategy: str) -> di
         "counts": p.counts,
         "objects_recognised": int(sum(p.counts.values())),
         "unconfirmed": len(p.recognition.unconfirmed),
+        "unknown": len(p.recognition.unknown),  # beside the counts: objects no catalogue class explains
         "objects": [
             {
-                "class": o.class_name,
+                "class": "unknown" if unknown else o.class_name,
+                **({"nearest_class": o.class_name} if unknown else {}),
                 "views": o.views,
                 "agreement": round(o.agreement, 3),
                 "score": round(float(o.score), 3),
             }
-            for o in p.recognition.objects
+            for unknown, objects in ((False, p.recognition.objects), (True, p.recognition.unknown))
+            for o in objects
         ],
         "max_uncertainty": float(
             d.peak_uncertainty if d.peak_uncertainty is not None else p.uncertainty.total.max()

@@ -239,7 +239,15 @@ class Explorer:
                     "answer": f"{self.config.combine}: {n} objects ({sum(look.counts.values())} in this look)",
                 }
             step_picture(
-                self.out / name, look.observation, unc, self.grid, decision, executed is not None, **drawn
+                self.out / name,
+                look.observation,
+                unc,
+                self.grid,
+                decision,
+                executed is not None,
+                **drawn,
+                instances=look.instances,
+                recognition=look.recognition,
             )
             record = replace(record, picture=name)
         self.records.append(record)

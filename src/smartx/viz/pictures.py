@@ -102,12 +102,20 @@ def step_image(
     objects=None,
     weights=None,
     answer: str = "",
+    instances=None,
+    recognition=None,
 ) -> np.ndarray:
     """The step's picture as one RGB image; with ``objects`` and ``weights`` (each one's chance
-    of not being a duplicate, as the answer counts it), a fourth panel of the objects, ``answer`` on it."""
+    of not being a duplicate, as the answer counts it), a fourth panel of the objects, ``answer`` on it;
+    with ``instances`` and ``recognition``, the first view's recognised objects outlined (``objects.py``)."""
+    from smartx.viz.objects import caption_band, outline_objects
+
     overhead = obs.views[0].rgb
     scale = PANEL_H / overhead.shape[0]
-    panel1 = cv2.resize(overhead, (int(overhead.shape[1] * scale), PANEL_H), interpolation=cv2.INTER_AREA)
+    if instances is not None and recognition is not None:
+        panel1 = outline_objects(obs.views[0], 0, instances, recognition, scale)
+    else:
+        panel1 = cv2.resize(overhead, (int(overhead.shape[1] * scale), PANEL_H), interpolation=cv2.INTER_AREA)
     # Cells are tiny (2 mm): blur a little so the map reads at a glance; the max stays printed.
     u = unc.total
     panel2 = heat(cv2.GaussianBlur(u.astype(np.float32), (0, 0), 2.0))
@@ -130,13 +138,10 @@ def step_image(
         cv2.circle(panel3, _cell_xy(target), 8, (255, 255, 255), 2)
     peak = decision.peak_uncertainty if decision.peak_uncertainty is not None else float(u.max())
     label = f"peak U {peak:.2f}  " + (decision.reason or "")
-    cv2.putText(panel3, label[:70], (8, 22), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (255, 255, 255), 1, cv2.LINE_AA)
     sep = np.full((PANEL_H, 6, 3), 255, np.uint8)
     panels = [panel1, sep, panel2, sep, panel3]
     if objects is not None and weights is not None:
-        panel4 = map_panel(top_down_rgb(obs, grid), grid, objects, weights, push)
-        cv2.putText(
-            panel4, answer[:80], (8, 22), cv2.FONT_HERSHEY_SIMPLEX, 0.5, (255, 255, 255), 1, cv2.LINE_AA
-        )
-        panels += [sep, panel4]
-    return np.concatenate(panels, axis=1)
+        panels += [sep, map_panel(top_down_rgb(obs, grid), grid, objects, weights, push)]
+        label = f"{label}\n{answer}"
+    picture = np.concatenate(panels, axis=1)
+    return np.concatenate([picture, caption_band(picture.shape[1], label)], axis=0)  # wrapped, not cut

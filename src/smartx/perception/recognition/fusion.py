@@ -110,6 +110,8 @@ class RecognitionConfig:
     visibility_tol: float = (
         0.01  # metres: a point is open to a view whose depth there reaches this close to it
     )
+    open_set: float = 0.0  # a counted object whose agreement is below this, or whose size fits no
+    # class it was voted, is ``unknown`` (``Recognition.unknown``), not counted; 0: closed set
 
     HELP: ClassVar[dict[str, str]] = {
         "h": MERGE_H_HELP,
@@ -119,6 +121,7 @@ class RecognitionConfig:
         "min_points": "partitions with fewer voxels than this after filtering are dropped",
         "min_score": "instances scoring below this are ignored",
         "fusion": "how partitions become objects: v2 (geometry first, then a class vote; the default) or paper (eq. 1: same class and Chamfer < h)",
+        "open_set": "an object whose fused class probability is below this, or too large for its class, is counted as unknown (0: off)",
     }
 
     def __post_init__(self) -> None:
@@ -136,6 +139,8 @@ class RecognitionConfig:
             raise SmartxError("size_tolerance must be >= 1 and size_margin >= 0")
         if not (0 < self.seen_elsewhere <= 1 and self.visibility_tol >= 0):
             raise SmartxError("seen_elsewhere must be in (0, 1] and visibility_tol >= 0")
+        if not 0 <= self.open_set < 1:
+            raise SmartxError(f"open_set must be in [0, 1) (0: closed set), got {self.open_set}")
 
 
 @dataclass(frozen=True, eq=False)
@@ -183,6 +188,7 @@ class Recognition:
     dropped: int = 0  # instances dropped (low score, too few points on the table)
     rounds: int = 0  # merge iterations until nothing grew
     unconfirmed: tuple[RecognisedObject, ...] = ()  # fused objects not counted: one view, low score (v2)
+    unknown: tuple[RecognisedObject, ...] = ()  # objects no catalogue class explains (``open_set``)
 
     @property
     def total(self) -> int:
@@ -687,7 +693,7 @@ def merge(
         objs, rounds = _merge(partitions, config)
     else:
         objs, rounds = _merge_v2(partitions, config)
-    recognised, unconfirmed = [], []
+    recognised, unconfirmed, unknown = [], [], []
     for o in objs:
         # The fused class distribution; background (column 0) never wins the vote.
         dist = _vote(o.vec, o.logv, config.vote if config.fusion == "v2" else "sum")
@@ -709,15 +715,35 @@ def merge(
                 )
             )
         )
-        (unconfirmed if weak else recognised).append(r)
+        if weak:
+            unconfirmed.append(r)
+        elif config.open_set > 0 and is_unknown(r, config):
+            unknown.append(r)
+        else:
+            recognised.append(r)
     recognised.sort(key=lambda r: (r.class_name, r.members))
     unconfirmed.sort(key=lambda r: (r.class_name, r.members))
+    unknown.sort(key=lambda r: r.members)
     counts: dict[str, int] = {}
     for r in recognised:
         counts[r.class_name] = counts.get(r.class_name, 0) + 1
     return Recognition(
-        tuple(recognised), dict(sorted(counts.items())), len(partitions), dropped, rounds, tuple(unconfirmed)
+        tuple(recognised),
+        dict(sorted(counts.items())),
+        len(partitions),
+        dropped,
+        rounds,
+        tuple(unconfirmed),
+        tuple(unknown),
     )
+
+
+def is_unknown(obj: RecognisedObject, config: RecognitionConfig) -> bool:
+    """The open-set rule: no catalogue class explains ``obj`` when its views' fused
+    probability of the voted class is under ``config.open_set`` or it is larger than that
+    class (partial views make objects look smaller, never larger). Calibrated on rendered
+    clutters with distractors: research/open_set.py, docs/guides/real-camera.md."""
+    return obj.agreement < config.open_set or not fits_class(obj.points, obj.class_index, config)
 
 
 def lift(

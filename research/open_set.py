@@ -1,0 +1,215 @@
+"""Open set (issue #45): what the recogniser's own numbers say about objects no catalogue
+class explains, and the rejection rule calibrated on them.
+
+``capture``: for each seed, a YCB clutter (pybullet, ``generate_scene``) with and without
+``--distractors`` procedural objects that are not in the catalogue (``sim/distractors.py``),
+dropped onto it and settled; the shipped segmenter and recognition (v2, default settings)
+on the five-camera rig; one JSON line per scene: the ground-truth counts, and per counted
+object its class, agreement (fused probability of its class), best score, views, whether
+its size fits its class, and its fate from the simulator's segmentation buffer (scoring
+only): ``catalogue`` (most of its pixels are one catalogue object), ``distractor`` (its
+points lie on a distractor) or ``phantom`` (neither).
+
+``fit``: the rejection rule ``unknown`` when the agreement is below a threshold or the size
+does not fit the class; the threshold is the highest at which at most 5 % of the objects
+on catalogue objects of the calibration file are rejected; reported on the other file:
+phantoms per frame (a look of five views) and the unknown rate on catalogue objects, and
+the count F1 of known classes with and without the rule, with and without distractors.
+
+    python research/open_set.py capture --seeds 100-111 --out calib.jsonl
+    python research/open_set.py capture --seeds 200-211 --out test.jsonl
+    python research/open_set.py fit calib.jsonl test.jsonl
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+MAX_UNKNOWN = 0.05  # the issue's target: unknown rate on catalogue objects
+
+
+def _add_distractors(scene, rng: np.random.Generator, n: int, region: float = 0.35) -> list:
+    """Drop ``n`` distractors onto the clutter (pybullet bodies the scene does not track:
+    they show as background, -1, in the segmentation buffer); their body ids."""
+    from smartx.sim.distractors import make_distractor
+
+    import tempfile
+
+    p, cid = scene._p, scene.cid
+    uids = []
+    folder = Path(tempfile.mkdtemp(prefix="distractors-"))
+    for k in range(n):
+        d = make_distractor(rng)
+        col = p.createCollisionShape(p.GEOM_MESH, vertices=d.vertices.tolist(), physicsClientId=cid)
+        obj = folder / f"d{k}.obj"  # the EGL renderer draws meshes from files only
+        obj.write_text(
+            "".join(f"v {x:.6f} {y:.6f} {z:.6f}\n" for x, y, z in d.vertices)
+            + "".join(f"f {a + 1} {b + 1} {c + 1}\n" for a, b, c in d.faces)
+        )
+        vis = p.createVisualShape(p.GEOM_MESH, fileName=str(obj), rgbaColor=list(d.rgba), physicsClientId=cid)
+        xy = rng.uniform(-region / 2, region / 2, 2)
+        uid = p.createMultiBody(
+            baseMass=d.mass,
+            baseCollisionShapeIndex=col,
+            baseVisualShapeIndex=vis,
+            basePosition=[float(xy[0]), float(xy[1]), 0.35 + d.half_height],
+            physicsClientId=cid,
+        )
+        uids.append(uid)
+        scene.step(240)
+    scene.step(720)
+    return uids
+
+
+def _fate(obj, views, obs, distractor_xyz: np.ndarray, instances) -> str:
+    """Where a recognised object's pixels land in the ground truth (scoring only)."""
+    ids = []
+    for v, i in obj.members:
+        ids.append(views[v].seg[instances[v].masks[i]])
+    ids = np.concatenate(ids)
+    objects = ids[ids >= 0]
+    if len(objects) > 0.5 * len(ids):
+        oid = int(np.bincount(objects).argmax())
+        return f"catalogue:{oid}:{obs.object_classes.get(oid, '?')}"
+    if len(distractor_xyz):
+        c = np.median(obj.points, axis=0)
+        if np.min(np.linalg.norm(distractor_xyz - c, axis=1)) < 0.12:
+            return "distractor"
+    return "phantom"
+
+
+def capture(seeds: list[int], out: Path, distractors: int, level: str) -> None:
+    from smartx.catalogue.classes import resolve_catalogue
+    from smartx.perception.recognition.fusion import RecognitionConfig, fits_class, recognise
+    from smartx.perception.segmentation.registry import open_segmenter
+    from smartx.sim.camera import CameraRig, view_points
+    from smartx.sim.config import BackendConfig, RigConfig
+    from smartx.sim.generate import generate_scene
+    from smartx.sim.scene import ground_truth_counts, open_scene
+
+    cat = resolve_catalogue(None, "ycb")
+    seg = open_segmenter("auto", cat)
+    assert seg.name == "unet"
+    config = RecognitionConfig()
+    with open(out, "a") as f, open_scene("pybullet", BackendConfig(), cat) as scene:
+        for seed in seeds:
+            spec = generate_scene(scene, level, seed, object_set="ycb")
+            for n in (0, distractors):
+                scene.load(spec)
+                uids = _add_distractors(scene, np.random.default_rng(10_000 + seed), n) if n else []
+                xyz = np.array(
+                    [scene._p.getBasePositionAndOrientation(u, physicsClientId=scene.cid)[0] for u in uids]
+                ).reshape(-1, 3)
+                obs = scene.observe(CameraRig.build(RigConfig()))
+                inst = list(seg.segment(obs))
+                points = [view_points(v) for v in obs.views]
+                rec = recognise(obs.views, inst, config, spec.workspace, points)
+                objs = []
+                for o in rec.objects:
+                    objs.append(
+                        {
+                            "class": o.class_name,
+                            "agreement": round(o.agreement, 4),
+                            "score": round(float(o.score), 4),
+                            "views": o.views,
+                            "fits": bool(fits_class(o.points, o.class_index, config)),
+                            "fate": _fate(o, obs.views, obs, xyz, inst),
+                        }
+                    )
+                row = {
+                    "seed": seed,
+                    "level": level,
+                    "distractors": n,
+                    "on_table": int(
+                        sum(1 for p in xyz if abs(p[0]) < 0.75 and abs(p[1]) < 0.5 and p[2] > -0.05)
+                    ),
+                    "truth": ground_truth_counts(scene, spec.workspace),
+                    "objects": objs,
+                }
+                f.write(json.dumps(row) + "\n")
+                f.flush()
+                print(seed, n, len(objs), file=sys.stderr)
+
+
+def _rejected(o: dict, threshold: float) -> bool:
+    return o["agreement"] < threshold or not o["fits"]
+
+
+def _f1(rows: list[dict], threshold: float | None) -> tuple[float, float, float]:
+    from smartx.scoring.metrics import score_counts, total
+
+    scores = []
+    for r in rows:
+        counts: dict[str, int] = {}
+        for o in r["objects"]:
+            if threshold is None or not _rejected(o, threshold):
+                counts[o["class"]] = counts.get(o["class"], 0) + 1
+        scores.append(score_counts(counts, r["truth"]))
+    s = total(scores)
+    return 100 * s.f1, 100 * s.precision, 100 * s.recall
+
+
+def _stats(rows: list[dict], threshold: float) -> dict:
+    cat = [o for r in rows for o in r["objects"] if o["fate"].startswith("catalogue")]
+    other = [o for r in rows for o in r["objects"] if not o["fate"].startswith("catalogue")]
+    kept_other = [o for o in other if not _rejected(o, threshold)]
+    frames = len(rows)
+    return {
+        "frames": frames,
+        "objects_on_catalogue": len(cat),
+        "unknown_rate_on_catalogue": round(float(np.mean([_rejected(o, threshold) for o in cat])), 4)
+        if cat
+        else None,
+        "phantoms_per_frame_closed_set": round(len(other) / frames, 3),
+        "phantoms_per_frame_open_set": round(len(kept_other) / frames, 3),
+        "f1_p_r_closed_set": [round(v, 1) for v in _f1(rows, None)],
+        "f1_p_r_open_set": [round(v, 1) for v in _f1(rows, threshold)],
+    }
+
+
+def fit(calib: Path, test: Path) -> None:
+    load = lambda p: [json.loads(line) for line in Path(p).read_text().splitlines() if line.strip()]  # noqa: E731
+    cal, tst = load(calib), load(test)
+    on_cat = [o for r in cal for o in r["objects"] if o["fate"].startswith("catalogue")]
+    size_rejects = np.mean([not o["fits"] for o in on_cat])
+    best = 0.0
+    for t in np.round(np.arange(0.0, 1.0, 0.01), 2):
+        if np.mean([_rejected(o, t) for o in on_cat]) <= MAX_UNKNOWN:
+            best = float(t)
+    report = {"threshold": best, "size_rejects_on_catalogue_calibration": round(float(size_rejects), 4)}
+    for name, rows in (("calibration", cal), ("test", tst)):
+        for n in sorted({r["distractors"] for r in rows}):
+            report[f"{name}, {n} distractors"] = _stats([r for r in rows if r["distractors"] == n], best)
+    print(json.dumps(report, indent=1))
+
+
+def _seeds(text: str) -> list[int]:
+    lo, _, hi = text.partition("-")
+    return list(range(int(lo), int(hi or lo) + 1))
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    c = sub.add_parser("capture")
+    c.add_argument("--seeds", required=True, help="a range, e.g. 100-111")
+    c.add_argument("--out", type=Path, required=True)
+    c.add_argument("--distractors", type=int, default=4)
+    c.add_argument("--level", default="normal")
+    f = sub.add_parser("fit")
+    f.add_argument("calib", type=Path)
+    f.add_argument("test", type=Path)
+    a = ap.parse_args()
+    if a.cmd == "capture":
+        capture(_seeds(a.seeds), a.out, a.distractors, a.level)
+    else:
+        fit(a.calib, a.test)
+
+
+if __name__ == "__main__":
+    main()
