@@ -36,9 +36,9 @@ MAX_UNKNOWN = 0.05  # the issue's target: unknown rate on catalogue objects
 def _add_distractors(scene, rng: np.random.Generator, n: int, region: float = 0.35) -> list:
     """Drop ``n`` distractors onto the clutter (pybullet bodies the scene does not track:
     they show as background, -1, in the segmentation buffer); their body ids."""
-    from smartx.sim.distractors import make_distractor
-
     import tempfile
+
+    from smartx.sim.distractors import make_distractor
 
     p, cid = scene._p, scene.cid
     uids = []

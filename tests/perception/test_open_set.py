@@ -4,12 +4,11 @@ counted; off (0) it changes nothing."""
 
 import numpy as np
 import pytest
+from test_fusion import SUGAR, box, part
 
 from smartx.core.errors import SmartxError
 from smartx.perception.recognition.fusion import RecognitionConfig, merge
 from smartx.perception.recognition.open_set import OPEN_SET
-
-from test_fusion import SUGAR, box, part
 
 OPEN = RecognitionConfig(open_set=OPEN_SET)
 
