@@ -57,6 +57,12 @@ def make_dataset_cmd(
             help="How much more often a --favour class enters a clutter's pool of classes [default: 4]."
         ),
     ] = None,
+    domain: Annotated[
+        str,
+        typer.Option(
+            help="sim: the camera rig, clean renders; real: each render one hand-placed camera (0.4-1.2 m, 30-70 degrees) with a real camera's colour and depth faults (docs/guides/real-camera.md)."
+        ),
+    ] = "sim",
 ) -> None:
     """Render simulated clutters to PNG + a COCO instance JSON (resumable: done scenes are kept)."""
     from smartx.core.checks import check_cache, check_output_dir, check_seed
@@ -70,7 +76,7 @@ def make_dataset_cmd(
     favoured = [name.strip() for name in favour.split(",") if name.strip()]
     if favour_weight is not None and not favoured:
         raise SmartxError("--favour-weight needs --favour (the classes it weighs)")
-    rig = rig_config(cameras, tilt, image_size)
+    rig = rig_config(1 if domain == "real" else cameras, tilt, image_size)
     path = make_dataset(
         out,
         scenes,
@@ -87,6 +93,7 @@ def make_dataset_cmd(
         renders_per_scene=renders_per_scene,
         min_area=min_area,
         favour=tuple((name, 4.0 if favour_weight is None else favour_weight) for name in favoured),
+        domain=domain,
     )
     typer.echo(f"wrote {path}")
 

@@ -22,7 +22,7 @@ from __future__ import annotations
 import json
 import math
 from collections.abc import Iterator
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any, overload
 
@@ -59,8 +59,17 @@ class DatasetConfig:
     min_area: int = 150  # pixels at width x height; smaller instances become iscrowd=1
     batch: int = 5  # scenes between atomic JSON writes
     favour: tuple[tuple[str, float], ...] = ()  # GeneratorSettings.favour: rare classes drawn more often
+    domain: str = (
+        "sim"  # sim: the rig, clean renders; real: one hand-placed camera, sensor faults (realism.py)
+    )
 
     def __post_init__(self) -> None:
+        from smartx.training.realism import DOMAINS
+
+        if self.domain not in DOMAINS:
+            raise SmartxError(f"unknown --domain {self.domain!r}; use one of {', '.join(DOMAINS)}")
+        if self.domain == "real" and self.cameras != 1:
+            raise SmartxError("--domain real renders one hand-placed camera per render: leave --cameras out")
         if self.scenes < 1:
             raise SmartxError(f"--scenes must be at least 1, got {self.scenes}")
         if not self.levels:
@@ -78,6 +87,8 @@ class DatasetConfig:
             d["favour"] = dict(self.favour)
         else:
             d.pop("favour")
+        if self.domain == "sim":  # absent, so folders made before it resume
+            d.pop("domain")
         return d
 
 
@@ -225,13 +236,15 @@ def make_dataset(
     min_area: int = 150,
     progress: bool = True,
     favour: tuple[tuple[str, float], ...] = (),
+    domain: str = "sim",
 ) -> Path:
     """Generate (or resume) a dataset of ``scenes`` clutters; returns the COCO JSON path.
 
     Scene ``i`` uses level ``levels[i % len(levels)]`` and clutter seed
     ``scenes.scene_seed(seed, i)``; camera jitter and lighting come from an independent
     stream of (seed, i), so every scene is reproducible on its own and a resumed run
-    writes the same files as an uninterrupted one.
+    writes the same files as an uninterrupted one. ``domain="real"``: each render is one
+    hand-placed camera with a real camera's faults (``realism.py``), from a third stream.
     """
     from smartx.catalogue.classes import resolve_catalogue
     from smartx.sim.config import BackendConfig, RigConfig
@@ -257,6 +270,7 @@ def make_dataset(
         renders_per_scene=renders_per_scene,
         min_area=min_area,
         favour=tuple(favour),
+        domain=domain,
     )
     settings = GeneratorSettings(favour=config.favour)  # checks the class names before any file is written
     out = Path(out)
@@ -339,8 +353,15 @@ def _write_scene(
     rng = np.random.default_rng(np.random.SeedSequence([config.seed, i, 0x5E6]))
     per_scene_images = config.cameras * config.renders_per_scene
     for r in range(config.renders_per_scene):
-        rig = CameraRig.build(rig_config, jitter=rng)
-        obs = scene.observe(rig, random_lighting(rng))
+        if config.domain == "real":
+            from smartx.training.realism import hand_placed_rig, real_view
+
+            real = np.random.default_rng(np.random.SeedSequence([config.seed, i, r, 0x2EA1]))
+            obs = scene.observe(hand_placed_rig(real, rig_config), random_lighting(real))
+            obs = replace(obs, views=tuple(real_view(v, real) for v in obs.views))
+        else:
+            rig = CameraRig.build(rig_config, jitter=rng)
+            obs = scene.observe(rig, random_lighting(rng))
         for k, view in enumerate(obs.views):
             image_id = i * per_scene_images + r * config.cameras + k + 1
             writer.add_view(
