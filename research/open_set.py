@@ -85,7 +85,13 @@ def _fate(obj, views, obs, distractor_xyz: np.ndarray, instances) -> str:
 
 def capture(seeds: list[int], out: Path, distractors: int, level: str) -> None:
     from smartx.catalogue.classes import resolve_catalogue
-    from smartx.perception.recognition.fusion import RecognitionConfig, fits_class, recognise
+    from smartx.perception.recognition.fusion import (
+        RecognitionConfig,
+        class_extents,
+        extents,
+        fits_class,
+        recognise,
+    )
     from smartx.perception.segmentation.registry import open_segmenter
     from smartx.sim.camera import CameraRig, view_points
     from smartx.sim.config import BackendConfig, RigConfig
@@ -118,6 +124,10 @@ def capture(seeds: list[int], out: Path, distractors: int, level: str) -> None:
                             "score": round(float(o.score), 4),
                             "views": o.views,
                             "fits": bool(fits_class(o.points, o.class_index, config)),
+                            # how much larger than its class: the worst sorted extent's excess, metres
+                            "excess": round(
+                                float((extents(o.points) - class_extents()[o.class_index]).max()), 4
+                            ),
                             "fate": _fate(o, obs.views, obs, xyz, inst),
                         }
                     )
@@ -131,6 +141,8 @@ def capture(seeds: list[int], out: Path, distractors: int, level: str) -> None:
                     "truth": ground_truth_counts(scene, spec.workspace),
                     "objects": objs,
                 }
+                for u in uids:  # the scene does not track them: gone before the next clutter
+                    scene._p.removeBody(u, physicsClientId=scene.cid)
                 f.write(json.dumps(row) + "\n")
                 f.flush()
                 print(seed, n, len(objs), file=sys.stderr)

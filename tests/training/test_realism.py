@@ -133,3 +133,68 @@ def test_real_domain_dataset_is_single_view_and_resumes(tmp_path):
     assert {im["file_name"].rsplit("_", 1)[-1] for im in ca["images"]} == {"hand.png"}
     for name in ("images/s00001_r1_hand.png", "depth/s00001_r1_hand.png"):
         assert (a / name).read_bytes() == (b / name).read_bytes()
+
+
+@pytest.mark.slow
+def test_the_real_recipe_starts_and_resumes(tmp_path):
+    """recipes/real.toml on a tiny real-domain set: one epoch, then --resume continues it."""
+    import subprocess
+    import sys
+
+    from smartx.training.dataset import make_dataset
+
+    for name, seed in (("train_real_a", 4101), ("val_real", 4201)):
+        make_dataset(
+            tmp_path / name,
+            scenes=2,
+            seed=seed,
+            levels=("easy",),
+            cameras=1,
+            renders_per_scene=2,
+            progress=False,
+            domain="real",
+        )
+    recipe = Path(__file__).resolve().parents[2] / "recipes" / "real.toml"
+    small = [
+        "--data",
+        "train_real_a",
+        "--val",
+        "val_real",
+        "--out",
+        "run",
+        "--input-size",
+        "192x160",
+        "--crop",
+        "128x96",
+        "--threads",
+        "1",
+        "--val-images",
+        "2",
+        "--batch-size",
+        "2",
+        "--init",
+        "random",
+    ]
+    for epochs, extra in ((1, []), (2, ["--resume"])):
+        res = subprocess.run(
+            [
+                sys.executable,
+                "-m",
+                "smartx.cli",
+                "train-seg",
+                "--config",
+                str(recipe),
+                *small,
+                "--epochs",
+                str(epochs),
+                *extra,
+            ],
+            capture_output=True,
+            text=True,
+            cwd=tmp_path,
+        )
+        assert res.returncode == 0, res.stderr[-2000:]
+    epochs = [json.loads(line) for line in (tmp_path / "run" / "log.jsonl").read_text().splitlines()]
+    steps = [e["step"] for e in epochs if e["kind"] == "epoch"]
+    assert len(steps) == 2 and steps[1] == 2 * steps[0]  # the second epoch went on from the first
+    assert (tmp_path / "run" / "best.pt").exists()
