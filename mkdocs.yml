@@ -70,7 +70,7 @@ nav:
       - Add a plugin: guides/plugins.md
       - Run a sweep: guides/sweeps.md
       - The gym environment: guides/gym.md
-      - Frames from a real camera: guides/real-camera.md
+      - Recognising objects from a real camera: guides/real-camera.md
   - Reference:
       - Command line: reference/cli.md
       - Python API: reference/api.md

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 from typing import Annotated
 
@@ -102,9 +103,9 @@ def recognise_frames_cmd(
 
     if fusion not in FUSIONS:
         raise SmartxError(f"unknown --fusion {fusion!r}; use one of {', '.join(FUSIONS)}")
-    rec_cfg = RecognitionConfig(
-        **({} if merge_h is None else {"h": merge_h}), fusion=fusion, open_set=OPEN_SET if open_set else 0.0
-    )
+    rec_cfg = RecognitionConfig(fusion=fusion, open_set=OPEN_SET if open_set else 0.0)
+    if merge_h is not None:
+        rec_cfg = replace(rec_cfg, h=merge_h)
 
     from smartx.sim.frames import read_frames
 

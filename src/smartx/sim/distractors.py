@@ -48,11 +48,11 @@ def make_distractor(rng: np.random.Generator, shape: str | None = None) -> Distr
     else:
         raise ValueError(f"unknown distractor shape {shape!r}; use one of {', '.join(SHAPES)}")
     mesh.apply_translation(-mesh.center_mass)
-    rgba = (*(float(c) for c in rng.uniform(0.05, 0.95, 3)), 1.0)
+    r, g, b = (float(c) for c in rng.uniform(0.05, 0.95, 3))
     return Distractor(
         shape,
         np.asarray(mesh.vertices, np.float64),
         np.asarray(mesh.faces, np.int64),
-        rgba,
+        (r, g, b, 1.0),
         float(max(abs(mesh.volume), 1e-6) * DENSITY),
     )

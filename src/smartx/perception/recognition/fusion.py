@@ -110,8 +110,9 @@ class RecognitionConfig:
     visibility_tol: float = (
         0.01  # metres: a point is open to a view whose depth there reaches this close to it
     )
-    open_set: float = 0.0  # a counted object whose agreement is below this, or whose size fits no
-    # class it was voted, is ``unknown`` (``Recognition.unknown``), not counted; 0: closed set
+    open_set: float = 0.0  # a counted object whose agreement is below this, or larger than its
+    # class by more than ``open_set_excess``, is ``unknown`` (``Recognition.unknown``); 0: closed set
+    open_set_excess: float = 0.05  # metres: the most a sorted extent may exceed its class's (open set)
 
     HELP: ClassVar[dict[str, str]] = {
         "h": MERGE_H_HELP,
@@ -740,10 +741,18 @@ def merge(
 
 def is_unknown(obj: RecognisedObject, config: RecognitionConfig) -> bool:
     """The open-set rule: no catalogue class explains ``obj`` when its views' fused
-    probability of the voted class is under ``config.open_set`` or it is larger than that
-    class (partial views make objects look smaller, never larger). Calibrated on rendered
-    clutters with distractors: research/open_set.py, docs/guides/real-camera.md."""
-    return obj.agreement < config.open_set or not fits_class(obj.points, obj.class_index, config)
+    probability of the voted class is under ``config.open_set`` or one of its sorted extents
+    exceeds that class's by more than ``config.open_set_excess`` (partial views make objects
+    look smaller, never larger). Calibrated on rendered clutters with distractors:
+    research/open_set.py, docs/guides/real-camera.md."""
+    return (
+        obj.agreement < config.open_set or size_excess(obj.points, obj.class_index) > config.open_set_excess
+    )
+
+
+def size_excess(points: np.ndarray, cls: int) -> float:
+    """Metres by which ``points``' largest sorted extent exceeds class ``cls``'s (negative: smaller)."""
+    return float((extents(points) - class_extents()[cls]).max())
 
 
 def lift(
