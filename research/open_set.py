@@ -10,8 +10,8 @@ its size fits its class, and its fate from the simulator's segmentation buffer (
 only): ``catalogue`` (most of its pixels are one catalogue object), ``distractor`` (its
 points lie on a distractor) or ``phantom`` (neither).
 
-``fit``: the rejection rule ``unknown`` when the agreement is below a threshold or the size
-does not fit the class; the threshold is the highest at which at most 5 % of the objects
+``fit``: the rejection rule ``unknown`` when the agreement is below a threshold or a sorted
+extent exceeds the class's by more than ``EXCESS`` metres; the threshold is the highest at which at most 5 % of the objects
 on catalogue objects of the calibration file are rejected; reported on the other file:
 phantoms per frame (a look of five views) and the unknown rate on catalogue objects, and
 the count F1 of known classes with and without the rule, with and without distractors.
@@ -148,8 +148,11 @@ def capture(seeds: list[int], out: Path, distractors: int, level: str) -> None:
                 print(seed, n, len(objs), file=sys.stderr)
 
 
+EXCESS = 0.2  # RecognitionConfig.open_set_excess: a safety net, see fit()
+
+
 def _rejected(o: dict, threshold: float) -> bool:
-    return o["agreement"] < threshold or not o["fits"]
+    return o["agreement"] < threshold or o["excess"] > EXCESS
 
 
 def _f1(rows: list[dict], threshold: float | None) -> tuple[float, float, float]:
@@ -188,7 +191,10 @@ def fit(calib: Path, test: Path) -> None:
     load = lambda p: [json.loads(line) for line in Path(p).read_text().splitlines() if line.strip()]  # noqa: E731
     cal, tst = load(calib), load(test)
     on_cat = [o for r in cal for o in r["objects"] if o["fate"].startswith("catalogue")]
-    size_rejects = np.mean([not o["fits"] for o in on_cat])
+    # The size rule alone, at EXCESS: 1-4 % of the objects on catalogue objects (merged or bled
+    # masks), few distractors (they are of the catalogue's sizes); kept for what real tables hold
+    # that is much larger than the class it is taken for (a mug called a tuna can).
+    size_rejects = np.mean([o["excess"] > EXCESS for o in on_cat])
     best = 0.0
     for t in np.round(np.arange(0.0, 1.0, 0.01), 2):
         if np.mean([_rejected(o, t) for o in on_cat]) <= MAX_UNKNOWN:

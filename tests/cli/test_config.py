@@ -167,6 +167,10 @@ DIFFERENT = {
     ("eval-seg", "segmenter"): "scores a segmenter entry point by name; auto is not one",
     ("eval-seg", "model"): "None: the segmenter's own default checkpoint, as EpisodeConfig's",
     ("eval-seg", "device"): "inference device; TrainConfig.device is training's (both cpu)",
+    (
+        "recognise",
+        "open_set",
+    ): "a flag: on sets RecognitionConfig.open_set to the calibrated OPEN_SET, off to its 0",
 }
 # options named like a config field that feed something else
 UNRELATED = {

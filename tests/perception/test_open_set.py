@@ -39,7 +39,7 @@ def test_an_object_its_views_cannot_place_is_unknown_in_the_open_set():
 
 
 def test_an_object_larger_than_its_class_is_unknown_in_the_open_set():
-    parts = _parts(0.9, size=(0.40, 0.30, 0.12))  # a "sugar box" the size of a shoe box
+    parts = _parts(0.9, size=(0.45, 0.35, 0.15))  # a "sugar box" the size of a shoe box
     assert merge(parts, RecognitionConfig()).counts == {"sugar_box": 1}
     rec = merge(parts, OPEN)
     assert rec.counts == {} and [o.class_name for o in rec.unknown] == ["sugar_box"]  # its nearest class

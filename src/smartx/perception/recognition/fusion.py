@@ -112,7 +112,7 @@ class RecognitionConfig:
     )
     open_set: float = 0.0  # a counted object whose agreement is below this, or larger than its
     # class by more than ``open_set_excess``, is ``unknown`` (``Recognition.unknown``); 0: closed set
-    open_set_excess: float = 0.05  # metres: the most a sorted extent may exceed its class's (open set)
+    open_set_excess: float = 0.2  # metres: the most a sorted extent may exceed its class's (open set)
 
     HELP: ClassVar[dict[str, str]] = {
         "h": MERGE_H_HELP,

@@ -6,4 +6,6 @@ objects become ``unknown``; measured on other seeds in docs/guides/real-camera.m
 from ``fusion.py`` so the CLI can name it without loading the recogniser.
 """
 
-OPEN_SET = 0.5
+OPEN_SET = (
+    0.41  # research/open_set.py fit on seeds 100-111: 2.8 % unknown on catalogue objects (test seeds 200-211)
+)
