@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 from typing import Annotated
 
@@ -11,6 +12,7 @@ from smartx.cli.options import Runtime
 from smartx.core.errors import SmartxError
 from smartx.decision.config import StrategyConfig
 from smartx.episode.loop import EpisodeConfig
+from smartx.perception.recognition.open_set import OPEN_SET
 
 OUT_JSON = "recognition.json"
 OUT_PICTURE = "uncertainty.png"
@@ -49,6 +51,13 @@ def recognise_frames_cmd(
     seed: Annotated[
         int, typer.Option(help="Seed of the strategy's random choices (as an episode's --seed).")
     ] = StrategyConfig.seed,
+    open_set: Annotated[
+        bool,
+        typer.Option(
+            "--open-set/--closed-set",
+            help=f"Count what no catalogue class explains as unknown (agreement under {OPEN_SET}, or too large for its class) instead of forcing it into the nearest class.",
+        ),
+    ] = False,
     runtime: Runtime = EpisodeConfig.runtime,
     merge_h: Annotated[
         float | None,
@@ -94,9 +103,9 @@ def recognise_frames_cmd(
 
     if fusion not in FUSIONS:
         raise SmartxError(f"unknown --fusion {fusion!r}; use one of {', '.join(FUSIONS)}")
-    rec_cfg = (
-        RecognitionConfig(fusion=fusion) if merge_h is None else RecognitionConfig(h=merge_h, fusion=fusion)
-    )
+    rec_cfg = RecognitionConfig(fusion=fusion, open_set=OPEN_SET if open_set else 0.0)
+    if merge_h is not None:
+        rec_cfg = replace(rec_cfg, h=merge_h)
 
     from smartx.sim.frames import read_frames
 
@@ -117,6 +126,8 @@ def recognise_frames_cmd(
     with console.status(f"recognising {len(frames.views)} views..."):
         result = propose(frames.observation(), frames.workspace, seg, strat, rec_cfg, seed=seed)
     record = {"frames": str(frames_dir), **proposal_dict(result, seg.describe(), strategy)}
+    if frames.table_fit is not None:  # no pose given: the world frame is on the fitted table
+        record["table_fit"] = frames.table_fit.to_dict()
     _write_outputs(out, frames, result, record)
 
     table = Table(title=f"{frames_dir}: {len(frames.views)} views, segmenter {seg.name}")
@@ -124,10 +135,18 @@ def recognise_frames_cmd(
     table.add_column("count", justify="right")
     for name, n in result.counts.items():
         table.add_row(name, str(n))
+    if open_set:
+        table.add_row("[dim]unknown[/dim]", f"[dim]{record['unknown']}[/dim]")
     table.caption = (
         f"{record['objects_recognised']} objects; peak uncertainty {record['max_uncertainty']:.3f}"
     )
     console.print(table)
+    if frames.table_fit is not None:
+        fit = frames.table_fit
+        console.print(
+            f"no camera pose given: fitted the table plane ({fit.inlier_share:.0%} of the depth on it, "
+            f"camera {fit.camera_height:.2f} m above it, tilted {fit.tilt_deg:.0f} degrees)"
+        )
     print(
         json.dumps({"push": record["push"], "reason": record["reason"]})
     )  # plain JSON on stdout, for scripts
@@ -149,6 +168,8 @@ def _write_outputs(out: Path, frames, result, record: dict) -> None:
             result.decision,
             executed=result.push is not None,
             counts=result.counts,
+            instances=result.instances,
+            recognition=result.recognition,
         )  # green: the push to make
     )
     write_atomic(out / OUT_JSON, json.dumps(record, indent=1, sort_keys=True) + "\n")

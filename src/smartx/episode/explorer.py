@@ -248,6 +248,8 @@ class Explorer:
                 step=step,
                 counts=record.counts,
                 **drawn,
+                instances=look.instances,
+                recognition=look.recognition,
             )
             record = replace(record, picture=name)
         self.records.append(record)

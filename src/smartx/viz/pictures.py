@@ -104,14 +104,22 @@ def step_image(
     answer: str = "",
     step: int | None = None,
     counts: dict[str, int] | None = None,
+    instances=None,
+    recognition=None,
 ) -> np.ndarray:
     """The step's picture as one RGB image: a header (the step, the counts), the titled panels
     (overhead view | uncertainty with its colour bar | top-down view with the push) and the
     decision's reason, wrapped, below. With ``objects`` and ``weights`` (each one's chance of
-    not being a duplicate, as the answer counts it), a fourth panel of the objects, ``answer`` its title."""
+    not being a duplicate, as the answer counts it), a fourth panel of the objects, ``answer`` its title;
+    with ``instances`` and ``recognition``, the first view's recognised objects outlined (``objects.py``)."""
+    from smartx.viz.objects import outline_objects
+
     overhead = obs.views[0].rgb
     scale = PANEL_H / overhead.shape[0]
-    panel1 = cv2.resize(overhead, (int(overhead.shape[1] * scale), PANEL_H), interpolation=cv2.INTER_AREA)
+    if instances is not None and recognition is not None:
+        panel1 = outline_objects(obs.views[0], 0, instances, recognition, scale)
+    else:
+        panel1 = cv2.resize(overhead, (int(overhead.shape[1] * scale), PANEL_H), interpolation=cv2.INTER_AREA)
     # Cells are tiny (2 mm): blur a little so the map reads at a glance; the peak stays printed.
     u = unc.total
     blurred = cv2.GaussianBlur(np.nan_to_num(u).astype(np.float32), (0, 0), 2.0)
