@@ -56,8 +56,9 @@ def open_renderer(cid: int, requested: str) -> Renderer:
             # later one of the same scene (measured: 20,000 pixels of a 640x480 view, up to
             # 112 levels), so a process's first observation differed from the same one
             # later. Two throwaway images make every observation the same.
-            for _ in range(EGL_WARM_UP):
-                p.getCameraImage(8, 8, renderer=p.ER_BULLET_HARDWARE_OPENGL, physicsClientId=cid)
+            with quiet():  # the plugin makes its GL context on the first image: "ven = Mesa/X.org" on fd 1
+                for _ in range(EGL_WARM_UP):
+                    p.getCameraImage(8, 8, renderer=p.ER_BULLET_HARDWARE_OPENGL, physicsClientId=cid)
             return Renderer("egl", p.ER_BULLET_HARDWARE_OPENGL, plugin)
         if requested == "egl":
             raise SmartxError(

@@ -162,7 +162,7 @@ def test_a_cut_download_resumes_with_a_range_request(server, tmp_path, capsys):
     code, out, err = _cli(args, capsys)
     assert (
         code == 2
-        and err.startswith("error: 1 class(es) not fetched")
+        and err.startswith("error: 1 of 2 classes not fetched")
         and "cut off after 5000" in err
         and len(err.strip().splitlines()) == 1
     )
@@ -327,6 +327,22 @@ def test_a_missing_archive_is_a_one_line_error_naming_the_address(server, tmp_pa
         and f"GET {server.url}054_softball_google_16k.tgz: HTTP 404" in err
         and len(err.strip().splitlines()) == 1
     )
+
+
+def test_an_unreachable_server_is_one_short_line_and_leaves_nothing_behind(tmp_path, capsys):
+    import socket
+
+    with socket.socket() as s:  # a loopback port nobody listens on
+        s.bind(("127.0.0.1", 0))
+        url = f"http://127.0.0.1:{s.getsockname()[1]}/"
+    root = tmp_path / "new" / "ycb"
+    code, out, err = _cli(["assets", "fetch", "--root", root, "--base-url", url, "--timeout", "5"], capsys)
+    lines = err.strip().splitlines()
+    assert code == 2 and len(lines) == 1 and len(lines[0]) < 300, err
+    assert lines[0].startswith("error: 27 of 27 classes not fetched: GET ") and "(and 26 more)" in lines[0]
+    assert f"{url}002_master_chef_can_google_16k.tgz: cannot connect" in lines[0]
+    assert out.count("failed (") == 1  # one class tried: the others wait for a server that answers
+    assert not (tmp_path / "new").exists()  # the folders it made are gone again
 
 
 @pytest.mark.parametrize(

@@ -81,11 +81,11 @@ def test_explore_evaluate_and_train_seg_refuse_bad_new_options(tmp_path):
     cases = (
         (
             ("explore", str(tmp_path / "s.json"), "--combine", "max", "--out", str(tmp_path / "ep")),
-            "unknown --combine 'max'",
+            "Invalid value for '--combine': 'max' is not one of 'median', 'last', 'evidence', 'map'",
         ),
         (
             ("evaluate", "--scenes", str(tmp_path), "--combine", "mean", "--out", str(tmp_path / "res")),
-            "unknown --combine 'mean'",
+            "Invalid value for '--combine': 'mean' is not one of",
         ),
         (
             ("train-seg", "--data", str(tmp_path), "--out", str(tmp_path / "run"), "--offset-balance", "2"),

@@ -28,19 +28,21 @@ def assert_no_traceback(res):
 @pytest.mark.parametrize(
     "args, says",
     [
-        (("explore", "{scene}", "--max-steps", "abc"), "Usage:"),
-        (("explore", "{scene}", "--no-such-flag"), "Usage:"),
-        (("explore",), "Usage:"),
-        (("evaluate", "--workers", "two"), "Usage:"),
-        (("generate-scenes", "--count"), "requires an argument"),  # typer shows no usage line here
+        (("explore", "{scene}", "--max-steps", "abc"), "'--max-steps'"),
+        (("explore", "{scene}", "--no-such-flag"), "No such option: --no-such-flag"),
+        (("explore",), "Missing argument 'scene_file'"),
+        (("evaluate", "--workers", "two"), "'--workers'"),
+        (("generate-scenes", "--count"), "requires an argument"),
+        (("generate-scenes", "--level", "medium"), "'medium' is not one of 'easy', 'normal', 'hard', 'challenging'"),
+        (("render", "{scene}", "--cameras", "9"), "'--cameras'"),
     ],
 )
-def test_usage_errors_print_the_usage_and_exit_2(tmp_path, args, says):
+def test_usage_errors_are_one_line_and_exit_2(tmp_path, args, says):
     scene = one_object_scene(tmp_path / "s.json")
     res = smartx(*(a.format(scene=scene) for a in args), cwd=tmp_path)
     assert res.returncode == 2, res.stderr
     assert_no_traceback(res)
-    assert says in res.stderr
+    assert res.stderr.startswith("error: ") and res.stderr.count("\n") == 1 and says in res.stderr, res.stderr
     assert sorted(p.name for p in tmp_path.iterdir()) == ["s.json"]  # nothing written
 
 

@@ -147,7 +147,9 @@ class ObjectGeometry:
 
 
 def cache_dir() -> Path:
-    path = Path(os.environ.get("SMARTX_CACHE", Path.home() / ".cache" / "smartx"))
+    from smartx.core.checks import cache_root
+
+    path = cache_root()
     try:
         path.mkdir(parents=True, exist_ok=True)
     except OSError as e:

@@ -34,10 +34,14 @@ USER_AGENT = "smartx-assets-fetch"
 Progress = Callable[[str, int, int | None], None]  # (class folder, bytes so far, total or None)
 
 
+class Unreachable(SmartxError):
+    """The server did not answer: the classes after this one are not tried."""
+
+
 @dataclass(frozen=True)
 class ClassResult:
     folder: str
-    status: str  # present | fetched | failed
+    status: str  # present | fetched | failed | skipped (not tried: the server did not answer)
     detail: str = ""
 
 
@@ -49,7 +53,9 @@ def default_root() -> Path:
     """``SMARTX_YCB_ROOT`` if set (what ``--ycb-root`` falls back to), else ``$SMARTX_CACHE/ycb``."""
     if os.environ.get("SMARTX_YCB_ROOT"):
         return Path(os.environ["SMARTX_YCB_ROOT"]).expanduser()
-    return Path(os.environ.get("SMARTX_CACHE", Path.home() / ".cache" / "smartx")).expanduser() / "ycb"
+    from smartx.core.checks import cache_root
+
+    return cache_root() / "ycb"
 
 
 def check_base_url(url: str) -> str:
@@ -109,16 +115,23 @@ def fetch_ycb(
 
     base_url = check_base_url(base_url)
     folders = folders or [c.folder for c in classes()]
+    made = [p for p in (root, *root.parents) if not p.exists()]  # removed again if nothing comes
     root.mkdir(parents=True, exist_ok=True)
     staging = root / STAGING
-    results = []
-    for folder in folders:
+    results: list[ClassResult] = []
+    for i, folder in enumerate(folders):
         if not damage(root, folder):
             result = ClassResult(folder, "present")
         else:
             try:
                 _fetch_class(root, staging, folder, base_url, (sha256s or {}), timeout, on_progress)
                 result = ClassResult(folder, "fetched")
+            except Unreachable as e:
+                results.append(ClassResult(folder, "failed", str(e)))
+                if on_class:
+                    on_class(results[-1])
+                results += [ClassResult(f, "skipped", "not tried: the server did not answer") for f in folders[i + 1 :]]
+                break
             except SmartxError as e:
                 result = ClassResult(folder, "failed", str(e))
         results.append(result)
@@ -126,6 +139,9 @@ def fetch_ycb(
             on_class(result)
     if staging.is_dir() and not any(staging.iterdir()):
         staging.rmdir()
+    for path in made:  # the folders this run made, innermost first, if they stayed empty
+        if path.is_dir() and not any(path.iterdir()):
+            path.rmdir()
     return results
 
 
@@ -214,7 +230,7 @@ def download(
         raise SmartxError(f"GET {url}: HTTP {e.code} {e.reason}") from None
     except (OSError, http.client.HTTPException) as e:  # URLError is an OSError
         reason = getattr(e, "reason", e)
-        raise SmartxError(f"GET {url}: cannot connect ({reason})") from None
+        raise Unreachable(f"GET {url}: cannot connect ({reason})") from None
     with response:
         resumed = response.status == 206
         if have and not resumed:

@@ -41,7 +41,7 @@ def assets_fetch(
     timeout: Annotated[float, typer.Option(help="Seconds to wait for the server, per request.")] = 60.0,
 ) -> None:
     """Download, verify and unpack the YCB google_16k meshes (resumable; for --ycb-root / SMARTX_YCB_ROOT)."""
-    from rich.console import Console
+    from smartx.cli.options import console as cli_console
     from rich.progress import BarColumn, DownloadColumn, Progress, TaskID, TextColumn, TransferSpeedColumn
 
     from smartx.catalogue.classes import class_by_name
@@ -64,7 +64,7 @@ def assets_fetch(
             raise SmartxError(f"--classes: {e}") from None
     sums = read_sha256_file(sha256_file) if sha256_file else None
 
-    console = Console()
+    console = cli_console()
     done: list = []
     columns = (TextColumn("{task.description}"), BarColumn(), DownloadColumn(), TransferSpeedColumn())
     with Progress(*columns, console=console, transient=True) as progress:
@@ -81,7 +81,7 @@ def assets_fetch(
                 progress.remove_task(tasks.pop(result.folder))
             mark = {"present": "[dim]present[/]", "fetched": "[green]fetched[/]", "failed": "[red]failed[/]"}[
                 result.status
-            ]
+            ]  # skipped classes are not reported one by one
             console.print(
                 f"{len(done):>2} {result.folder}: {mark}" + (f" ({result.detail})" if result.detail else ""),
                 highlight=False,
@@ -89,17 +89,16 @@ def assets_fetch(
             )
 
         results = fetch_ycb(root, url, folders, sums, timeout, on_progress, on_class)
-    failed = [r for r in results if r.status == "failed"]
+    failed = [r for r in results if r.status in ("failed", "skipped")]
     fetched = sum(r.status == "fetched" for r in results)
     console.print(
         f"{fetched} fetched, {len(results) - fetched - len(failed)} already present, {len(failed)} failed: {root}",
         highlight=False,
         soft_wrap=True,
     )
-    if failed:
-        raise SmartxError(
-            f"{len(failed)} class(es) not fetched: " + "; ".join(r.detail for r in failed)[:1500]
-        )
+    if failed:  # one line: the first failure (its URL) and how many more
+        more = f" (and {len(failed) - 1} more)" if len(failed) > 1 else ""
+        raise SmartxError(f"{len(failed)} of {len(results)} classes not fetched: {failed[0].detail}{more}")
     console.print(
         f"use it: smartx assets check --ycb-root {root}   (or export SMARTX_YCB_ROOT={root})",
         highlight=False,

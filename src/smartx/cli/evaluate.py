@@ -3,6 +3,7 @@ and report.write_report; it keeps the progress display and the printing."""
 
 from __future__ import annotations
 
+import logging
 from pathlib import Path
 from typing import Annotated
 
@@ -11,6 +12,7 @@ import typer
 from smartx.cli.explore import Combine, MaxSteps, MergeH, Model, Segmenter, StopChanges
 from smartx.cli.options import (
     Backend,
+    ExecutorName,
     ImageSize,
     Objects,
     Renderer,
@@ -24,6 +26,7 @@ from smartx.core.errors import SmartxError
 from smartx.evaluation.config import SweepOptions, list_text
 
 D = SweepOptions  # every default below is this record's field
+log = logging.getLogger("smartx.evaluate")
 
 
 def evaluate(
@@ -48,9 +51,14 @@ def evaluate(
         str, typer.Option(help="Comma-separated camera counts (Table II ablation).")
     ] = list_text(D.cameras),
     workers: Annotated[int, typer.Option(help="Episodes in parallel (processes).")] = D.workers,
-    executor: Annotated[str, typer.Option(help="local or ray.")] = D.executor,
+    executor: Annotated[
+        ExecutorName, typer.Option(help="local (--workers processes) or ray (a Ray cluster's CPUs).")
+    ] = D.executor,  # type: ignore[assignment]
     ray_address: Annotated[
-        str | None, typer.Option(help="Ray cluster address (default: start a local Ray).")
+        str | None,
+        typer.Option(
+            help="Ray cluster address, e.g. auto or ray://head:10001 [env RAY_ADDRESS]; without either, a Ray of our own on this machine."
+        ),
     ] = D.ray_address,
     out: Annotated[
         Path, typer.Option(help="Output folder: results.jsonl, summary.csv/.md, plots, config.json.")
@@ -94,11 +102,11 @@ def evaluate(
     ] = None,
 ) -> None:
     """Run every (scene, strategy, setting) episode and report the paper's tables and plots."""
-    from rich.console import Console
+    from smartx.cli.options import console as cli_console
 
     from smartx.evaluation.config import check_options, config_files, plan_sweep, resolve_options
     from smartx.evaluation.report import write_report
-    from smartx.evaluation.sweep import report_records
+    from smartx.evaluation.sweep import missing_episodes, mixed_machines, report_records
 
     cli = {k: v for k, v in ctx.params.items() if k != "config"}
     # by name: typer vendors its own click, whose ParameterSource is not click's
@@ -107,7 +115,7 @@ def evaluate(
     }
     options, sweep_text = resolve_options(cli, given, config)
     check_options(options)
-    console = Console()
+    console = cli_console()
     results = options.out / "results.jsonl"
     if options.report_only and not results.exists():
         raise SmartxError(f"--report-only: {results} does not exist")
@@ -115,8 +123,11 @@ def evaluate(
         plan, base = plan_sweep(options)
         _run(options, plan, base, config_files(options, sweep_text), console)
     records, meta = report_records(options.out)
+    for warning in (missing_episodes(records, meta), options.report_only and mixed_machines(records)):
+        if warning:  # a sweep that ran has warned of mixed machines already
+            log.warning(f"{results}: {warning}")
     rows, comps = write_report(records, options.out, meta)
-    _print_summary(rows, comps, console)
+    _print_summary(distinct_rows(rows), comps, console)
     failed = [r for r in records if r["status"] != "ok"]
     console.print(
         f"{len(records)} episodes ({len(failed)} failed); wrote {options.out}/summary.csv, summary.md and plots"
@@ -181,6 +192,24 @@ def _run(options, plan, base, files: dict[str, str], console) -> None:
             raise Interrupted(
                 f"interrupted: finished episodes are kept in {options.out / 'results.jsonl'}; rerun the same command to resume (the episodes in flight run again)"
             ) from None
+
+
+def distinct_rows(rows: list) -> list:
+    """The summary rows less the aggregates that repeat another row: "random clutters" and
+    "all" of a one-level sweep are that level's row again, "random clutters" of a sweep without
+    challenging scenes is "all" again."""
+    from smartx.evaluation.report import RANDOM_LEVELS
+
+    levels = {r.level for r in rows} - {"random clutters", "all"}
+    covers = {"random clutters": levels & set(RANDOM_LEVELS), "all": levels}
+    keep = []
+    for r in rows:
+        if r.level == "all" and len(levels) == 1:
+            continue
+        if r.level == "random clutters" and (len(covers[r.level]) == 1 or covers[r.level] == levels):
+            continue
+        keep.append(r)
+    return keep
 
 
 def _print_summary(rows, comps, console) -> None:

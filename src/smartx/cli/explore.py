@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import contextlib
+import logging
 from pathlib import Path
 from typing import Annotated
 
@@ -10,6 +12,8 @@ import typer
 from smartx.cli.options import (
     Backend,
     Cameras,
+    CombineName,
+    FusionName,
     ImageSize,
     Objects,
     Renderer,
@@ -24,6 +28,8 @@ from smartx.episode.loop import EpisodeConfig
 from smartx.episode.options import IMAGE_SIZE
 from smartx.sim.config import BackendConfig, RigConfig
 
+log = logging.getLogger("smartx.explore")
+
 Strategy = Annotated[
     str,
     typer.Option(
@@ -37,10 +43,18 @@ Threshold = Annotated[
     ),
 ]
 MaxSteps = Annotated[int, typer.Option(help="At most this many pushes (paper: 20).")]
+def _segmenters(incomplete: str) -> list[str]:
+    from importlib.metadata import entry_points
+
+    names = ["auto", *sorted(e.name for e in entry_points(group="smartx.segmenters"))]
+    return [n for n in names if n.startswith(incomplete)]
+
+
 Segmenter = Annotated[
     str,
     typer.Option(
-        help="auto (shipped model with YCB objects, oracle with proxies), unet, or oracle (ground truth + noise: an upper bound, not a result)."
+        help="auto (shipped model with YCB objects, oracle with proxies), unet, or oracle (ground truth + noise: an upper bound, not a result).",
+        autocompletion=_segmenters,
     ),
 ]
 Model = Annotated[
@@ -55,13 +69,13 @@ MergeH = Annotated[
     ),
 ]
 Fusion = Annotated[
-    str,
+    FusionName,
     typer.Option(
         help="How partitions become objects: v2 (geometry first, then a class vote; the default) or paper (eq. 1: same class and Chamfer < h)."
     ),
 ]
 Combine = Annotated[
-    str,
+    CombineName,
     typer.Option(
         help="The answer after each look: median (each class's lower median count over every look so far; the default), last (the last look alone, as the paper), evidence (objects counted by their chance of not being a duplicate) or map (an object map: the median object by object, with those chances); evidence and map are calibrated for the 5-camera pybullet rig."
     ),
@@ -125,6 +139,24 @@ def show_breakdown(episode: dict, console) -> None:
     console.print(table)
 
 
+@contextlib.contextmanager
+def episode_progress(console, max_steps: int, what: str):
+    """A progress bar over the episode's looks (the first look, then at most ``max_steps``
+    pushes); yields ``run_episode``'s ``on_step``. Each step is also an INFO log line (-v)."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    columns = (TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
+    with Progress(*columns, TextColumn("{task.fields[last]}"), console=console, transient=True) as progress:
+        task = progress.add_task(what, total=max_steps + 1, last="first look...")
+
+        def on_step(i: int, r: dict) -> None:
+            line = f"step {i}: max U {r['max_uncertainty']:.3f}, {r['objects_recognised']} objects, {r['reason']}"
+            log.info(line)
+            progress.update(task, completed=i + 1, last=line)
+
+        yield on_step
+
+
 def explore(
     scene_file: Annotated[Path, typer.Argument(help="A SceneSpec JSON file (smartx generate-scenes).")],
     strategy: Strategy = EpisodeConfig.strategy,
@@ -158,7 +190,7 @@ def explore(
     pictures: Annotated[bool, typer.Option(help="Write one picture per step.")] = EpisodeConfig.pictures,
 ) -> None:
     """Explore one clutter: observe, segment, recognise, push where uncertainty is highest, repeat."""
-    from rich.console import Console
+    from smartx.cli.options import console as cli_console
 
     from smartx.catalogue.classes import resolve_catalogue
     from smartx.episode.loop import run_episode
@@ -193,17 +225,9 @@ def explore(
     check_output_dir(out)
     check_cache()
     cat = resolve_catalogue(ycb_root, objects)
-    console = Console()
-    with console.status("exploring...") as status:
-        episode = run_episode(
-            spec,
-            cfg,
-            out=out,
-            catalogue=cat,
-            on_step=lambda i, r: status.update(
-                f"step {i}: max U {r['max_uncertainty']:.3f}, {r['objects_recognised']} objects, {r['reason']}"
-            ),
-        )
+    console = cli_console()
+    with episode_progress(console, cfg.max_steps, "exploring") as on_step:
+        episode = run_episode(spec, cfg, out=out, catalogue=cat, on_step=on_step)
     show_episode(episode, console)
     console.print(f"object set: {cat.describe()}; wrote {out / 'episode.json'}")
 
@@ -217,7 +241,7 @@ def demo(
     objects: Objects = "ycb",
 ) -> None:
     """The main job on defaults: generate a hard clutter and explore it with Smart Explorer."""
-    from rich.console import Console
+    from smartx.cli.options import console as cli_console
 
     from smartx.catalogue.classes import resolve_catalogue
     from smartx.core.checks import check_cache, check_output_dir, check_seed
@@ -231,7 +255,7 @@ def demo(
     check_output_dir(out)
     check_cache()
     cat = resolve_catalogue(ycb_root, objects)
-    console = Console()
+    console = cli_console()
     scene_path = out / "scene.json"
     if scene_path.exists():
         spec = SceneSpec.load(scene_path)
@@ -243,14 +267,8 @@ def demo(
             spec = generate_scene(scene, "hard", seed, object_set=cat.object_set)
         write_atomic(scene_path, spec.to_json())
     cfg = episode_config(seed=seed)  # every other knob at its config's default, as `smartx explore`'s
-    with console.status("exploring...") as status:
-        episode = run_episode(
-            spec,
-            cfg,
-            out=out,
-            catalogue=cat,
-            on_step=lambda i, r: status.update(f"step {i}: max U {r['max_uncertainty']:.3f}"),
-        )
+    with episode_progress(console, cfg.max_steps, "exploring") as on_step:
+        episode = run_episode(spec, cfg, out=out, catalogue=cat, on_step=on_step)
     show_episode(episode, console)
     console.print(
         f"object set: {cat.describe()}; wrote {out}/episode.json and {len(episode['steps'])} step pictures"

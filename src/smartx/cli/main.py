@@ -13,7 +13,19 @@ from typing import Annotated
 
 import typer
 
-from smartx.cli.options import Backend, Cameras, ImageSize, Objects, Renderer, RobotRoot, Tilt, YcbRoot
+from smartx.cli.options import (
+    Backend,
+    Cameras,
+    ImageSize,
+    LevelName,
+    Objects,
+    Renderer,
+    RobotRoot,
+    Tilt,
+    YcbRoot,
+    set_verbosity,
+)
+from smartx.cli.options import console as _console
 from smartx.core.checks import check_cache, check_output_dir, check_output_file, check_seed
 from smartx.core.errors import SmartxError
 from smartx.episode.loop import EpisodeConfig
@@ -23,7 +35,7 @@ from smartx.sim.config import BackendConfig, RigConfig
 app = typer.Typer(
     help="Smart Explorer: recognise every object in dense clutter by looking with several RGB-D cameras and pushing where recognition is least certain.",
     no_args_is_help=True,
-    add_completion=False,
+    add_completion=True,  # --install-completion / --show-completion: commands, options and their choices
     pretty_exceptions_enable=False,
 )
 assets_app = typer.Typer(help="The object catalogue and the meshes found for it.", no_args_is_help=True)
@@ -44,14 +56,18 @@ def _options(
         bool,
         typer.Option("--version", is_eager=True, callback=_print_version, help="Print the version and exit."),
     ] = False,
+    quiet: Annotated[
+        bool, typer.Option("--quiet", "-q", help="Errors only: no progress, no tables, no warnings.")
+    ] = False,
+    verbose: Annotated[
+        int,
+        typer.Option("--verbose", "-v", count=True, help="Log what smartx does on stderr (-vv: debug)."),
+    ] = 0,
 ) -> None:
     """Smart Explorer: recognise every object in dense clutter by looking with several RGB-D cameras and pushing where recognition is least certain."""
-
-
-def _console():
-    from rich.console import Console
-
-    return Console()
+    if quiet and verbose:
+        raise SmartxError("-q and -v contradict each other; give one")
+    set_verbosity(quiet, verbose)
 
 
 @assets_app.command("check")
@@ -108,7 +124,7 @@ def assets_build(
 @app.command("generate-scenes")
 def generate_scenes_cmd(
     level: Annotated[
-        str,
+        LevelName,
         typer.Option(
             help="easy (10 objects), normal (15), hard (20) or challenging (20, arranged for occlusion)."
         ),
@@ -186,7 +202,12 @@ def bench_cmd(
         str, typer.Option(help="Comma-separated backends, measured side by side.")
     ] = EpisodeConfig.backend,
     repeats: Annotated[int, typer.Option(help="Runs per measurement; the median is reported.")] = 3,
-    robots: Annotated[str, typer.Option(help="Comma-separated robots to time pushes with.")] = "gripper,ur5",
+    robots: Annotated[
+        str,
+        typer.Option(
+            help="Comma-separated robots to time pushes with: gripper, ur5 (its files come from --robot-root, not the package)."
+        ),
+    ] = "gripper",
     ycb_root: YcbRoot = None,
     objects: Objects = "ycb",
     robot_root: RobotRoot = None,
@@ -323,8 +344,20 @@ def _register_subsystems() -> None:
 _register_subsystems()
 
 
+_signalled: list[int] = []
+
+
 def _terminate_as_interrupt(signum, frame) -> None:
-    raise KeyboardInterrupt  # a killed sweep shuts its workers down like Ctrl-C does
+    """The first SIGTERM or Ctrl-C: a KeyboardInterrupt, so a sweep shuts its workers down
+    and keeps what finished. A second one while that shutdown runs: exit at once, without the
+    threading traceback Python prints when a signal lands in its exit handlers."""
+    import os
+
+    _signalled.append(signum)
+    if len(_signalled) > 1:
+        os.write(2, b"interrupted again: stopped\n")
+        os._exit(128 + signum)
+    raise KeyboardInterrupt
 
 
 def main() -> None:
@@ -336,6 +369,7 @@ def main() -> None:
     from smartx.core.files import DISK_FULL, DiskFull
 
     signal.signal(signal.SIGTERM, _terminate_as_interrupt)
+    signal.signal(signal.SIGINT, _terminate_as_interrupt)
     try:
         code = app(standalone_mode=False)
         if code == 130:  # typer turns a KeyboardInterrupt inside a command into exit code 130
@@ -378,12 +412,12 @@ def main() -> None:
 
 
 def _show_usage_error(e) -> None:
-    try:
-        from typer import rich_utils
-
-        rich_utils.rich_format_error(e)
-    except ImportError:  # typer without rich: plain text
-        e.show()
+    """A usage error in one line, like every other bad input: what is wrong, and where help is."""
+    message = e.format_message() if hasattr(e, "format_message") else str(e)
+    message = " ".join(message.replace("Value error, ", "").split())
+    ctx = getattr(e, "ctx", None)
+    where = f" (see {ctx.command_path} --help)" if ctx is not None else ""
+    print(f"error: {message}{where}", file=sys.stderr)
 
 
 TRACEBACKS_KEPT = 20

@@ -61,7 +61,7 @@ def recognise_frames_cmd(
     """Recognise every object in recorded RGB-D frames: counts per class, the uncertainty map, the next push."""
     import json
 
-    from rich.console import Console
+    from smartx.cli.options import console as cli_console
     from rich.table import Table
 
     from smartx.core.checks import check_output_dir, check_seed
@@ -113,7 +113,7 @@ def recognise_frames_cmd(
             f"no trained segmenter to use ({seg.describe().get('chosen_by', seg.name)}); pass --model CHECKPOINT"
         )
     strat = create_strategy(strategy, StrategyConfig(threshold=threshold, seed=seed))
-    console = Console()
+    console = cli_console()
     with console.status(f"recognising {len(frames.views)} views..."):
         result = propose(frames.observation(), frames.workspace, seg, strat, rec_cfg, seed=seed)
     record = {"frames": str(frames_dir), **proposal_dict(result, seg.describe(), strategy)}

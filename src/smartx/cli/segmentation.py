@@ -324,7 +324,7 @@ def eval_seg_cmd(
     if json_out:
         typer.echo(json.dumps(res, sort_keys=True))
         return
-    from rich.console import Console
+    from smartx.cli.options import console as cli_console
     from rich.table import Table
 
     table = Table(title=f"{res['segmenter']} on {data} ({res['images']} views)")
@@ -349,7 +349,7 @@ def eval_seg_cmd(
     ]
     for n, t, d, of in sorted(pairs, key=lambda x: (-x[0], x[1], x[2]))[:10]:
         mixed.add_row(t, d, str(n), f"{n / of:.0%}")
-    console = Console()
+    console = cli_console()
     console.print(table)
     console.print(per)
     console.print(mixed)

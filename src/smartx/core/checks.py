@@ -43,11 +43,20 @@ def check_output_file(path: str | Path, option: str) -> Path:
     return path
 
 
+def cache_root() -> Path:
+    """smartx's cache folder: ``SMARTX_CACHE``, else the platform's user cache folder
+    (platformdirs: ~/.cache/smartx on Linux, ~/Library/Caches/smartx on macOS)."""
+    if os.environ.get("SMARTX_CACHE"):
+        return Path(os.environ["SMARTX_CACHE"]).expanduser()
+    from platformdirs import user_cache_path
+
+    return user_cache_path("smartx", appauthor=False)
+
+
 def check_cache() -> None:
-    """The mesh cache (``SMARTX_CACHE``, default ~/.cache/smartx) is a writable folder or can
-    be made one: backends write derived meshes there on first use."""
-    default = Path.home() / ".cache" / "smartx"
-    check_output_dir(os.environ.get("SMARTX_CACHE", default), "SMARTX_CACHE")  # as catalogue.cache_dir
+    """The mesh cache (``cache_root``) is a writable folder or can be made one: backends
+    write derived meshes there on first use."""
+    check_output_dir(cache_root(), "SMARTX_CACHE")  # as catalogue.cache_dir
 
 
 def check_seed(seed: int, option: str = "--seed") -> int:

@@ -11,6 +11,7 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import json
+import logging
 import os
 import traceback
 from collections.abc import Callable, Iterable
@@ -40,6 +41,7 @@ from smartx.evaluation.results import (
 )
 
 BUDGETED = ("random", "sce-random")
+log = logging.getLogger("smartx.sweep")
 
 
 @dataclass(frozen=True)
@@ -54,6 +56,9 @@ class Job:
     objects: str = "ycb"  # ycb | proxy (resolve_catalogue)
     config_hash: str = ""  # everything else that changes the episode (config_hash)
     fingerprint: str = ""  # the sweep config it belongs to (config_fingerprint)
+    # the scene file's text, carried by jobs sent to other machines (Ray): their workers may
+    # not see the driver's files, nor resolve its relative paths
+    scene_text: str | None = None
 
     @property
     def key(self) -> str:
@@ -131,7 +136,13 @@ def run_job(job: Job) -> dict[str, Any]:
     from smartx.sim.scene import SceneSpec
 
     try:
-        spec = SceneSpec.load(job.scene_path)
+        spec = (
+            SceneSpec.load(job.scene_path)
+            if job.scene_text is None
+            else SceneSpec.from_json(job.scene_text, job.scene_path)
+        )
+        if spec.sha256() != job.scene_sha:
+            raise SmartxError(f"{job.scene_path} changed since the sweep started; rerun it")
         cat = resolve_catalogue(job.ycb_root, job.objects)
         # the oracle (also when auto picks it) is seeded per episode: shared, its noise would
         # depend on which episodes a worker ran before
@@ -374,7 +385,19 @@ def _worker_init() -> None:
         pass
 
 
+# What one Ray task asks of its node: an episode's worker peaks at ~1.1 GB RSS (the issue's
+# measurement on the 5-camera rig with the shipped segmenter), so 1.5 GiB keeps a node from
+# taking more episodes than its memory holds. Ray only schedules by it; it enforces nothing.
+RAY_TASK_MEMORY = 3 << 29
+
+
+def ray_address(given: str | None) -> str | None:
+    """``--ray-address``, else ``RAY_ADDRESS`` (Ray's own variable), else None: a Ray of our own."""
+    return given or os.environ.get("RAY_ADDRESS") or None
+
+
 def _execute_ray(jobs: list[Job], results: Path, address: str | None, on_done) -> None:
+    address = ray_address(address)
     if not address:
         # On Linux Ray swaps 127.0.0.1 for the machine's network address (and listens there)
         # unless told it runs one machine only; it reads this once, at import.
@@ -384,21 +407,103 @@ def _execute_ray(jobs: list[Job], results: Path, address: str | None, on_done) -
     except ImportError:
         raise SmartxError("--executor ray needs Ray: pip install 'smartx[ray]'") from None
     if not ray.is_initialized():
-        # No --ray-address: a fresh instance of our own ("local", not whatever cluster is
-        # found), listening on the loopback only; Ray's dashboard stays off either way.
+        # No address: a fresh instance of our own ("local", not whatever cluster is found),
+        # listening on the loopback only; Ray's dashboard stays off either way.
         where: dict[str, Any] = (
             {"address": address}
             if address
             else {"address": "local", "_node_ip_address": "127.0.0.1", "dashboard_host": "127.0.0.1"}
         )
-        ray.init(**where, include_dashboard=False, log_to_driver=False, configure_logging=False)
-    remote = ray.remote(run_job)
-    pending = [remote.remote(job) for job in jobs]
+        try:
+            ray.init(**where, include_dashboard=False, log_to_driver=False, configure_logging=False)
+        except (ConnectionError, RuntimeError, ValueError) as e:
+            raise SmartxError(
+                f"--ray-address {address}: no Ray cluster there ({(str(e).splitlines() or [''])[0]})"
+            ) from None
+    # Tasks carry what a node without the driver's files needs: the scene's text, and the
+    # checkpoint's bytes (once, in Ray's object store) for a --model outside the package.
+    models = {j.config.model for j in jobs if j.config.model}
+    refs = {m: ray.put((file_sha256(m), Path(m).read_bytes())) for m in models}
+    remote = ray.remote(num_cpus=1, memory=RAY_TASK_MEMORY)(run_shipped_job)
+    pending = [
+        remote.remote(replace(job, scene_text=Path(job.scene_path).read_text()), refs.get(job.config.model))
+        for job in jobs
+    ]
     while pending:
         done, pending = ray.wait(pending, num_returns=1)
         rec = ray.get(done[0])
         append_record(results, rec)
         on_done(rec)
+
+
+def run_shipped_job(job: Job, model: tuple[str, bytes] | None) -> dict[str, Any]:
+    """``run_job`` on a node that may not share the driver's files: the checkpoint's bytes,
+    if shipped, are written once to a content-addressed path in this node's cache
+    (``models/<sha256>.pt``) and the job runs on that path. Its sha is the record's
+    model_sha256, as the driver's file would give."""
+    if model is not None:
+        from smartx.core.checks import cache_root
+        from smartx.core.files import write_atomic
+
+        sha, data = model
+        path = cache_root() / "models" / f"{sha}.pt"
+        if not path.is_file() or file_sha256(path) != sha:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            write_atomic(path, data)
+        job = replace(job, config=replace(job.config, model=str(path)))
+    return run_job(job)
+
+
+def machine_kind(record: dict) -> tuple[str, str, str]:
+    """What must agree for two records' numbers to mix: the architecture, the segmenter's
+    precision (bf16 or fp32: the CPU's) and the runtime it ran on (torch or openvino); the
+    oracle has neither."""
+    seg = record.get("segmenter") or {}
+    machine = record.get("host") or {}
+    return (str(machine.get("machine", "?")), str(seg.get("precision", "-")), str(seg.get("runtime", "-")))
+
+
+def mixed_machines(records: list[dict]) -> str | None:
+    """A warning when a sweep's finished episodes ran on more than one kind of machine
+    (``machine_kind``), as a cluster of mixed CPUs gives; None when they agree."""
+    kinds: dict[tuple[str, str, str], list[dict]] = {}
+    for r in records:
+        if r.get("status") == "ok":
+            kinds.setdefault(machine_kind(r), []).append(r)
+    if len(kinds) < 2:
+        return None
+    parts = [
+        f"{len(recs)} on {kind[0]}, precision {kind[1]}, runtime {kind[2]} (e.g. {(recs[0].get('host') or {}).get('cpu', '?')})"
+        for kind, recs in sorted(kinds.items(), key=lambda kv: -len(kv[1]))
+    ]
+    return (
+        "episodes ran on machines of different kinds, whose numbers differ and do not mix in one table: "
+        + "; ".join(parts)
+        + " (run the sweep on one kind of node, or set SMARTX_BF16 the same on every node)"
+    )
+
+
+def missing_episodes(records: list[dict], meta: dict) -> str | None:
+    """What an incomplete sweep lacks, in one line (None when complete): every scene of the
+    sweep (``sweep.json``'s, else the records') at every strategy and setting the records
+    hold, and the strategies of the plan that never ran."""
+    scenes = set(meta.get("scenes") or ()) | {r["scene_sha256"] for r in records}
+    groups = {(r["strategy"], r["setting"]) for r in records}
+    have = {(r["scene_sha256"], r["strategy"], r["setting"]) for r in records}
+    missing = [(s, g) for g in sorted(groups) for s in sorted(scenes) if (s, *g) not in have]
+    never = [s for s in (meta.get("plan") or {}).get("strategies", ()) if s not in {g[0] for g in groups}]
+    if not missing and not never:
+        return None
+    total = len(scenes) * len(groups)
+    parts = []
+    if missing:
+        (strategy, setting) = missing[0][1]
+        parts.append(
+            f"{len(missing)} of {total} episodes have no record (e.g. {strategy} {setting} on scene {missing[0][0][:12]})"
+        )
+    if never:
+        parts.append(f"no episode of {', '.join(never)}")
+    return "the sweep is incomplete: " + "; ".join(parts) + "; rerun its command to finish it"
 
 
 def smart_budgets(records: list[dict], setting: str) -> int | None:
@@ -490,6 +595,7 @@ def run_sweep(
             "model": model,
             "smartx_version": __version__,
             "host": host(),
+            "scenes": [ref.sha for ref in scenes],  # what a complete report covers (missing_episodes)
         }
         _write_meta(out, meta, files or {})
 
@@ -513,7 +619,11 @@ def run_sweep(
                 stamp,
             )
             _run_new(later, done, results, workers, executor, ray_address, on_done)
-        return of_config(read_records(results), fingerprint)
+        mine = of_config(read_records(results), fingerprint)
+        mixed = mixed_machines(mine)
+        if mixed:
+            log.warning(mixed)
+        return mine
 
 
 def _check_strategies(plan: SweepPlan) -> None:
