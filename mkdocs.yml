@@ -69,6 +69,7 @@ nav:
       - Train a segmenter: guides/train-segmenter.md
       - Add a plugin: guides/plugins.md
       - Run a sweep: guides/sweeps.md
+      - Sweeps on a cluster: guides/cluster.md
       - The gym environment: guides/gym.md
       - Frames from a real camera: guides/real-camera.md
   - Reference:

@@ -15,6 +15,7 @@ fi
 
 [ -x .venv/bin/python ] || python3 -m venv .venv
 .venv/bin/pip install -q --upgrade pip >/dev/null
+# The exact versions the tests ran on (constraints.txt; pyproject.toml has the ranges).
 # torch first and pinned: 2.13.0 is the CPU build; an unpinned torch pulls a multi-GB CUDA one.
-.venv/bin/pip install -q torch==2.13.0
-.venv/bin/pip install -q -e ".[test${SMARTX_EXTRAS:+,$SMARTX_EXTRAS}]"
+.venv/bin/pip install -q -c constraints.txt torch==2.13.0
+.venv/bin/pip install -q -c constraints.txt -e ".[test${SMARTX_EXTRAS:+,$SMARTX_EXTRAS}]"

@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 
 REPO = Path(__file__).resolve().parents[2]
-SOURCES = ("pyproject.toml", "README.md", "LICENSE", "src", "plugins", "assets")
+SOURCES = ("pyproject.toml", "README.md", "README.pypi.md", "LICENSE", "src", "plugins", "assets")
 
 pytestmark = pytest.mark.slow
 

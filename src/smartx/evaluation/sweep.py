@@ -385,9 +385,9 @@ def _worker_init() -> None:
         pass
 
 
-# What one Ray task asks of its node: an episode's worker peaks at ~1.1 GB RSS (the issue's
-# measurement on the 5-camera rig with the shipped segmenter), so 1.5 GiB keeps a node from
-# taking more episodes than its memory holds. Ray only schedules by it; it enforces nothing.
+# What one Ray task asks of its node: one episode peaked at 1.03 GB RSS (smartx explore, a
+# hard clutter, 3 pushes, the shipped segmenter; docs/guides/cluster.md), so 1.5 GiB keeps a
+# node from taking more episodes than its memory holds. Ray schedules by it, enforces nothing.
 RAY_TASK_MEMORY = 3 << 29
 
 
