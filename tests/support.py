@@ -38,7 +38,7 @@ def run_main(monkeypatch, *args):
 
     monkeypatch.setattr(sys, "argv", ["smartx", *args])
     out, err = io.StringIO(), io.StringIO()
-    old = signal.getsignal(signal.SIGTERM)
+    old = {s: signal.getsignal(s) for s in (signal.SIGTERM, signal.SIGINT)}
     try:
         with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
             try:
@@ -47,7 +47,9 @@ def run_main(monkeypatch, *args):
             except SystemExit as e:
                 code = e.code
     finally:
-        signal.signal(signal.SIGTERM, old)
+        for s, handler in old.items():
+            signal.signal(s, handler)
+        cli._signalled.clear()
     return code, out.getvalue(), err.getvalue()
 
 

@@ -8,6 +8,7 @@ each matches the tuple its layer validates against (imported here, they would ma
 from __future__ import annotations
 
 import logging
+import sys
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -104,11 +105,11 @@ def set_verbosity(quiet: bool, verbose: int) -> None:
         level = logging.DEBUG
     log = logging.getLogger("smartx")
     log.setLevel(level)
-    if not log.handlers:
-        handler = logging.StreamHandler()  # stderr: stdout stays the command's output
-        handler.setFormatter(_Lower("%(levelname)s: %(message)s"))
-        log.addHandler(handler)
-    log.propagate = False
+    for old in list(log.handlers):  # one handler, on this call's stderr (tests swap it)
+        log.removeHandler(old)
+    handler = logging.StreamHandler(sys.stderr)  # stdout stays the command's output
+    handler.setFormatter(_Lower("%(levelname)s: %(message)s"))
+    log.addHandler(handler)
 
 
 def console():
