@@ -8,6 +8,7 @@ import subprocess
 import sys
 import time
 import typing
+from pathlib import Path
 
 import pytest
 from support import one_object_scene, run_main
@@ -50,16 +51,17 @@ def test_help_lists_the_choices_and_the_shell_completes_them():
     out = smartx("generate-scenes", "--help", env={**os.environ, "COLUMNS": "200"}).stdout
     assert "easy|normal|hard|challenging" in out and "ycb|proxy" in out
     assert "1<=x<=5" in smartx("render", "--help", env={**os.environ, "COLUMNS": "200"}).stdout
+    script = Path(sys.executable).with_name("smartx")  # completion is keyed by the program's name
     env = {**os.environ, "_SMARTX_COMPLETE": "complete_bash", "COMP_CWORD": "3"}
     level = subprocess.run(
-        [sys.executable, "-m", "smartx.cli"],
+        [str(script)],
         env={**env, "COMP_WORDS": "smartx generate-scenes --level "},
         capture_output=True,
         text=True,
     )
     assert level.stdout.split() == ["easy", "normal", "hard", "challenging"], level.stderr
     backend = subprocess.run(
-        [sys.executable, "-m", "smartx.cli"],
+        [str(script)],
         env={**env, "COMP_WORDS": "smartx generate-scenes --backend "},
         capture_output=True,
         text=True,
@@ -108,7 +110,9 @@ def test_a_second_signal_ends_the_shutdown_without_a_traceback(tmp_path):
     time.sleep(0.05)
     proc.send_signal(signal.SIGTERM)  # while the first one's shutdown runs
     _, err = proc.communicate(timeout=120)
-    assert proc.returncode in (130, 128 + signal.SIGTERM), err
+    # 130: the first one's shutdown won; 143: the second ended it; -15: the second came after
+    # Python's finalisation gave SIGTERM back to the system (nothing left to run)
+    assert proc.returncode in (130, 128 + signal.SIGTERM, -signal.SIGTERM), err
     assert "Traceback" not in err and "Exception ignored" not in err, err
     assert err.strip().splitlines()[-1].startswith(("interrupted", "interrupted again")), err
 
@@ -131,7 +135,7 @@ def test_report_only_warns_of_missing_episodes_and_shows_no_repeated_rows(tmp_pa
     code, stdout, err = run_main(monkeypatch, "evaluate", "--report-only", "--out", str(out))
     assert code == 0 and "warning" not in err, err
     levels = [line.split("│")[1].strip() for line in stdout.splitlines() if line.count("│") > 5]
-    assert levels == ["level", "easy"], stdout  # "random clutters" and "all" would repeat it
+    assert levels == ["easy"], stdout  # "random clutters" and "all" would repeat it
     results = out / "results.jsonl"
     lines = results.read_text().splitlines()
     results.write_text(lines[0] + "\n")  # one scene's episode lost

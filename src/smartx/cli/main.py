@@ -415,6 +415,8 @@ def _show_usage_error(e) -> None:
     """A usage error in one line, like every other bad input: what is wrong, and where help is."""
     message = e.format_message() if hasattr(e, "format_message") else str(e)
     message = " ".join(message.replace("Value error, ", "").split())
+    if not message:  # `smartx` or a group without a command: the help was the answer
+        return
     ctx = getattr(e, "ctx", None)
     where = f" (see {ctx.command_path} --help)" if ctx is not None else ""
     print(f"error: {message}{where}", file=sys.stderr)

@@ -332,9 +332,17 @@ def execute(
                 on_done(rec)
         except BaseException:  # Ctrl-C, SIGTERM, a callback's error: stop the workers too
             procs = list((getattr(pool, "_processes", None) or {}).values())  # shutdown sets it to None
+            manager = getattr(pool, "_executor_manager_thread", None)
             pool.shutdown(wait=False, cancel_futures=True)
             for proc in procs:
                 proc.terminate()
+            # Wait for the pool's thread to see its workers gone and close its pipe: Python
+            # 3.11's exit hook writes to that pipe, and racing the close it printed a traceback.
+            # A second Ctrl-C or SIGTERM cuts this short (cli.main).
+            for proc in procs:
+                proc.join(10)
+            if manager is not None:
+                manager.join(10)
             raise
 
 
