@@ -182,7 +182,9 @@ def _rec(machine="x86_64", precision="fp32", runtime="torch", cpu="A"):
 def test_mixed_machine_kinds_are_named_in_one_warning():
     assert sweep.mixed_machines([_rec(cpu="A"), _rec(cpu="B")]) is None  # same kind, other CPU model
     said = sweep.mixed_machines([_rec(), _rec(), _rec(precision="bf16", cpu="Sapphire")])
-    assert said is not None and "2 on x86_64, precision fp32" in said and "1 on x86_64, precision bf16" in said
+    assert (
+        said is not None and "2 on x86_64, precision fp32" in said and "1 on x86_64, precision bf16" in said
+    )
     assert "Sapphire" in said
     assert sweep.mixed_machines([_rec(), _rec(runtime="openvino")]) is not None
 

@@ -33,7 +33,10 @@ def assert_no_traceback(res):
         (("explore",), "Missing argument 'scene_file'"),
         (("evaluate", "--workers", "two"), "'--workers'"),
         (("generate-scenes", "--count"), "requires an argument"),
-        (("generate-scenes", "--level", "medium"), "'medium' is not one of 'easy', 'normal', 'hard', 'challenging'"),
+        (
+            ("generate-scenes", "--level", "medium"),
+            "'medium' is not one of 'easy', 'normal', 'hard', 'challenging'",
+        ),
         (("render", "{scene}", "--cameras", "9"), "'--cameras'"),
     ],
 )

@@ -136,7 +136,9 @@ def test_the_demo_prints_what_the_readme_says_for_this_kind_of_cpu(tmp_path):
 
     said = dict(
         (kind, (int(n), f1))
-        for kind, n, f1 in re.findall(r"\*\*(bf16|fp32)\*\*[^*]*?(\d+) pushes,\s+F1 ([\d.]+)", README.read_text())
+        for kind, n, f1 in re.findall(
+            r"\*\*(bf16|fp32)\*\*[^*]*?(\d+) pushes,\s+F1 ([\d.]+)", README.read_text()
+        )
     )
     assert set(said) == {"bf16", "fp32"}, said
     env = {k: v for k, v in os.environ.items() if k not in ("SMARTX_YCB_ROOT", "SMARTX_ASSETS")}

@@ -86,7 +86,9 @@ def test_dependencies_are_ranges_and_the_constraints_pin_versions_inside_them():
         assert req.specifier, f"{text}: give the lower bound the tests ran on"
         pinned = pins.get(canonicalize_name(req.name))
         assert pinned is not None, f"constraints.txt lacks {req.name}"
-        assert req.specifier.contains(pinned, prereleases=True), f"constraints.txt: {req.name}=={pinned} is outside {text}"
+        assert req.specifier.contains(pinned, prereleases=True), (
+            f"constraints.txt: {req.name}=={pinned} is outside {text}"
+        )
     setup = (ROOT / "scripts/setup.sh").read_text()
     assert setup.count("-c constraints.txt") == 2  # torch first, then smartx and its extras
 
@@ -116,7 +118,9 @@ def test_sdist_and_wheel_build_and_pass_twine_check(tmp_path):
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
     built = sorted(p.name for p in (tmp_path / "dist").iterdir())
     assert sorted(n.rsplit(".", 1)[-1] for n in built) == ["gz", "whl"], built
-    checked = run(sys.executable, "-m", "twine", "check", "--strict", *map(str, (tmp_path / "dist").iterdir()))
+    checked = run(
+        sys.executable, "-m", "twine", "check", "--strict", *map(str, (tmp_path / "dist").iterdir())
+    )
     assert checked.returncode == 0 and checked.stdout.count("PASSED") == 2, checked.stdout + checked.stderr
     (wheel,) = (tmp_path / "dist").glob("*.whl")
     with zipfile.ZipFile(wheel) as z:

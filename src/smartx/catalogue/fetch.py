@@ -130,7 +130,10 @@ def fetch_ycb(
                 results.append(ClassResult(folder, "failed", str(e)))
                 if on_class:
                     on_class(results[-1])
-                results += [ClassResult(f, "skipped", "not tried: the server did not answer") for f in folders[i + 1 :]]
+                results += [
+                    ClassResult(f, "skipped", "not tried: the server did not answer")
+                    for f in folders[i + 1 :]
+                ]
                 break
             except SmartxError as e:
                 result = ClassResult(folder, "failed", str(e))

@@ -41,11 +41,11 @@ def assets_fetch(
     timeout: Annotated[float, typer.Option(help="Seconds to wait for the server, per request.")] = 60.0,
 ) -> None:
     """Download, verify and unpack the YCB google_16k meshes (resumable; for --ycb-root / SMARTX_YCB_ROOT)."""
-    from smartx.cli.options import console as cli_console
     from rich.progress import BarColumn, DownloadColumn, Progress, TaskID, TextColumn, TransferSpeedColumn
 
     from smartx.catalogue.classes import class_by_name
     from smartx.catalogue.fetch import check_base_url, default_root, fetch_ycb, read_sha256_file
+    from smartx.cli.options import console as cli_console
     from smartx.core.checks import check_output_dir
 
     url = check_base_url(base_url)

@@ -53,7 +53,7 @@ def evaluate(
     workers: Annotated[int, typer.Option(help="Episodes in parallel (processes).")] = D.workers,
     executor: Annotated[
         ExecutorName, typer.Option(help="local (--workers processes) or ray (a Ray cluster's CPUs).")
-    ] = D.executor,  # type: ignore[assignment]
+    ] = D.executor,
     ray_address: Annotated[
         str | None,
         typer.Option(
@@ -103,7 +103,6 @@ def evaluate(
 ) -> None:
     """Run every (scene, strategy, setting) episode and report the paper's tables and plots."""
     from smartx.cli.options import console as cli_console
-
     from smartx.evaluation.config import check_options, config_files, plan_sweep, resolve_options
     from smartx.evaluation.report import write_report
     from smartx.evaluation.sweep import missing_episodes, mixed_machines, report_records

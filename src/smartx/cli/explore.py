@@ -43,6 +43,8 @@ Threshold = Annotated[
     ),
 ]
 MaxSteps = Annotated[int, typer.Option(help="At most this many pushes (paper: 20).")]
+
+
 def _segmenters(incomplete: str) -> list[str]:
     from importlib.metadata import entry_points
 
@@ -190,9 +192,8 @@ def explore(
     pictures: Annotated[bool, typer.Option(help="Write one picture per step.")] = EpisodeConfig.pictures,
 ) -> None:
     """Explore one clutter: observe, segment, recognise, push where uncertainty is highest, repeat."""
-    from smartx.cli.options import console as cli_console
-
     from smartx.catalogue.classes import resolve_catalogue
+    from smartx.cli.options import console as cli_console
     from smartx.episode.loop import run_episode
     from smartx.episode.options import episode_config
     from smartx.sim.scene import SceneSpec
@@ -241,9 +242,8 @@ def demo(
     objects: Objects = "ycb",
 ) -> None:
     """The main job on defaults: generate a hard clutter and explore it with Smart Explorer."""
-    from smartx.cli.options import console as cli_console
-
     from smartx.catalogue.classes import resolve_catalogue
+    from smartx.cli.options import console as cli_console
     from smartx.core.checks import check_cache, check_output_dir, check_seed
     from smartx.core.files import write_atomic
     from smartx.episode.loop import run_episode

@@ -10,20 +10,23 @@ from __future__ import annotations
 import logging
 import sys
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import TYPE_CHECKING, Annotated, Literal
 
 import typer
 
-LevelName = Literal["easy", "normal", "hard", "challenging"]  # sim.generate.LEVELS
-ObjectSet = Literal["ycb", "proxy"]
-RobotName = Literal["gripper", "ur5"]  # sim.pushing.ROBOTS
-RendererName = Literal["auto", "egl", "tiny", "osmesa"]  # pybullet egl|tiny, mujoco egl|osmesa
-ImageSizeName = Literal["640x480", "1440x1024"]  # sim.config.IMAGE_SIZES
-RuntimeName = Literal["auto", "torch", "openvino"]  # perception.segmentation.runtime.RUNTIMES
-FusionName = Literal["v2", "paper"]  # perception.recognition.fusion.FUSIONS
-CombineName = Literal["median", "last", "evidence", "map"]  # perception.recognition.looks.COMBINES
-SegmenterName = Literal["auto", "unet", "oracle"]
-ExecutorName = Literal["local", "ray"]
+if TYPE_CHECKING:  # to pyright, plain str: every default is its config's str field
+    LevelName = ObjectSet = RobotName = RendererName = ImageSizeName = RuntimeName = str
+    FusionName = CombineName = ExecutorName = str
+else:
+    LevelName = Literal["easy", "normal", "hard", "challenging"]  # sim.generate.LEVELS
+    ObjectSet = Literal["ycb", "proxy"]
+    RobotName = Literal["gripper", "ur5"]  # sim.pushing.ROBOTS
+    RendererName = Literal["auto", "egl", "tiny", "osmesa"]  # pybullet egl|tiny, mujoco egl|osmesa
+    ImageSizeName = Literal["640x480", "1440x1024"]  # sim.config.IMAGE_SIZES
+    RuntimeName = Literal["auto", "torch", "openvino"]  # perception.segmentation.runtime.RUNTIMES
+    FusionName = Literal["v2", "paper"]  # perception.recognition.fusion.FUSIONS
+    CombineName = Literal["median", "last", "evidence", "map"]  # perception.recognition.looks.COMBINES
+    ExecutorName = Literal["local", "ray"]
 
 
 def _entry_points(group: str):
@@ -68,9 +71,7 @@ Renderer = Annotated[
     RendererName,
     typer.Option("--renderer", help="auto, or a backend renderer: pybullet egl|tiny, mujoco egl|osmesa."),
 ]
-Cameras = Annotated[
-    int, typer.Option("--cameras", min=1, max=5, help="1 overhead + up to 4 side cameras.")
-]
+Cameras = Annotated[int, typer.Option("--cameras", min=1, max=5, help="1 overhead + up to 4 side cameras.")]
 Tilt = Annotated[
     float,
     typer.Option("--tilt", help="Side-camera tilt from vertical, degrees (authors' code 30; paper text 60)."),

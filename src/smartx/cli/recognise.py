@@ -61,9 +61,9 @@ def recognise_frames_cmd(
     """Recognise every object in recorded RGB-D frames: counts per class, the uncertainty map, the next push."""
     import json
 
-    from smartx.cli.options import console as cli_console
     from rich.table import Table
 
+    from smartx.cli.options import console as cli_console
     from smartx.core.checks import check_output_dir, check_seed
     from smartx.core.plugins import available
 

@@ -324,8 +324,9 @@ def eval_seg_cmd(
     if json_out:
         typer.echo(json.dumps(res, sort_keys=True))
         return
-    from smartx.cli.options import console as cli_console
     from rich.table import Table
+
+    from smartx.cli.options import console as cli_console
 
     table = Table(title=f"{res['segmenter']} on {data} ({res['images']} views)")
     table.add_column("metric")

@@ -431,7 +431,7 @@ def _execute_ray(jobs: list[Job], results: Path, address: str | None, on_done) -
     # Tasks carry what a node without the driver's files needs: the scene's text, and the
     # checkpoint's bytes (once, in Ray's object store) for a --model outside the package.
     models = {j.config.model for j in jobs if j.config.model}
-    refs = {m: ray.put((file_sha256(m), Path(m).read_bytes())) for m in models}
+    refs: dict[str | None, Any] = {m: ray.put((file_sha256(m), Path(m).read_bytes())) for m in models}
     remote = ray.remote(num_cpus=1, memory=RAY_TASK_MEMORY)(run_shipped_job)
     pending = [
         remote.remote(replace(job, scene_text=Path(job.scene_path).read_text()), refs.get(job.config.model))
