@@ -430,11 +430,17 @@ def _execute_ray(jobs: list[Job], results: Path, address: str | None, on_done) -
             ) from None
     # Tasks carry what a node without the driver's files needs: the scene's text, and the
     # checkpoint's bytes (once, in Ray's object store) for a --model outside the package.
+    from smartx.core.safe_io import regular_file
+    from smartx.sim.scene import SceneSpec
+
     models = {j.config.model for j in jobs if j.config.model}
-    refs: dict[str | None, Any] = {m: ray.put((file_sha256(m), Path(m).read_bytes())) for m in models}
+    refs: dict[str | None, Any] = {
+        m: ray.put((file_sha256(m), regular_file(m, "--model").read_bytes())) for m in models
+    }
+    texts = {path: SceneSpec.load(path).to_json() for path in {j.scene_path for j in jobs}}
     remote = ray.remote(num_cpus=1, memory=RAY_TASK_MEMORY)(run_shipped_job)
     pending = [
-        remote.remote(replace(job, scene_text=Path(job.scene_path).read_text()), refs.get(job.config.model))
+        remote.remote(replace(job, scene_text=texts[job.scene_path]), refs.get(job.config.model))
         for job in jobs
     ]
     while pending:
