@@ -344,7 +344,7 @@ def _fake_ray(calls: list) -> types.ModuleType:
     ray = types.ModuleType("ray")
     ray.is_initialized = lambda: False
     ray.init = lambda **kw: calls.append(kw)
-    ray.remote = lambda f: f
+    ray.remote = lambda **options: lambda f: f  # ray.remote(num_cpus=..., memory=...)(run_shipped_job)
     return ray
 
 
@@ -355,6 +355,7 @@ def test_ray_starts_its_own_instance_on_the_loopback_only(tmp_path, monkeypatch,
     calls: list = []
     monkeypatch.setitem(sys.modules, "ray", _fake_ray(calls))
     monkeypatch.delenv("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", raising=False)  # restored afterwards
+    monkeypatch.delenv("RAY_ADDRESS", raising=False)
     _execute_ray([], tmp_path / "results.jsonl", address, lambda r: None)
     (kw,) = calls
     assert kw["include_dashboard"] is False
@@ -369,6 +370,18 @@ def test_ray_starts_its_own_instance_on_the_loopback_only(tmp_path, monkeypatch,
     else:  # the user's cluster: its own addresses
         assert kw["address"] == address and "_node_ip_address" not in kw
         assert "RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER" not in os.environ
+
+
+def test_ray_address_in_the_environment_joins_that_cluster(tmp_path, monkeypatch):
+    from smartx.evaluation.sweep import _execute_ray
+
+    calls: list = []
+    monkeypatch.setitem(sys.modules, "ray", _fake_ray(calls))
+    monkeypatch.delenv("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", raising=False)
+    monkeypatch.setenv("RAY_ADDRESS", "head:6379")
+    _execute_ray([], tmp_path / "results.jsonl", None, lambda r: None)
+    (kw,) = calls
+    assert kw["address"] == "head:6379" and "_node_ip_address" not in kw  # not "local" (it was)
 
 
 # Run in a fresh interpreter, as the CLI does: Ray reads its network settings at import.
