@@ -15,7 +15,6 @@ import pytest
 
 from smartx.episode.loop import EpisodeConfig
 from smartx.evaluation import sweep
-from smartx.evaluation.sweep import SweepPlan, run_sweep
 from smartx.sim.scene import ObjectSpec, SceneSpec
 
 BASE = EpisodeConfig(segmenter="oracle", max_steps=1, pictures=False)
@@ -91,11 +90,7 @@ def _state(pid: int) -> str:
         return "Z"
 
 
-@pytest.fixture
-def cluster(tmp_path):
-    """Two nodes of one CPU each on this machine; yields the head's address."""
-    temp_dir = tempfile.mkdtemp(prefix="smx-ray-", dir="/tmp")  # Ray's socket paths must stay short
-    port = _free_port()
+def _env(tmp_path) -> dict:
     env = {
         **os.environ,
         "RAY_USAGE_STATS_ENABLED": "0",
@@ -104,6 +99,17 @@ def cluster(tmp_path):
         # a non-shared filesystem, as far as the workers know: their own cache and folder
         "SMARTX_CACHE": str(tmp_path / "node_cache"),
     }
+    env.pop("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", None)  # a local Ray of an earlier test sets it
+    env.pop("RAY_ADDRESS", None)
+    return env
+
+
+@pytest.fixture
+def cluster(tmp_path):
+    """Two nodes of one CPU each on this machine; yields the head's address."""
+    temp_dir = tempfile.mkdtemp(prefix="smx-ray-", dir="/tmp")  # Ray's socket paths must stay short
+    port = _free_port()
+    env = _env(tmp_path)
     node = ["--num-cpus", "1", "--memory", str(4 << 30), "--object-store-memory", str(100 << 20)]
     node += ["--disable-usage-stats", "--temp-dir", temp_dir]
     try:
@@ -114,28 +120,49 @@ def cluster(tmp_path):
         _stop(temp_dir)
 
 
+def _records(folder: Path) -> list[dict]:
+    from smartx.evaluation.results import read_records
+
+    return read_records(folder / "results.jsonl")
+
+
 @needs_ray
 @pytest.mark.slow
-def test_a_two_node_cluster_gives_the_local_executors_records(tmp_path, monkeypatch, cluster, caplog):
-    import ray
-
+def test_a_two_node_cluster_gives_the_local_executors_records(tmp_path, cluster):
+    """The user's commands, each in a fresh interpreter (Ray reads its settings at import)."""
     work = tmp_path / "work"
     _scenes(work / "scenes")
-    monkeypatch.chdir(work)  # --scenes scenes: relative, as a user types it
-    plan = SweepPlan(strategies=("none", "random"), budgets=(1,))
-    local = run_sweep(Path("scenes"), Path("local"), plan, BASE, None, objects="proxy")
-    monkeypatch.setenv("RAY_ADDRESS", cluster)  # no --ray-address: Ray's variable is honoured
-    try:
-        remote = run_sweep(Path("scenes"), Path("ray"), plan, BASE, None, executor="ray", objects="proxy")
-        assert sum(n["Alive"] for n in ray.nodes()) == 2
-    finally:
-        ray.shutdown()
-    assert len(remote) == 4 and all(r["status"] == "ok" for r in remote), [r.get("error") for r in remote]
+    env = _env(tmp_path)
+    sweep_args = ["evaluate", "--scenes", "scenes", "--strategies", "none,random", "--budgets", "1"]
+    sweep_args += ["--objects", "proxy", "--segmenter", "oracle", "--max-steps", "1"]
+    run = lambda *args, **extra: subprocess.run(
+        [sys.executable, "-m", "smartx.cli", *args],
+        cwd=work,  # --scenes scenes: relative, as a user types it
+        env={**env, **extra},
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    local = run(*sweep_args, "--out", "local")
+    assert local.returncode == 0, local.stderr
+    # no --ray-address: Ray's own variable is honoured
+    remote = run(*sweep_args, "--executor", "ray", "--out", "ray", RAY_ADDRESS=cluster)
+    assert remote.returncode == 0, remote.stderr
+    assert "warning" not in remote.stderr, remote.stderr  # one kind of machine, nothing missing
+    nodes = subprocess.run(
+        [sys.executable, "-c", "import ray; ray.init(); print(sum(n['Alive'] for n in ray.nodes()))"],
+        env={**env, "RAY_ADDRESS": cluster},
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert nodes.stdout.split()[-1:] == ["2"], nodes.stdout + nodes.stderr
+    here, there = _records(work / "local"), _records(work / "ray")
+    assert len(there) == 4 and all(r["status"] == "ok" for r in there), [r.get("error") for r in there]
     same = ("key", "tp", "fp", "fn", "motions", "seed", "final_counts", "step_counts", "step_truth")
     strip = lambda recs: sorted(tuple(str(r[k]) for k in same) for r in recs)
-    assert strip(local) == strip(remote)
-    assert all(r["host"] and r["scene"].startswith("scenes/") for r in remote)
-    assert not [m for m in caplog.messages if "different kinds" in m]
+    assert strip(here) == strip(there)
+    assert all(r["host"] and r["scene"].startswith("scenes/") for r in there)
 
 
 def test_ray_address_comes_from_the_option_then_ray_address(monkeypatch):

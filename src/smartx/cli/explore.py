@@ -152,9 +152,9 @@ def episode_progress(console, max_steps: int, what: str):
         task = progress.add_task(what, total=max_steps + 1, last="first look...")
 
         def on_step(i: int, r: dict) -> None:
-            line = f"step {i}: max U {r['max_uncertainty']:.3f}, {r['objects_recognised']} objects, {r['reason']}"
-            log.info(line)
-            progress.update(task, completed=i + 1, last=line)
+            short = f"step {i}: max U {r['max_uncertainty']:.3f}, {r['objects_recognised']} objects"
+            log.info(f"{short}, {r['reason']}")  # the reason is a sentence: too long for the bar
+            progress.update(task, completed=i + 1, last=short)
 
         yield on_step
 
