@@ -74,16 +74,23 @@ def perceive(
     uncertainty_config=None,
     grid: TopDownGrid | None = None,
     timer: Timer | None = None,
+    segmented: tuple[tuple, tuple[np.ndarray, ...]] | None = None,
 ) -> Perception:
+    """``segmented``: each view's instances and points made already (``episode/overlap.py``
+    makes them while the views render); ``segmenter`` is then not called."""
     from smartx.perception.recognition.fusion import RecognitionConfig, recognise
     from smartx.perception.recognition.uncertainty import UncertaintyConfig, uncertainty_map
 
     timer = timer or Timer()
     grid = grid or TopDownGrid()
-    with timer("segment"):
-        instances = tuple(segmenter.segment(obs))
+    if segmented is None:
+        with timer("segment"):
+            instances = tuple(segmenter.segment(obs))
+        with timer("lift_merge"):
+            points = tuple(view_points(v) for v in obs.views)  # lifted once, shared by both stages
+    else:
+        instances, points = segmented
     with timer("lift_merge"):
-        points = tuple(view_points(v) for v in obs.views)  # lifted once, shared by both stages
         recognition = recognise(
             obs.views, list(instances), recognition_config or RecognitionConfig(), workspace, list(points)
         )

@@ -23,6 +23,7 @@ from smartx.core.errors import SmartxError
 from smartx.core.timer import Timer
 from smartx.core.version import __version__
 from smartx.decision.propose import Perception, choose_push, perceive
+from smartx.episode.overlap import render_and_segment
 from smartx.episode.records import EpisodeRecord, EpisodeScore, SceneInfo, StepRecord
 from smartx.perception.recognition.looks import BY_CHANCE, chance_counts, combine_counts
 from smartx.perception.recognition.object_map import ObjectMap
@@ -132,8 +133,7 @@ class Explorer:
             raise SmartxError("Explorer.observe() before reset()")
         if self._look is None:
             self._timer = Timer(*self._stages)
-            with self._timer("render"):
-                obs = self.scene.observe(self.rig)
+            obs, instances, points = render_and_segment(self.scene, self.rig, self.segmenter, self._timer)
             self._look = perceive(
                 obs,
                 self.spec.workspace,
@@ -142,6 +142,7 @@ class Explorer:
                 self.uncertainty_config,
                 self.grid,
                 self._timer,
+                segmented=(instances, points),
             )
             if self._by_chance:
                 with self._timer("answer"):

@@ -65,6 +65,10 @@ class Segmenter(Protocol):
     Learned segmenters read only ``view.rgb``. Only a segmenter that declares
     ``uses_ground_truth = True`` (the oracle) may read ``view.seg`` and
     ``observation.object_classes``; every output records which one was used.
+
+    A segmenter whose views do not depend on each other may say so with
+    ``views_independent = True`` (optional, False when absent): an episode then segments
+    each view while the next one renders (``episode/overlap.py``).
     """
 
     name: str

@@ -618,6 +618,12 @@ class UNetSegmenter:
     def input_size(self) -> tuple[int, int]:
         return (self.model.config.input_width, self.model.config.input_height)
 
+    @property
+    def views_independent(self) -> bool:
+        """A CPU runs one view at a time (``predict``): a view's instances are the same
+        to the bit segmented alone. A GPU batches the views."""
+        return self.device.type == "cpu"
+
     def _check(self, rgb: np.ndarray, name: str) -> None:
         if not isinstance(rgb, np.ndarray) or rgb.ndim != 3 or rgb.shape[2] != 3:
             raise SmartxError(

@@ -1,0 +1,51 @@
+"""Render, segment and lift a look with the stages overlapped on two cores.
+
+pybullet holds the GIL while it renders; a torch convolution or an OpenVINO inference
+does not. So a worker thread segments each view while this thread renders the next one,
+then this thread lifts the views while the worker finishes the last. The instances and
+points are those of rendering all views, segmenting them, then lifting them
+(``tests/episode/test_overlap.py``): a segmenter takes part only when it declares
+``views_independent`` (the unet on a CPU); the others see the whole observation at once.
+Measured: docs/experiments/runtime.md, "Overlapped stages".
+"""
+
+from __future__ import annotations
+
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import replace
+
+import numpy as np
+
+from smartx.core.timer import Timer
+from smartx.sim.camera import CameraRig, view_points
+from smartx.sim.scene import Observation, Scene
+
+
+def render_and_segment(
+    scene: Scene, rig: CameraRig, segmenter, timer: Timer
+) -> tuple[Observation, tuple, tuple[np.ndarray, ...]]:
+    """The observation, each view's instances and each view's points (world frame), timed
+    as ``render``, ``segment`` (what segmenting adds after the last render: the stages
+    overlap, so the three stages sum to the wall time) and ``lift_merge``."""
+    if not getattr(segmenter, "views_independent", False) or len(rig.cameras) < 2:
+        with timer("render"):
+            obs = scene.observe(rig)
+        with timer("segment"):
+            instances = tuple(segmenter.segment(obs))
+        with timer("lift_merge"):
+            points = tuple(view_points(v) for v in obs.views)
+        return obs, instances, points
+    with ThreadPoolExecutor(1, thread_name_prefix="smartx-segment") as worker:
+        looks, pending = [], []
+        with timer("render"):
+            for camera in rig.cameras:  # one camera at a time: its own observation, the same pixels
+                look = scene.observe(replace(rig, cameras=(camera,)))
+                looks.append(look)
+                pending.append(worker.submit(segmenter.segment, look))
+        views = tuple(look.views[0] for look in looks)
+        with timer("lift_merge"):
+            points = tuple(view_points(v) for v in views)
+        with timer("segment"):
+            instances = tuple(p.result()[0] for p in pending)  # a segmenter's error is raised here
+    obs = Observation(views=views, renderer=looks[0].renderer, object_classes=looks[0].object_classes)
+    return obs, instances, points
