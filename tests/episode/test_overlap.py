@@ -1,7 +1,8 @@
 """Overlapped stages (``episode/overlap.py``): rendering, segmenting and lifting a look with
 the segmenter in a worker thread gives what doing them one after the other gives, to the
-bit, on a rendered hard YCB clutter with the shipped network; an episode makes the same
-pushes and counts; a segmenter's error still reaches the caller."""
+bit, on a rendered hard YCB clutter with the shipped network (torch made to overlap, and
+OpenVINO, which overlaps, where installed); an episode makes the same pushes and counts;
+a segmenter's error still reaches the caller."""
 
 from __future__ import annotations
 
@@ -20,11 +21,12 @@ from smartx.sim.generate import generate_scene
 from smartx.sim.scene import open_scene
 
 
-class OneAfterAnother:
-    """The same segmenter without ``views_independent``: the sequential path."""
+class Wrapped:
+    """The same segmenter, overlapping (``segments_while_rendering``) or not as asked."""
 
-    def __init__(self, inner) -> None:
+    def __init__(self, inner, overlap: bool) -> None:
         self.inner, self.name, self.uses_ground_truth = inner, inner.name, False
+        self.segments_while_rendering = overlap
 
     def segment(self, observation):
         return self.inner.segment(observation)
@@ -49,15 +51,22 @@ def hard(ycb_set):
         return generate_scene(scene, "hard", 2024, object_set=ycb_set.object_set)
 
 
-def test_overlapped_look_is_the_sequential_look_to_the_bit(ycb_set, unet, hard):
+@pytest.mark.parametrize("runtime", ["torch", "openvino"])
+def test_overlapped_look_is_the_sequential_look_to_the_bit(ycb_set, unet, hard, runtime):
+    if runtime == "openvino":
+        pytest.importorskip("openvino")
+        seg = create(runtime="openvino")
+        assert seg.segments_while_rendering
+    else:
+        assert not unet.segments_while_rendering  # torch waits for the GIL: made to overlap here
+        seg = Wrapped(unet, overlap=True)
     rig = CameraRig.build(RigConfig())
-    assert unet.views_independent
     with open_scene("pybullet", BackendConfig(), ycb_set) as scene:
         scene.load(hard)
         timer = Timer("render", "segment", "lift_merge")
-        obs, instances, points = render_and_segment(scene, rig, unet, timer)
+        obs, instances, points = render_and_segment(scene, rig, seg, timer)
         ref = scene.observe(rig)
-    ref_instances = unet.segment(ref)
+    ref_instances = seg.segment(ref)
     assert [v.name for v in obs.views] == [c.name for c in rig.cameras]
     assert obs.object_classes == ref.object_classes and obs.renderer == ref.renderer
     for v, r in zip(obs.views, ref.views):
@@ -74,8 +83,8 @@ def test_overlapped_look_is_the_sequential_look_to_the_bit(ycb_set, unet, hard):
 
 def test_an_episode_makes_the_same_pushes_and_counts_overlapped(ycb_set, unet, hard):
     cfg = EpisodeConfig(strategy="smart", threshold=0.0, stop_changes=0, max_steps=2, pictures=False)
-    overlapped = run_episode(hard, cfg, catalogue=ycb_set, segmenter=unet)
-    sequential = run_episode(hard, cfg, catalogue=ycb_set, segmenter=OneAfterAnother(unet))
+    overlapped = run_episode(hard, cfg, catalogue=ycb_set, segmenter=Wrapped(unet, overlap=True))
+    sequential = run_episode(hard, cfg, catalogue=ycb_set, segmenter=Wrapped(unet, overlap=False))
     keys = ("push", "counts", "look_counts", "objects", "max_uncertainty", "uncertainty_total")
     assert [s["push"] for s in overlapped["steps"]].count(None) < len(overlapped["steps"])
     assert [{k: s[k] for k in keys} for s in overlapped["steps"]] == [
@@ -86,7 +95,7 @@ def test_an_episode_makes_the_same_pushes_and_counts_overlapped(ycb_set, unet, h
 
 def test_a_segmenter_error_in_the_worker_reaches_the_caller(ycb_set, hard):
     class Failing:
-        name, uses_ground_truth, views_independent = "failing", False, True
+        name, uses_ground_truth, segments_while_rendering = "failing", False, True
 
         def segment(self, observation):
             raise SmartxError(f"view {observation.views[0].name}: no")

@@ -1,11 +1,11 @@
 """Render, segment and lift a look with the stages overlapped on two cores.
 
-pybullet holds the GIL while it renders; a torch convolution or an OpenVINO inference
-does not. So a worker thread segments each view while this thread renders the next one,
-then this thread lifts the views while the worker finishes the last. The instances and
-points are those of rendering all views, segmenting them, then lifting them
-(``tests/episode/test_overlap.py``): a segmenter takes part only when it declares
-``views_independent`` (the unet on a CPU); the others see the whole observation at once.
+pybullet holds the GIL while it renders; an OpenVINO inference does not. So a worker
+thread segments each view while this thread renders the next one, then this thread lifts
+the views while the worker finishes the last. The views, instances and points are those of
+rendering every view, then segmenting, then lifting (``tests/episode/test_overlap.py``).
+Only a segmenter that declares ``segments_while_rendering`` (the unet on a CPU with
+OpenVINO) is run so; the others see the whole observation at once, after it rendered.
 Measured: docs/experiments/runtime.md, "Overlapped stages".
 """
 
@@ -27,7 +27,7 @@ def render_and_segment(
     """The observation, each view's instances and each view's points (world frame), timed
     as ``render``, ``segment`` (what segmenting adds after the last render: the stages
     overlap, so the three stages sum to the wall time) and ``lift_merge``."""
-    if not getattr(segmenter, "views_independent", False) or len(rig.cameras) < 2:
+    if not getattr(segmenter, "segments_while_rendering", False) or len(rig.cameras) < 2:
         with timer("render"):
             obs = scene.observe(rig)
         with timer("segment"):

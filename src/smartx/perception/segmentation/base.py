@@ -66,9 +66,10 @@ class Segmenter(Protocol):
     ``uses_ground_truth = True`` (the oracle) may read ``view.seg`` and
     ``observation.object_classes``; every output records which one was used.
 
-    A segmenter whose views do not depend on each other may say so with
-    ``views_independent = True`` (optional, False when absent): an episode then segments
-    each view while the next one renders (``episode/overlap.py``).
+    ``segments_while_rendering = True`` (optional, False when absent) lets an episode
+    segment each view alone in a worker thread while the next one renders
+    (``episode/overlap.py``): for a segmenter whose views do not depend on each other and
+    whose inference releases the GIL (which pybullet holds while it renders).
     """
 
     name: str

@@ -619,10 +619,12 @@ class UNetSegmenter:
         return (self.model.config.input_width, self.model.config.input_height)
 
     @property
-    def views_independent(self) -> bool:
-        """A CPU runs one view at a time (``predict``): a view's instances are the same
-        to the bit segmented alone. A GPU batches the views."""
-        return self.device.type == "cpu"
+    def segments_while_rendering(self) -> bool:
+        """On a CPU a view's instances are the same to the bit segmented alone (``predict``
+        runs one view at a time; a GPU batches them), and OpenVINO's inference is one call
+        without the GIL. torch's is not: each operation waits for the GIL while pybullet
+        renders, so overlapping gains nothing (docs/experiments/runtime.md)."""
+        return self.device.type == "cpu" and self.runtime == "openvino"
 
     def _check(self, rgb: np.ndarray, name: str) -> None:
         if not isinstance(rgb, np.ndarray) or rgb.ndim != 3 or rgb.shape[2] != 3:

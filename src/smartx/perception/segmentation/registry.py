@@ -17,7 +17,7 @@ class Explained:
     def __init__(self, inner, why: str) -> None:
         self.inner, self.why = inner, why
         self.name, self.uses_ground_truth = inner.name, inner.uses_ground_truth
-        self.views_independent = getattr(inner, "views_independent", False)
+        self.segments_while_rendering = getattr(inner, "segments_while_rendering", False)
 
     def segment(self, observation):
         return self.inner.segment(observation)
