@@ -105,3 +105,20 @@ def test_a_segmenter_error_in_the_worker_reaches_the_caller(ycb_set, hard):
         scene.load(hard)
         with pytest.raises(SmartxError, match="view overhead: no"):
             render_and_segment(scene, rig, Failing(), Timer())
+
+
+def test_a_forked_child_gets_its_own_worker():
+    """A child forked after a look (a gym vector env) would otherwise queue to a thread it lacks."""
+    import os
+
+    from smartx.episode import overlap
+
+    overlap._worker().submit(int).result()  # the parent's worker exists
+    pid = os.fork()
+    if pid == 0:  # the child: exit 0 once its worker ran something, never back into pytest
+        try:
+            os._exit(0 if overlap._worker().submit(lambda: 7).result(timeout=20) == 7 else 1)
+        finally:
+            os._exit(2)
+    _, status = os.waitpid(pid, 0)
+    assert os.waitstatus_to_exitcode(status) == 0

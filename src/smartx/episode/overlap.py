@@ -11,8 +11,10 @@ Measured: docs/experiments/runtime.md, "Overlapped stages".
 
 from __future__ import annotations
 
+import os
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import replace
+from functools import cache
 
 import numpy as np
 
@@ -25,8 +27,8 @@ def render_and_segment(
     scene: Scene, rig: CameraRig, segmenter, timer: Timer
 ) -> tuple[Observation, tuple, tuple[np.ndarray, ...]]:
     """The observation, each view's instances and each view's points (world frame), timed
-    as ``render``, ``segment`` (what segmenting adds after the last render: the stages
-    overlap, so the three stages sum to the wall time) and ``lift_merge``."""
+    as ``render``, ``lift_merge`` and ``segment`` (overlapped: what segmenting still
+    needed once the views were rendered and lifted, so the stages sum to the wall time)."""
     if not getattr(segmenter, "segments_while_rendering", False) or len(rig.cameras) < 2:
         with timer("render"):
             obs = scene.observe(rig)
@@ -35,17 +37,30 @@ def render_and_segment(
         with timer("lift_merge"):
             points = tuple(view_points(v) for v in obs.views)
         return obs, instances, points
-    with ThreadPoolExecutor(1, thread_name_prefix="smartx-segment") as worker:
-        looks, pending = [], []
+    looks, pending = [], []
+    try:
         with timer("render"):
             for camera in rig.cameras:  # one camera at a time: its own observation, the same pixels
                 look = scene.observe(replace(rig, cameras=(camera,)))
                 looks.append(look)
-                pending.append(worker.submit(segmenter.segment, look))
+                pending.append(_worker().submit(segmenter.segment, look))
         views = tuple(look.views[0] for look in looks)
         with timer("lift_merge"):
             points = tuple(view_points(v) for v in views)
         with timer("segment"):
             instances = tuple(p.result()[0] for p in pending)  # a segmenter's error is raised here
+    finally:  # a failed render or segmenter: the views not begun are not segmented
+        for p in pending:
+            p.cancel()
     obs = Observation(views=views, renderer=looks[0].renderer, object_classes=looks[0].object_classes)
     return obs, instances, points
+
+
+@cache
+def _worker() -> ThreadPoolExecutor:
+    """One thread for the process, kept: a fresh thread for each look made the look 9 %
+    slower with OpenVINO (docs/experiments/runtime.md)."""
+    return ThreadPoolExecutor(1, thread_name_prefix="smartx-segment")
+
+
+os.register_at_fork(after_in_child=_worker.cache_clear)  # a forked child has none of its threads
