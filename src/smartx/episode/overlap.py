@@ -59,7 +59,7 @@ def render_and_segment(
 @cache
 def _worker() -> ThreadPoolExecutor:
     """One thread for the process, kept: a fresh thread for each look made the look 9 %
-    slower with OpenVINO (docs/experiments/runtime.md)."""
+    slower with OpenVINO in a probe on a loaded machine (docs/experiments/runtime.md)."""
     return ThreadPoolExecutor(1, thread_name_prefix="smartx-segment")
 
 
