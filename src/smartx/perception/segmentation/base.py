@@ -65,6 +65,11 @@ class Segmenter(Protocol):
     Learned segmenters read only ``view.rgb``. Only a segmenter that declares
     ``uses_ground_truth = True`` (the oracle) may read ``view.seg`` and
     ``observation.object_classes``; every output records which one was used.
+
+    ``segments_while_rendering = True`` (optional, False when absent) lets an episode
+    segment each view alone in a worker thread while the next one renders
+    (``episode/overlap.py``): for a segmenter whose views do not depend on each other and
+    whose inference releases the GIL (which pybullet holds while it renders).
     """
 
     name: str
