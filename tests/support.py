@@ -99,3 +99,36 @@ def tiny_frames(tmp_path, n: int = 1, size=(64, 48)):
     ]
     write_frames(views, folder, Workspace(1.2, 0.8))
     return folder
+
+
+def cli_code(args) -> int:
+    """``smartx ARGS`` in this process, its output left to the terminal (pytest's capture):
+    the exit code."""
+    from smartx.cli.main import main
+
+    old = sys.argv
+    try:
+        sys.argv = ["smartx", *map(str, args)]
+        main()
+    except SystemExit as e:
+        return e.code or 0
+    finally:
+        sys.argv = old
+    return 0
+
+
+def two_easy_scenes(folder):
+    """Two easy scene files in ``folder`` (made here): a sugar box and a softball, 5 cm apart
+    between the scenes."""
+    folder.mkdir(parents=True)
+    for i, x in enumerate((0.0, 0.05)):
+        spec = SceneSpec(
+            objects=(
+                ObjectSpec("sugar_box", (x, 0.0, 0.025), (0.7071068, 0.0, 0.0, 0.7071068)),
+                ObjectSpec("softball", (x + 0.1, 0.05, 0.048), (0.0, 0.0, 0.0, 1.0)),
+            ),
+            level="easy",
+            seed=i,
+        )
+        (folder / f"scene_{i:04d}.json").write_text(spec.to_json())
+    return folder

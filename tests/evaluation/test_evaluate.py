@@ -3,25 +3,10 @@
 import importlib.util
 
 import pytest
+from support import two_easy_scenes
 
 from smartx.episode.loop import EpisodeConfig
 from smartx.evaluation.sweep import SweepPlan, read_records, run_sweep
-from smartx.sim.scene import ObjectSpec, SceneSpec
-
-
-def _scenes(folder):
-    folder.mkdir()
-    for i, x in enumerate((0.0, 0.05)):
-        spec = SceneSpec(
-            objects=(
-                ObjectSpec("sugar_box", (x, 0.0, 0.025), (0.7071068, 0.0, 0.0, 0.7071068)),
-                ObjectSpec("softball", (x + 0.1, 0.05, 0.048), (0.0, 0.0, 0.0, 1.0)),
-            ),
-            level="easy",
-            seed=i,
-        )
-        (folder / f"scene_{i:04d}.json").write_text(spec.to_json())
-    return folder
 
 
 @pytest.fixture(autouse=True)
@@ -37,7 +22,7 @@ class Stop(Exception):
 
 
 def test_interrupted_sweep_resumes_and_records_each_episode_once(tmp_path):
-    scenes = _scenes(tmp_path / "scenes")
+    scenes = two_easy_scenes(tmp_path / "scenes")
     plan = SweepPlan(strategies=("none", "random"), thresholds=(0.6,), budgets=(1,))
     seen = []
 
@@ -67,7 +52,7 @@ def test_interrupted_sweep_resumes_and_records_each_episode_once(tmp_path):
 def test_another_config_is_refused_in_the_same_folder(tmp_path):
     from smartx.core.errors import SmartxError
 
-    scenes = _scenes(tmp_path / "scenes")
+    scenes = two_easy_scenes(tmp_path / "scenes")
     plan = SweepPlan(strategies=("none",))
     run_sweep(scenes, tmp_path / "out", plan, BASE, None, objects="proxy")
     from dataclasses import replace
@@ -83,7 +68,7 @@ def test_the_sweep_file_and_resolved_options_are_kept_beside_the_results(tmp_pat
     from smartx.core.errors import SmartxError
     from smartx.evaluation.config import SweepOptions, config_files
 
-    scenes = _scenes(tmp_path / "scenes")
+    scenes = two_easy_scenes(tmp_path / "scenes")
     out = tmp_path / "out"
     options = SweepOptions(scenes=scenes, strategies=("none",), cameras=(1,), max_steps=1, out=out)
     text = 'strategies = ["none"]\ncameras = [1]\n'
@@ -102,7 +87,7 @@ def test_the_sweep_file_and_resolved_options_are_kept_beside_the_results(tmp_pat
 def test_bad_scene_files_are_all_named_before_anything_runs(tmp_path):
     from smartx.core.errors import SmartxError
 
-    scenes = _scenes(tmp_path / "scenes")
+    scenes = two_easy_scenes(tmp_path / "scenes")
     (scenes / "scene_0002.json").write_text("{broken")
     (scenes / "scene_0003.json").write_bytes(b"\x89PNG\r\n\x1a\n\x00\xff")
     with pytest.raises(SmartxError) as err:
@@ -118,7 +103,7 @@ def test_bad_scene_files_are_all_named_before_anything_runs(tmp_path):
 def test_ray_executor_gives_the_same_records_as_local(tmp_path):
     import ray
 
-    scenes = _scenes(tmp_path / "scenes")
+    scenes = two_easy_scenes(tmp_path / "scenes")
     plan = SweepPlan(strategies=("none", "random"), budgets=(1,))
     local = run_sweep(scenes, tmp_path / "local", plan, BASE, None, objects="proxy")
     ray.init(num_cpus=1, include_dashboard=False, log_to_driver=False, address="local")
@@ -137,7 +122,7 @@ def test_records_name_the_machine_and_another_machine_does_not_resume_into_them(
     from smartx.core.host import host
     from smartx.evaluation import sweep as evaluate
 
-    scenes = _scenes(tmp_path / "scenes")
+    scenes = two_easy_scenes(tmp_path / "scenes")
     plan = SweepPlan(strategies=("none",))
     records = run_sweep(scenes, tmp_path / "out", plan, BASE, None, objects="proxy")
     assert all(r["host"] == host() for r in records)

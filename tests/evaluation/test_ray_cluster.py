@@ -12,6 +12,7 @@ import time
 from pathlib import Path
 
 import pytest
+from support import two_easy_scenes
 
 from smartx.episode.loop import EpisodeConfig
 from smartx.evaluation import sweep
@@ -19,21 +20,6 @@ from smartx.sim.scene import ObjectSpec, SceneSpec
 
 BASE = EpisodeConfig(segmenter="oracle", max_steps=1, pictures=False)
 needs_ray = pytest.mark.skipif(importlib.util.find_spec("ray") is None, reason="pip install 'smartx[ray]'")
-
-
-def _scenes(folder: Path) -> Path:
-    folder.mkdir(parents=True)
-    for i, x in enumerate((0.0, 0.05)):
-        spec = SceneSpec(
-            objects=(
-                ObjectSpec("sugar_box", (x, 0.0, 0.025), (0.7071068, 0.0, 0.0, 0.7071068)),
-                ObjectSpec("softball", (x + 0.1, 0.05, 0.048), (0.0, 0.0, 0.0, 1.0)),
-            ),
-            level="easy",
-            seed=i,
-        )
-        (folder / f"scene_{i:04d}.json").write_text(spec.to_json())
-    return folder
 
 
 def _free_port() -> int:
@@ -131,7 +117,7 @@ def _records(folder: Path) -> list[dict]:
 def test_a_two_node_cluster_gives_the_local_executors_records(tmp_path, cluster):
     """The user's commands, each in a fresh interpreter (Ray reads its settings at import)."""
     work = tmp_path / "work"
-    _scenes(work / "scenes")
+    two_easy_scenes(work / "scenes")
     env = _env(tmp_path)
     sweep_args = ["evaluate", "--scenes", "scenes", "--strategies", "none,random", "--budgets", "1"]
     sweep_args += ["--objects", "proxy", "--segmenter", "oracle", "--max-steps", "1"]

@@ -6,12 +6,12 @@ from __future__ import annotations
 import json
 import os
 import shutil
-import sys
 from pathlib import Path
 
 import cv2
 import numpy as np
 import pytest
+from support import cli_code
 
 from smartx.core.errors import SmartxError
 from smartx.scoring.metrics import score_counts
@@ -22,20 +22,6 @@ from smartx.sim.scene import View, Workspace
 from smartx.training.dataset import observations
 
 SEED = 5
-
-
-def _cli(args) -> int:
-    from smartx.cli.main import main
-
-    old = sys.argv
-    try:
-        sys.argv = ["smartx", *map(str, args)]
-        main()
-    except SystemExit as e:
-        return e.code or 0
-    finally:
-        sys.argv = old
-    return 0
 
 
 def _synthetic_views(n: int = 2, size=(64, 48)) -> list[View]:
@@ -209,7 +195,7 @@ def test_bad_frames_are_one_line_errors_naming_the_field(damage, message, tmp_pa
     assert message in str(e.value) and len(str(e.value).splitlines()) == 1
     # the CLI: one line, exit 2, nothing written
     out = tmp_path / "out"
-    assert _cli(["recognise", folder, "--out", out]) == 2
+    assert cli_code(["recognise", folder, "--out", out]) == 2
     err = capsys.readouterr().err.strip()
     assert err.startswith("error:") and message in err and len(err.splitlines()) == 1
     assert not out.exists()
@@ -230,14 +216,14 @@ def test_bad_frames_are_one_line_errors_naming_the_field(damage, message, tmp_pa
 def test_bad_recognise_options(args, message, tmp_path, capsys):
     folder = _frames_dir(tmp_path)
     out = tmp_path / "out"
-    assert _cli(["recognise", folder, "--out", out, *args]) == 2
+    assert cli_code(["recognise", folder, "--out", out, *args]) == 2
     err = capsys.readouterr().err.strip()
     assert err.startswith("error:") and message in err and len(err.splitlines()) == 1
     assert not out.exists()
 
 
 def test_missing_frames_folder(tmp_path, capsys):
-    assert _cli(["recognise", tmp_path / "nope", "--out", tmp_path / "out"]) == 2
+    assert cli_code(["recognise", tmp_path / "nope", "--out", tmp_path / "out"]) == 2
     assert "does not exist" in capsys.readouterr().err
 
 
@@ -297,7 +283,7 @@ def test_recognise_on_rendered_frames_counts_what_explore_counts_at_step_0(rende
     assert sum(step0["counts"].values()) >= 8 and step0["push"] is not None
 
     out = tmp_path / "out"
-    assert _cli(["recognise", folder, "--out", out, "--seed", SEED]) == 0
+    assert cli_code(["recognise", folder, "--out", out, "--seed", SEED]) == 0
     stdout = capsys.readouterr().out
     record = json.loads((out / "recognition.json").read_text())
     # 16-bit millimetres move every depth by up to 0.5 mm, the RGB-D segmenter's height
@@ -405,7 +391,7 @@ def test_frames_import_then_recognise_reports_the_fit(rendered, tmp_path, capsys
         json.dumps({"width": i.width, "height": i.height, "fx": i.fx, "fy": i.fy, "ppx": i.cx, "ppy": i.cy})
     )
     args = ["frames", "import", src, tmp_path / "looks", "--intrinsics", src / "camera.json"]
-    assert _cli(args) == 0
+    assert cli_code(args) == 0
     looks = sorted(p.name for p in (tmp_path / "looks").iterdir())
     assert looks == ["000000", "000001"]
     doc = json.loads((tmp_path / "looks" / "000000" / FRAMES_FILE).read_text())
@@ -414,13 +400,17 @@ def test_frames_import_then_recognise_reports_the_fit(rendered, tmp_path, capsys
     (one / "in").mkdir(parents=True)
     for f in ("000000-color.png", "000000-depth.png"):
         shutil.copy(src / f, one / "in" / f)
-    assert _cli(["frames", "import", one / "in", one / "frames", "--intrinsics", src / "camera.json"]) == 0
+    assert (
+        cli_code(["frames", "import", one / "in", one / "frames", "--intrinsics", src / "camera.json"]) == 0
+    )
     assert (one / "frames" / FRAMES_FILE).exists()
-    assert _cli(["frames", "import", one / "in", one / "frames", "--intrinsics", src / "camera.json"]) == 2
+    assert (
+        cli_code(["frames", "import", one / "in", one / "frames", "--intrinsics", src / "camera.json"]) == 2
+    )
     assert "exists and is not empty" in capsys.readouterr().err
 
     out = tmp_path / "out"
-    assert _cli(["recognise", tmp_path / "looks" / "000000", "--out", out, "--seed", SEED]) == 0
+    assert cli_code(["recognise", tmp_path / "looks" / "000000", "--out", out, "--seed", SEED]) == 0
     record = json.loads((out / "recognition.json").read_text())
     fit = record["table_fit"]
     assert fit["camera_height"] == pytest.approx(float(view.T_world_cam[2, 3]), abs=0.01)

@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import json
-import sys
 
 import cv2
 import numpy as np
 import pytest
+from support import cli_code
 
 from smartx.core.errors import SmartxError
 from smartx.sim.frames import FRAMES_FILE, read_frames
@@ -63,20 +63,6 @@ def test_depth_scale_and_one_look(tmp_path):
     assert mm[1, 1] == 800 and mm[0, 0] == 0  # millimetres; no reading stays none
 
 
-def _cli(args) -> int:
-    from smartx.cli.main import main
-
-    old = sys.argv
-    try:
-        sys.argv = ["smartx", *map(str, args)]
-        main()
-    except SystemExit as e:
-        return e.code or 0
-    finally:
-        sys.argv = old
-    return 0
-
-
 def _lonely(src):
     (src / "f0-depth.png").unlink()
 
@@ -103,7 +89,7 @@ def test_bad_imports_are_one_line_and_write_nothing(damage, extra, message, tmp_
     src = tmp_path / "src"
     _pairs(src)
     damage(src)
-    code = _cli(["frames", "import", src, tmp_path / "out", "--intrinsics", src / "i.json", *extra])
+    code = cli_code(["frames", "import", src, tmp_path / "out", "--intrinsics", src / "i.json", *extra])
     err = capsys.readouterr().err
     assert code == 2 and message in err and "Traceback" not in err
     assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())
