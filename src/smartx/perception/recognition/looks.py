@@ -22,7 +22,7 @@ COMBINES = (
 # duplicate (suspicion.distinct_chance); map: object by object (object_map.py, with those chances)
 BY_CHANCE = ("evidence", "map")  # the rules that read each object's distinct chance
 # Chance counts run low (a right object keeps only its chance of not being a duplicate), so the
-# evidence answer rounds up from .35: the middle of the flat best range (.1-.25 added) on the
+# evidence answer rounds up from .35: the middle of the flat best range (.1-.2 added) on the
 # calibration episodes, cross-validated (docs/experiments/2026-12-object-map.md).
 EVIDENCE_ROUND_UP_FROM = 0.35
 
