@@ -128,6 +128,7 @@ SAME = {
     ("recognise", "seed"): lambda: _field(StrategyConfig, "seed"),
     ("recognise", "merge_h"): lambda: _field(EpisodeConfig, "merge_h"),
     ("recognise", "fusion"): lambda: _recognition_default("fusion"),
+    ("recognise", "combine"): lambda: _field(EpisodeConfig, "combine"),
     **{
         ("train-seg", name): (lambda name=name: _field(TrainConfig, name))
         for name in (

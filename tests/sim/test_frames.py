@@ -416,3 +416,59 @@ def test_frames_import_then_recognise_reports_the_fit(rendered, tmp_path, capsys
     assert fit["camera_height"] == pytest.approx(float(view.T_world_cam[2, 3]), abs=0.01)
     assert 0.2 < fit["inlier_share"] < 1 and fit["tilt_deg"] < 2
     assert sum(record["counts"].values()) >= 5
+
+
+def _lossless_frames(obs, folder):
+    """``obs`` as a frames folder with depth in metres (.npy): recognise sees the episode's pixels."""
+    folder.mkdir(parents=True)
+    write_frames(obs.views, folder)
+    doc = json.loads((folder / FRAMES_FILE).read_text())
+    for view, entry in zip(obs.views, doc["views"]):
+        np.save(folder / f"{view.name}.npy", view.depth)
+        entry["depth"] = f"{view.name}.npy"
+    (folder / FRAMES_FILE).write_text(json.dumps(doc))
+
+
+@pytest.fixture(scope="module")
+def hard_spec():
+    """A hard clutter, whose looks disagree (the combined answer is not the last look's)."""
+    from smartx.catalogue.classes import resolve_catalogue
+    from smartx.sim.config import BackendConfig
+    from smartx.sim.generate import generate_scene
+    from smartx.sim.scene import open_scene
+
+    with open_scene("pybullet", BackendConfig(), resolve_catalogue(None, "ycb")) as scene:
+        return generate_scene(scene, "hard", 2024, object_set="ycb")
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("combine", ["median", "evidence"])
+def test_recognise_over_a_sequence_of_looks_answers_as_the_episode_did(
+    rendered, hard_spec, combine, tmp_path
+):
+    """Frames of an episode's looks, pushed in between, given to recognise in order: the
+    episode's combined counts after each look, and each look's own."""
+    from smartx.episode.explorer import Explorer
+    from smartx.episode.loop import EpisodeConfig
+
+    config = EpisodeConfig(
+        strategy="smart", threshold=0, max_steps=2, pictures=False, seed=SEED, combine=combine
+    )
+    folders, records = [], []
+    with Explorer(hard_spec, config, segmenter=rendered["segmenter"]) as ex:
+        ex.reset()
+        while True:
+            look = ex.observe()
+            folders.append(tmp_path / f"look{len(folders)}")
+            _lossless_frames(look.observation, folders[-1])
+            records.append(ex.step())
+            if records[-1].push is None:
+                break
+    assert len(folders) == 3 and any(r.counts != r.look_counts for r in records)  # the looks disagree
+    for k in (1, 2):
+        out = tmp_path / f"out{k}"
+        assert cli_code(["recognise", *folders[: k + 1], "--out", out, "--combine", combine]) == 0
+        record = json.loads((out / "recognition.json").read_text())
+        assert record["combine"] == combine and record["counts"] == records[k].counts
+        assert [lk["counts"] for lk in record["looks"]] == [r.look_counts for r in records[: k + 1]]
+    assert cli_code(["recognise", *folders, "--out", tmp_path / "map", "--combine", "map"]) == 2

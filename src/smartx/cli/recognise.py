@@ -1,4 +1,6 @@
-"""``smartx recognise FRAMES_DIR``: counts, the uncertainty picture and the next push from recorded frames."""
+"""``smartx recognise FRAMES_DIR...``: counts, the uncertainty picture and the next push from
+recorded frames; several folders are looks in order (pushes between them), answered as an
+episode answers its looks (``--combine``)."""
 
 from __future__ import annotations
 
@@ -19,10 +21,11 @@ OUT_PICTURE = "uncertainty.png"
 
 
 def recognise_frames_cmd(
-    frames_dir: Annotated[
-        Path,
+    frames_dirs: Annotated[
+        list[Path],
         typer.Argument(
-            help="A frames folder: frames.json, RGB and depth per view (smartx render writes one; docs/concepts/frames-format.md)."
+            metavar="FRAMES_DIR...",
+            help="A frames folder: frames.json, RGB and depth per view (smartx render writes one; docs/concepts/frames-format.md); several: looks of the same clutter in order, pushed in between (smartx frames import writes a sequence).",
         ),
     ],
     out: Annotated[
@@ -66,6 +69,12 @@ def recognise_frames_cmd(
     fusion: Annotated[
         str, typer.Option(help="How partitions become objects: v2 (the default) or paper (eq. 1).")
     ] = EpisodeConfig.fusion,
+    combine: Annotated[
+        str,
+        typer.Option(
+            help="With several folders, the answer from their looks: median (each class's lower median count; the default), last (the last look alone) or evidence (objects counted by their chance of not being a duplicate, the mean over the looks); map needs the pushes made, which frames do not record."
+        ),
+    ] = EpisodeConfig.combine,
 ) -> None:
     """Recognise every object in recorded RGB-D frames: counts per class, the uncertainty map, the next push."""
     import json
@@ -95,6 +104,12 @@ def recognise_frames_cmd(
     if merge_h is not None and not 0 < merge_h < 1:
         raise SmartxError(f"--merge-h must be in (0, 1) metres, got {merge_h}")
     check_seed(seed)
+    from smartx.perception.recognition.looks import COMBINES
+
+    if combine not in COMBINES or combine == "map":
+        raise SmartxError(
+            f"--combine {combine!r}: use median, last or evidence (map needs the pushes made between the looks, which frames folders do not record)"
+        )
     from smartx.episode.options import segmenter_runtime
 
     runtime = segmenter_runtime(runtime, segmenter, model)
@@ -109,7 +124,8 @@ def recognise_frames_cmd(
 
     from smartx.sim.frames import read_frames
 
-    frames = read_frames(frames_dir)
+    looks = [read_frames(d) for d in frames_dirs]  # every folder read before anything is segmented or written
+    frames_dir, frames = frames_dirs[-1], looks[-1]
 
     from smartx.catalogue.classes import resolve_catalogue
     from smartx.decision.propose import proposal_dict, propose
@@ -123,17 +139,25 @@ def recognise_frames_cmd(
         )
     strat = create_strategy(strategy, StrategyConfig(threshold=threshold, seed=seed))
     console = cli_console()
-    with console.status(f"recognising {len(frames.views)} views..."):
-        result = propose(frames.observation(), frames.workspace, seg, strat, rec_cfg, seed=seed)
+    results = []
+    with console.status(f"recognising {sum(len(f.views) for f in looks)} views..."):
+        for look in looks:  # the strategy's push is the last look's
+            results.append(propose(look.observation(), look.workspace, seg, strat, rec_cfg, seed=seed))
+    result = results[-1]
     record = {"frames": str(frames_dir), **proposal_dict(result, seg.describe(), strategy)}
+    if len(looks) > 1:
+        record.update(_combined(frames_dirs, results, combine, rec_cfg))
     if frames.table_fit is not None:  # no pose given: the world frame is on the fitted table
         record["table_fit"] = frames.table_fit.to_dict()
     _write_outputs(out, frames, result, record)
 
-    table = Table(title=f"{frames_dir}: {len(frames.views)} views, segmenter {seg.name}")
+    title = f"{frames_dir}: {len(frames.views)} views, segmenter {seg.name}"
+    if len(looks) > 1:
+        title = f"{len(looks)} looks ({combine}), the last {title}"
+    table = Table(title=title)
     table.add_column("class")
     table.add_column("count", justify="right")
-    for name, n in result.counts.items():
+    for name, n in record["counts"].items():
         table.add_row(name, str(n))
     if open_set:
         table.add_row("[dim]unknown[/dim]", f"[dim]{record['unknown']}[/dim]")
@@ -153,6 +177,30 @@ def recognise_frames_cmd(
     console.print(f"wrote {out / OUT_JSON} and {out / OUT_PICTURE}")
 
 
+def _combined(frames_dirs: list[Path], results: list, rule: str, rec_cfg) -> dict:
+    """The answer of several looks (``looks.combine_counts``, as an episode's), with each look's own counts."""
+    from smartx.perception.recognition.looks import chance_counts, combine_counts
+    from smartx.perception.recognition.suspicion import distinct_chance
+
+    if rule == "evidence":
+        per_look = [
+            chance_counts(
+                [o.class_name for o in r.recognition.objects],
+                distinct_chance(r.recognition, r.instances, r.height_map, r.grid, rec_cfg).tolist(),
+            )
+            for r in results
+        ]
+    else:
+        per_look = [r.counts for r in results]
+    counts = combine_counts(per_look, rule)
+    return {
+        "counts": counts,
+        "objects_recognised": int(sum(counts.values())),
+        "combine": rule,
+        "looks": [{"frames": str(d), "counts": r.counts} for d, r in zip(frames_dirs, results)],
+    }
+
+
 def _write_outputs(out: Path, frames, result, record: dict) -> None:
     """Both files or neither: everything is encoded in memory before the first is written."""
     import json
@@ -167,7 +215,7 @@ def _write_outputs(out: Path, frames, result, record: dict) -> None:
             result.grid,
             result.decision,
             executed=result.push is not None,
-            counts=result.counts,
+            counts=record["counts"],
             instances=result.instances,
             recognition=result.recognition,
         )  # green: the push to make

@@ -178,6 +178,7 @@ class Proposal:
     decision: Any  # strategies.base.Decision
     grid: TopDownGrid
     instances: tuple = ()  # per view, segmentation.base.Instances (the picture outlines them)
+    height_map: Any = None  # the overhead view's (the error evidence reads it)
 
     @property
     def push(self) -> Push | None:
@@ -199,7 +200,9 @@ def propose(
     decision is the episode's first."""
     p = perceive(obs, workspace, segmenter, recognition_config, uncertainty_config)
     choice = choose_push(p, strategy, np.random.default_rng(seed), tuple(previous_pushes))
-    return Proposal(p.counts, p.recognition, p.uncertainty, choice.decision, p.grid, p.instances)
+    return Proposal(
+        p.counts, p.recognition, p.uncertainty, choice.decision, p.grid, p.instances, p.height_map
+    )
 
 
 def disc(grid: TopDownGrid, xy: tuple[float, float], radius: float) -> np.ndarray:
