@@ -10,7 +10,7 @@ from typing import Annotated
 
 import typer
 
-from smartx.cli.options import Runtime
+from smartx.cli.options import CombineName, Runtime
 from smartx.core.errors import SmartxError
 from smartx.decision.config import StrategyConfig
 from smartx.episode.loop import EpisodeConfig
@@ -70,7 +70,7 @@ def recognise_frames_cmd(
         str, typer.Option(help="How partitions become objects: v2 (the default) or paper (eq. 1).")
     ] = EpisodeConfig.fusion,
     combine: Annotated[
-        str,
+        CombineName,
         typer.Option(
             help="With several folders, the answer from their looks: median (each class's lower median count; the default), last (the last look alone) or evidence (objects counted by their chance of not being a duplicate, the mean over the looks); map needs the pushes made, which frames do not record."
         ),
