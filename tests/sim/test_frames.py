@@ -307,13 +307,7 @@ def test_frames_in_metres_give_explores_push_exactly(rendered, tmp_path):
     """With lossless depth (.npy, metres) the proposal is step 0 itself: the same functions."""
     obs, step0 = rendered["obs"], rendered["step0"]
     folder = tmp_path / "npy"
-    folder.mkdir()
-    write_frames(obs.views, folder)
-    doc = json.loads((folder / FRAMES_FILE).read_text())
-    for view, entry in zip(obs.views, doc["views"]):
-        np.save(folder / f"{view.name}.npy", view.depth)
-        entry["depth"] = f"{view.name}.npy"
-    (folder / FRAMES_FILE).write_text(json.dumps(doc))
+    _lossless_frames(obs, folder)
     p = _propose(read_frames(folder), rendered["segmenter"])
     assert p.counts == step0["counts"]
     assert list(p.push.start) == step0["push"]["start"]
