@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from smartx.perception.recognition.fusion import RecognisedObject
-from smartx.perception.recognition.looks import chance_counts, combine_counts, per_class
+from smartx.perception.recognition.looks import chance_counts, combine_counts, lower_median, per_class
 from smartx.perception.recognition.object_map import MapConfig, ObjectMap
 from smartx.perception.recognition.suspicion import COUNTED
 from smartx.scoring.metrics import score_counts
@@ -103,12 +103,15 @@ def weights(look: Look, merge: bool = False) -> np.ndarray:
     return w + _p_kind(look, "merge") if merge else w
 
 
+def chance_looks(ep: Episode, merge: bool = False) -> list[dict[str, float]]:
+    """Each look's counts with every object counted by ``weights``."""
+    return [chance_counts([o.class_name for o in lk.objects], weights(lk, merge).tolist()) for lk in ep.looks]
+
+
 def rule_evidence(ep: Episode, merge: bool = False) -> list[dict[str, int]]:
     """``--combine evidence``, look by look (``merge``: a candidate that also adds each object's
     chance of holding a second one)."""
-    looks = [
-        chance_counts([o.class_name for o in lk.objects], weights(lk, merge).tolist()) for lk in ep.looks
-    ]
+    looks = chance_looks(ep, merge)
     return [combine_counts(looks[: i + 1], "evidence") for i in range(len(looks))]
 
 
@@ -180,7 +183,7 @@ def table(episodes: list[Episode], rules: list[str], ks: list[int], seed: int = 
 
 
 REDUCTIONS: dict[str, Callable[[list[float]], float]] = {
-    "lower median": lambda v: sorted(v)[(len(v) - 1) // 2],
+    "lower median": lower_median,
     "mean": lambda v: sum(v) / len(v),
     "upper quartile": lambda v: sorted(v)[int(0.75 * (len(v) - 1))],
     "upper median": lambda v: sorted(v)[len(v) // 2],
@@ -192,9 +195,7 @@ def rule_reduced(reduce: Callable[[list[float]], float], offset: float, merge: b
     rounded (``--combine evidence`` is ``mean`` + 0.15)."""
 
     def rule(ep: Episode) -> list[dict[str, int]]:
-        looks = [
-            chance_counts([o.class_name for o in lk.objects], weights(lk, merge).tolist()) for lk in ep.looks
-        ]
+        looks = chance_looks(ep, merge)
         return [
             per_class(looks[: i + 1], lambda v: math.floor(reduce(v) + offset + 0.5))
             for i in range(len(looks))
@@ -259,14 +260,11 @@ def stop_rules(episodes: list[Episode], rule: str = "evidence") -> str:
         wrong = [[float(_p_kind(lk, "wrong").sum()) if lk.objects else 0.0 for lk in ep.looks] for ep in eps]
 
         def pooled(stops: list[int]) -> float:
-            t = np.sum(
-                [
-                    (lambda sc: (sc.tp, sc.fp, sc.fn))(score_counts(a[i], ep.truth))
-                    for a, i, ep in zip(answers, stops, eps)
-                ],
-                axis=0,
-            )
-            return float(f1(np.asarray(t, float)))
+            t = np.zeros(3)
+            for a, i, ep in zip(answers, stops, eps):
+                sc = score_counts(a[i], ep.truth)
+                t += (sc.tp, sc.fp, sc.fn)
+            return float(f1(t))
 
         for k in (1, 2, 3, 4, 6, 8):
             stops = [min(k, len(a) - 1) for a in answers]
@@ -317,12 +315,13 @@ def under_counts(episodes: list[Episode], rule: str, ks: list[int]) -> str:
         "| strategy | k | under-counts | missed | merged | hidden | lost by the answer |",
         "|---" * 7 + "|",
     ]
+    answers = {id(ep): RULES[rule](ep) for ep in episodes}  # once per episode, not per budget
     for s in sorted({ep.strategy for ep in episodes}):
         for k in ks:
             tot = np.zeros(5, int)
             for ep in (e for e in episodes if e.strategy == s):
-                answers = RULES[rule](ep)
-                i = min(k, len(answers) - 1)
+                answer = answers[id(ep)]
+                i = min(k, len(answer) - 1)
                 meta = ep.looks[i].meta
                 owners = meta["truth_objects"]
 
@@ -335,7 +334,7 @@ def under_counts(episodes: list[Episode], rule: str, ks: list[int]) -> str:
 
                 kinds = [by_class(meta[f"truth_{x}"]) for x in ("missed", "merged", "hidden")]
                 for c, t in ep.truth.items():
-                    d = t - answers[i].get(c, 0)
+                    d = t - answer[i].get(c, 0)
                     if d > 0:  # each missing object explained once, in this order
                         row, left = [d], d
                         for kd in kinds:

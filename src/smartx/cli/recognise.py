@@ -179,16 +179,12 @@ def recognise_frames_cmd(
 
 def _combined(frames_dirs: list[Path], results: list, rule: str, rec_cfg) -> dict:
     """The answer of several looks (``looks.combine_counts``, as an episode's), with each look's own counts."""
-    from smartx.perception.recognition.looks import chance_counts, combine_counts
-    from smartx.perception.recognition.suspicion import distinct_chance
+    from smartx.perception.recognition.looks import combine_counts
+    from smartx.perception.recognition.suspicion import distinct_counts
 
     if rule == "evidence":
         per_look = [
-            chance_counts(
-                [o.class_name for o in r.recognition.objects],
-                distinct_chance(r.recognition, r.instances, r.height_map, r.grid, rec_cfg).tolist(),
-            )
-            for r in results
+            distinct_counts(r.recognition, r.instances, r.height_map, r.grid, rec_cfg)[1] for r in results
         ]
     else:
         per_look = [r.counts for r in results]

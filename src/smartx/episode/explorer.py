@@ -25,9 +25,9 @@ from smartx.core.version import __version__
 from smartx.decision.propose import Perception, choose_push, perceive
 from smartx.episode.overlap import render_and_segment
 from smartx.episode.records import EpisodeRecord, EpisodeScore, SceneInfo, StepRecord
-from smartx.perception.recognition.looks import BY_CHANCE, chance_counts, combine_counts
+from smartx.perception.recognition.looks import BY_CHANCE, combine_counts
 from smartx.perception.recognition.object_map import ObjectMap
-from smartx.perception.recognition.suspicion import distinct_chance
+from smartx.perception.recognition.suspicion import distinct_counts
 from smartx.sim.camera import CameraRig, TopDownGrid
 from smartx.sim.pushing import EdgeRule
 from smartx.sim.scene import Push, SceneSpec, ground_truth_counts, open_scene
@@ -262,14 +262,13 @@ class Explorer:
 
     def _add_to_answer(self, look: Perception) -> None:
         """The error evidence of a new look, into the map or the looks' chance counts."""
-        self._weights = distinct_chance(
+        self._weights, counts = distinct_counts(
             look.recognition, look.instances, look.height_map, look.grid, self.recognition_config
         )
-        objects = look.recognition.objects
-        self._chances.append(chance_counts([o.class_name for o in objects], self._weights.tolist()))
+        self._chances.append(counts)
         if self.object_map is not None:
             push = self.pushes[-1] if self.pushes else None
-            self.object_map.add(objects, look.height_map, push, weights=self._weights)
+            self.object_map.add(look.recognition.objects, look.height_map, push, weights=self._weights)
 
     def _answer(self, look: Perception) -> dict[str, int]:
         """The answer after this look, by ``config.combine``."""

@@ -15,6 +15,7 @@ import numpy as np
 
 from smartx.core.errors import SmartxError
 from smartx.perception.recognition.evidence import look_evidence
+from smartx.perception.recognition.looks import chance_counts
 
 MODEL_FILE = "error_evidence_model.json"
 
@@ -105,3 +106,10 @@ def distinct_chance(recognition, instances, height_map, grid, config) -> np.ndar
         recognition, instances=instances, height_map=height_map, grid=grid, config=config
     )
     return 1.0 - kind_chance(evidence, COUNTED)
+
+
+def distinct_counts(recognition, instances, height_map, grid, config) -> tuple[np.ndarray, dict[str, float]]:
+    """Each object's distinct chance and the look's counts by them: what ``--combine evidence``
+    combines over the looks (an episode's, or ``recognise``'s frames folders)."""
+    chances = distinct_chance(recognition, instances, height_map, grid, config)
+    return chances, chance_counts([o.class_name for o in recognition.objects], chances.tolist())
