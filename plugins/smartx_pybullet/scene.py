@@ -8,13 +8,16 @@ are free rigid bodies framed at their bounding-box centres (the catalogue's fram
 from __future__ import annotations
 
 import math
+import tempfile
 import weakref
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from smartx.catalogue.classes import Catalogue, class_by_name
 from smartx.sim.config import BackendConfig
+from smartx.sim.distractors import DISTRACTOR_IDS, Distractor
 from smartx.sim.pushing import approach_height, approach_points, check_push, check_robot
 from smartx.sim.scene import Lighting, ObjectState, Observation, Push, PushResult, SceneSpec, Workspace
 
@@ -61,6 +64,9 @@ class PyBulletScene:
             self._classes: dict[int, str] = {}  # object id -> class name
             self._radius: dict[int, float] = {}  # object id -> half its longest side (m)
             self._frozen: set[int] = set()  # objects off the table, no longer simulated
+            self._distractors: dict[int, int] = {}  # distractor id -> body uid (not catalogue objects)
+            self._mesh_dir: tempfile.TemporaryDirectory | None = None  # their meshes' files
+            self._meshes_made = 0
             self._next_id = 0
             self.robot = make_robot(config, self.cid)
             p = self._p
@@ -128,6 +134,7 @@ class PyBulletScene:
         other episode of an evaluate worker). Table, gripper and objects are made again,
         with the same ids, so a load starts where a fresh client would."""
         self.remove_objects(list(self._bodies))
+        self._remove_distractors()
         self.set_walls(None)
         self._build_table(spec.workspace, anew=True)
         if isinstance(self.robot, FloatingGripper):  # the one robot that carries state to renew
@@ -163,6 +170,46 @@ class PyBulletScene:
         self._classes[oid] = class_name
         self._radius[oid] = max(class_by_name(class_name).extents) / 2
         return oid
+
+    def add_distractor(self, distractor: Distractor, position: tuple[float, float, float]) -> int:
+        """Drop a body that is in no catalogue (``sim/distractors.py``); its id, from
+        ``DISTRACTOR_IDS`` up, marks its pixels in the views' ids and ``Observation.distractors``.
+        Not an object: ``object_states``, the ground-truth counts and ``settle`` leave it out."""
+        p = self._p
+        if self._mesh_dir is None:
+            self._mesh_dir = tempfile.TemporaryDirectory(prefix="smartx-distractors-")
+        did = DISTRACTOR_IDS + len(self._distractors)
+        # The EGL renderer draws meshes from files only, and keeps each file's mesh by its
+        # name: a new name for every distractor this scene ever makes.
+        self._meshes_made += 1
+        obj = Path(self._mesh_dir.name) / f"d{self._meshes_made}.obj"
+        obj.write_text(
+            "".join(f"v {x:.6f} {y:.6f} {z:.6f}\n" for x, y, z in distractor.vertices)
+            + "".join(f"f {a + 1} {b + 1} {c + 1}\n" for a, b, c in distractor.faces)
+        )
+        col = p.createCollisionShape(
+            p.GEOM_MESH, vertices=distractor.vertices.tolist(), physicsClientId=self.cid
+        )
+        vis = p.createVisualShape(
+            p.GEOM_MESH, fileName=str(obj), rgbaColor=list(distractor.rgba), physicsClientId=self.cid
+        )
+        uid = p.createMultiBody(
+            baseMass=distractor.mass,
+            baseCollisionShapeIndex=col,
+            baseVisualShapeIndex=vis,
+            basePosition=list(position),
+            useMaximalCoordinates=True,
+            physicsClientId=self.cid,
+        )
+        p.changeDynamics(uid, -1, **self._dynamics, physicsClientId=self.cid)
+        self._high = max(self._high, uid)
+        self._distractors[did] = uid
+        return did
+
+    def _remove_distractors(self) -> None:
+        for uid in self._distractors.values():
+            self._p.removeBody(uid, physicsClientId=self.cid)
+        self._distractors = {}
 
     def _lowest_ids_first(self) -> None:
         """Bullet hands out the body id freed last first, and its solver visits bodies in id
@@ -322,7 +369,7 @@ class PyBulletScene:
             for i in range(p.getNumBodies(physicsClientId=self.cid))
         ]
         ids = np.full(max(uids, default=0) + 2, -1, dtype=np.int32)  # ids[uid + 1]: object id of a body
-        for oid, uid in self._bodies.items():
+        for oid, uid in (*self._bodies.items(), *self._distractors.items()):
             ids[uid + 1] = oid
         near, far = rig.config.near, rig.config.far
         with quiet():  # the EGL plugin reports the GL vendor while rendering
@@ -330,7 +377,10 @@ class PyBulletScene:
                 render_view(self.cid, self._renderer, cam, near, far, lighting, ids) for cam in rig.cameras
             )
         return Observation(
-            views=views, renderer=self.renderer, object_classes=dict(sorted(self._classes.items()))
+            views=views,
+            renderer=self.renderer,
+            object_classes=dict(sorted(self._classes.items())),
+            distractors=tuple(sorted(self._distractors)),
         )
 
     def push(self, push: Push) -> PushResult:

@@ -56,7 +56,11 @@ COCO_DAMAGE = [
     ),
     (
         _set("annotations", 0, "category_id", value=99),
-        "annotations[0].category_id: 99 is greater than the maximum of 27",
+        "annotations[0].category_id: 99 is greater than the maximum of 28",
+    ),
+    (
+        _set("annotations", 0, "category_id", value=28),
+        "annotations[0].category_id: 28 is not a category here",
     ),
     (_set("images", 0, "width", value=10**9), "images[0].width: 1000000000 is greater than the maximum"),
     (_set("annotations", 0, "image_id", value=12345), "annotations[0].image_id: no image has id 12345"),

@@ -102,6 +102,10 @@ def classes() -> tuple[ObjectClass, ...]:
 
 
 NUM_CLASSES = 27
+# Objects outside the catalogue: a training label (make-dataset --distractors) and a
+# segmenter's last class when it was trained with them; never a class of a scene.
+OTHER = "other"
+OTHER_INDEX = NUM_CLASSES + 1
 
 
 def class_names() -> tuple[str, ...]:

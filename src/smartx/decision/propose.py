@@ -222,7 +222,7 @@ def proposal_dict(p: Proposal, segmenter_description: dict, strategy: str) -> di
         "objects": [
             {
                 "class": "unknown" if unknown else o.class_name,
-                **({"nearest_class": o.class_name} if unknown else {}),
+                **({"nearest_class": o.nearest_class} if unknown else {}),
                 "views": o.views,
                 "agreement": round(o.agreement, 3),
                 "score": round(float(o.score), 3),

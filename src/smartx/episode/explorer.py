@@ -204,6 +204,7 @@ class Explorer:
             objects_lost=lost_before,
             breakdown=errors.to_dict(),
             unconfirmed=len(look.recognition.unconfirmed),
+            unknown=len(look.recognition.unknown),
             objects=[
                 {
                     "class": o.class_name,

@@ -72,6 +72,7 @@ class StepRecord:
     timings: dict[str, float] = field(compare=False)
     picture: str | None = None
     schema_version: int = STEP_SCHEMA_VERSION
+    unknown: int = 0  # objects this look found that no catalogue class explains (never counted)
 
     @property
     def pushed(self):
@@ -84,6 +85,8 @@ class StepRecord:
         d = {f.name: getattr(self, f.name) for f in fields(self)}
         if d["picture"] is None:  # records without pictures have no such key
             del d["picture"]
+        if not d["unknown"]:  # nor closed-set looks: their records stay as they were
+            del d["unknown"]
         return d
 
     @classmethod

@@ -1,7 +1,9 @@
 """Distractors: procedural objects that are not in the catalogue (boxes, cylinders, spheres,
 tori, random convex hulls, random colours and sizes), for what a recogniser must call
 ``unknown`` rather than force into the nearest class. Backend-neutral meshes: a backend
-makes bodies of them; they carry no class, so no ground truth counts them.
+makes bodies of them (``add_distractor``, pybullet); they carry no catalogue class, so no
+ground-truth count holds them, and training data labels them ``other`` (``make-dataset
+--distractors``).
 """
 
 from __future__ import annotations
@@ -10,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+DISTRACTOR_IDS = 100_000  # a backend's distractor ids start here, far from its objects' 0, 1, ...
 SHAPES = ("box", "cylinder", "sphere", "torus", "hull")
 SIZE = (0.04, 0.16)  # metres: the longest side, like the catalogue's objects
 DENSITY = 300.0  # kg/m^3: a light household object (the hull's volume times this: its mass)

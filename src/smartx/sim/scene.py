@@ -292,6 +292,8 @@ class Observation:
     renderer: str
     # GROUND TRUTH (object id -> class name): for datasets, scoring and the oracle only.
     object_classes: dict[int, str] = field(default_factory=dict)
+    # GROUND TRUTH: the ids in ``View.seg`` of bodies outside the catalogue (distractors)
+    distractors: tuple[int, ...] = ()
 
     def view(self, name: str) -> View:
         for v in self.views:

@@ -24,7 +24,10 @@ class TrainConfig:
     widths: tuple[int, ...] = (16, 32, 64, 128, 192)
     encoder: str = "unet"  # unet | lite0 (model.ARCHITECTURES)
     depth: bool = False  # RGB-D input (lite0 only)
-    init: str = "random"  # random | imagenet (lite0 only: the packaged ImageNet weights)
+    # random | imagenet (lite0 only: the packaged ImageNet weights) | shipped (the shipped
+    # segmenter) or a smartx checkpoint's path: a fine-tune from its weights, the semantic head
+    # grown by "other" when the data has it
+    init: str = "random"
     depth_noise_mm: float = 0.0  # augmentation: max Gaussian noise on the height channel
     class_balance: float = 0.0  # power of the class weights (class_weights); 0 is off
     offset_balance: float = (
@@ -71,8 +74,8 @@ class TrainConfig:
             raise SmartxError(f"--centre must be {' or '.join(CENTRES)}, got {self.centre!r}")
         if self.depth_noise_mm and not self.depth:
             raise SmartxError("--depth-noise-mm needs --depth (the noise goes on the height channel)")
-        if self.init not in ("random", "imagenet"):
-            raise SmartxError(f"--init must be random or imagenet, got {self.init!r}")
+        if not self.init:
+            raise SmartxError("--init must be random, imagenet or a checkpoint's path")
         if self.init == "imagenet" and self.encoder != "lite0":
             raise SmartxError(
                 "--init imagenet needs --encoder lite0 (ImageNet weights exist for that encoder only)"

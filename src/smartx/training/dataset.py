@@ -28,7 +28,7 @@ from typing import Any, overload
 
 import numpy as np
 
-from smartx.catalogue.classes import NUM_CLASSES, class_by_name, class_names
+from smartx.catalogue.classes import NUM_CLASSES, OTHER, OTHER_INDEX, class_by_name, class_names
 from smartx.core.errors import SmartxError
 from smartx.core.files import write_png
 from smartx.core.safe_io import json_field, read_json, resolve_inside
@@ -62,6 +62,7 @@ class DatasetConfig:
     domain: str = (
         "sim"  # sim: the rig, clean renders; real: one hand-placed camera, sensor faults (realism.py)
     )
+    distractors: int = 0  # procedural non-catalogue objects dropped on each clutter, labelled "other"
 
     def __post_init__(self) -> None:
         from smartx.training.realism import DOMAINS
@@ -76,6 +77,8 @@ class DatasetConfig:
             raise SmartxError("--levels is empty")
         if self.renders_per_scene < 1:
             raise SmartxError(f"--renders-per-scene must be at least 1, got {self.renders_per_scene}")
+        if not 0 <= self.distractors <= MAX_DISTRACTORS:
+            raise SmartxError(f"--distractors must be in 0..{MAX_DISTRACTORS}, got {self.distractors}")
 
     def identity(self) -> dict[str, Any]:
         """The fields a resumed run must share with the folder's earlier run."""
@@ -89,11 +92,24 @@ class DatasetConfig:
             d.pop("favour")
         if self.domain == "sim":  # absent, so folders made before it resume
             d.pop("domain")
+        if not self.distractors:
+            d.pop("distractors")
         return d
 
 
-def categories() -> list[dict[str, Any]]:
-    return [{"id": i, "name": n, "supercategory": "ycb"} for i, n in enumerate(class_names(), start=1)]
+MAX_DISTRACTORS = 12
+
+
+def categories(other: bool = False) -> list[dict[str, Any]]:
+    """The catalogue's classes 1..27, and ``other`` (28) for a dataset with distractors."""
+    cats = [{"id": i, "name": n, "supercategory": "ycb"} for i, n in enumerate(class_names(), start=1)]
+    if other:
+        cats.append({"id": OTHER_INDEX, "name": OTHER, "supercategory": "distractor"})
+    return cats
+
+
+def category_index(name: str) -> int:
+    return OTHER_INDEX if name == OTHER else class_by_name(name).index
 
 
 def random_lighting(rng: np.random.Generator) -> Lighting:
@@ -133,7 +149,7 @@ def view_annotations(
             {
                 "id": image_id * 1000 + k + 1,  # stable ids: independent of resume order
                 "image_id": image_id,
-                "category_id": class_by_name(object_classes[obj]).index,
+                "category_id": category_index(object_classes[obj]),
                 "segmentation": rle,
                 "area": int(area),
                 "bbox": [x, y, w, h],
@@ -166,6 +182,7 @@ class CocoWriter:
     info: dict[str, Any] = field(default_factory=dict)
     images: list[dict[str, Any]] = field(default_factory=list)
     annotations: list[dict[str, Any]] = field(default_factory=list)
+    other: bool = False  # the dataset has distractors: category "other"
 
     def add_view(
         self,
@@ -189,7 +206,7 @@ class CocoWriter:
         return {
             "info": self.info,
             "licenses": [],
-            "categories": categories(),
+            "categories": categories(self.other),
             "images": images,
             "annotations": anns,
         }
@@ -237,6 +254,7 @@ def make_dataset(
     progress: bool = True,
     favour: tuple[tuple[str, float], ...] = (),
     domain: str = "sim",
+    distractors: int = 0,
 ) -> Path:
     """Generate (or resume) a dataset of ``scenes`` clutters; returns the COCO JSON path.
 
@@ -245,6 +263,8 @@ def make_dataset(
     stream of (seed, i), so every scene is reproducible on its own and a resumed run
     writes the same files as an uninterrupted one. ``domain="real"``: each render is one
     hand-placed camera with a real camera's faults (``realism.py``), from a third stream.
+    ``distractors``: that many procedural objects outside the catalogue dropped on each
+    settled clutter (pybullet), from a fourth stream, annotated as category ``other``.
     """
     from smartx.catalogue.classes import resolve_catalogue
     from smartx.sim.config import BackendConfig, RigConfig
@@ -271,11 +291,12 @@ def make_dataset(
         min_area=min_area,
         favour=tuple(favour),
         domain=domain,
+        distractors=distractors,
     )
     settings = GeneratorSettings(favour=config.favour)  # checks the class names before any file is written
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    writer = CocoWriter(out)
+    writer = CocoWriter(out, other=config.distractors > 0)
     manifest_path = out / MANIFEST
     done, written = _resume(out, config, writer)
     manifest: dict[str, Any] = {
@@ -287,6 +308,8 @@ def make_dataset(
     todo = [i for i in range(scenes) if i not in done]
     rig_config = RigConfig(cameras=cameras, width=width, height=height, tilt_deg=config.tilt_deg)
     with open_scene(backend, BackendConfig(renderer=renderer), catalogue) as scene:
+        if config.distractors and not hasattr(scene, "add_distractor"):
+            raise SmartxError(f"--distractors needs a backend that can add them (pybullet); {backend} cannot")
         manifest["renderer"] = scene.renderer
         writer.info = {
             "description": "smartx segmentation dataset",
@@ -349,7 +372,11 @@ def _write_scene(
     level = config.levels[i % len(config.levels)]
     s = scene_seed(config.seed, i)
     spec = generate_scene(scene, level, s, settings, object_set=config.object_set)
-    write_atomic(out / "scenes" / f"s{i:05d}.json", spec.to_json())
+    write_atomic(out / "scenes" / f"s{i:05d}.json", spec.to_json())  # without the distractors
+    if config.distractors:
+        _drop_distractors(
+            scene, np.random.default_rng(np.random.SeedSequence([config.seed, i, 0xD157])), config
+        )
     rng = np.random.default_rng(np.random.SeedSequence([config.seed, i, 0x5E6]))
     per_scene_images = config.cameras * config.renders_per_scene
     for r in range(config.renders_per_scene):
@@ -368,7 +395,7 @@ def _write_scene(
                 image_id,
                 f"s{i:05d}_r{r}_{view.name}",
                 view,
-                obs.object_classes,
+                {**obs.object_classes, **dict.fromkeys(obs.distractors, OTHER)},
                 config.min_area,
                 scene=i,
                 render=r,
@@ -382,6 +409,23 @@ def _write_scene(
         "removed": len(spec.removed),
         "spec_sha256": spec.sha256(),
     }
+
+
+def _drop_distractors(scene, rng: np.random.Generator, config: DatasetConfig) -> None:
+    """Drop ``config.distractors`` procedural objects one by one in and around the clutter
+    (the generator piles it at the table's centre) and let everything settle."""
+    from smartx.sim.distractors import make_distractor
+
+    for _ in range(config.distractors):
+        d = make_distractor(rng)
+        x, y = rng.uniform(-DISTRACTOR_REACH, DISTRACTOR_REACH, 2)
+        scene.add_distractor(d, (float(x), float(y), 0.3 + d.half_height))
+        scene.step(DISTRACTOR_DROP_STEPS)
+    scene.settle()
+
+
+DISTRACTOR_REACH = 0.16  # metres from the table's centre: over the clutter (0.20 x 0.24) and its rim
+DISTRACTOR_DROP_STEPS = 240  # simulation steps between drops: each lands before the next falls
 
 
 # ---------------------------------------------------------------- reading
@@ -439,7 +483,7 @@ COCO_SCHEMA: dict[str, Any] = {  # what smartx reads of a COCO instance file, an
                     "id": _INT,
                     "image_id": _INT,
                     "object_id": _INT,
-                    "category_id": {"type": "integer", "minimum": 1, "maximum": NUM_CLASSES},
+                    "category_id": {"type": "integer", "minimum": 1, "maximum": OTHER_INDEX},
                     "segmentation": {
                         "type": "object",
                         "required": ["size", "counts"],
@@ -480,8 +524,16 @@ def load_coco(data: str | Path) -> tuple[dict[str, Any], Path]:
         raise SmartxError(f"{path}: the dataset has no images")
     names = {c["id"]: c["name"] for c in coco["categories"]}
     expected = dict(enumerate(class_names(), start=1))
-    if names != expected:
-        raise SmartxError(f"{path}: categories differ from the catalogue's 27 classes")
+    if names != expected and names != {**expected, OTHER_INDEX: OTHER}:
+        raise SmartxError(
+            f"{path}: categories differ from the catalogue's 27 classes (and {OTHER!r}, {OTHER_INDEX}, for distractors)"
+        )
+    top = OTHER_INDEX if OTHER_INDEX in names else NUM_CLASSES
+    for i, a in enumerate(coco["annotations"]):
+        if a["category_id"] > top:
+            raise SmartxError(
+                f"{path}: annotations[{i}].category_id: {a['category_id']} is not a category here"
+            )
     sizes = {}
     for i, im in enumerate(coco["images"]):  # names from the file stay in its folder
         at = f"{path}: images[{i}]"
@@ -549,7 +601,7 @@ def observations(data: str | Path) -> Iterator[tuple[list[dict[str, Any]], Obser
     groups: dict[Any, list[dict[str, Any]]] = {}
     for im in coco["images"]:
         groups.setdefault((im.get("scene", im["id"]), im.get("render", 0)), []).append(im)
-    names = class_names()
+    names = (*class_names(), OTHER)
     for key in sorted(groups, key=str):
         views, classes = [], {}
         for im in groups[key]:
@@ -572,7 +624,9 @@ def observations(data: str | Path) -> Iterator[tuple[list[dict[str, Any]], Obser
             T = np.asarray(im.get("T_world_cam", np.eye(4)), dtype=np.float64)
             intr = Intrinsics(im["width"], im["height"], fx, fy, cx, cy)
             views.append(View(im.get("view", str(im["id"])), read_rgb(root, im), depth, seg, intr, T))
-        yield groups[key], Observation(tuple(views), renderer="dataset", object_classes=classes)
+        others = tuple(sorted(k for k, name in classes.items() if name == OTHER))
+        known = {k: name for k, name in classes.items() if name != OTHER}
+        yield groups[key], Observation(tuple(views), "dataset", known, distractors=others)
 
 
 # ---------------------------------------------------------------- training targets
@@ -843,6 +897,9 @@ class SegDataset:
             raise SmartxError(f"--crop {crop[0]}x{crop[1]} must fit inside the input size {w}x{h}")
         self.crop = crop
         self.images = [im for coco, _ in loaded for im in coco["images"]]
+        # With distractors in any folder the network learns "other" as its last class.
+        self.other = any(c["id"] == OTHER_INDEX for coco, _ in loaded for c in coco["categories"])
+        self.num_classes = (OTHER_INDEX if self.other else NUM_CLASSES) + 1  # with background
         self.rgb = np.zeros((len(self.images), h, w, 3), np.uint8)
         self.ids = np.zeros((len(self.images), h, w), np.int16)
         # float16: 0.001 of a unit (0.1 mm) near the table, half the memory of float32
@@ -855,7 +912,7 @@ class SegDataset:
             task = bar.add_task("loading data", total=len(self.images))
         try:
             i = 0
-            for (coco, root), path in zip(loaded, self.paths):
+            for coco, root in loaded:
                 by_image = group_annotations(coco)
                 for im in coco["images"]:
                     anns = by_image[im["id"]]
@@ -866,8 +923,6 @@ class SegDataset:
                             read_height(root, im), (w, h), interpolation=cv2.INTER_AREA
                         )
                     cls = np.array([a["category_id"] for a in anns], np.int64)
-                    if len(cls) and (cls.min() < 1 or cls.max() > NUM_CLASSES):
-                        raise SmartxError(f"{path}: category ids must be 1..{NUM_CLASSES}")
                     self.classes.append(cls)
                     # Crowd is decided at full size so it means the same as in evaluation.
                     self.crowd.append(np.array([bool(a.get("iscrowd", 0)) for a in anns], bool))
@@ -910,12 +965,12 @@ class SegDataset:
         return sample
 
     def class_pixel_counts(self) -> np.ndarray:
-        counts = np.zeros(NUM_CLASSES + 1, np.int64)
+        counts = np.zeros(self.num_classes, np.int64)
         for ids, cls in zip(self.ids, self.classes):
             fg = ids >= 0
             counts[0] += (~fg).sum()
             if len(cls):
-                counts += np.bincount(cls[ids[fg]], minlength=NUM_CLASSES + 1)
+                counts += np.bincount(cls[ids[fg]], minlength=self.num_classes)
         return counts
 
 

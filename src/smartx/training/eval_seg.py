@@ -11,7 +11,10 @@
 - ``count_*``: the paper's count metric applied to each view alone: per class
   TP = min(pred, true), FP = max(pred - true, 0), FN = max(true - pred, 0), summed over
   views; true counts are the view's non-crowd instances, predicted counts the segmenter's
-  instances by label.
+  instances by label. Objects outside the catalogue (``other``, a dataset made with
+  ``--distractors``) and instances a segmenter trained with them calls ``other`` are left out
+  of the counts (they are no catalogue class) and reported as ``count_other_*``; in the mask
+  AP ``other`` is a class like the others where the dataset has it.
 """
 
 from __future__ import annotations
@@ -27,7 +30,7 @@ from typing import Any
 
 import numpy as np
 
-from smartx.catalogue.classes import class_names
+from smartx.catalogue.classes import OTHER, class_names
 from smartx.core.errors import SmartxError
 from smartx.scoring.metrics import CountScore, score_counts, total
 from smartx.training.dataset import load_coco, noisy_depth, observations
@@ -46,7 +49,7 @@ def coco_eval(coco_gt: dict[str, Any], detections: list[dict[str, Any]]) -> dict
     from pycocotools.coco import COCO
     from pycocotools.cocoeval import COCOeval
 
-    names = class_names()
+    names = _names()
     gt = COCO()
     gt.dataset = {
         "images": coco_gt["images"],
@@ -100,7 +103,7 @@ def confusion_table(
     classes; ``{true class: {class it was detected as, or "missed": count}}``."""
     from pycocotools import mask as mask_util
 
-    names = class_names()
+    names = _names()
     truths: dict[int, list[dict[str, Any]]] = {}
     for a in coco_gt["annotations"]:
         if not a.get("iscrowd"):
@@ -150,11 +153,12 @@ def evaluate_segmenter(
     if not depth_noise_mm >= 0:
         raise SmartxError(f"--depth-noise-mm must be 0 or more, got {depth_noise_mm}")
     coco, _ = load_coco(data)
-    names = class_names()
+    names = _names()
     detections: list[dict[str, Any]] = []
     scores: list[CountScore] = []
     used_images: list[dict[str, Any]] = []
     seconds = 0.0
+    other_true = other_found = 0
     truths = _true_counts(coco, names)
     bar = None
     if progress:
@@ -186,6 +190,8 @@ def evaluate_segmenter(
                     )
                 truth = truths.get(im["id"], Counter())
                 pred = Counter(names[int(lab) - 1] for lab in labels)
+                other_true += truth.pop(OTHER, 0)
+                other_found += pred.pop(OTHER, 0)
                 scores.append(score_counts(pred, truth))
             if bar:
                 bar.advance(task, len(images))
@@ -203,6 +209,8 @@ def evaluate_segmenter(
             "count_tp": count.tp,
             "count_fp": count.fp,
             "count_fn": count.fn,
+            "count_other_true": other_true,
+            "count_other_found": other_found,
             "images": len(used_images),
             "detections": len(detections),
             "seconds_per_view": seconds / max(1, len(used_images)),
@@ -212,6 +220,11 @@ def evaluate_segmenter(
         }
     )
     return result
+
+
+def _names() -> tuple[str, ...]:
+    """Category id - 1 -> name: the catalogue's classes, then ``other`` (28)."""
+    return (*class_names(), OTHER)
 
 
 def _true_counts(coco: dict[str, Any], names) -> dict[int, Counter]:

@@ -24,7 +24,7 @@ import json
 import math
 import platform
 import time
-from dataclasses import asdict
+from dataclasses import asdict, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, cast
 
@@ -203,6 +203,7 @@ def train(
     out = Path(out)
     ckpt_path, best_path, log_path = out / CHECKPOINT, out / BEST, out / LOG
     teacher_ckpt = _check_inputs(config, ckpt_path, val, resume)
+    init_ckpt = _init_checkpoint(config) if config.init not in INITS else None
 
     from smartx.core.host import one_blas_thread
 
@@ -233,9 +234,12 @@ def train(
     if len(train_set) < config.batch_size:
         raise SmartxError(f"{data} has {len(train_set)} images, fewer than one batch of {config.batch_size}")
     device = torch.device(config.device)
+    model_config = replace(model_config, num_classes=train_set.num_classes)
     model = build_model(model_config)
     if weights is not None:
         cast("LitePanoptic", model).load_imagenet(weights)  # --init imagenet is lite0's only
+    if init_ckpt is not None and not resume:
+        load_init(model, init_ckpt, config.init)
     teacher = None
     if teacher_ckpt is not None:
         assert config.teacher is not None  # the teacher's checkpoint was read from it
@@ -269,7 +273,7 @@ def train(
         state=state,
         model=model,
         opt=opt,
-        meta_base=_run_metadata(config, data, val, train_set, model, use_bf16, teacher_ckpt),
+        meta_base=_run_metadata(config, data, val, train_set, model, use_bf16, teacher_ckpt, init_ckpt),
         out=out,
         val=val,
         device=config.device,
@@ -440,6 +444,52 @@ def _train_epoch(
     return sums, n
 
 
+INITS = ("random", "imagenet")  # --init's names; "shipped" is the shipped segmenter, anything else a path
+
+
+def _init_checkpoint(config: TrainConfig) -> dict[str, Any]:
+    """``--init PATH``: the checkpoint to start from, read (as data) and checked before the
+    data loads: the same encoder, depth input and head as this run."""
+    from smartx.perception.segmentation.model import read_checkpoint
+    from smartx.perception.segmentation.registry import SHIPPED_MODEL
+
+    try:
+        ckpt = read_checkpoint(SHIPPED_MODEL if config.init == "shipped" else config.init)
+    except SmartxError as e:
+        raise SmartxError(f"--init: {e}") from None
+    hp = ckpt.get("hyper_params", {})
+    made = (hp.get("encoder", "unet"), bool(hp.get("depth", False)), hp.get("head", "full"))
+    if made != (config.encoder, config.depth, config.head):
+        raise SmartxError(
+            f"--init {config.init} is encoder {made[0]}, depth {made[1]}, head {made[2]}; this run is {config.encoder}, {config.depth}, {config.head}"
+        )
+    return ckpt
+
+
+def load_init(model, ckpt: dict[str, Any], source: str) -> None:
+    """Start ``model`` from a checkpoint's weights. Where the model has one class more (the
+    data has "other" and the checkpoint does not), the semantic head's new row starts as the
+    mean of the catalogue classes' rows: a generic object the training then tells apart."""
+    import torch
+
+    own = model.state_dict()
+    weights = dict(ckpt["state_dict"])
+    for key, tensor in weights.items():
+        want = own.get(key)
+        if want is not None and tensor.shape != want.shape:
+            if tensor.shape[1:] != want.shape[1:] or want.shape[0] != tensor.shape[0] + 1:
+                raise SmartxError(
+                    f"--init {source}: {key} is {tuple(tensor.shape)}, this model's {tuple(want.shape)}"
+                )
+            weights[key] = torch.cat([tensor, tensor[1:].mean(0, keepdim=True)])
+    try:
+        model.load_state_dict(weights)
+    except (RuntimeError, KeyError) as e:
+        raise SmartxError(
+            f"--init {source}: weights do not fit this model ({str(e).splitlines()[0]})"
+        ) from None
+
+
 def _check_inputs(config: TrainConfig, ckpt_path: Path, val: str | Path | None, resume: bool) -> Any:
     """Refuse what would fail later (the device, the output folder, the validation set, the
     teacher) before any data is loaded; returns the teacher's checkpoint, or None."""
@@ -504,7 +554,7 @@ def _restored_state(ckpt_path: Path, model, opt, config: TrainConfig) -> dict[st
 
 
 def _run_metadata(
-    config: TrainConfig, data, val, train_set, model, use_bf16: bool, teacher_ckpt: Any
+    config: TrainConfig, data, val, train_set, model, use_bf16: bool, teacher_ckpt: Any, init_ckpt: Any = None
 ) -> dict[str, Any]:
     """What every checkpoint of the run records about how it was made."""
     import torch
@@ -530,6 +580,10 @@ def _run_metadata(
         meta["teacher"] = {
             k: teacher_ckpt.get("metadata", {}).get(k) for k in ("steps", "train_seconds", "train_data")
         }
+    if init_ckpt is not None:  # a fine-tune: where its weights began
+        meta["init"] = {
+            k: init_ckpt.get("metadata", {}).get(k) for k in ("steps", "train_seconds", "train_data")
+        } | {"class_names": len(init_ckpt.get("class_names", []))}
     return meta
 
 

@@ -188,6 +188,7 @@ def look_evidence(
     out = []
     for i, o in enumerate(objs):
         probs = o.class_probs if o.class_probs is not None else np.eye(len(ext_table))[o.class_index]
+        probs = probs[: len(ext_table)]  # the catalogue's classes: an "other" column has no extents
         order = np.argsort(probs[1:])[::-1] + 1
         runner = int(order[1]) if order[0] == o.class_index else int(order[0])
         e = extents(o.points)

@@ -42,7 +42,7 @@ import cv2
 import numpy as np
 from scipy.spatial import cKDTree  # pyright: ignore[reportAttributeAccessIssue]  (compiled, no stub)
 
-from smartx.catalogue.classes import NUM_CLASSES, class_by_index
+from smartx.catalogue.classes import NUM_CLASSES, OTHER, OTHER_INDEX, class_by_index
 from smartx.core.errors import SmartxError
 from smartx.perception.segmentation.base import SCORE_THRESHOLD, Instances
 from smartx.sim.camera import pixels_to_world, project
@@ -149,14 +149,16 @@ class Partition:
     """One instance of one view lifted to the world: what eq. 1 merges."""
 
     points: np.ndarray  # (N, 3) float32 world points, voxel down-sampled
-    class_probs: np.ndarray  # (28,) the instance's class distribution, column 0 background
+    class_probs: (
+        np.ndarray
+    )  # (28,) the instance's class distribution, column 0 background; (29,) with "other"
     score: float
     view: int = 0
     index: int = 0  # the instance's index in its view
 
     @property
     def label(self) -> int:
-        """Predicted class 1..27 (background never)."""
+        """Predicted class 1..27, or 28 (``other``) (background never)."""
         return 1 + int(np.argmax(self.class_probs[1:]))
 
 
@@ -166,8 +168,10 @@ class RecognisedObject:
     points: np.ndarray  # (N, 3) float32 world points, voxel down-sampled
     score: float  # the best detection score among its members
     members: tuple[tuple[int, int], ...]  # (view index, instance index) of each merged partition
-    class_index: int = 0  # 1..27
-    class_probs: np.ndarray | None = None  # (28,) the fused class distribution (sums to 1)
+    class_index: int = 0  # 1..27; 28 (``other``, unknown) from a segmenter trained with distractors
+    class_probs: np.ndarray | None = (
+        None  # (28,) the fused class distribution (sums to 1); (29,) with "other"
+    )
     labels: tuple[int, ...] = ()  # each member's own predicted class, in ``members`` order
 
     @property
@@ -180,6 +184,14 @@ class RecognisedObject:
         """Fused probability of the voted class: 1 when every view agrees and is sure."""
         return 1.0 if self.class_probs is None else float(self.class_probs[self.class_index])
 
+    @property
+    def nearest_class(self) -> str:
+        """The catalogue class it is most like: its own, or for an ``other`` the likeliest
+        catalogue class of its fused distribution."""
+        if self.class_index != OTHER_INDEX or self.class_probs is None:
+            return self.class_name
+        return class_by_index(1 + int(np.argmax(self.class_probs[1:OTHER_INDEX]))).name
+
 
 @dataclass(frozen=True, eq=False)
 class Recognition:
@@ -189,7 +201,8 @@ class Recognition:
     dropped: int = 0  # instances dropped (low score, too few points on the table)
     rounds: int = 0  # merge iterations until nothing grew
     unconfirmed: tuple[RecognisedObject, ...] = ()  # fused objects not counted: one view, low score (v2)
-    unknown: tuple[RecognisedObject, ...] = ()  # objects no catalogue class explains (``open_set``)
+    # objects no catalogue class explains: voted "other" (a segmenter trained with it) or the ``open_set`` rule
+    unknown: tuple[RecognisedObject, ...] = ()
 
     @property
     def total(self) -> int:
@@ -699,9 +712,8 @@ def merge(
         # The fused class distribution; background (column 0) never wins the vote.
         dist = _vote(o.vec, o.logv, config.vote if config.fusion == "v2" else "sum")
         index = 1 + int(np.argmax(dist[1:]))
-        r = RecognisedObject(
-            class_by_index(index).name, o.points, o.score, tuple(o.members), index, dist, tuple(o.labels)
-        )
+        name = OTHER if index == OTHER_INDEX else class_by_index(index).name
+        r = RecognisedObject(name, o.points, o.score, tuple(o.members), index, dist, tuple(o.labels))
         # One view's weak detection is not enough evidence that an object is there, nor a
         # confident one where another view looked and found nothing to join it (v2).
         weak = (
@@ -718,7 +730,7 @@ def merge(
         )
         if weak:
             unconfirmed.append(r)
-        elif config.open_set > 0 and is_unknown(r, config):
+        elif index == OTHER_INDEX or (config.open_set > 0 and is_unknown(r, config)):
             unknown.append(r)
         else:
             recognised.append(r)

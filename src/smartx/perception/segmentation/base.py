@@ -15,10 +15,11 @@ SCORE_THRESHOLD = 0.35  # the paper's segmentation confidence threshold
 
 @dataclass(frozen=True, eq=False)
 class Instances:
-    """N instances of one view. Class column 0 is background, 1..27 the catalogue's classes."""
+    """N instances of one view. Class column 0 is background, 1..27 the catalogue's classes,
+    and 28 ``other`` (outside the catalogue) for a segmenter trained with distractors."""
 
     masks: np.ndarray  # (N, H, W) bool
-    class_probs: np.ndarray  # (N, 28) float32, rows sum to 1
+    class_probs: np.ndarray  # (N, 28) float32, rows sum to 1; (N, 29) with "other"
     scores: np.ndarray  # (N,) float32 in [0, 1]
     boxes: np.ndarray  # (N, 4) int32 x0, y0, x1, y1 (x1, y1 exclusive)
     fg_probs: np.ndarray  # (N, H, W) float32 foreground probability inside each box, 0 outside
@@ -28,7 +29,7 @@ class Instances:
 
     @property
     def labels(self) -> np.ndarray:
-        """(N,) predicted class index 1..27 (the most probable foreground class)."""
+        """(N,) predicted class index 1..27, or 28 (``other``), the most probable foreground class."""
         if len(self) == 0:
             return np.zeros(0, dtype=np.int64)
         return 1 + np.argmax(self.class_probs[:, 1:], axis=1)

@@ -30,7 +30,7 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from smartx.catalogue.classes import NUM_CLASSES, class_names
+from smartx.catalogue.classes import NUM_CLASSES, OTHER, OTHER_INDEX, class_names
 from smartx.core.errors import SmartxError
 from smartx.core.files import file_sha256
 from smartx.perception.segmentation.base import SCORE_THRESHOLD, Instances
@@ -58,7 +58,7 @@ class ModelConfig:
     input_width: int = 384
     input_height: int = 288
     stem: int = 2  # pixel-unshuffle factor (unet); outputs are at input size / stem for both
-    num_classes: int = NUM_CLASSES + 1
+    num_classes: int = NUM_CLASSES + 1  # with background; OTHER_INDEX + 1 when trained with "other"
     encoder: str = "unet"  # unet (from scratch) | lite0 (EfficientNet-Lite0)
     depth: bool = False  # a 4th input channel: height above the table
     head: str = (
@@ -82,6 +82,10 @@ class ModelConfig:
             raise SmartxError("depth input is built for --encoder lite0 only")
         if self.head not in HEADS:
             raise SmartxError(f"--head must be one of {', '.join(HEADS)}, got {self.head!r}")
+        if self.num_classes not in (NUM_CLASSES + 1, OTHER_INDEX + 1):
+            raise SmartxError(
+                f"num_classes must be {NUM_CLASSES + 1} or {OTHER_INDEX + 1}, got {self.num_classes}"
+            )
         if self.head != "full" and self.encoder != "lite0":
             raise SmartxError(f"--head {self.head} is built for --encoder lite0 only")
         if not (1 <= len(self.widths) <= 8 and all(type(v) is int and 1 <= v <= 1024 for v in self.widths)):
@@ -251,7 +255,7 @@ def make_checkpoint(
             "depth": c.depth,
             "head": c.head,
         },
-        "class_names": ["background", *class_names()],
+        "class_names": checkpoint_class_names(c.num_classes > OTHER_INDEX),
         "input_size": [c.input_width, c.input_height],
         "state_dict": {k: v.detach().cpu() for k, v in model.state_dict().items()},
         "metadata": metadata,
@@ -259,6 +263,11 @@ def make_checkpoint(
     if extra:
         ckpt.update(extra)
     return ckpt
+
+
+def checkpoint_class_names(other: bool) -> list[str]:
+    """A checkpoint's classes: background, the catalogue's, and ``other`` if trained with it."""
+    return ["background", *class_names(), *([OTHER] if other else [])]
 
 
 def save_checkpoint(ckpt: dict[str, Any], path: str | Path) -> None:
@@ -314,10 +323,10 @@ def read_checkpoint(path: str | Path) -> dict[str, Any]:
         raise SmartxError(
             f"checkpoint {path}: class_names must be a list of names, got {type(names).__name__}"
         )
-    expected = ["background", *class_names()]
+    expected = checkpoint_class_names(len(names) == OTHER_INDEX + 1)
     if len(names) != len(expected):
         raise SmartxError(
-            f"checkpoint {path} has {len(names)} classes; the catalogue has {len(expected)} (with background)"
+            f"checkpoint {path} has {len(names)} classes; the catalogue has {NUM_CLASSES + 1} (with background; {OTHER_INDEX + 1} with {OTHER!r})"
         )
     if names != expected:
         raise SmartxError(
@@ -349,6 +358,7 @@ def model_from_checkpoint(ckpt: dict[str, Any], source: str = "checkpoint") -> N
             encoder=encoder,
             depth=bool(hp.get("depth", False)),
             head=str(hp.get("head", "full")),
+            num_classes=len(ckpt.get("class_names", ())) or NUM_CLASSES + 1,
         )
     except (KeyError, TypeError, ValueError) as e:
         raise SmartxError(f"{source}: malformed hyper-parameters ({type(e).__name__}: {e})") from None
