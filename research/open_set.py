@@ -8,7 +8,9 @@ on the five-camera rig; one JSON line per scene: the ground-truth counts, and pe
 object its class, agreement (fused probability of its class), best score, views, whether
 its size fits its class, and its fate from the simulator's segmentation buffer (scoring
 only): ``catalogue`` (most of its pixels are one catalogue object), ``distractor`` (its
-points lie on a distractor) or ``phantom`` (neither).
+points lie on a distractor) or ``phantom`` (neither). ``--model``: another checkpoint than the
+shipped one; the objects a segmenter trained with ``other`` calls so are kept too, marked
+``"unknown": true`` (never counted).
 
 ``fit``: the rejection rule ``unknown`` when the agreement is below a threshold or a sorted
 extent exceeds the class's by more than ``EXCESS`` metres; the threshold is the highest at which at most 5 % of the objects
@@ -83,8 +85,8 @@ def _fate(obj, views, obs, distractor_xyz: np.ndarray, instances) -> str:
     return "phantom"
 
 
-def capture(seeds: list[int], out: Path, distractors: int, level: str) -> None:
-    from smartx.catalogue.classes import resolve_catalogue
+def capture(seeds: list[int], out: Path, distractors: int, level: str, model: Path | None = None) -> None:
+    from smartx.catalogue.classes import class_by_name, resolve_catalogue
     from smartx.perception.recognition.fusion import (
         RecognitionConfig,
         class_extents,
@@ -99,8 +101,7 @@ def capture(seeds: list[int], out: Path, distractors: int, level: str) -> None:
     from smartx.sim.scene import ground_truth_counts, open_scene
 
     cat = resolve_catalogue(None, "ycb")
-    seg = open_segmenter("auto", cat)
-    assert seg.name == "unet"
+    seg = open_segmenter("unet", cat, model=model)
     config = RecognitionConfig()
     with open(out, "a") as f, open_scene("pybullet", BackendConfig(), cat) as scene:
         for seed in seeds:
@@ -116,18 +117,18 @@ def capture(seeds: list[int], out: Path, distractors: int, level: str) -> None:
                 points = [view_points(v) for v in obs.views]
                 rec = recognise(obs.views, inst, config, spec.workspace, points)
                 objs = []
-                for o in rec.objects:
+                for o, unknown in [(o, False) for o in rec.objects] + [(o, True) for o in rec.unknown]:
+                    nearest = class_by_name(o.nearest_class).index
                     objs.append(
                         {
-                            "class": o.class_name,
+                            "class": o.nearest_class,
+                            "unknown": unknown,
                             "agreement": round(o.agreement, 4),
                             "score": round(float(o.score), 4),
                             "views": o.views,
-                            "fits": bool(fits_class(o.points, o.class_index, config)),
+                            "fits": bool(fits_class(o.points, nearest, config)),
                             # how much larger than its class: the worst sorted extent's excess, metres
-                            "excess": round(
-                                float((extents(o.points) - class_extents()[o.class_index]).max()), 4
-                            ),
+                            "excess": round(float((extents(o.points) - class_extents()[nearest]).max()), 4),
                             "fate": _fate(o, obs.views, obs, xyz, inst),
                         }
                     )
@@ -151,8 +152,11 @@ def capture(seeds: list[int], out: Path, distractors: int, level: str) -> None:
 EXCESS = 0.2  # RecognitionConfig.open_set_excess: a safety net, see fit()
 
 
-def _rejected(o: dict, threshold: float) -> bool:
-    return o["agreement"] < threshold or o["excess"] > EXCESS
+def _rejected(o: dict, threshold: float | None) -> bool:
+    """Unknown: the segmenter's own "other", or (with a threshold) the open-set rule."""
+    if o.get("unknown"):
+        return True
+    return threshold is not None and (o["agreement"] < threshold or o["excess"] > EXCESS)
 
 
 def _f1(rows: list[dict], threshold: float | None) -> tuple[float, float, float]:
@@ -162,7 +166,7 @@ def _f1(rows: list[dict], threshold: float | None) -> tuple[float, float, float]
     for r in rows:
         counts: dict[str, int] = {}
         for o in r["objects"]:
-            if threshold is None or not _rejected(o, threshold):
+            if not _rejected(o, threshold):
                 counts[o["class"]] = counts.get(o["class"], 0) + 1
         scores.append(score_counts(counts, r["truth"]))
     s = total(scores)
@@ -177,10 +181,13 @@ def _stats(rows: list[dict], threshold: float) -> dict:
     return {
         "frames": frames,
         "objects_on_catalogue": len(cat),
+        "unknown_rate_on_catalogue_closed_set": round(float(np.mean([_rejected(o, None) for o in cat])), 4)
+        if cat
+        else None,
         "unknown_rate_on_catalogue": round(float(np.mean([_rejected(o, threshold) for o in cat])), 4)
         if cat
         else None,
-        "phantoms_per_frame_closed_set": round(len(other) / frames, 3),
+        "phantoms_per_frame_closed_set": round(sum(not _rejected(o, None) for o in other) / frames, 3),
         "phantoms_per_frame_open_set": round(len(kept_other) / frames, 3),
         "f1_p_r_closed_set": [round(v, 1) for v in _f1(rows, None)],
         "f1_p_r_open_set": [round(v, 1) for v in _f1(rows, threshold)],
@@ -219,12 +226,13 @@ def main() -> None:
     c.add_argument("--out", type=Path, required=True)
     c.add_argument("--distractors", type=int, default=4)
     c.add_argument("--level", default="normal")
+    c.add_argument("--model", type=Path, default=None, help="a unet checkpoint (default: the shipped one)")
     f = sub.add_parser("fit")
     f.add_argument("calib", type=Path)
     f.add_argument("test", type=Path)
     a = ap.parse_args()
     if a.cmd == "capture":
-        capture(_seeds(a.seeds), a.out, a.distractors, a.level)
+        capture(_seeds(a.seeds), a.out, a.distractors, a.level, a.model)
     else:
         fit(a.calib, a.test)
 
