@@ -145,15 +145,21 @@ def _gaps(objs: Sequence[RecognisedObject]) -> np.ndarray:
     hi = np.array([p.max(axis=0) if len(p) else np.zeros(3) for p in pts]).reshape(-1, 3)
     out = np.linalg.norm(np.maximum(0.0, np.maximum(lo[:, None] - hi[None], lo[None] - hi[:, None])), axis=2)
     reach = 2 * NEIGHBOUR_GAP
-    trees: dict[int, cKDTree] = {}
-    for i, j in zip(*np.nonzero(np.triu(out < reach, 1))):
-        # Only i's points within reach of j's box can be nearest to j (exact, and few).
-        a = pts[i]
-        a = a[np.all((a >= lo[j] - reach) & (a <= hi[j] + reach), axis=1)]
-        if j not in trees:
-            trees[j] = cKDTree(pts[j])
-        d = float(trees[j].query(a, k=1, distance_upper_bound=reach)[0].min()) if len(a) else np.inf
-        out[i, j] = out[j, i] = d if np.isfinite(d) else max(out[i, j], reach)
+    near = np.triu(out < reach, 1)
+    for j in np.flatnonzero(near.any(axis=0)):
+        # Only the points of j's partners within reach of j's box can be nearest to j
+        # (exact, and few): all of them in one query of j's tree, each partner's minimum.
+        partners = np.flatnonzero(near[:, j])
+        a = np.concatenate([pts[i] for i in partners])
+        owner = np.repeat(np.arange(len(partners)), [len(pts[i]) for i in partners])
+        inside = np.all((a >= lo[j] - reach) & (a <= hi[j] + reach), axis=1)
+        d = np.full(len(partners), np.inf)
+        if inside.any():
+            tree = cKDTree(pts[j], balanced_tree=False, compact_nodes=False)  # built once, queried once
+            dist = tree.query(a[inside], k=1, distance_upper_bound=reach)[0]
+            np.minimum.at(d, owner[inside], dist)
+        for k, i in enumerate(partners):
+            out[i, j] = out[j, i] = d[k] if np.isfinite(d[k]) else max(out[i, j], reach)
     return out
 
 
