@@ -4,7 +4,7 @@ the masks annotated ``other`` (``--distractors``) outlined in magenta on the RGB
 
     smartx make-dataset --out real_demo --scenes 2 --seed 7 --renders-per-scene 3 --domain real --levels normal,hard
     python research/domain_sheet.py real_demo docs/figures/real-camera/domain-real.png
-    smartx make-dataset --out dis_demo --scenes 2 --seed 7 --renders-per-scene 2 --domain real --levels normal,hard --distractors 5
+    smartx make-dataset --out dis_demo --scenes 2 --seed 7 --renders-per-scene 2 --domain real --levels normal,hard --distractors 5 --backdrop random
     python research/domain_sheet.py dis_demo docs/figures/real-camera/distractors.png
 """
 

@@ -33,6 +33,8 @@ SETTLE_CHECK_EVERY = 8  # steps between velocity checks
 SOLVER_ITERATIONS = 30  # piles hold; 50 (pybullet default) costs 1.6x the time a step
 OFF_TABLE_Z = -0.05  # objects below this have fallen off: settling does not wait for them
 REST_WINDOWS = 3  # after a push: this many check windows in a row with every body at rest
+FLOOR_DEPTH = 0.75  # metres below the table top: a backdrop's floor (set_backdrop), a table's height
+FLOOR_SIZE = 4.0  # metres a side: all a hand-placed camera sees around the table
 
 
 class PyBulletScene:
@@ -65,8 +67,9 @@ class PyBulletScene:
             self._radius: dict[int, float] = {}  # object id -> half its longest side (m)
             self._frozen: set[int] = set()  # objects off the table, no longer simulated
             self._distractors: dict[int, int] = {}  # distractor id -> body uid (not catalogue objects)
-            self._mesh_dir: tempfile.TemporaryDirectory | None = None  # their meshes' files
+            self._mesh_dir: tempfile.TemporaryDirectory | None = None  # files the renderer reads
             self._meshes_made = 0
+            self._floor = -1  # the backdrop's floor body (set_backdrop), -1: none
             self._next_id = 0
             self.robot = make_robot(config, self.cid)
             p = self._p
@@ -135,6 +138,7 @@ class PyBulletScene:
         with the same ids, so a load starts where a fresh client would."""
         self.remove_objects(list(self._bodies))
         self._remove_distractors()
+        self._remove_floor()  # the table, made anew below, takes its own colour again
         self.set_walls(None)
         self._build_table(spec.workspace, anew=True)
         if isinstance(self.robot, FloatingGripper):  # the one robot that carries state to renew
@@ -176,13 +180,11 @@ class PyBulletScene:
         ``DISTRACTOR_IDS`` up, marks its pixels in the views' ids and ``Observation.distractors``.
         Not an object: ``object_states``, the ground-truth counts and ``settle`` leave it out."""
         p = self._p
-        if self._mesh_dir is None:
-            self._mesh_dir = tempfile.TemporaryDirectory(prefix="smartx-distractors-")
         did = DISTRACTOR_IDS + len(self._distractors)
         # The EGL renderer draws meshes from files only, and keeps each file's mesh by its
         # name: a new name for every distractor this scene ever makes.
         self._meshes_made += 1
-        obj = Path(self._mesh_dir.name) / f"d{self._meshes_made}.obj"
+        obj = self._files() / f"d{self._meshes_made}.obj"
         obj.write_text(
             "".join(f"v {x:.6f} {y:.6f} {z:.6f}\n" for x, y, z in distractor.vertices)
             + "".join(f"f {a + 1} {b + 1} {c + 1}\n" for a, b, c in distractor.faces)
@@ -205,6 +207,58 @@ class PyBulletScene:
         self._high = max(self._high, uid)
         self._distractors[did] = uid
         return did
+
+    def set_backdrop(
+        self, table_rgba: tuple[float, ...] | None, floor_rgba: tuple[float, ...] | None
+    ) -> None:
+        """For training views: the table top's colour (None: its own) and a floor of this colour
+        ``FLOOR_DEPTH`` below the table top, ``FLOOR_SIZE`` a side (None: no floor, the background
+        is empty as always). Colours, not textures: with the EGL plugin a loaded texture's id
+        names one of the objects' own textures once they are loaded. Nothing here simulates."""
+        p = self._p
+        if self._table >= 0:
+            rgba = list(table_rgba) if table_rgba is not None else list(TABLE_RGBA)
+            p.changeVisualShape(self._table, -1, rgbaColor=rgba, physicsClientId=self.cid)
+        self._remove_floor()
+        if floor_rgba is None:
+            return
+        vis = p.createVisualShape(
+            p.GEOM_MESH,
+            fileName=str(self._floor_mesh()),
+            rgbaColor=list(floor_rgba),
+            physicsClientId=self.cid,
+        )
+        self._floor = p.createMultiBody(
+            0, -1, vis, basePosition=[0, 0, -FLOOR_DEPTH], physicsClientId=self.cid
+        )
+        self._high = max(self._high, self._floor)
+
+    def _floor_mesh(self) -> Path:
+        """A square of FLOOR_SIZE at z = 0, a grid of 25 cm cells (the EGL renderer lights per
+        vertex: a two-triangle floor would be one smear of light)."""
+        path = self._files() / "floor.obj"
+        if not path.exists():
+            n, h = round(FLOOR_SIZE / 0.25), FLOOR_SIZE / 2
+            t = np.linspace(0, 1, n + 1)
+            lines = [f"v {-h + 2 * h * u:.4f} {-h + 2 * h * v:.4f} 0" for v in t for u in t] + ["vn 0 0 1"]
+            for j in range(n):
+                for i in range(n):
+                    a = j * (n + 1) + i + 1
+                    b, c, d = a + 1, a + n + 2, a + n + 1
+                    lines += [f"f {a}//1 {b}//1 {c}//1", f"f {a}//1 {c}//1 {d}//1"]
+            path.write_text("\n".join(lines) + "\n")
+        return path
+
+    def _remove_floor(self) -> None:
+        if self._floor >= 0:
+            self._p.removeBody(self._floor, physicsClientId=self.cid)
+            self._floor = -1
+
+    def _files(self) -> Path:
+        """This scene's folder for the files the EGL renderer must read (meshes, textures)."""
+        if self._mesh_dir is None:
+            self._mesh_dir = tempfile.TemporaryDirectory(prefix="smartx-pybullet-")
+        return Path(self._mesh_dir.name)
 
     def _remove_distractors(self) -> None:
         for uid in self._distractors.values():

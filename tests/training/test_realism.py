@@ -198,3 +198,19 @@ def test_the_real_recipe_starts_and_resumes(tmp_path):
     steps = [e["step"] for e in epochs if e["kind"] == "epoch"]
     assert len(steps) == 2 and steps[1] == 2 * steps[0]  # the second epoch went on from the first
     assert (tmp_path / "run" / "best.pt").exists()
+
+
+@pytest.mark.slow
+def test_a_random_backdrop_changes_the_pictures_not_the_truth_and_resumes(tmp_path):
+    from smartx.training.dataset import load_coco, make_dataset
+
+    kw = dict(seed=3, levels=("easy",), cameras=1, width=160, height=120, progress=False, domain="real")
+    plain, a, b = tmp_path / "plain", tmp_path / "a", tmp_path / "b"
+    make_dataset(plain, scenes=2, **kw)
+    make_dataset(a, scenes=1, backdrop="random", **kw)
+    make_dataset(a, scenes=2, backdrop="random", **kw)  # resumed
+    make_dataset(b, scenes=2, backdrop="random", **kw)
+    assert load_coco(a)[0]["annotations"] == load_coco(plain)[0]["annotations"]
+    name = "images/s00001_r0_hand.png"
+    assert (a / name).read_bytes() == (b / name).read_bytes() != (plain / name).read_bytes()
+    assert json.loads((a / "manifest.json").read_text())["config"]["backdrop"] == "random"

@@ -69,6 +69,12 @@ def make_dataset_cmd(
             help="Procedural objects outside the catalogue dropped on each clutter (pybullet), annotated as category 'other' (28): training data for a segmenter that says unknown."
         ),
     ] = 0,
+    backdrop: Annotated[
+        str,
+        typer.Option(
+            help="plain: the simulator's table over an empty background; random: each render a table-top colour (white, grey, black, wood) and a floor with a random texture below the table (pybullet)."
+        ),
+    ] = "plain",
 ) -> None:
     """Render simulated clutters to PNG + a COCO instance JSON (resumable: done scenes are kept)."""
     from smartx.core.checks import check_cache, check_output_dir, check_seed
@@ -101,6 +107,7 @@ def make_dataset_cmd(
         favour=tuple((name, 4.0 if favour_weight is None else favour_weight) for name in favoured),
         domain=domain,
         distractors=distractors,
+        backdrop=backdrop,
     )
     typer.echo(f"wrote {path}")
 

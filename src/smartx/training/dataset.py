@@ -63,6 +63,7 @@ class DatasetConfig:
         "sim"  # sim: the rig, clean renders; real: one hand-placed camera, sensor faults (realism.py)
     )
     distractors: int = 0  # procedural non-catalogue objects dropped on each clutter, labelled "other"
+    backdrop: str = "plain"  # random: each render a table-top colour and a textured floor (realism.py)
 
     def __post_init__(self) -> None:
         from smartx.training.realism import DOMAINS
@@ -77,6 +78,10 @@ class DatasetConfig:
             raise SmartxError("--levels is empty")
         if self.renders_per_scene < 1:
             raise SmartxError(f"--renders-per-scene must be at least 1, got {self.renders_per_scene}")
+        from smartx.training.realism import BACKDROPS
+
+        if self.backdrop not in BACKDROPS:
+            raise SmartxError(f"unknown --backdrop {self.backdrop!r}; use one of {', '.join(BACKDROPS)}")
         if not 0 <= self.distractors <= MAX_DISTRACTORS:
             raise SmartxError(f"--distractors must be in 0..{MAX_DISTRACTORS}, got {self.distractors}")
 
@@ -94,6 +99,8 @@ class DatasetConfig:
             d.pop("domain")
         if not self.distractors:
             d.pop("distractors")
+        if self.backdrop == "plain":
+            d.pop("backdrop")
         return d
 
 
@@ -255,6 +262,7 @@ def make_dataset(
     favour: tuple[tuple[str, float], ...] = (),
     domain: str = "sim",
     distractors: int = 0,
+    backdrop: str = "plain",
 ) -> Path:
     """Generate (or resume) a dataset of ``scenes`` clutters; returns the COCO JSON path.
 
@@ -265,6 +273,8 @@ def make_dataset(
     hand-placed camera with a real camera's faults (``realism.py``), from a third stream.
     ``distractors``: that many procedural objects outside the catalogue dropped on each
     settled clutter (pybullet), from a fourth stream, annotated as category ``other``.
+    ``backdrop="random"``: each render a table-top colour and a textured floor (pybullet),
+    from a fifth stream.
     """
     from smartx.catalogue.classes import resolve_catalogue
     from smartx.sim.config import BackendConfig, RigConfig
@@ -292,6 +302,7 @@ def make_dataset(
         favour=tuple(favour),
         domain=domain,
         distractors=distractors,
+        backdrop=backdrop,
     )
     settings = GeneratorSettings(favour=config.favour)  # checks the class names before any file is written
     out = Path(out)
@@ -310,6 +321,10 @@ def make_dataset(
     with open_scene(backend, BackendConfig(renderer=renderer), catalogue) as scene:
         if config.distractors and not hasattr(scene, "add_distractor"):
             raise SmartxError(f"--distractors needs a backend that can add them (pybullet); {backend} cannot")
+        if config.backdrop != "plain" and not hasattr(scene, "set_backdrop"):
+            raise SmartxError(
+                f"--backdrop {config.backdrop} needs a backend that can draw one (pybullet); {backend} cannot"
+            )
         manifest["renderer"] = scene.renderer
         writer.info = {
             "description": "smartx segmentation dataset",
@@ -380,6 +395,12 @@ def _write_scene(
     rng = np.random.default_rng(np.random.SeedSequence([config.seed, i, 0x5E6]))
     per_scene_images = config.cameras * config.renders_per_scene
     for r in range(config.renders_per_scene):
+        if config.backdrop == "random":
+            from smartx.training.realism import random_backdrop
+
+            scene.set_backdrop(
+                *random_backdrop(np.random.default_rng(np.random.SeedSequence([config.seed, i, r, 0xBAC])))
+            )
         if config.domain == "real":
             from smartx.training.realism import hand_placed_rig, real_view
 

@@ -128,3 +128,22 @@ def real_view(view: View, rng: np.random.Generator) -> View:
         rgb=camera_effects(view.rgb, rng),
         depth=depth_noise(view.depth, view.rgb, view.intrinsics.fx, rng),
     )
+
+
+BACKDROPS = ("plain", "random")  # plain: the simulator's beige table over nothing
+TABLE_COLOURS = (  # families of real table tops (RGB 0-1): white, grey, black, light and dark wood
+    (0.92, 0.92, 0.90),
+    (0.60, 0.61, 0.62),
+    (0.12, 0.12, 0.13),
+    (0.76, 0.60, 0.42),
+    (0.42, 0.28, 0.17),
+)
+
+
+def random_backdrop(rng: np.random.Generator) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """A table-top colour (one of ``TABLE_COLOURS``, jittered) and a floor colour (any, not
+    too bright), for ``make-dataset --backdrop random``."""
+    base = np.asarray(TABLE_COLOURS[int(rng.integers(len(TABLE_COLOURS)))])
+    table = np.clip(base * rng.uniform(0.85, 1.15) + rng.normal(0, 0.03, 3), 0, 1)
+    floor = rng.uniform(0.05, 0.8, 3)
+    return (*(float(v) for v in table), 1.0), (*(float(v) for v in floor), 1.0)
