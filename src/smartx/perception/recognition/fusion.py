@@ -149,9 +149,8 @@ class Partition:
     """One instance of one view lifted to the world: what eq. 1 merges."""
 
     points: np.ndarray  # (N, 3) float32 world points, voxel down-sampled
-    class_probs: (
-        np.ndarray
-    )  # (28,) the instance's class distribution, column 0 background; (29,) with "other"
+    # (28,) the instance's class distribution, column 0 background; (29,) with "other"
+    class_probs: np.ndarray
     score: float
     view: int = 0
     index: int = 0  # the instance's index in its view
@@ -169,9 +168,8 @@ class RecognisedObject:
     score: float  # the best detection score among its members
     members: tuple[tuple[int, int], ...]  # (view index, instance index) of each merged partition
     class_index: int = 0  # 1..27; 28 (``other``, unknown) from a segmenter trained with distractors
-    class_probs: np.ndarray | None = (
-        None  # (28,) the fused class distribution (sums to 1); (29,) with "other"
-    )
+    # (28,) the fused class distribution (sums to 1); (29,) with "other"
+    class_probs: np.ndarray | None = None
     labels: tuple[int, ...] = ()  # each member's own predicted class, in ``members`` order
 
     @property

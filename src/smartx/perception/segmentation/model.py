@@ -721,8 +721,7 @@ class UNetSegmenter:
             "parameters": self.parameters,
             "score_threshold": self.post.score_threshold,
             "class_penalty": self.post.class_penalty,
-            "other_class": self.model.config.num_classes
-            > OTHER_INDEX,  # says unknown for non-catalogue objects
+            "other_class": self.model.config.num_classes > OTHER_INDEX,  # it says unknown
             "device": str(self.device),
             "runtime": self.runtime,
             "precision": self.precision,
