@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from smartx.catalogue.classes import Catalogue, class_by_name
+from smartx.core.files import write_atomic
 from smartx.sim.config import BackendConfig
 from smartx.sim.distractors import DISTRACTOR_IDS, Distractor
 from smartx.sim.pushing import approach_height, approach_points, check_push, check_robot
@@ -185,9 +186,10 @@ class PyBulletScene:
         # name: a new name for every distractor this scene ever makes.
         self._meshes_made += 1
         obj = self._files() / f"d{self._meshes_made}.obj"
-        obj.write_text(
+        write_atomic(
+            obj,
             "".join(f"v {x:.6f} {y:.6f} {z:.6f}\n" for x, y, z in distractor.vertices)
-            + "".join(f"f {a + 1} {b + 1} {c + 1}\n" for a, b, c in distractor.faces)
+            + "".join(f"f {a + 1} {b + 1} {c + 1}\n" for a, b, c in distractor.faces),
         )
         col = p.createCollisionShape(
             p.GEOM_MESH, vertices=distractor.vertices.tolist(), physicsClientId=self.cid
@@ -246,7 +248,7 @@ class PyBulletScene:
                     a = j * (n + 1) + i + 1
                     b, c, d = a + 1, a + n + 2, a + n + 1
                     lines += [f"f {a}//1 {b}//1 {c}//1", f"f {a}//1 {c}//1 {d}//1"]
-            path.write_text("\n".join(lines) + "\n")
+            write_atomic(path, "\n".join(lines) + "\n")
         return path
 
     def _remove_floor(self) -> None:
