@@ -99,7 +99,10 @@ def pixels_to_world(
 
     world = R (x_n z, y_n z, z) + t, one axis at a time: 3x faster than a (N, 3) @ R.T
     product, and one formula for every caller, so their points agree to the bit."""
-    z = np.where(np.isfinite(z), z, np.float32(np.nan)).astype(np.float32)
+    z = np.asarray(z)
+    finite = np.isfinite(z)
+    if not (z.dtype == np.float32 and finite.all()):  # the usual depth image is used as it is, uncopied
+        z = np.where(finite, z, np.float32(np.nan)).astype(np.float32)
     xn = (np.asarray(u, np.float32) - np.float32(intr.cx)) / np.float32(intr.fx)
     yn = (np.asarray(v, np.float32) - np.float32(intr.cy)) / np.float32(intr.fy)
     T = np.asarray(T_world_cam, np.float32)
@@ -184,8 +187,8 @@ def _scatter(views, grid: TopDownGrid, points) -> tuple[np.ndarray, np.ndarray]:
         row, col, inside = grid.cells(pts[:, :2])
         z = pts[:, 2]
         keep = inside & np.isfinite(z)
-        flat = row[keep] * cols + col[keep]
+        flat = np.compress(keep, row * cols + col)
         # ufunc.at on one flat index takes numpy's fast path: 6x a (row, col) pair
-        np.maximum.at(hm, flat, np.clip(z[keep], 0, None).astype(np.float32))
+        np.maximum.at(hm, flat, np.clip(np.compress(keep, z), 0, None).astype(np.float32, copy=False))
         hit[flat] = True
     return hm.reshape(rows, cols), hit.reshape(rows, cols)

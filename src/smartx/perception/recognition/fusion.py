@@ -220,7 +220,8 @@ class _Part:
     @property
     def tree(self) -> cKDTree:
         if self._tree is None:
-            self._tree = cKDTree(self.points)
+            # unbalanced: built a quarter faster; the nearest distances are the same to the bit
+            self._tree = cKDTree(self.points, balanced_tree=False)
         return self._tree
 
 
@@ -235,27 +236,28 @@ def voxel_downsample(points: np.ndarray, voxel: float) -> np.ndarray:
     """One point per occupied voxel: the mean of the points in it (float32)."""
     if len(points) == 0:
         return np.zeros((0, 3), np.float32)
-    keys = np.floor(points / voxel).astype(np.int64)
-    lo, hi = column_bounds(keys)
-    keys -= lo
-    span = hi - lo + 1
-    flat = (keys[:, 0] * span[1] + keys[:, 1]) * span[2] + keys[:, 2]
-    n_bins = int(span.prod())
+    # One column at a time: numpy's arithmetic over a length-3 inner axis is several times
+    # slower than along a column (see column_bounds).
+    cols = [points[:, d] for d in range(3)]
+    keys = [np.floor(c / voxel).astype(np.int64) for c in cols]
+    lo = [int(k.min()) for k in keys]
+    span = [int(k.max()) - low + 1 for k, low in zip(keys, lo)]
+    flat = ((keys[0] - lo[0]) * span[1] + (keys[1] - lo[1])) * span[2] + (keys[2] - lo[2])
+    n_bins = span[0] * span[1] * span[2]
+    out = []
     if n_bins <= 4 * len(points) + 65536:
         # Dense bins beat sorting by far for compact partitions (the usual case); summing
         # straight into them needs no voxel index per point.
         counts = np.bincount(flat, minlength=n_bins)
         occupied = np.flatnonzero(counts)
-        counts = counts[occupied]
-        out = np.stack(
-            [np.bincount(flat, weights=points[:, d], minlength=n_bins)[occupied] for d in range(3)], axis=1
-        )
+        counts = counts.take(occupied)
+        for c in cols:
+            out.append(np.bincount(flat, weights=c, minlength=n_bins).take(occupied) / counts)
     else:
         _, inverse, counts = np.unique(flat, return_inverse=True, return_counts=True)
-        out = np.stack(
-            [np.bincount(inverse, weights=points[:, d], minlength=len(counts)) for d in range(3)], axis=1
-        )
-    return (out / counts[:, None]).astype(np.float32)
+        for c in cols:
+            out.append(np.bincount(inverse, weights=c, minlength=len(counts)) / counts)
+    return np.stack(out, axis=1).astype(np.float32)
 
 
 def _directed(src: np.ndarray, tree: cKDTree, max_query: int | None) -> float:
@@ -612,6 +614,11 @@ def _merge_v2(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[li
         for i in np.flatnonzero(near.any(axis=1)):
             js = np.flatnonzero(near[i])
             bound[i, js] = _box_bounds(subsets[i], lo[js], hi[js])
+        # The box bounds settle most pairs (``_association``'s first tests), all at once here.
+        cls = np.array([o.cls for o in objs])
+        same = cls[:, None] == cls[None]
+        low, high = np.minimum(bound, bound.T), np.maximum(bound, bound.T)
+        near &= (low < np.where(same, max(h, config.overlap_h), h)) & (same | (high < config.cross_h))
         ii, jj = np.nonzero(np.triu(near, 1))
         pairs = []
         for i, j in zip(ii.tolist(), jj.tolist()):

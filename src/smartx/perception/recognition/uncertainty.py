@@ -153,10 +153,14 @@ def pixel_entropy(instances: Instances, shape: tuple[int, int]) -> np.ndarray:
         if x1 <= x0 or y1 <= y0:
             continue
         f = np.clip(instances.fg_probs[t, y0:y1, x0:x1], 0.0, 1.0)
-        e = entr(f) + entr(1.0 - f) + np.float32(class_h[t])
-        u[y0:y1, x0:x1] += np.nan_to_num(
-            e, nan=float(np.float32(np.log(2) + class_h[t])), copy=False
-        )  # NaN fg: a coin toss
+        # entr(f) + entr(1 - f) + class_h, in two buffers instead of five fresh arrays
+        e, rest = entr(f), 1.0 - f
+        e += entr(rest, out=rest)
+        e += np.float32(class_h[t])
+        nan = np.isnan(f)  # the only way to NaN here: f is clipped to [0, 1]
+        if nan.any():  # NaN fg: a coin toss
+            e[nan] = np.float32(np.log(2) + class_h[t])
+        u[y0:y1, x0:x1] += e
     return u
 
 
@@ -271,6 +275,8 @@ def unconfirmed_cells(objects, grid: TopDownGrid) -> np.ndarray:
     for o in objects:
         r, c, inside = grid.cells(o.points[:, :2])
         hit[r[inside], c[inside]] = True
-    if hit.any():
-        hit = binary_dilation(hit, np.ones((3, 3), bool))
+    rs, cs = np.flatnonzero(hit.any(axis=1)), np.flatnonzero(hit.any(axis=0))
+    if len(rs):  # dilated inside the hits' box and a cell around it: nothing changes outside
+        r0, r1, c0, c1 = max(rs[0] - 1, 0), rs[-1] + 2, max(cs[0] - 1, 0), cs[-1] + 2
+        hit[r0:r1, c0:c1] = binary_dilation(hit[r0:r1, c0:c1], np.ones((3, 3), bool))
     return hit.astype(np.float32)
