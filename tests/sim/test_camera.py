@@ -43,3 +43,23 @@ def test_grid_is_the_papers_750_by_500_and_cells_round_trip():
     x, y = grid.cell_centre(10, 20)
     r, c, inside = grid.cells(np.array([[x, y], [5.0, 0.0]]))
     assert (r[0], c[0]) == (10, 20) and inside.tolist() == [True, False]
+
+
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+@pytest.mark.parametrize(
+    "grid", [TopDownGrid(), TopDownGrid(size_x=0.3, size_y=0.2, resolution=0.003, centre=(0.05, -0.02))]
+)
+def test_flat_cells_are_the_cells_flattened(grid, dtype):
+    """``flat_cells`` (the uncertainty and height maps' fast path) says inside exactly where
+    ``cells`` does, with its row * cols + col there: points off the grid, on cell edges, NaN
+    and infinite ones."""
+    rng = np.random.default_rng(0)
+    xy = rng.uniform(-1, 1, (50_000, 2)).astype(dtype)
+    xy[::29] = np.round(xy[::29] / grid.resolution) * grid.resolution  # on cell edges
+    xy[::17, 0], xy[::19, 1], xy[::23, 0] = np.nan, np.inf, -np.inf
+    rows, cols, inside = grid.cells(xy)
+    flat = grid.flat_cells(xy)
+    assert flat.dtype == np.int64 and 0 < inside.sum() < len(xy)
+    assert np.array_equal(flat >= 0, inside)
+    assert np.array_equal(flat[inside], (rows * grid.shape[1] + cols)[inside])
+    assert np.all(flat[~inside] == -1)

@@ -220,8 +220,9 @@ def uncertainty_map(
             if points is None
             else np.take(points[k].reshape(-1, 3), idx, axis=0)
         )
-        r, c, inside = grid.cells(p[:, :2])
-        cell = np.compress(inside, r * cols + c)
+        cell = grid.flat_cells(p[:, :2])
+        inside = cell >= 0
+        cell = np.compress(inside, cell)
         ua = np.compress(inside, np.take(u, idx)).astype(np.float64)
         view_sum = np.bincount(cell, weights=ua, minlength=n_cells)
         seg_raw += view_sum
