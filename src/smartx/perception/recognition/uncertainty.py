@@ -153,9 +153,9 @@ def pixel_entropy(instances: Instances, shape: tuple[int, int]) -> np.ndarray:
         if x1 <= x0 or y1 <= y0:
             continue
         f = np.clip(instances.fg_probs[t, y0:y1, x0:x1], 0.0, 1.0)
-        # entr(f) + entr(1 - f) + class_h, in two buffers instead of five fresh arrays
-        e, rest = entr(f), 1.0 - f
-        e += entr(rest, out=rest)
+        # entr(f) + entr(1 - f) + class_h, summed in place
+        e = entr(f)
+        e += entr(1.0 - f)
         e += np.float32(class_h[t])
         nan = np.isnan(f)  # the only way to NaN here: f is clipped to [0, 1]
         if nan.any():  # NaN fg: a coin toss
