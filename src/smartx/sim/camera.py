@@ -152,14 +152,20 @@ class TopDownGrid:
         grid or not finite; ``cells``' rows and columns where it says inside. Tested on
         floors before any cast (NaN fails every test), about 3x faster than ``cells``."""
         rows_n, cols_n = self.shape
-        x, y = xy[:, 0], xy[:, 1]
-        col = np.floor((x - (self.centre[0] - self.size_x / 2)) / self.resolution)
-        row = np.floor(((self.centre[1] + self.size_y / 2) - y) / self.resolution)
+        # cells()'s arithmetic, in place: each temporary costs a pass over every pixel
+        col = np.subtract(xy[:, 0], self.centre[0] - self.size_x / 2)
+        col /= self.resolution
+        np.floor(col, out=col)
+        row = np.subtract(self.centre[1] + self.size_y / 2, xy[:, 1])
+        row /= self.resolution
+        np.floor(row, out=row)
         inside = (col >= 0) & (col < cols_n) & (row >= 0) & (row < rows_n)
         if rows_n * cols_n > 2**24:  # float32 counts exactly only up to 2**24
             row, col = row.astype(np.float64), col.astype(np.float64)
-        flat = row * cols_n + col
-        return np.where(inside, flat, -1).astype(np.int64)
+        row *= cols_n
+        row += col
+        row[~inside] = -1  # before the cast: NaN has no integer
+        return row.astype(np.int64)
 
     def cell_centre(self, row: float, col: float) -> tuple[float, float]:
         x = self.centre[0] - self.size_x / 2 + (col + 0.5) * self.resolution
