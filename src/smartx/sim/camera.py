@@ -99,7 +99,10 @@ def pixels_to_world(
 
     world = R (x_n z, y_n z, z) + t, one axis at a time: 3x faster than a (N, 3) @ R.T
     product, and one formula for every caller, so their points agree to the bit."""
-    z = np.where(np.isfinite(z), z, np.float32(np.nan)).astype(np.float32)
+    z = np.asarray(z)
+    finite = np.isfinite(z)
+    if not (z.dtype == np.float32 and finite.all()):  # the usual depth image is used as it is, uncopied
+        z = np.where(finite, z, np.float32(np.nan)).astype(np.float32)
     xn = (np.asarray(u, np.float32) - np.float32(intr.cx)) / np.float32(intr.fx)
     yn = (np.asarray(v, np.float32) - np.float32(intr.cy)) / np.float32(intr.fy)
     T = np.asarray(T_world_cam, np.float32)
@@ -144,6 +147,26 @@ class TopDownGrid:
         inside = (row >= 0) & (row < rows_n) & (col >= 0) & (col < cols_n) & finite
         return row, col, inside
 
+    def flat_cells(self, xy: np.ndarray) -> np.ndarray:
+        """(N,) int64: ``row * cols + col`` of each world xy point's cell, -1 outside the
+        grid or not finite; ``cells``' rows and columns where it says inside. Tested on
+        floors before any cast (NaN fails every test), about 3x faster than ``cells``."""
+        rows_n, cols_n = self.shape
+        # cells()'s arithmetic, in place: each temporary costs a pass over every pixel
+        col = np.subtract(xy[:, 0], self.centre[0] - self.size_x / 2)
+        col /= self.resolution
+        np.floor(col, out=col)
+        row = np.subtract(self.centre[1] + self.size_y / 2, xy[:, 1])
+        row /= self.resolution
+        np.floor(row, out=row)
+        inside = (col >= 0) & (col < cols_n) & (row >= 0) & (row < rows_n)
+        if rows_n * cols_n > 2**24:  # float32 counts exactly only up to 2**24
+            row, col = row.astype(np.float64), col.astype(np.float64)
+        row *= cols_n
+        row += col
+        row[~inside] = -1  # before the cast: NaN has no integer
+        return row.astype(np.int64)
+
     def cell_centre(self, row: float, col: float) -> tuple[float, float]:
         x = self.centre[0] - self.size_x / 2 + (col + 0.5) * self.resolution
         y = self.centre[1] + self.size_y / 2 - (row + 0.5) * self.resolution
@@ -181,11 +204,11 @@ def _scatter(views, grid: TopDownGrid, points) -> tuple[np.ndarray, np.ndarray]:
     hit = np.zeros(rows * cols, dtype=bool)
     for k, view in enumerate(views):
         pts = (view_points(view) if points is None else points[k]).reshape(-1, 3)
-        row, col, inside = grid.cells(pts[:, :2])
         z = pts[:, 2]
-        keep = inside & np.isfinite(z)
-        flat = row[keep] * cols + col[keep]
+        cell = grid.flat_cells(pts[:, :2])
+        keep = (cell >= 0) & np.isfinite(z)
+        flat = np.compress(keep, cell)
         # ufunc.at on one flat index takes numpy's fast path: 6x a (row, col) pair
-        np.maximum.at(hm, flat, np.clip(z[keep], 0, None).astype(np.float32))
+        np.maximum.at(hm, flat, np.clip(np.compress(keep, z), 0, None).astype(np.float32, copy=False))
         hit[flat] = True
     return hm.reshape(rows, cols), hit.reshape(rows, cols)
