@@ -111,3 +111,18 @@ def test_what_a_segmenter_calls_other_is_unknown_never_counted():
     assert [o.class_name for o in rec.unknown] == [OTHER] and len(rec.unknown[0].members) == 2
     assert rec.unknown[0].nearest_class in class_names()
     assert [o.class_index for o in rec.objects] == [3] and OTHER not in rec.counts
+
+
+def test_two_pieces_of_one_view_called_other_meet_the_size_guard_not_an_index_error():
+    """v2's guard against joining two pieces of one view weighs their union against their
+    voted class's size; "other" has the catalogue's largest."""
+    from smartx.perception.recognition.fusion import Partition, RecognitionConfig, class_extents, merge
+
+    assert class_extents().shape == (OTHER_INDEX + 1, 3) and class_extents()[OTHER_INDEX].min() > 0
+    probs = np.full(OTHER_INDEX + 1, 0.01)
+    probs[OTHER_INDEX] = 1 - 0.01 * OTHER_INDEX
+    g = (np.mgrid[0:4, 0:4, 0:3].reshape(3, -1).T * 0.01).astype(np.float32)
+    parts = [Partition(g, probs, 0.9, 0, 0), Partition(g + [0.045, 0, 0], probs, 0.9, 0, 1)]
+    parts += [Partition(g + [0.02, 0, 0], probs, 0.9, 1, 0)]  # another view sees both as one
+    rec = merge(parts, RecognitionConfig())
+    assert len(rec.unknown) == 1 and not rec.objects

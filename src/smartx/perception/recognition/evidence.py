@@ -23,6 +23,7 @@ import cv2
 import numpy as np
 from scipy.spatial import cKDTree  # pyright: ignore[reportAttributeAccessIssue]  (compiled, no stub)
 
+from smartx.catalogue.classes import NUM_CLASSES
 from smartx.core.errors import SmartxError
 from smartx.perception.recognition.fusion import (
     RecognisedObject,
@@ -194,7 +195,7 @@ def look_evidence(
     out = []
     for i, o in enumerate(objs):
         probs = o.class_probs if o.class_probs is not None else np.eye(len(ext_table))[o.class_index]
-        probs = probs[: len(ext_table)]  # the catalogue's classes: an "other" column has no extents
+        probs = probs[: NUM_CLASSES + 1]  # the runner-up among the catalogue's classes, not "other"
         order = np.argsort(probs[1:])[::-1] + 1
         runner = int(order[1]) if order[0] == o.class_index else int(order[0])
         e = extents(o.points)

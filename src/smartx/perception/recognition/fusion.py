@@ -424,10 +424,12 @@ def _merge(parts: Sequence[Partition], config: RecognitionConfig) -> tuple[list[
 
 @cache
 def class_extents() -> np.ndarray:
-    """(28, 3) each class's extents in metres, sorted longest first (row 0 unused)."""
-    ext = np.zeros((NUM_CLASSES + 1, 3))
+    """(29, 3) each class's extents in metres, sorted longest first (row 0 unused); row 28,
+    ``other``, the largest of the catalogue's: an unknown object is some household thing."""
+    ext = np.zeros((OTHER_INDEX + 1, 3))
     for c in range(1, NUM_CLASSES + 1):
         ext[c] = sorted(class_by_index(c).extents, reverse=True)
+    ext[OTHER_INDEX] = ext[1 : NUM_CLASSES + 1].max(axis=0)
     return ext
 
 
