@@ -101,7 +101,9 @@ def capture(seeds: list[int], out: Path, distractors: int, level: str, model: Pa
     from smartx.sim.scene import ground_truth_counts, open_scene
 
     cat = resolve_catalogue(None, "ycb")
-    seg = open_segmenter("unet", cat, model=model)
+    from smartx.cli.options import packaged_model
+
+    seg = open_segmenter("unet", cat, model=packaged_model(model))  # --model real: the packaged one
     config = RecognitionConfig()
     with open(out, "a") as f, open_scene("pybullet", BackendConfig(), cat) as scene:
         for seed in seeds:
@@ -226,7 +228,9 @@ def main() -> None:
     c.add_argument("--out", type=Path, required=True)
     c.add_argument("--distractors", type=int, default=4)
     c.add_argument("--level", default="normal")
-    c.add_argument("--model", type=Path, default=None, help="a unet checkpoint (default: the shipped one)")
+    c.add_argument(
+        "--model", type=Path, default=None, help="a unet checkpoint, or real (default: the shipped one)"
+    )
     f = sub.add_parser("fit")
     f.add_argument("calib", type=Path)
     f.add_argument("test", type=Path)

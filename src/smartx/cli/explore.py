@@ -22,6 +22,7 @@ from smartx.cli.options import (
     Runtime,
     Tilt,
     YcbRoot,
+    packaged_model,
 )
 from smartx.decision.config import StrategyConfig
 from smartx.episode.loop import EpisodeConfig
@@ -61,7 +62,10 @@ Segmenter = Annotated[
 ]
 Model = Annotated[
     Path | None,
-    typer.Option(help="Segmenter checkpoint for --segmenter unet (default: assets/models/segmenter.pt)."),
+    typer.Option(
+        help="Segmenter checkpoint for --segmenter unet, or a packaged one by name: shipped, real (the real-camera model that says unknown) [default: shipped].",
+        callback=packaged_model,
+    ),
 ]
 MergeH = Annotated[
     float | None,

@@ -23,6 +23,7 @@ from smartx.cli.options import (
     RobotRoot,
     Tilt,
     YcbRoot,
+    packaged_model,
     set_verbosity,
 )
 from smartx.cli.options import console as _console
@@ -218,7 +219,13 @@ def bench_cmd(
     segmenter: Annotated[
         str, typer.Option(help="Segmenter for the step timings (auto: the shipped model with YCB objects).")
     ] = EpisodeConfig.segmenter,
-    model: Annotated[Path | None, typer.Option(help="Checkpoint for --segmenter unet.")] = None,
+    model: Annotated[
+        Path | None,
+        typer.Option(
+            help="Checkpoint for --segmenter unet, or a packaged one by name: shipped, real (the real-camera model that says unknown).",
+            callback=packaged_model,
+        ),
+    ] = None,
     runtime: Annotated[
         str,
         typer.Option(

@@ -97,6 +97,16 @@ class _Lower(logging.Formatter):
         return super().formatMessage(record).replace(record.levelname, record.levelname.lower(), 1)
 
 
+def packaged_model(value: Path | None) -> Path | None:
+    """``--model real`` / ``--model shipped``: a checkpoint that ships with smartx, by name
+    (``registry.PACKAGED_MODELS``); a file of that name in the working folder wins."""
+    from smartx.perception.segmentation.registry import PACKAGED_MODELS
+
+    if value is not None and not value.exists() and str(value) in PACKAGED_MODELS:
+        return PACKAGED_MODELS[str(value)]
+    return value
+
+
 def set_verbosity(quiet: bool, verbose: int) -> None:
     """``-q``: errors only (no progress, no tables); ``-v``: smartx's INFO log lines on
     stderr, ``-vv`` DEBUG. Warnings show by default."""

@@ -10,7 +10,7 @@ from typing import Annotated
 
 import typer
 
-from smartx.cli.options import CombineName, Runtime
+from smartx.cli.options import CombineName, Runtime, packaged_model
 from smartx.core.errors import SmartxError
 from smartx.decision.config import StrategyConfig
 from smartx.episode.loop import EpisodeConfig
@@ -49,7 +49,10 @@ def recognise_frames_cmd(
     ] = EpisodeConfig.segmenter,
     model: Annotated[
         Path | None,
-        typer.Option(help="Segmenter checkpoint for --segmenter unet [default: the shipped one]."),
+        typer.Option(
+            help="Segmenter checkpoint for --segmenter unet, or a packaged one by name: shipped, real (the real-camera model that says unknown) [default: shipped].",
+            callback=packaged_model,
+        ),
     ] = None,
     seed: Annotated[
         int, typer.Option(help="Seed of the strategy's random choices (as an episode's --seed).")
