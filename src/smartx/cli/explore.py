@@ -15,6 +15,7 @@ from smartx.cli.options import (
     CombineName,
     FusionName,
     ImageSize,
+    Model,
     Objects,
     Renderer,
     Robot,
@@ -22,7 +23,6 @@ from smartx.cli.options import (
     Runtime,
     Tilt,
     YcbRoot,
-    packaged_model,
 )
 from smartx.decision.config import StrategyConfig
 from smartx.episode.loop import EpisodeConfig
@@ -58,13 +58,6 @@ Segmenter = Annotated[
     typer.Option(
         help="auto (shipped model with YCB objects, oracle with proxies), unet, or oracle (ground truth + noise: an upper bound, not a result).",
         autocompletion=_segmenters,
-    ),
-]
-Model = Annotated[
-    Path | None,
-    typer.Option(
-        help="Segmenter checkpoint for --segmenter unet, or a packaged one by name: shipped, real (the real-camera model that says unknown) [default: shipped].",
-        callback=packaged_model,
     ),
 ]
 MergeH = Annotated[

@@ -18,12 +18,12 @@ from smartx.cli.options import (
     Cameras,
     ImageSize,
     LevelName,
+    Model,
     Objects,
     Renderer,
     RobotRoot,
     Tilt,
     YcbRoot,
-    packaged_model,
     set_verbosity,
 )
 from smartx.cli.options import console as _console
@@ -219,13 +219,7 @@ def bench_cmd(
     segmenter: Annotated[
         str, typer.Option(help="Segmenter for the step timings (auto: the shipped model with YCB objects).")
     ] = EpisodeConfig.segmenter,
-    model: Annotated[
-        Path | None,
-        typer.Option(
-            help="Checkpoint for --segmenter unet, or a packaged one by name: shipped, real (the real-camera model that says unknown).",
-            callback=packaged_model,
-        ),
-    ] = None,
+    model: Model = None,
     runtime: Annotated[
         str,
         typer.Option(

@@ -107,6 +107,15 @@ def packaged_model(value: Path | None) -> Path | None:
     return value
 
 
+Model = Annotated[
+    Path | None,
+    typer.Option(
+        help="Segmenter checkpoint for the unet, or a packaged one by name: shipped, real (the real-camera model that says unknown) [default: shipped].",
+        callback=packaged_model,
+    ),
+]
+
+
 def set_verbosity(quiet: bool, verbose: int) -> None:
     """``-q``: errors only (no progress, no tables); ``-v``: smartx's INFO log lines on
     stderr, ``-vv`` DEBUG. Warnings show by default."""

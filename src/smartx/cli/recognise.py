@@ -10,7 +10,7 @@ from typing import Annotated
 
 import typer
 
-from smartx.cli.options import CombineName, Runtime, packaged_model
+from smartx.cli.options import CombineName, Model, Runtime
 from smartx.core.errors import SmartxError
 from smartx.decision.config import StrategyConfig
 from smartx.episode.loop import EpisodeConfig
@@ -47,13 +47,7 @@ def recognise_frames_cmd(
             help="auto (the shipped model) or unet; the oracle needs a simulator's ground truth, which frames do not have."
         ),
     ] = EpisodeConfig.segmenter,
-    model: Annotated[
-        Path | None,
-        typer.Option(
-            help="Segmenter checkpoint for --segmenter unet, or a packaged one by name: shipped, real (the real-camera model that says unknown) [default: shipped].",
-            callback=packaged_model,
-        ),
-    ] = None,
+    model: Model = None,
     seed: Annotated[
         int, typer.Option(help="Seed of the strategy's random choices (as an episode's --seed).")
     ] = StrategyConfig.seed,

@@ -11,12 +11,12 @@ from smartx.cli.options import (
     Backend,
     Cameras,
     ImageSize,
+    Model,
     Objects,
     Renderer,
     Runtime,
     Tilt,
     YcbRoot,
-    packaged_model,
 )
 from smartx.episode.loop import EpisodeConfig
 from smartx.episode.options import IMAGE_SIZE
@@ -283,13 +283,7 @@ def _size(text: str, option: str = "--input-size") -> tuple[int, int]:
 
 def eval_seg_cmd(
     data: Annotated[Path, typer.Option(help="Dataset folder (from make-dataset) to score on.")],
-    model: Annotated[
-        Path | None,
-        typer.Option(
-            help="unet checkpoint, or a packaged one by name: shipped, real (the real-camera model that says unknown) [default: shipped].",
-            callback=packaged_model,
-        ),
-    ] = None,
+    model: Model = None,
     segmenter: Annotated[str, typer.Option(help="Segmenter entry point: unet or oracle.")] = "unet",
     seed: Annotated[int, typer.Option(help="Oracle noise seed.")] = 0,
     device: Annotated[str, typer.Option(help="cpu or cuda (unet).")] = "cpu",
@@ -392,13 +386,7 @@ def eval_seg_cmd(
 
 
 def export_seg_cmd(
-    model: Annotated[
-        Path | None,
-        typer.Option(
-            help="unet checkpoint, or a packaged one by name: shipped, real (the real-camera model that says unknown) [default: shipped].",
-            callback=packaged_model,
-        ),
-    ] = None,
+    model: Model = None,
     runtime: Annotated[
         str, typer.Option(help="The runtime to export for: openvino (torch runs the checkpoint itself).")
     ] = EpisodeConfig.runtime,
