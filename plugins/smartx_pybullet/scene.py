@@ -257,7 +257,7 @@ class PyBulletScene:
             self._floor = -1
 
     def _files(self) -> Path:
-        """This scene's folder for the files the EGL renderer must read (meshes, textures)."""
+        """This scene's folder for the files the EGL renderer must read (its meshes)."""
         if self._mesh_dir is None:
             self._mesh_dir = tempfile.TemporaryDirectory(prefix="smartx-pybullet-")
         return Path(self._mesh_dir.name)
