@@ -115,6 +115,11 @@ def categories(other: bool = False) -> list[dict[str, Any]]:
     return cats
 
 
+def category_names() -> tuple[str, ...]:
+    """Category id - 1 -> name: the catalogue's classes, then ``other`` (28)."""
+    return (*class_names(), OTHER)
+
+
 def category_index(name: str) -> int:
     return OTHER_INDEX if name == OTHER else class_by_name(name).index
 
@@ -622,7 +627,7 @@ def observations(data: str | Path) -> Iterator[tuple[list[dict[str, Any]], Obser
     groups: dict[Any, list[dict[str, Any]]] = {}
     for im in coco["images"]:
         groups.setdefault((im.get("scene", im["id"]), im.get("render", 0)), []).append(im)
-    names = (*class_names(), OTHER)
+    names = category_names()
     for key in sorted(groups, key=str):
         views, classes = [], {}
         for im in groups[key]:
@@ -919,8 +924,8 @@ class SegDataset:
         self.crop = crop
         self.images = [im for coco, _ in loaded for im in coco["images"]]
         # With distractors in any folder the network learns "other" as its last class.
-        self.other = any(c["id"] == OTHER_INDEX for coco, _ in loaded for c in coco["categories"])
-        self.num_classes = (OTHER_INDEX if self.other else NUM_CLASSES) + 1  # with background
+        other = any(c["id"] == OTHER_INDEX for coco, _ in loaded for c in coco["categories"])
+        self.num_classes = (OTHER_INDEX if other else NUM_CLASSES) + 1  # with background
         self.rgb = np.zeros((len(self.images), h, w, 3), np.uint8)
         self.ids = np.zeros((len(self.images), h, w), np.int16)
         # float16: 0.001 of a unit (0.1 mm) near the table, half the memory of float32

@@ -30,10 +30,10 @@ from typing import Any
 
 import numpy as np
 
-from smartx.catalogue.classes import OTHER, class_names
+from smartx.catalogue.classes import OTHER
 from smartx.core.errors import SmartxError
 from smartx.scoring.metrics import CountScore, score_counts, total
-from smartx.training.dataset import load_coco, noisy_depth, observations
+from smartx.training.dataset import category_names, load_coco, noisy_depth, observations
 
 
 def _rle(mask: np.ndarray) -> Mapping[str, Any]:
@@ -49,7 +49,7 @@ def coco_eval(coco_gt: dict[str, Any], detections: list[dict[str, Any]]) -> dict
     from pycocotools.coco import COCO
     from pycocotools.cocoeval import COCOeval
 
-    names = _names()
+    names = category_names()
     gt = COCO()
     gt.dataset = {
         "images": coco_gt["images"],
@@ -103,7 +103,7 @@ def confusion_table(
     classes; ``{true class: {class it was detected as, or "missed": count}}``."""
     from pycocotools import mask as mask_util
 
-    names = _names()
+    names = category_names()
     truths: dict[int, list[dict[str, Any]]] = {}
     for a in coco_gt["annotations"]:
         if not a.get("iscrowd"):
@@ -153,7 +153,7 @@ def evaluate_segmenter(
     if not depth_noise_mm >= 0:
         raise SmartxError(f"--depth-noise-mm must be 0 or more, got {depth_noise_mm}")
     coco, _ = load_coco(data)
-    names = _names()
+    names = category_names()
     detections: list[dict[str, Any]] = []
     scores: list[CountScore] = []
     used_images: list[dict[str, Any]] = []
@@ -220,11 +220,6 @@ def evaluate_segmenter(
         }
     )
     return result
-
-
-def _names() -> tuple[str, ...]:
-    """Category id - 1 -> name: the catalogue's classes, then ``other`` (28)."""
-    return (*class_names(), OTHER)
 
 
 def _true_counts(coco: dict[str, Any], names) -> dict[int, Counter]:
