@@ -41,19 +41,17 @@ def test_citation_cites_the_paper_and_this_version():
 
 
 def test_the_tree_is_lean():
-    """No training checkpoint is committed beside the shipped models (the default and the
-    real-camera one), and the models folder stays small (a training in progress may hold one
-    checkpoint under 45 MB, never committed)."""
+    """No training checkpoint is committed beside the shipped model, and the models folder
+    stays small (a training in progress may hold one checkpoint under 45 MB, never committed)."""
     done = subprocess.run(["git", "ls-files", "-z"], cwd=ROOT, capture_output=True)
     if done.returncode != 0:
         pytest.skip("not a git checkout")
     tracked = [ROOT / f for f in done.stdout.decode().split("\0") if f]
     assert [p.relative_to(ROOT).as_posix() for p in tracked if p.suffix == ".pt"] == [
-        "assets/models/segmenter.pt",
-        "assets/models/segmenter_real.pt",
+        "assets/models/segmenter.pt"
     ]
     models = sum(p.stat().st_size for p in tracked if p.is_relative_to(ROOT / "assets/models") and p.exists())
-    assert models <= 30e6, f"assets/models holds {models / 1e6:.1f} MB"
+    assert models <= 20e6, f"assets/models holds {models / 1e6:.1f} MB"
 
 
 DEV_EXTRAS = ("lint", "docs")  # the developers' tools stay pinned: a new ruff or mkdocs changes what passes

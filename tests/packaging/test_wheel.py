@@ -82,10 +82,9 @@ def test_wheel_carries_assets_model_and_licences(wheel):
     ):
         assert needed in names
     assert any(n.endswith(".dist-info/licenses/LICENSE") for n in names)
-    # what users run and nothing else: no training runs or checkpoints beside the shipped models
+    # what users run and nothing else: no training runs or checkpoints beside the shipped model
     models = {n.removeprefix("smartx_assets/models/") for n in names if n.startswith("smartx_assets/models/")}
-    shipped = {"segmenter.pt", "segmenter_real.pt"}
-    assert {m for m in models if m.endswith(".pt")} == shipped and "/" not in "".join(models), models
+    assert {m for m in models if m.endswith(".pt")} == {"segmenter.pt"} and "/" not in "".join(models), models
     stated = re.search(r"The wheel \((\d+) MB\)", (REPO / "README.md").read_text())
     assert stated and abs(int(stated[1]) - wheel.stat().st_size / 1e6) < 1, "README: say the wheel's size"
     metadata = next(n for n in names if n.endswith(".dist-info/METADATA"))

@@ -98,7 +98,7 @@ class _Lower(logging.Formatter):
 
 
 def packaged_model(value: Path | None) -> Path | None:
-    """``--model real`` / ``--model shipped``: a checkpoint that ships with smartx, by name
+    """``--model shipped``: a checkpoint that ships with smartx, by name
     (``registry.PACKAGED_MODELS``); a file of that name in the working folder wins."""
     from smartx.perception.segmentation.registry import PACKAGED_MODELS
 
@@ -110,7 +110,7 @@ def packaged_model(value: Path | None) -> Path | None:
 Model = Annotated[
     Path | None,
     typer.Option(
-        help="Segmenter checkpoint for the unet, or a packaged one by name: shipped, real (the real-camera model that says unknown) [default: shipped].",
+        help="Segmenter checkpoint for the unet, or shipped (the packaged one, the default).",
         callback=packaged_model,
     ),
 ]

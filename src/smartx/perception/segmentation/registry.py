@@ -9,10 +9,7 @@ from smartx.core.errors import SmartxError
 from smartx.core.plugins import available, load
 
 SHIPPED_MODEL = ASSETS / "models" / "segmenter.pt"  # see assets/models/MODEL_CARD.md
-REAL_MODEL = (
-    ASSETS / "models" / "segmenter_real.pt"
-)  # fine-tuned for real cameras, says "unknown" (MODEL_CARD.md)
-PACKAGED_MODELS = {"shipped": SHIPPED_MODEL, "real": REAL_MODEL}  # --model NAME (a file of that name wins)
+PACKAGED_MODELS = {"shipped": SHIPPED_MODEL}  # --model NAME (a file of that name wins)
 
 
 class Explained:
