@@ -8,8 +8,9 @@ on the five-camera rig; one JSON line per scene: the ground-truth counts, and pe
 object its class, agreement (fused probability of its class), best score, views, whether
 its size fits its class, and its fate from the simulator's segmentation buffer (scoring
 only): ``catalogue`` (most of its pixels are one catalogue object), ``distractor`` (its
-points lie on a distractor) or ``phantom`` (neither). ``--model``: another checkpoint than the
-shipped one; the objects a segmenter trained with ``other`` calls so are kept too, marked
+points lie on a distractor) or ``phantom`` (neither). ``--noise``: every view gets a real
+camera's colour and depth faults (``training.realism.real_view``). ``--model``: another
+checkpoint than the shipped one; the objects a segmenter trained with ``other`` calls so are kept too, marked
 ``"unknown": true`` (never counted).
 
 ``fit``: the rejection rule ``unknown`` when the agreement is below a threshold or a sorted
@@ -85,8 +86,12 @@ def _fate(obj, views, obs, distractor_xyz: np.ndarray, instances) -> str:
     return "phantom"
 
 
-def capture(seeds: list[int], out: Path, distractors: int, level: str, model: Path | None = None) -> None:
-    from smartx.catalogue.classes import class_by_name, resolve_catalogue
+def capture(
+    seeds: list[int], out: Path, distractors: int, level: str, model: Path | None = None, noise: bool = False
+) -> None:
+    from dataclasses import replace
+
+    from smartx.catalogue.classes import OTHER_INDEX, class_by_name, resolve_catalogue
     from smartx.perception.recognition.fusion import (
         RecognitionConfig,
         class_extents,
@@ -103,7 +108,7 @@ def capture(seeds: list[int], out: Path, distractors: int, level: str, model: Pa
     cat = resolve_catalogue(None, "ycb")
     from smartx.cli.options import packaged_model
 
-    seg = open_segmenter("unet", cat, model=packaged_model(model))  # --model real: the packaged one
+    seg = open_segmenter("unet", cat, model=packaged_model(model))  # --model shipped: the packaged one
     config = RecognitionConfig()
     with open(out, "a") as f, open_scene("pybullet", BackendConfig(), cat) as scene:
         for seed in seeds:
@@ -115,6 +120,11 @@ def capture(seeds: list[int], out: Path, distractors: int, level: str, model: Pa
                     [scene._p.getBasePositionAndOrientation(u, physicsClientId=scene.cid)[0] for u in uids]
                 ).reshape(-1, 3)
                 obs = scene.observe(CameraRig.build(RigConfig()))
+                if noise:  # a real camera's faults on every view (make-dataset --domain real's)
+                    from smartx.training.realism import real_view
+
+                    rng = np.random.default_rng(20_000 + seed)
+                    obs = replace(obs, views=tuple(real_view(v, rng) for v in obs.views))
                 inst = list(seg.segment(obs))
                 points = [view_points(v) for v in obs.views]
                 rec = recognise(obs.views, inst, config, spec.workspace, points)
@@ -126,6 +136,10 @@ def capture(seeds: list[int], out: Path, distractors: int, level: str, model: Pa
                             "class": o.nearest_class,
                             "unknown": unknown,
                             "agreement": round(o.agreement, 4),
+                            # the fused probability of "other" (0 for a segmenter without it)
+                            "p_other": round(float(o.class_probs[OTHER_INDEX]), 4)
+                            if o.class_probs is not None and len(o.class_probs) > OTHER_INDEX
+                            else 0.0,
                             "score": round(float(o.score), 4),
                             "views": o.views,
                             "fits": bool(fits_class(o.points, nearest, config)),
@@ -138,6 +152,7 @@ def capture(seeds: list[int], out: Path, distractors: int, level: str, model: Pa
                     "seed": seed,
                     "level": level,
                     "distractors": n,
+                    "noise": noise,
                     "on_table": int(
                         sum(1 for p in xyz if abs(p[0]) < 0.75 and abs(p[1]) < 0.5 and p[2] > -0.05)
                     ),
@@ -152,33 +167,38 @@ def capture(seeds: list[int], out: Path, distractors: int, level: str, model: Pa
 
 
 EXCESS = 0.2  # RecognitionConfig.open_set_excess: a safety net, see fit()
+OFF = 1.01  # a p_other threshold no object reaches: the rule without it
 
 
-def _rejected(o: dict, threshold: float | None) -> bool:
-    """Unknown: the segmenter's own "other", or (with a threshold) the open-set rule."""
+def _rejected(o: dict, rule: tuple[float, float] | None) -> bool:
+    """Unknown: the segmenter's own "other", or (with a rule) the open-set rule: agreement
+    under ``rule[0]``, a fused probability of "other" of at least ``rule[1]``, or too large."""
     if o.get("unknown"):
         return True
-    return threshold is not None and (o["agreement"] < threshold or o["excess"] > EXCESS)
+    if rule is None:
+        return False
+    agreement, other = rule
+    return o["agreement"] < agreement or o.get("p_other", 0.0) >= other or o["excess"] > EXCESS
 
 
-def _f1(rows: list[dict], threshold: float | None) -> tuple[float, float, float]:
+def _f1(rows: list[dict], rule: tuple[float, float] | None) -> tuple[float, float, float]:
     from smartx.scoring.metrics import score_counts, total
 
     scores = []
     for r in rows:
         counts: dict[str, int] = {}
         for o in r["objects"]:
-            if not _rejected(o, threshold):
+            if not _rejected(o, rule):
                 counts[o["class"]] = counts.get(o["class"], 0) + 1
         scores.append(score_counts(counts, r["truth"]))
     s = total(scores)
     return 100 * s.f1, 100 * s.precision, 100 * s.recall
 
 
-def _stats(rows: list[dict], threshold: float) -> dict:
+def _stats(rows: list[dict], rule: tuple[float, float]) -> dict:
     cat = [o for r in rows for o in r["objects"] if o["fate"].startswith("catalogue")]
     other = [o for r in rows for o in r["objects"] if not o["fate"].startswith("catalogue")]
-    kept_other = [o for o in other if not _rejected(o, threshold)]
+    kept_other = [o for o in other if not _rejected(o, rule)]
     frames = len(rows)
     return {
         "frames": frames,
@@ -186,32 +206,55 @@ def _stats(rows: list[dict], threshold: float) -> dict:
         "unknown_rate_on_catalogue_closed_set": round(float(np.mean([_rejected(o, None) for o in cat])), 4)
         if cat
         else None,
-        "unknown_rate_on_catalogue": round(float(np.mean([_rejected(o, threshold) for o in cat])), 4)
+        "unknown_rate_on_catalogue": round(float(np.mean([_rejected(o, rule) for o in cat])), 4)
         if cat
         else None,
         "phantoms_per_frame_closed_set": round(sum(not _rejected(o, None) for o in other) / frames, 3),
         "phantoms_per_frame_open_set": round(len(kept_other) / frames, 3),
         "f1_p_r_closed_set": [round(v, 1) for v in _f1(rows, None)],
-        "f1_p_r_open_set": [round(v, 1) for v in _f1(rows, threshold)],
+        "f1_p_r_open_set": [round(v, 1) for v in _f1(rows, rule)],
     }
+
+
+def _fit_rule(on_cat: list[dict], others: list[dict], with_other: bool) -> tuple[float, float]:
+    """The rule with the fewest objects kept on non-catalogue things of the calibration file
+    among those that reject at most 5 % of its objects on catalogue objects (ties: the fewer
+    rejected catalogue objects). Without "other" probabilities: the highest agreement
+    threshold, as before."""
+    grid = np.round(np.arange(0.0, 1.0, 0.01), 2)
+    others_grid = [*np.round(np.arange(0.01, 1.0, 0.01), 2), OFF] if with_other else [OFF]
+    best, best_key = (0.0, OFF), None
+    for u in others_grid:
+        for t in grid:
+            rule = (float(t), float(u))
+            rate = float(np.mean([_rejected(o, rule) for o in on_cat]))
+            if rate > MAX_UNKNOWN:
+                continue
+            key = (sum(not _rejected(o, rule) for o in others), rate, -t)
+            if best_key is None or key < best_key:
+                best, best_key = rule, key
+    return best
 
 
 def fit(calib: Path, test: Path) -> None:
     load = lambda p: [json.loads(line) for line in Path(p).read_text().splitlines() if line.strip()]  # noqa: E731
     cal, tst = load(calib), load(test)
     on_cat = [o for r in cal for o in r["objects"] if o["fate"].startswith("catalogue")]
+    others = [o for r in cal for o in r["objects"] if not o["fate"].startswith("catalogue")]
     # The size rule alone, at EXCESS: 1-4 % of the objects on catalogue objects (merged or bled
     # masks), few distractors (they are of the catalogue's sizes); kept for what real tables hold
     # that is much larger than the class it is taken for (a mug called a tuna can).
     size_rejects = np.mean([o["excess"] > EXCESS for o in on_cat])
-    best = 0.0
-    for t in np.round(np.arange(0.0, 1.0, 0.01), 2):
-        if np.mean([_rejected(o, t) for o in on_cat]) <= MAX_UNKNOWN:
-            best = float(t)
-    report = {"threshold": best, "size_rejects_on_catalogue_calibration": round(float(size_rejects), 4)}
+    with_other = any(o.get("p_other", 0.0) > 0 for o in on_cat + others)
+    rule = _fit_rule(on_cat, others, with_other)
+    report = {
+        "threshold": rule[0],
+        "other_threshold": rule[1] if rule[1] < OFF else None,
+        "size_rejects_on_catalogue_calibration": round(float(size_rejects), 4),
+    }
     for name, rows in (("calibration", cal), ("test", tst)):
         for n in sorted({r["distractors"] for r in rows}):
-            report[f"{name}, {n} distractors"] = _stats([r for r in rows if r["distractors"] == n], best)
+            report[f"{name}, {n} distractors"] = _stats([r for r in rows if r["distractors"] == n], rule)
     print(json.dumps(report, indent=1))
 
 
@@ -228,15 +271,16 @@ def main() -> None:
     c.add_argument("--out", type=Path, required=True)
     c.add_argument("--distractors", type=int, default=4)
     c.add_argument("--level", default="normal")
+    c.add_argument("--model", type=Path, default=None, help="a unet checkpoint (default: the shipped one)")
     c.add_argument(
-        "--model", type=Path, default=None, help="a unet checkpoint, or real (default: the shipped one)"
+        "--noise", action="store_true", help="a real camera's colour and depth faults on every view"
     )
     f = sub.add_parser("fit")
     f.add_argument("calib", type=Path)
     f.add_argument("test", type=Path)
     a = ap.parse_args()
     if a.cmd == "capture":
-        capture(_seeds(a.seeds), a.out, a.distractors, a.level, a.model)
+        capture(_seeds(a.seeds), a.out, a.distractors, a.level, a.model, a.noise)
     else:
         fit(a.calib, a.test)
 

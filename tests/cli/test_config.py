@@ -102,6 +102,7 @@ SAME = {
             "merge_h",
             "fusion",
             "combine",
+            "open_set",
             "stop_changes",
             "pictures",
         )
@@ -129,6 +130,7 @@ SAME = {
     ("recognise", "merge_h"): lambda: _field(EpisodeConfig, "merge_h"),
     ("recognise", "fusion"): lambda: _recognition_default("fusion"),
     ("recognise", "combine"): lambda: _field(EpisodeConfig, "combine"),
+    ("recognise", "open_set"): lambda: _field(EpisodeConfig, "open_set"),
     **{
         ("train-seg", name): (lambda name=name: _field(TrainConfig, name))
         for name in (
@@ -168,10 +170,6 @@ DIFFERENT = {
     ("eval-seg", "segmenter"): "scores a segmenter entry point by name; auto is not one",
     ("eval-seg", "model"): "None: the segmenter's own default checkpoint, as EpisodeConfig's",
     ("eval-seg", "device"): "inference device; TrainConfig.device is training's (both cpu)",
-    (
-        "recognise",
-        "open_set",
-    ): "a flag: on sets RecognitionConfig.open_set to the calibrated OPEN_SET, off to its 0",
 }
 # options named like a config field that feed something else
 UNRELATED = {
@@ -245,6 +243,7 @@ def test_sweep_options_default_to_the_plan_and_episode_fields():
         "merge_h",
         "stop_changes",
         "combine",
+        "open_set",
     ):
         assert getattr(o, name) == getattr(ep, name), name
     assert (o.robot, o.renderer, o.tilt) == (

@@ -190,3 +190,14 @@ def test_the_object_map_answers_every_step_and_draws_its_objects(proxies, tmp_pa
         ex.reset()
         other = cv2.imread(str(tmp_path / "plain" / ex.step().picture))
     assert plain.shape[1] > other.shape[1]  # a fourth panel: the map's objects
+
+
+def test_the_open_set_is_the_calibrated_rule_and_recorded_only_when_on(proxies):
+    from smartx.perception.recognition.open_set import OPEN_SET, OPEN_SET_OTHER
+
+    closed = Explorer(SPEC, _cfg(), catalogue=proxies).recognition_config
+    assert (closed.open_set, closed.open_set_other) == (0.0, 1.0)
+    opened = Explorer(SPEC, _cfg(open_set=True), catalogue=proxies).recognition_config
+    assert (opened.open_set, opened.open_set_other) == (OPEN_SET, OPEN_SET_OTHER)
+    assert "open_set" not in _cfg().to_dict()  # the keys of every sweep before the option
+    assert _cfg(open_set=True).to_dict()["open_set"] is True

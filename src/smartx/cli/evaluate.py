@@ -9,7 +9,7 @@ from typing import Annotated
 
 import typer
 
-from smartx.cli.explore import Combine, MaxSteps, MergeH, Model, Segmenter, StopChanges
+from smartx.cli.explore import Combine, MaxSteps, MergeH, Model, OpenSet, Segmenter, StopChanges
 from smartx.cli.options import (
     Backend,
     ExecutorName,
@@ -87,6 +87,7 @@ def evaluate(
     merge_h: MergeH = D.merge_h,
     stop_changes: StopChanges = D.stop_changes,
     combine: Combine = D.combine,
+    open_set: OpenSet = D.open_set,
     fusion: Annotated[
         str,
         typer.Option(

@@ -79,6 +79,13 @@ Combine = Annotated[
         help="The answer after each look: median (each class's lower median count over every look so far; the default), last (the last look alone, as the paper), evidence (objects counted by their chance of not being a duplicate) or map (an object map: the median object by object, with those chances); evidence and map are calibrated for the 5-camera pybullet rig."
     ),
 ]
+OpenSet = Annotated[
+    bool,
+    typer.Option(
+        "--open-set/--closed-set",
+        help="Count what no catalogue class explains as unknown (the calibrated open-set rule, as recognise --open-set); closed set: only what the segmenter itself calls other.",
+    ),
+]
 StopChanges = Annotated[
     int,
     typer.Option(
@@ -185,6 +192,7 @@ def explore(
     merge_h: MergeH = EpisodeConfig.merge_h,
     fusion: Fusion = EpisodeConfig.fusion,
     combine: Combine = EpisodeConfig.combine,
+    open_set: OpenSet = EpisodeConfig.open_set,
     stop_changes: StopChanges = EpisodeConfig.stop_changes,
     pictures: Annotated[bool, typer.Option(help="Write one picture per step.")] = EpisodeConfig.pictures,
     video: Annotated[
@@ -223,6 +231,7 @@ def explore(
         fusion=fusion,
         stop_changes=stop_changes,
         combine=combine,
+        open_set=open_set,
     )
     from smartx.core.checks import check_cache, check_output_dir
     from smartx.core.errors import SmartxError

@@ -14,7 +14,7 @@ from smartx.cli.options import CombineName, Model, Runtime
 from smartx.core.errors import SmartxError
 from smartx.decision.config import StrategyConfig
 from smartx.episode.loop import EpisodeConfig
-from smartx.perception.recognition.open_set import OPEN_SET
+from smartx.perception.recognition.open_set import OPEN_SET, OPEN_SET_OTHER
 
 OUT_JSON = "recognition.json"
 OUT_PICTURE = "uncertainty.png"
@@ -55,9 +55,9 @@ def recognise_frames_cmd(
         bool,
         typer.Option(
             "--open-set/--closed-set",
-            help=f"Count what no catalogue class explains as unknown (agreement under {OPEN_SET}, or too large for its class) instead of forcing it into the nearest class.",
+            help=f"Count what no catalogue class explains as unknown (agreement under {OPEN_SET}, a probability of other of at least {OPEN_SET_OTHER}, or too large for its class) instead of forcing it into the nearest class.",
         ),
-    ] = False,
+    ] = EpisodeConfig.open_set,
     runtime: Runtime = EpisodeConfig.runtime,
     merge_h: Annotated[
         float | None,
@@ -115,7 +115,11 @@ def recognise_frames_cmd(
 
     if fusion not in FUSIONS:
         raise SmartxError(f"unknown --fusion {fusion!r}; use one of {', '.join(FUSIONS)}")
-    rec_cfg = RecognitionConfig(fusion=fusion, open_set=OPEN_SET if open_set else 0.0)
+    rec_cfg = (
+        RecognitionConfig(fusion=fusion, open_set=OPEN_SET, open_set_other=OPEN_SET_OTHER)
+        if open_set
+        else RecognitionConfig(fusion=fusion)
+    )
     if merge_h is not None:
         rec_cfg = replace(rec_cfg, h=merge_h)
 
@@ -156,7 +160,7 @@ def recognise_frames_cmd(
     table.add_column("count", justify="right")
     for name, n in record["counts"].items():
         table.add_row(name, str(n))
-    if open_set:
+    if open_set or record["unknown"]:
         table.add_row("[dim]unknown[/dim]", f"[dim]{record['unknown']}[/dim]")
     table.caption = (
         f"{record['objects_recognised']} objects; peak uncertainty {record['max_uncertainty']:.3f}"

@@ -80,11 +80,16 @@ class Explorer:
             seed=config.segmenter_seed,
             runtime=config.runtime,
         )
-        self.recognition_config = (
-            RecognitionConfig(fusion=config.fusion)
+        rules: dict = (
+            {"fusion": config.fusion}
             if config.merge_h is None
-            else RecognitionConfig(h=config.merge_h, fusion=config.fusion)
+            else {"h": config.merge_h, "fusion": config.fusion}
         )
+        if config.open_set:
+            from smartx.perception.recognition.open_set import OPEN_SET, OPEN_SET_OTHER
+
+            rules.update(open_set=OPEN_SET, open_set_other=OPEN_SET_OTHER)
+        self.recognition_config = RecognitionConfig(**rules)
         self.uncertainty_config = UncertaintyConfig(lam=config.lam)
         self.rig = CameraRig.build(config.rig)
         self.grid = TopDownGrid()

@@ -57,6 +57,9 @@ class EpisodeConfig:
         None  # the segmenter's seed (oracle noise); None: ``seed``. Sweeps give every episode the user's seed
     )
     lam: float = 0.1  # disagreement weight (paper eq. 5)
+    # count what no catalogue class explains as unknown (the calibrated rule of
+    # perception.recognition.open_set); off: only what the segmenter itself calls "other"
+    open_set: bool = False
     eta: float = StrategyConfig.eta  # validity weight (paper eq. 8)
     pictures: bool = True
 
@@ -93,6 +96,8 @@ class EpisodeConfig:
         d = asdict(self)
         if d["runtime"] == "torch":  # what every record before the option ran: keys stay
             del d["runtime"]
+        if not d["open_set"]:  # likewise
+            del d["open_set"]
         d["backend_config"] = {
             k: (str(v) if isinstance(v, Path) else v) for k, v in d["backend_config"].items()
         }

@@ -66,6 +66,7 @@ def episode_config(
     merge_h: float | None = EpisodeConfig.merge_h,
     fusion: str = EpisodeConfig.fusion,
     combine: str = EpisodeConfig.combine,
+    open_set: bool = EpisodeConfig.open_set,
     pictures: bool = EpisodeConfig.pictures,
 ) -> EpisodeConfig:
     """The episode config of these option values (the CLI's names), checked first: an
@@ -103,6 +104,7 @@ def episode_config(
         pictures=pictures,
         fusion=fusion,
         combine=combine,
+        open_set=open_set,
         stop_changes=stop_changes,
     )
 

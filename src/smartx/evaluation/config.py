@@ -71,6 +71,7 @@ class SweepOptions:
     merge_h: float | None = EpisodeConfig.merge_h
     stop_changes: int = EpisodeConfig.stop_changes
     combine: str = EpisodeConfig.combine
+    open_set: bool = EpisodeConfig.open_set
     fusion: tuple[str, ...] = SweepPlan.fusions
 
     def to_dict(self) -> dict[str, Any]:
@@ -97,7 +98,7 @@ _STRS = {
 }
 _INTS = {"workers", "max_steps", "seed", "stop_changes"}
 _FLOATS = {"tilt", "merge_h"}
-_BOOLS = {"report_only", "allow_mixed"}
+_BOOLS = {"report_only", "allow_mixed", "open_set"}
 _LISTS = {"strategies": str, "fusion": str, "thresholds": float, "budgets": int, "cameras": int}
 OPTION_NAMES = tuple(f.name for f in fields(SweepOptions))
 
@@ -260,6 +261,7 @@ def _base(o: SweepOptions) -> EpisodeConfig:
         pictures=False,
         stop_changes=o.stop_changes,
         combine=o.combine,
+        open_set=o.open_set,
     )
 
 

@@ -113,6 +113,9 @@ class RecognitionConfig:
     open_set: float = 0.0  # a counted object whose agreement is below this, or larger than its
     # class by more than ``open_set_excess``, is ``unknown`` (``Recognition.unknown``); 0: closed set
     open_set_excess: float = 0.2  # metres: the most a sorted extent may exceed its class's (open set)
+    # (open set) an object whose fused probability of "other" is at least this is unknown too: the
+    # views that took it for something outside the catalogue, outvoted (1: off)
+    open_set_other: float = 1.0
 
     HELP: ClassVar[dict[str, str]] = {
         "h": MERGE_H_HELP,
@@ -142,6 +145,8 @@ class RecognitionConfig:
             raise SmartxError("seen_elsewhere must be in (0, 1] and visibility_tol >= 0")
         if not 0 <= self.open_set < 1:
             raise SmartxError(f"open_set must be in [0, 1) (0: closed set), got {self.open_set}")
+        if not 0 < self.open_set_other <= 1:
+            raise SmartxError(f"open_set_other must be in (0, 1] (1: off), got {self.open_set_other}")
 
 
 @dataclass(frozen=True, eq=False)
@@ -760,12 +765,17 @@ def merge(
 
 def is_unknown(obj: RecognisedObject, config: RecognitionConfig) -> bool:
     """The open-set rule: no catalogue class explains ``obj`` when its views' fused
-    probability of the voted class is under ``config.open_set`` or one of its sorted extents
-    exceeds that class's by more than ``config.open_set_excess`` (partial views make objects
-    look smaller, never larger). Calibrated on rendered clutters with distractors:
-    research/open_set.py, docs/guides/real-camera.md."""
+    probability of the voted class is under ``config.open_set``, their fused probability of
+    ``other`` reaches ``config.open_set_other``, or one of its sorted extents exceeds that
+    class's by more than ``config.open_set_excess`` (partial views make objects look smaller,
+    never larger). Calibrated on rendered clutters with distractors: research/open_set.py,
+    docs/guides/real-camera.md."""
+    probs = obj.class_probs
+    p_other = float(probs[OTHER_INDEX]) if probs is not None and len(probs) > OTHER_INDEX else 0.0
     return (
-        obj.agreement < config.open_set or size_excess(obj.points, obj.class_index) > config.open_set_excess
+        obj.agreement < config.open_set
+        or p_other >= config.open_set_other
+        or size_excess(obj.points, obj.class_index) > config.open_set_excess
     )
 
 
