@@ -5,19 +5,21 @@ class explains, and the rejection rule calibrated on them.
 ``--distractors`` procedural objects that are not in the catalogue (``sim/distractors.py``),
 dropped onto it and settled; the shipped segmenter and recognition (v2, default settings)
 on the five-camera rig; one JSON line per scene: the ground-truth counts, and per counted
-object its class, agreement (fused probability of its class), best score, views, whether
-its size fits its class, and its fate from the simulator's segmentation buffer (scoring
-only): ``catalogue`` (most of its pixels are one catalogue object), ``distractor`` (its
-points lie on a distractor) or ``phantom`` (neither). ``--noise``: every view gets a real
-camera's colour and depth faults (``training.realism.real_view``). ``--model``: another
-checkpoint than the shipped one; the objects a segmenter trained with ``other`` calls so are kept too, marked
-``"unknown": true`` (never counted).
+object its class, agreement (fused probability of its class), fused probability of
+``other``, best score, views, whether its size fits its class, and its fate from the
+simulator's segmentation buffer (scoring only): ``catalogue`` (most of its pixels are one
+catalogue object), ``distractor`` (its points lie on a distractor) or ``phantom`` (neither).
+The objects the segmenter itself calls ``other`` are kept too, marked ``"unknown": true``
+(never counted). ``--noise``: every view gets a real camera's colour and depth faults
+(``training.realism.real_view``). ``--model``: another checkpoint than the shipped one.
 
-``fit``: the rejection rule ``unknown`` when the agreement is below a threshold or a sorted
-extent exceeds the class's by more than ``EXCESS`` metres; the threshold is the highest at which at most 5 % of the objects
-on catalogue objects of the calibration file are rejected; reported on the other file:
-phantoms per frame (a look of five views) and the unknown rate on catalogue objects, and
-the count F1 of known classes with and without the rule, with and without distractors.
+``fit``: the rejection rule ``unknown`` when the agreement is below a threshold, the
+probability of ``other`` reaches a second one, or a sorted extent exceeds the class's by
+more than ``EXCESS`` metres; of the threshold pairs that reject at most 5 % of the objects
+on catalogue objects of the calibration file, the one that keeps the fewest objects on
+anything else; reported on the other file: phantoms per frame (a look of five views) and the
+unknown rate on catalogue objects, and the count F1 of known classes with and without the
+rule, with and without distractors.
 
     python research/open_set.py capture --seeds 100-111 --out calib.jsonl
     python research/open_set.py capture --seeds 200-211 --out test.jsonl
