@@ -139,6 +139,11 @@ class MujocoScene:
     # --- Scene protocol ----------------------------------------------------------
 
     def load(self, spec: SceneSpec) -> None:
+        if spec.distractors:  # procedural meshes: pybullet builds them (add_distractor), this backend not
+            raise SmartxError(
+                f"the mujoco backend cannot load a scene with distractors ({len(spec.distractors)} "
+                "objects outside the catalogue); use --backend pybullet"
+            )
         self._reset(spec)
         for o in spec.objects:
             self._add_body(o.class_name, o.position, o.quaternion)

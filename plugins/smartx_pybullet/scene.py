@@ -15,10 +15,10 @@ from typing import Any
 
 import numpy as np
 
-from smartx.catalogue.classes import Catalogue, class_by_name
+from smartx.catalogue.classes import OTHER, Catalogue, class_by_name
 from smartx.core.files import write_atomic
 from smartx.sim.config import BackendConfig
-from smartx.sim.distractors import DISTRACTOR_IDS, Distractor
+from smartx.sim.distractors import DISTRACTOR_IDS, Distractor, build_distractor
 from smartx.sim.pushing import approach_height, approach_points, check_push, check_robot
 from smartx.sim.scene import Lighting, ObjectState, Observation, Push, PushResult, SceneSpec, Workspace
 
@@ -149,6 +149,8 @@ class PyBulletScene:
         self._next_id = 0
         for o in spec.objects:
             self.add_object(o.class_name, o.position, o.quaternion)
+        for d in spec.distractors:
+            self.add_distractor(build_distractor(d.recipe()), d.position, d.quaternion)
 
     def add_object(
         self,
@@ -176,10 +178,16 @@ class PyBulletScene:
         self._radius[oid] = max(class_by_name(class_name).extents) / 2
         return oid
 
-    def add_distractor(self, distractor: Distractor, position: tuple[float, float, float]) -> int:
+    def add_distractor(
+        self,
+        distractor: Distractor,
+        position: tuple[float, float, float],
+        quaternion: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0),
+    ) -> int:
         """Drop a body that is in no catalogue (``sim/distractors.py``); its id, from
         ``DISTRACTOR_IDS`` up, marks its pixels in the views' ids and ``Observation.distractors``.
-        Not an object: ``object_states``, the ground-truth counts and ``settle`` leave it out."""
+        Not an object: ``object_states`` and the ground-truth counts leave it out, and ``settle``
+        waits for it only when asked; pushes move it and wait for it like any body."""
         p = self._p
         did = DISTRACTOR_IDS + len(self._distractors)
         # The EGL renderer draws meshes from files only, and keeps each file's mesh by its
@@ -202,13 +210,34 @@ class PyBulletScene:
             baseCollisionShapeIndex=col,
             baseVisualShapeIndex=vis,
             basePosition=list(position),
+            baseOrientation=list(quaternion),
             useMaximalCoordinates=True,
             physicsClientId=self.cid,
         )
         p.changeDynamics(uid, -1, **self._dynamics, physicsClientId=self.cid)
         self._high = max(self._high, uid)
         self._distractors[did] = uid
+        self._radius[did] = distractor.half_height
         return did
+
+    def distractor_states(self) -> tuple[ObjectState, ...]:
+        """Every distractor still in the scene (class ``other``), by id."""
+        p = self._p
+        out = []
+        for did, uid in sorted(self._distractors.items()):
+            pos, orn = p.getBasePositionAndOrientation(uid, physicsClientId=self.cid)
+            out.append(ObjectState(did, OTHER, tuple(pos), tuple(orn)))  # type: ignore[arg-type]
+        return tuple(out)
+
+    def remove_distractors(self, ids: list[int]) -> None:
+        """Remove these distractors (ids not in the scene are ignored); the others keep their ids."""
+        for did in ids:
+            uid = self._distractors.pop(did, None)
+            if uid is not None:
+                self._p.removeBody(uid, physicsClientId=self.cid)
+                del self._radius[did]
+                self._frozen.discard(did)
+        self._wake_all()
 
     def set_backdrop(
         self, table_rgba: tuple[float, ...] | None, floor_rgba: tuple[float, ...] | None
@@ -263,8 +292,10 @@ class PyBulletScene:
         return Path(self._mesh_dir.name)
 
     def _remove_distractors(self) -> None:
-        for uid in self._distractors.values():
+        for did, uid in self._distractors.items():
             self._p.removeBody(uid, physicsClientId=self.cid)
+            del self._radius[did]
+            self._frozen.discard(did)
         self._distractors = {}
 
     def _lowest_ids_first(self) -> None:
@@ -289,7 +320,7 @@ class PyBulletScene:
         self._wake_all()
 
     def _wake_all(self) -> None:
-        for uid in self._bodies.values():
+        for uid in (*self._bodies.values(), *self._distractors.values()):
             self._p.changeDynamics(
                 uid, -1, activationState=self._p.ACTIVATION_STATE_WAKE_UP, physicsClientId=self.cid
             )
@@ -337,15 +368,17 @@ class PyBulletScene:
         for _ in range(int(steps)):
             self._p.stepSimulation(physicsClientId=self.cid)
 
-    def settle(self) -> int:
+    def settle(self, distractors: bool = False) -> int:
         """Step until every object on the table moves slower than ``settle_velocity`` (m/s
-        and rad/s), twice in a row (a body at the top of a bounce is still for an instant).
+        and rad/s), twice in a row (a body at the top of a bounce is still for an instant);
+        ``distractors``: every distractor too (``generate-scenes --distractors``; datasets
+        were made without them waited for).
 
         Speeds are displacements over each check window of SETTLE_CHECK_EVERY steps, not
         the solver's instantaneous velocities: bodies resting in a pile jitter at a few
         cm/s from one step to the next while going nowhere (measured: 0.1 mm in 200 steps).
         """
-        return self._settle(_max_speed, 2)
+        return self._settle(_max_speed, 2, distractors=distractors)
 
     def settle_after_push(self) -> int:
         """Step until every point of every object on the table moves slower than
@@ -362,23 +395,25 @@ class PyBulletScene:
             lambda before, after, dt: _max_surface_speed(before, after, dt, self._radius),
             REST_WINDOWS,
             freeze=True,
+            distractors=True,
         )
 
-    def _settle(self, speed, rest_windows: int, freeze: bool = False) -> int:
+    def _settle(self, speed, rest_windows: int, freeze: bool = False, distractors: bool = False) -> int:
         """Step in check windows of SETTLE_CHECK_EVERY steps until ``speed(before, after,
         dt)`` stays under ``settle_velocity`` for ``rest_windows`` windows in a row, or the
-        cap; ``freeze``: fallen bodies leave the simulation before each look."""
+        cap; ``freeze``: fallen bodies leave the simulation before each look; ``distractors``:
+        their speeds count too."""
         cap, taken, still = self.config.settle_max_steps, 0, 0
         if freeze:
             self._freeze_fallen()
-        before = self._poses()
+        before = self._poses(distractors)
         while taken < cap:
             n = min(SETTLE_CHECK_EVERY, cap - taken)
             self.step(n)
             taken += n
             if freeze:
                 self._freeze_fallen()
-            after = self._poses()
+            after = self._poses(distractors)
             still = (
                 still + 1
                 if speed(before, after, n * self.config.time_step) < self.config.settle_velocity
@@ -394,7 +429,7 @@ class PyBulletScene:
         its top) become static and collide with nothing: not simulated any more, their
         pose kept for ``pushing.remove_fallen`` to find and report."""
         p, ws = self._p, self.workspace
-        for oid, uid in self._bodies.items():
+        for oid, uid in (*self._bodies.items(), *self._distractors.items()):
             if oid in self._frozen:
                 continue
             (x, y, z), _ = p.getBasePositionAndOrientation(uid, physicsClientId=self.cid)
@@ -404,13 +439,11 @@ class PyBulletScene:
                 p.changeDynamics(uid, -1, mass=0.0, physicsClientId=self.cid)
                 self._frozen.add(oid)
 
-    def _poses(self) -> dict[int, tuple]:
-        """Poses of the objects still on the table (fallen ones are not waited for)."""
+    def _poses(self, distractors: bool = False) -> dict[int, tuple]:
+        """Poses of the objects (and ``distractors``) still on the table (fallen ones are not waited for)."""
         p = self._p
-        poses = {
-            oid: p.getBasePositionAndOrientation(uid, physicsClientId=self.cid)
-            for oid, uid in self._bodies.items()
-        }
+        bodies = (*self._bodies.items(), *(self._distractors.items() if distractors else ()))
+        poses = {oid: p.getBasePositionAndOrientation(uid, physicsClientId=self.cid) for oid, uid in bodies}
         return {
             oid: pose for oid, pose in poses.items() if pose[0][2] > OFF_TABLE_Z and oid not in self._frozen
         }
@@ -460,9 +493,8 @@ class PyBulletScene:
 
     def _top(self) -> float:
         p = self._p
-        return max(
-            (p.getAABB(uid, physicsClientId=self.cid)[1][2] for uid in self._bodies.values()), default=0.0
-        )
+        bodies = (*self._bodies.values(), *self._distractors.values())
+        return max((p.getAABB(uid, physicsClientId=self.cid)[1][2] for uid in bodies), default=0.0)
 
     def _top_near(self, xy: tuple[float, float]) -> float:
         """Highest surface near ``xy`` (``pushing.approach_points``: rays cast downwards)."""

@@ -137,39 +137,63 @@ def generate_scenes_cmd(
     ycb_root: YcbRoot = None,
     objects: Objects = "ycb",
     overwrite: Annotated[
-        bool, typer.Option(help="Replace scenes in --out of another level, seed or object set.")
+        bool,
+        typer.Option(help="Replace scenes in --out of another level, seed, object set or --distractors."),
     ] = False,
+    distractors: Annotated[
+        int,
+        typer.Option(
+            help="Procedural objects outside the catalogue (boxes, cylinders, spheres, tori, convex hulls) dropped in and around each settled clutter and written into the scene file (pybullet; 0 to 12): clutters with unknown objects, for --model real (docs/guides/real-camera.md)."
+        ),
+    ] = 0,  # GeneratorSettings.distractors (not imported here: the CLI starts without numpy)
 ) -> None:
     """Generate dense clutters as SceneSpec JSON files (resumable: this batch's scenes already in --out are kept; another batch's are refused unless --overwrite)."""
     from rich.progress import Progress
 
     from smartx.catalogue.classes import resolve_catalogue
-    from smartx.sim.generate import LEVELS, generate_scenes
+    from smartx.sim.distractors import BACKENDS
+    from smartx.sim.generate import LEVELS, GeneratorSettings, generate_scenes
     from smartx.sim.scene import open_scene
 
     if level not in LEVELS:
         raise SmartxError(f"--level must be one of {', '.join(LEVELS)}, got {level!r}")
     if count < 1:
         raise SmartxError(f"--count must be at least 1, got {count}")
+    settings = GeneratorSettings(distractors=distractors)  # checks the range
+    if distractors and backend not in BACKENDS:
+        raise SmartxError(
+            f"--distractors needs a backend that can add them ({', '.join(BACKENDS)}); --backend {backend} cannot"
+        )
     check_seed(seed)
     check_output_dir(out)
     check_cache()
     cat = resolve_catalogue(ycb_root, objects)
     console = _console()
-    removed = 0
+    removed = placed = 0
     with open_scene(backend, backend_config(), cat) as scene, Progress(console=console) as progress:
         task = progress.add_task(f"{level} scenes ({backend}, {cat.object_set})", total=count)
 
         def done(i, spec):
-            nonlocal removed
+            nonlocal removed, placed
             removed += len(spec.removed) if spec else 0
+            placed += len(spec.distractors) if spec else 0
             progress.advance(task)
 
         paths = generate_scenes(
-            scene, out, level, count, seed, object_set=cat.object_set, on_scene=done, overwrite=overwrite
+            scene,
+            out,
+            level,
+            count,
+            seed,
+            settings,
+            object_set=cat.object_set,
+            on_scene=done,
+            overwrite=overwrite,
         )
     console.print(
-        f"wrote {len(paths)} scenes to {out} (object set: {cat.describe()}; {removed} objects left the workspace and were removed)"
+        f"wrote {len(paths)} scenes to {out} (object set: {cat.describe()}; {removed} objects left the workspace and were removed"
+        + (f"; {placed} distractors on the table" if distractors else "")
+        + ")"
     )
 
 

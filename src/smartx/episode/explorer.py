@@ -58,12 +58,14 @@ class Explorer:
         from smartx.perception.recognition.fusion import RecognitionConfig
         from smartx.perception.recognition.uncertainty import UncertaintyConfig
         from smartx.perception.segmentation.registry import open_segmenter
+        from smartx.sim.distractors import check_backend
 
         self.spec, self.config, self.out = spec, config, out
         self.catalogue = catalogue or resolve_catalogue()
         check_scene_objects(
             self.catalogue, spec.object_set, f"the scene (level {spec.level}, seed {spec.seed})"
         )
+        check_backend(spec, config.backend, f"the scene (level {spec.level}, seed {spec.seed})")
         self.strategy_config = StrategyConfig(
             threshold=config.threshold,
             max_steps=config.max_steps,

@@ -13,6 +13,7 @@ from collections import defaultdict
 from dataclasses import dataclass
 from pathlib import Path, PurePath
 
+from smartx.evaluation.results import final_unknown
 from smartx.scoring.metrics import CountScore
 from smartx.sim.generate import LEVELS
 
@@ -27,6 +28,7 @@ class SceneResult:
     objects: int  # on the table at the start (ground truth)
     f1: dict[tuple[str, str], float]  # (strategy, setting) -> F1 of its episode (the mean when several)
     motions: dict[tuple[str, str], float]
+    unknown: dict[tuple[str, str], float]  # what the last look called unknown (open set; 0 closed set)
 
 
 def path_label(path: str) -> str:
@@ -55,10 +57,11 @@ def per_scene(records: list[dict]) -> list[SceneResult]:
         by_scene[r["scene_sha256"]].append(r)
     rows = []
     for sha, recs in by_scene.items():
-        f1s, motions = defaultdict(list), defaultdict(list)
+        f1s, motions, unknown = defaultdict(list), defaultdict(list), defaultdict(list)
         for r in recs:
             f1s[(r["strategy"], r["setting"])].append(CountScore(r["tp"], r["fp"], r["fn"]).f1)
             motions[(r["strategy"], r["setting"])].append(r["motions"])
+            unknown[(r["strategy"], r["setting"])].append(final_unknown(r))
         truth = recs[0].get("step_truth", [recs[0].get("ground_truth", {})])[0]
         rows.append(
             SceneResult(
@@ -68,6 +71,7 @@ def per_scene(records: list[dict]) -> list[SceneResult]:
                 int(sum(truth.values())),
                 {k: sum(v) / len(v) for k, v in f1s.items()},
                 {k: sum(v) / len(v) for k, v in motions.items()},
+                {k: sum(v) / len(v) for k, v in unknown.items()},
             )
         )
     order = {lv: i for i, lv in enumerate(LEVEL_ORDER)}
@@ -82,6 +86,7 @@ def methods(rows: list[SceneResult], strategy_order: list[str]) -> list[tuple[st
 
 def per_scene_csv(rows: list[SceneResult], strategy_order: list[str]) -> str:
     cols = methods(rows, strategy_order)
+    open_set = _open_set(rows)
     buf = io.StringIO()
     w = csv.writer(buf)
     w.writerow(
@@ -92,28 +97,41 @@ def per_scene_csv(rows: list[SceneResult], strategy_order: list[str]) -> str:
             "objects",
             *(f"F1 {s} ({t})" for s, t in cols),
             *(f"motions {s} ({t})" for s, t in cols),
+            *(f"unknown {s} ({t})" for s, t in cols if open_set),
         ]
     )
     for s in rows:
         f1 = [f"{100 * s.f1[k]:.1f}" if k in s.f1 else "" for k in cols]
         mo = [f"{s.motions[k]:.2f}" if k in s.motions else "" for k in cols]
-        w.writerow([s.label, s.level, s.sha256, s.objects, *f1, *mo])
+        un = [f"{s.unknown[k]:.2f}" if k in s.unknown else "" for k in cols if open_set]
+        w.writerow([s.label, s.level, s.sha256, s.objects, *f1, *mo, *un])
     return buf.getvalue()
+
+
+def _open_set(rows: list[SceneResult]) -> bool:
+    """Whether some episode's last look called something unknown: then the tables show it."""
+    return any(v for s in rows for v in s.unknown.values())
 
 
 def per_scene_md(rows: list[SceneResult], strategy_order: list[str], names: dict[str, str]) -> list[str]:
     if not rows:
         return []
     cols = methods(rows, strategy_order)
+    open_set = _open_set(rows)
     head = " | ".join(f"{names.get(s, s)} ({t})" for s, t in cols)
     lines = [
-        "### Per scene: F1 (%) and #motions",
+        "### Per scene: F1 (%) and #motions" + ("; unknown" if open_set else ""),
         "",
         f"| scene | level | objects | {head} |",
         "|---|---|---|" + "---|" * len(cols),
     ]
     for s in rows:
-        cells = [f"{100 * s.f1[k]:.1f} ({s.motions[k]:g})" if k in s.f1 else "" for k in cols]
+        cells = [
+            f"{100 * s.f1[k]:.1f} ({s.motions[k]:g}{f'; {s.unknown[k]:g}' if open_set else ''})"
+            if k in s.f1
+            else ""
+            for k in cols
+        ]
         lines.append(f"| {_md_escape(s.label)} | {s.level} | {s.objects} | {' | '.join(cells)} |")
     return lines + [""]
 

@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from smartx.core.files import write_atomic, write_figure
+from smartx.evaluation.results import final_unknown
 from smartx.scoring.anytime import (
     RANDOM_LEVELS,
     AnytimePoint,
@@ -61,6 +62,7 @@ class SummaryRow:
     f1_mean: float
     f1_std: float
     objects_lost: int = 0  # pushed off the table over these episodes (counted as misses)
+    unknown: float = 0.0  # mean over these episodes of what the last look called unknown (never counted)
 
 
 def _order(key: str, order: list[str]) -> tuple[int, str]:
@@ -91,6 +93,7 @@ def summarise(records: list[dict]) -> list[SummaryRow]:
                 float(np.mean(f1s)) if f1s else 0.0,
                 float(np.std(f1s)) if f1s else 0.0,
                 sum(r.get("objects_lost", 0) for r in ok),
+                float(np.mean([final_unknown(r) for r in ok])) if ok else 0.0,
             )
         )
     levels = LEVEL_ORDER + ["random clutters", "all"]
@@ -273,6 +276,9 @@ def summary_csv(rows: list[SummaryRow]) -> str:
             "objects_lost",
         ]
     ]
+    unknown = any(r.unknown for r in rows)  # a column where some look said unknown (open set)
+    if unknown:
+        out[0].append("unknown")
     for r in rows:
         if r.level == "random clutters":
             continue
@@ -288,6 +294,7 @@ def summary_csv(rows: list[SummaryRow]) -> str:
                 f"{100 * r.f1_mean:.2f}",
                 f"{100 * r.f1_std:.2f}",
                 r.objects_lost,
+                *([f"{r.unknown:.2f}"] if unknown else []),
             ]
         )
     return _csv_text(out)
@@ -443,16 +450,19 @@ def _breakdown_by_push_md(rows: Sequence[StepBreakdownRow]) -> list[str]:
 
 
 def _md_table(rows: list[SummaryRow], title: str) -> list[str]:
+    unknown = any(r.unknown for r in rows)  # open set: the mean count the last look called unknown
     lines = [
         f"### {title}",
         "",
-        "| Method | setting | P (%) | R (%) | F1 (%) | #Motions | episodes | per-scene F1 | objects lost |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "| Method | setting | P (%) | R (%) | F1 (%) | #Motions | episodes | per-scene F1 | objects lost |"
+        + (" unknown |" if unknown else ""),
+        "|---|---|---|---|---|---|---|---|---|" + ("---|" if unknown else ""),
     ]
     for r in rows:
         motions = "-" if r.strategy == "none" else f"{r.motions:.2f}"
         lines.append(
             f"| {NAMES.get(r.strategy, r.strategy)} | {r.setting} | {100 * r.score.precision:.2f} | {100 * r.score.recall:.2f} | {100 * r.score.f1:.2f} | {motions} | {r.episodes}{f' (+{r.failed} failed)' if r.failed else ''} | {100 * r.f1_mean:.1f} ± {100 * r.f1_std:.1f} | {r.objects_lost} |"
+            + (f" {r.unknown:.2f} |" if unknown else "")
         )
     return lines + [""]
 

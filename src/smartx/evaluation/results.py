@@ -68,6 +68,9 @@ class Finished:
     model_sha256: str | None
     smartx_version: str
     host: dict[str, Any]
+    # per step, the objects no catalogue class explains (never counted); None (no key in the
+    # line): no look found any, as every closed-set row
+    step_unknown: list[int] | None = None
 
     @staticmethod
     def of(
@@ -104,6 +107,7 @@ class Finished:
             model_sha256=model_sha256,
             smartx_version=episode.smartx_version,
             host=host,
+            step_unknown=[st.unknown for st in steps] if any(st.unknown for st in steps) else None,
         )
 
 
@@ -139,6 +143,8 @@ class SweepRow:
         part: Finished | Failure | None = self.finished or self.failure
         assert part is not None  # __post_init__: one of the two
         d.update({f.name: getattr(part, f.name) for f in fields(part)})
+        if d.get("step_unknown", 0) is None:  # closed-set rows keep the lines they had
+            del d["step_unknown"]
         d["schema_version"] = self.schema_version
         return d
 
@@ -169,6 +175,11 @@ class SweepRow:
     @classmethod
     def from_json(cls, text: str, source: str = "results record") -> SweepRow:
         return cls.from_dict(loads_json(text, source), source)
+
+
+def final_unknown(record: dict[str, Any]) -> int:
+    """What an episode's last look called unknown (0: a row without ``step_unknown``, closed set)."""
+    return int((record.get("step_unknown") or [0])[-1])
 
 
 _ID = ("key", "fingerprint", "config_hash", "scene", "scene_sha256", "level", "strategy", "setting")

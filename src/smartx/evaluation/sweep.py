@@ -213,10 +213,11 @@ class Stamp:
     fingerprint: str
 
 
-def load_scenes(paths: list[Path], catalogue=None) -> list[SceneRef]:
-    """Every scene file validated (and, given a catalogue, made with its object set) before
-    anything runs; all bad files named in one error."""
+def load_scenes(paths: list[Path], catalogue=None, backend: str | None = None) -> list[SceneRef]:
+    """Every scene file validated (and, given a catalogue, made with its object set; given a
+    backend, loadable by it) before anything runs; all bad files named in one error."""
     from smartx.catalogue.classes import check_scene_objects
+    from smartx.sim.distractors import check_backend
     from smartx.sim.scene import SceneSpec
 
     refs, bad = [], []
@@ -225,6 +226,8 @@ def load_scenes(paths: list[Path], catalogue=None) -> list[SceneRef]:
             spec = SceneSpec.load(path)
             if catalogue is not None:
                 check_scene_objects(catalogue, spec.object_set, str(path))
+            if backend is not None:
+                check_backend(spec, backend, str(path))
         except SmartxError as e:
             bad.append(str(e))
             continue
@@ -589,7 +592,7 @@ def run_sweep(
     check_output_dir(out)
     check_cache()
     cat = resolve_catalogue(ycb_root, objects)
-    scenes = load_scenes(find_scenes(scenes_dir), cat)
+    scenes = load_scenes(find_scenes(scenes_dir), cat, base.backend)
     checkpoint = checkpoint_for(base.segmenter, cat, base.model)
     model = str(checkpoint) if checkpoint else None
     check_config(base, cat)

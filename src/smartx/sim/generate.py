@@ -17,13 +17,23 @@ import math
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
-from smartx.catalogue.classes import ObjectClass, class_by_name, classes
+from smartx.catalogue.classes import OTHER, ObjectClass, class_by_name, classes
 from smartx.core.errors import SmartxError
 from smartx.core.files import write_atomic
-from smartx.sim.scene import RemovedObject, Scene, SceneSpec, Workspace, spec_from_states
+from smartx.sim.distractors import MAX_DISTRACTORS, drop_distractors
+from smartx.sim.scene import (
+    DistractorSpec,
+    RemovedObject,
+    Scene,
+    SceneSpec,
+    Workspace,
+    distractor_from_state,
+    spec_from_states,
+)
 
 LEVELS = {"easy": 10, "normal": 15, "hard": 20, "challenging": 20}  # objects; the order reports use
 RANDOM_LEVELS = tuple(level for level in LEVELS if level != "challenging")  # dropped at random, not arranged
@@ -41,8 +51,13 @@ class GeneratorSettings:
     # (class, weight) pairs: those classes enter a clutter's pool that much more often
     # (training data for rare, hard classes); empty for every scene set of docs/experiments/.
     favour: tuple[tuple[str, float], ...] = ()
+    # procedural objects outside the catalogue dropped on the settled clutter (pybullet),
+    # from their own stream: 0 draws nothing, so scene files stay as they were
+    distractors: int = 0
 
     def __post_init__(self) -> None:
+        if not 0 <= self.distractors <= MAX_DISTRACTORS:
+            raise SmartxError(f"--distractors must be in 0..{MAX_DISTRACTORS}, got {self.distractors}")
         names = {c.name for c in classes()} if self.favour else set()
         for name, weight in self.favour:
             if name not in names:
@@ -116,6 +131,10 @@ def generate_scene(
         raise SmartxError(f"unknown level {level!r}; choose from {', '.join(LEVELS)}")
     if seed < 0:
         raise SmartxError(f"a scene seed must be non-negative, got {seed}")
+    if settings.distractors and not hasattr(scene, "add_distractor"):
+        raise SmartxError(
+            f"--distractors needs a backend that can add them (pybullet); {scene.backend} cannot"
+        )
     rng = np.random.default_rng(seed)
     n = LEVELS[level]
     base = SceneSpec(
@@ -143,11 +162,34 @@ def generate_scene(
         scene.settle()  # at rest inside the walls first, then without them
         scene.set_walls(None)
     scene.settle()
+    distractors, off = _add_distractors(scene, seed, settings) if settings.distractors else ((), ())
     states = scene.object_states()
     gone = [s for s in states if not settings.workspace.contains(*s.position)]
     scene.remove_objects([s.id for s in gone])
     removed = tuple(RemovedObject(s.class_name, s.position, "ended outside the workspace") for s in gone)
-    return replace(spec_from_states(scene.object_states(), base), removed=removed)
+    return replace(
+        spec_from_states(scene.object_states(), base), removed=removed + off, distractors=distractors
+    )
+
+
+def _add_distractors(
+    scene: Any, seed: int, settings: GeneratorSettings
+) -> tuple[tuple[DistractorSpec, ...], tuple[RemovedObject, ...]]:
+    """Drop ``settings.distractors`` on the settled clutter from the scene seed's own stream
+    and settle them too (pybullet: ``add_distractor``); returns those at rest on the table
+    (recipes and poses rounded as files hold them, so a spec is the one its file reloads) and
+    those that fell off, as ``removed`` items of class ``other`` (and out of the scene)."""
+    rng = np.random.default_rng(np.random.SeedSequence([seed, 0xD157]))
+    recipes = drop_distractors(scene, rng, settings.distractors)
+    scene.settle(distractors=True)  # the objects settled in drop_distractors; now the distractors too
+    kept, off = [], []
+    for recipe, state in zip(recipes, scene.distractor_states()):
+        if settings.workspace.contains(*state.position):
+            kept.append(distractor_from_state(recipe, state))
+        else:
+            off.append(RemovedObject(OTHER, state.position, "distractor ended outside the workspace"))
+            scene.remove_distractors([state.id])
+    return tuple(kept), tuple(off)
 
 
 def _build_challenging(
@@ -199,9 +241,11 @@ def _clear_radius(
 
 
 def _settings_dict(settings: GeneratorSettings) -> dict:
-    d = {k: v for k, v in asdict(settings).items() if k not in ("workspace", "favour")}
+    d = {k: v for k, v in asdict(settings).items() if k not in ("workspace", "favour", "distractors")}
     if settings.favour:  # absent otherwise: scene files stay byte-identical to before
         d["favour"] = dict(settings.favour)
+    if settings.distractors:  # likewise
+        d["distractors"] = settings.distractors
     return d
 
 
@@ -227,7 +271,7 @@ def generate_scenes(
 
     check_seed(seed)
     check_output_dir(out)
-    kept = _kept(Path(out), level, count, seed, object_set, overwrite)
+    kept = _kept(Path(out), level, count, seed, object_set, overwrite, settings.distractors)
     paths = []
     for i in range(count):
         path = Path(out) / f"scene_{i:04d}.json"
@@ -244,7 +288,9 @@ def generate_scenes(
     return paths
 
 
-def _kept(out: Path, level: str, count: int, seed: int, object_set: str, overwrite: bool) -> set[int]:
+def _kept(
+    out: Path, level: str, count: int, seed: int, object_set: str, overwrite: bool, distractors: int = 0
+) -> set[int]:
     """The indices whose file is already this batch's scene; another scene there is refused
     (one line naming it) unless ``overwrite``."""
     kept = set()
@@ -258,12 +304,18 @@ def _kept(out: Path, level: str, count: int, seed: int, object_set: str, overwri
             if overwrite:
                 continue
             raise SmartxError(f"{e}; it would be replaced: use another --out, or --overwrite") from None
-        if (old.level, old.seed, old.object_set) == (level, scene_seed(seed, i), object_set):
+        old_distractors = old.generator.get("distractors", 0)
+        if (old.level, old.seed, old.object_set, old_distractors) == (
+            level,
+            scene_seed(seed, i),
+            object_set,
+            distractors,
+        ):
             kept.add(i)
         elif not overwrite:
             raise SmartxError(
-                f"{path} is another batch's scene (level {old.level}, seed {old.seed}, object set {old.object_set}); "
-                f"this one (--level {level} --seed {seed}, object set {object_set}) would replace it: "
-                "use another --out, or --overwrite"
+                f"{path} is another batch's scene (level {old.level}, seed {old.seed}, object set {old.object_set}, "
+                f"{old_distractors} distractors); this one (--level {level} --seed {seed}, object set {object_set}, "
+                f"--distractors {distractors}) would replace it: use another --out, or --overwrite"
             )
     return kept

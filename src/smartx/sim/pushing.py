@@ -282,8 +282,14 @@ def turned_edge_safe_push(
 def remove_fallen(scene: Scene, workspace: Workspace) -> tuple[ObjectState, ...]:
     """Take every object that left the table (below it, or its centre outside the
     workspace) out of the simulation; returns them. Bookkeeping of the simulator, for
-    scoring: no strategy sees it."""
+    scoring: no strategy sees it. Distractors that left go too (a backend with them:
+    ``distractor_states``), unreported: no count holds them."""
     fallen = tuple(s for s in scene.object_states() if not workspace.contains(*s.position))
     if fallen:
         scene.remove_objects([s.id for s in fallen])
+    distractors = getattr(scene, "distractor_states", None)
+    if distractors is not None:
+        gone = [s.id for s in distractors() if not workspace.contains(*s.position)]
+        if gone:
+            scene.remove_distractors(gone)  # pyright: ignore[reportAttributeAccessIssue]  (with distractor_states)
     return fallen

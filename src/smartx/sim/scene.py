@@ -43,6 +43,24 @@ class ObjectSpec:
 
 
 @dataclass(frozen=True)
+class DistractorSpec:
+    """A body outside the catalogue (``sim/distractors.py``): the recipe that rebuilds its mesh
+    exactly (``shape``, ``dims`` as ``distractors.DIMS`` says, ``rgba``) and its pose (the
+    mesh's centre of mass). GROUND TRUTH of no count: scoring ignores it."""
+
+    shape: str
+    dims: tuple[float, ...]
+    rgba: tuple[float, float, float, float]
+    position: tuple[float, float, float]
+    quaternion: tuple[float, float, float, float]
+
+    def recipe(self):
+        from smartx.sim.distractors import DistractorRecipe
+
+        return DistractorRecipe(self.shape, self.dims, self.rgba)
+
+
+@dataclass(frozen=True)
 class RemovedObject:
     class_name: str
     position: tuple[float, float, float]
@@ -63,6 +81,8 @@ class SceneSpec:
     removed: tuple[RemovedObject, ...] = ()
     schema_version: int = SCHEMA_VERSION
     name: str | None = None  # a label for reports (imported or hand-built clutters); not part of sha256
+    # bodies outside the catalogue (generate-scenes --distractors), in id order from DISTRACTOR_IDS
+    distractors: tuple[DistractorSpec, ...] = ()
 
     def ground_truth_counts(self) -> dict[str, int]:
         return dict(sorted(Counter(o.class_name for o in self.objects).items()))
@@ -71,6 +91,8 @@ class SceneSpec:
         data = asdict(self)
         if data["name"] is None or not with_name:  # unnamed scenes keep the files (and hashes) they had
             del data["name"]
+        if not data["distractors"]:  # and scenes without distractors theirs
+            del data["distractors"]
         return data
 
     def to_json(self) -> str:
@@ -121,6 +143,16 @@ class SceneSpec:
             ),
             schema_version=data["schema_version"],
             name=data.get("name"),
+            distractors=tuple(
+                DistractorSpec(
+                    d["shape"],
+                    tuple(float(v) for v in d["dims"]),
+                    _vec(d["rgba"], 4),
+                    _vec(d["position"], 3),
+                    _vec(d["quaternion"], 4),
+                )
+                for d in data.get("distractors", [])
+            ),
         )
 
     @staticmethod
@@ -186,10 +218,10 @@ def _check_physics(data: dict, ws: Workspace, source: str) -> None:
         if not math.isfinite(getattr(ws, name)):
             raise SmartxError(f"{source}: workspace.{name}: must be finite, got {getattr(ws, name)}")
     ws = Workspace(*_rounded([float(ws.size_x), float(ws.size_y)]))
-    for group in ("objects", "removed"):
+    for group in ("objects", "removed", "distractors"):
         for i, o in enumerate(data.get(group, [])):
             where = f"{source}: {group}[{i}]"
-            for key in ("position", "quaternion") if group == "objects" else ("position",):
+            for key in ("position",) if group == "removed" else ("position", "quaternion"):
                 if not all(math.isfinite(v) for v in o[key]):
                     raise SmartxError(f"{where}.{key}: must be finite numbers, got {o[key]}")
             if group == "removed":
@@ -205,6 +237,18 @@ def _check_physics(data: dict, ws: Workspace, source: str) -> None:
                     f"{where}.position: ({x:g}, {y:g}, {z:g}) is off the table "
                     f"(|x| <= {ws.size_x / 2:g}, |y| <= {ws.size_y / 2:g}, -0.05 < z <= {MAX_HEIGHT:g})"
                 )
+            if group == "distractors":
+                _check_recipe(o, where)
+
+
+def _check_recipe(d: dict, where: str) -> None:
+    """A distractor's dims are finite and, for a hull, span a volume (the schema checks counts and ranges)."""
+    if not all(math.isfinite(v) for v in d["dims"]):
+        raise SmartxError(f"{where}.dims: must be finite numbers")
+    if d["shape"] == "hull":
+        points = np.reshape(np.asarray(d["dims"], float), (-1, 3))
+        if np.linalg.matrix_rank(points - points.mean(axis=0), tol=1e-4) < 3:
+            raise SmartxError(f"{where}.dims: the hull's points lie in a plane or a line: no solid")
 
 
 OVERLAP = 0.25  # of the thinner object's smallest side: centres closer than this interpenetrate
@@ -445,6 +489,18 @@ def spec_from_states(states: tuple[ObjectState, ...], base: SceneSpec) -> SceneS
         ObjectSpec(s.class_name, tuple(_rounded(s.position)), tuple(_rounded(s.quaternion))) for s in states
     )
     return replace(base, objects=objs)
+
+
+def distractor_from_state(recipe: Any, state: ObjectState) -> DistractorSpec:
+    """A distractor's recipe (``distractors.DistractorRecipe``) at the pose it rests at,
+    rounded as files hold them (as ``spec_from_states``: a spec is the one its file reloads)."""
+    return DistractorSpec(
+        recipe.shape,
+        tuple(_rounded(recipe.dims)),
+        tuple(_rounded(recipe.rgba)),
+        tuple(_rounded(state.position)),
+        tuple(_rounded(state.quaternion)),
+    )
 
 
 def open_scene(

@@ -32,6 +32,7 @@ from smartx.catalogue.classes import NUM_CLASSES, OTHER, OTHER_INDEX, class_by_n
 from smartx.core.errors import SmartxError
 from smartx.core.files import write_png
 from smartx.core.safe_io import json_field, read_json, resolve_inside
+from smartx.sim.distractors import MAX_DISTRACTORS
 from smartx.sim.frames import MAX_SIDE, depth_to_mm, mm_to_depth
 from smartx.sim.generate import LEVELS
 from smartx.sim.scene import Intrinsics, Lighting, Observation, View
@@ -102,9 +103,6 @@ class DatasetConfig:
         if self.backdrop == "plain":
             d.pop("backdrop")
         return d
-
-
-MAX_DISTRACTORS = 12
 
 
 def categories(other: bool = False) -> list[dict[str, Any]]:
@@ -387,6 +385,7 @@ def _write_scene(
     """Drop scene ``i``, write its SceneSpec and every render's views; returns its manifest entry."""
     from smartx.core.files import write_atomic
     from smartx.sim.camera import CameraRig
+    from smartx.sim.distractors import drop_distractors
     from smartx.sim.generate import generate_scene, scene_seed
 
     level = config.levels[i % len(config.levels)]
@@ -394,8 +393,8 @@ def _write_scene(
     spec = generate_scene(scene, level, s, settings, object_set=config.object_set)
     write_atomic(out / "scenes" / f"s{i:05d}.json", spec.to_json())  # without the distractors
     if config.distractors:
-        _drop_distractors(
-            scene, np.random.default_rng(np.random.SeedSequence([config.seed, i, 0xD157])), config
+        drop_distractors(
+            scene, np.random.default_rng(np.random.SeedSequence([config.seed, i, 0xD157])), config.distractors
         )
     rng = np.random.default_rng(np.random.SeedSequence([config.seed, i, 0x5E6]))
     per_scene_images = config.cameras * config.renders_per_scene
@@ -435,23 +434,6 @@ def _write_scene(
         "removed": len(spec.removed),
         "spec_sha256": spec.sha256(),
     }
-
-
-def _drop_distractors(scene, rng: np.random.Generator, config: DatasetConfig) -> None:
-    """Drop ``config.distractors`` procedural objects one by one in and around the clutter
-    (the generator piles it at the table's centre) and let everything settle."""
-    from smartx.sim.distractors import make_distractor
-
-    for _ in range(config.distractors):
-        d = make_distractor(rng)
-        x, y = rng.uniform(-DISTRACTOR_REACH, DISTRACTOR_REACH, 2)
-        scene.add_distractor(d, (float(x), float(y), 0.3 + d.half_height))
-        scene.step(DISTRACTOR_DROP_STEPS)
-    scene.settle()
-
-
-DISTRACTOR_REACH = 0.16  # metres from the table's centre: over the clutter (0.20 x 0.24) and its rim
-DISTRACTOR_DROP_STEPS = 240  # simulation steps between drops: each lands before the next falls
 
 
 # ---------------------------------------------------------------- reading

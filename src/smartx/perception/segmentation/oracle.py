@@ -14,6 +14,11 @@ errors:
   that band makes the thresholded mask edges ragged;
 - *scores* follow the confidence: detections under SCORE_THRESHOLD are dropped.
 
+Distractors (``Observation.distractors``: bodies outside the catalogue) are missed as
+objects are, and a detected one is labelled ``other`` (class column 28, in every view's
+distributions when the observation has distractors), never a catalogue class: recognition
+reports it as unknown, as a segmenter trained with distractors would.
+
 Same seed and same observation give the same output: the noise is drawn from the seed and
 the observation's content (each view's name, ids and depth, and the objects' classes), so
 one view gets the same masks whichever strategy or episode produced it, and strategies
@@ -25,12 +30,12 @@ result.
 from __future__ import annotations
 
 import hashlib
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from typing import Any
 
 import numpy as np
 
-from smartx.catalogue.classes import NUM_CLASSES, class_by_name
+from smartx.catalogue.classes import NUM_CLASSES, OTHER_INDEX, class_by_name
 from smartx.core.errors import SmartxError
 from smartx.perception.segmentation.base import SCORE_THRESHOLD, Instances
 from smartx.sim.scene import Observation, View
@@ -67,21 +72,31 @@ class OracleSegmenter:
             "noise": asdict(self.noise),
         }
 
-    def _rng(self, observation: Observation) -> np.random.Generator:
-        """Seeded by (seed, observation content): a re-run on the same views repeats itself."""
+    def _rngs(self, observation: Observation) -> tuple[np.random.Generator, np.random.Generator]:
+        """Seeded by (seed, observation content): a re-run on the same views repeats itself.
+        The objects' stream (first) and the distractors' (second) both leave the distractors'
+        pixels out: distractors that hide nothing leave every object's noise as it was."""
         h = hashlib.blake2b(digest_size=16)
         for v in observation.views:
+            seg, depth = v.seg, v.depth
+            if observation.distractors:  # as if they were not there
+                away = np.isin(seg, observation.distractors)
+                seg = np.where(away, -1, seg).astype(seg.dtype)
+                depth = None if depth is None else np.where(away, np.inf, depth).astype(depth.dtype)
             h.update(v.name.encode())
-            h.update(np.ascontiguousarray(v.seg).tobytes())
-            if v.depth is not None:
-                h.update(np.ascontiguousarray(v.depth).tobytes())
+            h.update(np.ascontiguousarray(seg).tobytes())
+            if depth is not None:
+                h.update(np.ascontiguousarray(depth).tobytes())
         for k in sorted(observation.object_classes):
             h.update(f"{k}:{observation.object_classes[k]};".encode())
-        words = np.frombuffer(h.digest(), dtype=np.uint32)
-        return np.random.default_rng(np.random.SeedSequence([self.seed, *words.tolist()]))
+        words = np.frombuffer(h.digest(), dtype=np.uint32).tolist()
+        return (
+            np.random.default_rng(np.random.SeedSequence([self.seed, *words])),
+            np.random.default_rng(np.random.SeedSequence([self.seed, *words, 0xD157])),
+        )
 
     def segment(self, observation: Observation) -> list[Instances]:
-        rng = self._rng(observation)
+        rng, other_rng = self._rngs(observation)
         classes = observation.object_classes
         areas = []
         for v in observation.views:
@@ -93,7 +108,11 @@ class OracleSegmenter:
         for a in areas:
             for k, n in a.items():
                 largest[k] = max(largest.get(k, 0), n)
-        return [self._view(v, a, largest, classes, rng) for v, a in zip(observation.views, areas)]
+        others = frozenset(observation.distractors)
+        return [
+            self._view(v, a, largest, classes, others, rng, other_rng)
+            for v, a in zip(observation.views, areas)
+        ]
 
     def _typical_area(self, view: View, obj_mask: np.ndarray, class_name: str) -> float:
         """Pixels the whole object would cover at its depth (median face of its box)."""
@@ -114,12 +133,21 @@ class OracleSegmenter:
         areas: dict[int, int],
         largest: dict[int, int],
         classes: dict[int, str],
+        others: frozenset[int],
         rng: np.random.Generator,
+        other_rng: np.random.Generator,
     ) -> Instances:
         nz = self.noise
         H, W = view.seg.shape
+        width = NUM_CLASSES + 1 + bool(others)  # an "other" column where there are distractors
         masks, probs, scores, boxes, fgs = [], [], [], [], []
         for obj in sorted(areas):
+            if obj in others:  # from their own stream: they shift no object's draws
+                found = self._other(view, obj, areas[obj], largest, width, other_rng)
+                if found is not None:
+                    for out, x in zip((masks, probs, scores, boxes, fgs), found):
+                        out.append(x)
+                continue
             if obj not in classes:
                 continue
             area = areas[obj]
@@ -149,7 +177,8 @@ class OracleSegmenter:
             alt = alt_draw if alt_draw < true else alt_draw + 1  # uniform over the other classes
             bg = 0.02 + 0.1 * (1 - seen)
             rest = max(0.0, 1.0 - conf - bg)
-            p = np.full(NUM_CLASSES + 1, 0.3 * rest / (NUM_CLASSES - 2), np.float64)
+            p = np.full(width, 0.3 * rest / (NUM_CLASSES - 2), np.float64)
+            p[NUM_CLASSES + 1 :] = 0.0  # an object is never "other"
             p[0] = bg
             confused = u_confuse < nz.confuse_max * (1 - seen * size)
             top, second = (alt, true) if confused else (true, alt)
@@ -168,7 +197,8 @@ class OracleSegmenter:
             boxes.append(box)
             fgs.append(fg)
         if not masks:
-            return Instances.empty(H, W)
+            empty = Instances.empty(H, W)
+            return replace(empty, class_probs=np.zeros((0, width), np.float32))
         return Instances(
             np.stack(masks),
             np.stack(probs),
@@ -176,6 +206,35 @@ class OracleSegmenter:
             np.array(boxes, np.int32),
             np.stack(fgs),
         )
+
+    def _other(
+        self, view: View, obj: int, area: int, largest: dict[int, int], width: int, rng: np.random.Generator
+    ) -> tuple | None:
+        """A distractor: detected as objects are (its visible fraction from its largest area
+        in any view: it has no class size), then labelled ``other`` with the confidence an
+        object seen as well would get; None: missed. (mask, probs, score, box, fg)."""
+        nz = self.noise
+        u_detect, conf_noise, edge_seed = rng.random(), rng.normal(0, 0.05), int(rng.integers(0, 2**31))
+        vis = float(np.clip(area / max(largest.get(obj, area), 1), 0.0, 1.0))
+        p_detect = (
+            0.0
+            if area < nz.min_area
+            else float(1.0 / (1.0 + np.exp(-(vis - nz.visible_mid) / nz.visible_width)))
+        )
+        if u_detect >= p_detect:
+            return None
+        seen = min(1.0, vis / nz.full_visibility)
+        size = min(1.0, area / nz.small_area) ** 0.5
+        conf = float(np.clip(0.5 + 0.45 * seen * size + conf_noise, 0.5, 0.97))
+        bg = 0.02 + 0.1 * (1 - seen)
+        p = np.full(width, max(0.0, 1.0 - conf - bg) / NUM_CLASSES, np.float64)  # the rest over the catalogue
+        p[0], p[OTHER_INDEX] = bg, conf
+        p /= p.sum()
+        mask, fg, box = self._edges(view.seg == obj, vis, np.random.default_rng(edge_seed))
+        score = float(p[OTHER_INDEX] * (0.7 + 0.3 * p_detect))
+        if not mask.any() or score < nz.score_threshold:
+            return None
+        return mask, p.astype(np.float32), score, box, fg
 
     def _edges(
         self, m: np.ndarray, vis: float, rng: np.random.Generator
