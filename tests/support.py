@@ -132,3 +132,21 @@ def two_easy_scenes(folder):
         )
         (folder / f"scene_{i:04d}.json").write_text(spec.to_json())
     return folder
+
+
+def with_distractors(spec=SPEC, shapes=("box", "sphere", "torus")):
+    """``spec`` with distractors resting on the table at its corners, apart from the clutter
+    (they hide no object): one per shape, recipes drawn from seed 0."""
+    from dataclasses import replace
+
+    from smartx.sim.distractors import build_distractor, draw_recipe
+    from smartx.sim.scene import DistractorSpec
+
+    rng = np.random.default_rng(0)
+    corners = ((0.3, 0.25), (-0.3, 0.25), (0.3, -0.25), (-0.3, -0.25))
+    items = []
+    for shape, (x, y) in zip(shapes, corners):
+        recipe = draw_recipe(rng, shape)
+        z = -float(build_distractor(recipe).vertices[:, 2].min())  # resting on the table
+        items.append(DistractorSpec(recipe.shape, recipe.dims, recipe.rgba, (x, y, z), (0.0, 0.0, 0.0, 1.0)))
+    return replace(spec, distractors=tuple(items))

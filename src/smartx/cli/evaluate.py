@@ -216,8 +216,13 @@ def _print_summary(rows, comps, console) -> None:
 
     from smartx.evaluation.report import NAMES
 
-    table = Table(title="P / R / F1 (%) from summed TP, FP, FN; mean #motions")
-    for col in ("level", "method", "setting", "P", "R", "F1", "motions", "episodes"):
+    unknown = any(r.unknown for r in rows)  # open set: the mean count the last look called unknown
+    table = Table(
+        title="P / R / F1 (%) from summed TP, FP, FN; mean #motions" + ("; mean unknown" if unknown else "")
+    )
+    for col in ("level", "method", "setting", "P", "R", "F1", "motions", "episodes") + (
+        ("unknown",) if unknown else ()
+    ):
         table.add_column(col)
     for r in rows:
         table.add_row(
@@ -229,6 +234,7 @@ def _print_summary(rows, comps, console) -> None:
             f"{100 * r.score.f1:.1f}",
             "-" if r.strategy == "none" else f"{r.motions:.2f}",
             str(r.episodes) + (f" ({r.failed} failed)" if r.failed else ""),
+            *([f"{r.unknown:.2f}"] if unknown else []),
         )
     console.print(table)
     longest = {}  # anytime comparisons: the console shows each pair at its full budget; summary.md has every k
