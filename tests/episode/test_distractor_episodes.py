@@ -155,3 +155,24 @@ def test_evaluate_refuses_distractor_scenes_on_mujoco_before_running(tmp_path):
             objects="proxy",
         )
     assert not (tmp_path / "out" / "results.jsonl").exists()
+
+
+def test_explore_says_what_it_called_unknown_and_mujoco_refuses_in_one_line(monkeypatch, tmp_path):
+    import json
+
+    from support import run_main
+
+    scene = tmp_path / "mixed.json"
+    scene.write_text(with_distractors().to_json())
+    common = ("--objects", "proxy", "--segmenter", "oracle", "--cameras", "2", "--max-steps", "0")
+    code, out, err = run_main(
+        monkeypatch, "explore", str(scene), *common, "--no-pictures", "--out", str(tmp_path / "ep")
+    )
+    assert code == 0, err
+    unknown = json.loads((tmp_path / "ep" / "episode.json").read_text())["steps"][-1]["unknown"]
+    assert unknown >= 1 and f"{unknown} unknown in the last look" in " ".join(out.split())
+    code, _, err = run_main(
+        monkeypatch, "explore", str(scene), *common, "--backend", "mujoco", "--out", str(tmp_path / "mj")
+    )
+    assert code == 2 and "which the mujoco backend cannot load" in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "mj" / "episode.json").exists()

@@ -109,7 +109,11 @@ def show_episode(episode: dict, console) -> None:
         if combine == "median"
         else f"the object map of {looks} looks"
     )
-    table.caption = f"P {100 * s['precision']:.1f}  R {100 * s['recall']:.1f}  F1 {100 * s['f1']:.1f}   (TP {s['tp']}, FP {s['fp']}, FN {s['fn']}); predicted: {how}"
+    unknown = episode["steps"][-1].get("unknown", 0)  # open set: found, explained by no class, not counted
+    table.caption = (
+        f"P {100 * s['precision']:.1f}  R {100 * s['recall']:.1f}  F1 {100 * s['f1']:.1f}   (TP {s['tp']}, FP {s['fp']}, FN {s['fn']}); predicted: {how}"
+        + (f"; {unknown} unknown in the last look (not counted)" if unknown else "")
+    )
     console.print(table)
     if episode.get("breakdown"):
         show_breakdown(episode, console)
