@@ -126,3 +126,24 @@ def test_two_pieces_of_one_view_called_other_meet_the_size_guard_not_an_index_er
     parts += [Partition(g + [0.02, 0, 0], probs, 0.9, 1, 0)]  # another view sees both as one
     rec = merge(parts, RecognitionConfig())
     assert len(rec.unknown) == 1 and not rec.objects
+
+
+def test_a_fine_tune_of_a_checkpoint_with_other_keeps_it_on_data_without_distractors(tmp_path):
+    """The shipped segmenter has "other": fine-tuning it on simulated sets alone keeps the class
+    (the data has no "other" pixels; the head is not cut to 28)."""
+    from smartx.training.config import TrainConfig
+    from smartx.training.dataset import SegDataset, TargetConfig, write_synthetic_dataset
+    from smartx.training.train import train
+
+    data = tmp_path / "tiny"
+    write_synthetic_dataset(data, scenes=2, seed=3, objects=3, width=64, height=48, min_area=10)
+    assert SegDataset(data, TargetConfig(64, 48)).num_classes == NUM_CLASSES + 1
+    assert SegDataset(data, TargetConfig(64, 48), other=True).class_pixel_counts().shape == (OTHER_INDEX + 1,)
+    start = tmp_path / "start.pt"
+    config = TrainConfig(epochs=1, batch_size=2, widths=SMALL.widths, input_width=64, input_height=48)
+    model = PanopticUNet(ModelConfig(**{**SMALL.__dict__, "num_classes": OTHER_INDEX + 1}))
+    save_checkpoint(make_checkpoint(model, {"seed": 0}), start)
+    done = train(
+        data, tmp_path / "run", config=TrainConfig(**{**config.__dict__, "init": str(start)}), progress=False
+    )
+    assert read_checkpoint(done)["class_names"][-1] == OTHER

@@ -879,9 +879,12 @@ class SegDataset:
         progress: bool = False,
         depth: bool = False,
         crop: tuple[int, int] | None = None,
+        other: bool = False,
     ):
         """``crop`` (width, height): each sample is a random window of that size of its
-        (augmented) view at network resolution: cheaper steps at the same pixel scale."""
+        (augmented) view at network resolution: cheaper steps at the same pixel scale.
+        ``other``: the classes end with "other" even where no folder has distractors (a
+        fine-tune of a checkpoint that has it keeps it)."""
         import cv2
 
         folders = list(data) if isinstance(data, (list, tuple)) else [data]
@@ -906,7 +909,7 @@ class SegDataset:
         self.crop = crop
         self.images = [im for coco, _ in loaded for im in coco["images"]]
         # With distractors in any folder the network learns "other" as its last class.
-        other = any(c["id"] == OTHER_INDEX for coco, _ in loaded for c in coco["categories"])
+        other = other or any(c["id"] == OTHER_INDEX for coco, _ in loaded for c in coco["categories"])
         self.num_classes = (OTHER_INDEX if other else NUM_CLASSES) + 1  # with background
         self.rgb = np.zeros((len(self.images), h, w, 3), np.uint8)
         self.ids = np.zeros((len(self.images), h, w), np.int16)

@@ -30,6 +30,7 @@ from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 
+from smartx.catalogue.classes import OTHER
 from smartx.core.errors import SmartxError
 from smartx.core.files import append_line, heal_tail, write_figure
 from smartx.core.safe_io import read_json_lines
@@ -230,6 +231,7 @@ def train(
         progress=progress,
         depth=config.depth,
         crop=config.crop,
+        other=init_ckpt is not None and init_ckpt.get("class_names", [])[-1:] == [OTHER],
     )
     if len(train_set) < config.batch_size:
         raise SmartxError(f"{data} has {len(train_set)} images, fewer than one batch of {config.batch_size}")
