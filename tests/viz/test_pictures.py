@@ -12,7 +12,7 @@ from smartx.decision.strategies.base import Decision
 from smartx.sim.camera import TopDownGrid
 from smartx.sim.scene import Intrinsics, Observation, Push, View
 from smartx.viz import video
-from smartx.viz.pictures import PANEL_H, TITLE_H, colour_bar, step_image, step_image_height
+from smartx.viz.pictures import PANEL_H, TITLE_H, colour_bar, header_lines, step_image, step_image_height
 from smartx.viz.render import overview
 
 GRID = TopDownGrid()
@@ -67,6 +67,13 @@ def test_a_step_picture_has_a_header_titles_a_colour_bar_and_a_wrapped_caption()
     assert titles.mean() < 80 and _rows_with_text(titles) == 1
     assert _rows_with_text(short[-footer:]) == 1
     assert _rows_with_text(long[header + TITLE_H + PANEL_H :]) > 1
+
+
+def test_the_header_counts_the_answer_and_this_looks_unknowns():
+    counts = {"mug": 2, "bowl": 1}
+    assert header_lines(3, counts) == ["step 3: 3 objects counted", "1 bowl, 2 mug"]
+    assert header_lines(3, counts, unknown=2)[0] == "step 3: 3 objects counted, 2 unknown in this look"
+    assert header_lines(None, None, unknown=2) == ["this look", ""]
 
 
 def test_the_colour_bar_runs_from_dark_to_bright_and_is_labelled():

@@ -159,19 +159,21 @@ def step_image(
         panels.append(_titled(panel4, answer or "objects (green: counted, red: duplicates)"))
     sep = np.full((panels[0].shape[0], 6, 3), 255, np.uint8)
     body = np.concatenate([x for p in panels for x in (p, sep)][:-1], axis=1)
+    unknown = len(getattr(recognition, "unknown", ()))
+    header = _text_band(header_lines(step, counts, unknown), body.shape[1], HEADER_SIZE)
+    footer = _text_band([decision.reason or ""], body.shape[1], CAPTION_SIZE)
+    return np.concatenate([header, body, footer], axis=0)
+
+
+def header_lines(step: int | None, counts: dict[str, int] | None, unknown: int = 0) -> list[str]:
+    """A step picture's header: the step and how many objects it counts (and how many of this
+    look's no catalogue class explains), then the counts per class; two lines at least."""
     head = f"step {step}" if step is not None else "this look"
     if counts is not None:
         head += f": {sum(counts.values())} objects counted"
-    header = _text_band(
-        [
-            head,
-            ", ".join(f"{n} {c}" for c, n in sorted(counts.items())) if counts else "",
-        ],  # two lines at least
-        body.shape[1],
-        HEADER_SIZE,
-    )
-    footer = _text_band([decision.reason or ""], body.shape[1], CAPTION_SIZE)
-    return np.concatenate([header, body, footer], axis=0)
+        if unknown:
+            head += f", {unknown} unknown in this look"
+    return [head, ", ".join(f"{n} {c}" for c, n in sorted(counts.items())) if counts else ""]
 
 
 FONT = cv2.FONT_HERSHEY_SIMPLEX
