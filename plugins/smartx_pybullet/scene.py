@@ -68,6 +68,7 @@ class PyBulletScene:
             self._radius: dict[int, float] = {}  # object id -> half its longest side (m)
             self._frozen: set[int] = set()  # objects off the table, no longer simulated
             self._distractors: dict[int, int] = {}  # distractor id -> body uid (not catalogue objects)
+            self._next_distractor = DISTRACTOR_IDS
             self._mesh_dir: tempfile.TemporaryDirectory | None = None  # files the renderer reads
             self._meshes_made = 0
             self._floor = -1  # the backdrop's floor body (set_backdrop), -1: none
@@ -138,7 +139,7 @@ class PyBulletScene:
         other episode of an evaluate worker). Table, gripper and objects are made again,
         with the same ids, so a load starts where a fresh client would."""
         self.remove_objects(list(self._bodies))
-        self._remove_distractors()
+        self.remove_distractors(list(self._distractors))
         self._remove_floor()  # the table, made anew below, takes its own colour again
         self.set_walls(None)
         self._build_table(spec.workspace, anew=True)
@@ -146,7 +147,7 @@ class PyBulletScene:
             self.robot.renew()
         self.robot.park()
         self._lowest_ids_first()
-        self._next_id = 0
+        self._next_id, self._next_distractor = 0, DISTRACTOR_IDS
         for o in spec.objects:
             self.add_object(o.class_name, o.position, o.quaternion)
         for d in spec.distractors:
@@ -189,7 +190,8 @@ class PyBulletScene:
         Not an object: ``object_states`` and the ground-truth counts leave it out, and ``settle``
         waits for it only when asked; pushes move it and wait for it like any body."""
         p = self._p
-        did = DISTRACTOR_IDS + len(self._distractors)
+        did = self._next_distractor  # never a removed one's: ids name bodies in the views
+        self._next_distractor += 1
         # The EGL renderer draws meshes from files only, and keeps each file's mesh by its
         # name: a new name for every distractor this scene ever makes.
         self._meshes_made += 1
@@ -231,13 +233,7 @@ class PyBulletScene:
 
     def remove_distractors(self, ids: list[int]) -> None:
         """Remove these distractors (ids not in the scene are ignored); the others keep their ids."""
-        for did in ids:
-            uid = self._distractors.pop(did, None)
-            if uid is not None:
-                self._p.removeBody(uid, physicsClientId=self.cid)
-                del self._radius[did]
-                self._frozen.discard(did)
-        self._wake_all()
+        self._remove(self._distractors, ids)
 
     def set_backdrop(
         self, table_rgba: tuple[float, ...] | None, floor_rgba: tuple[float, ...] | None
@@ -291,13 +287,6 @@ class PyBulletScene:
             self._mesh_dir = tempfile.TemporaryDirectory(prefix="smartx-pybullet-")
         return Path(self._mesh_dir.name)
 
-    def _remove_distractors(self) -> None:
-        for did, uid in self._distractors.items():
-            self._p.removeBody(uid, physicsClientId=self.cid)
-            del self._radius[did]
-            self._frozen.discard(did)
-        self._distractors = {}
-
     def _lowest_ids_first(self) -> None:
         """Bullet hands out the body id freed last first, and its solver visits bodies in id
         order. Holding every free id and freeing them highest first makes the ids handed out
@@ -310,13 +299,18 @@ class PyBulletScene:
 
     def remove_objects(self, ids: list[int]) -> None:
         """Remove these objects; ids that are not in the scene are ignored."""
-        for oid in ids:
-            uid = self._bodies.pop(oid, None)
+        self._remove(self._bodies, ids)
+
+    def _remove(self, bodies: dict[int, int], ids: list[int]) -> None:
+        """Remove the bodies of ``bodies`` (objects' or distractors') with these ids, and what
+        the scene keeps of them; the rest wake, since what held them up may be gone."""
+        for i in ids:
+            uid = bodies.pop(i, None)
             if uid is not None:
                 self._p.removeBody(uid, physicsClientId=self.cid)
-                del self._classes[oid]
-                del self._radius[oid]
-                self._frozen.discard(oid)
+                self._classes.pop(i, None)  # distractors have none
+                del self._radius[i]
+                self._frozen.discard(i)
         self._wake_all()
 
     def _wake_all(self) -> None:

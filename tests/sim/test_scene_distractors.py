@@ -91,6 +91,20 @@ def test_pybullet_reloads_distractors_where_the_file_says(proxy_scene, tmp_path)
     )
 
 
+def test_a_distractor_added_after_a_removal_gets_an_id_of_its_own(proxy_scene):
+    from smartx.sim.distractors import make_distractor
+
+    proxy_scene.load(SPEC)
+    rng = np.random.default_rng(0)
+    ids = [proxy_scene.add_distractor(make_distractor(rng), (0.1 * k, 0.3, 0.05)) for k in range(3)]
+    proxy_scene.remove_distractors([ids[0]])
+    new = proxy_scene.add_distractor(make_distractor(rng), (0.0, -0.3, 0.05))
+    assert new not in ids and [s.id for s in proxy_scene.distractor_states()] == [*ids[1:], new]
+    proxy_scene.load(SPEC)  # a load starts the ids again
+    assert proxy_scene.add_distractor(make_distractor(rng), (0.0, 0.3, 0.05)) == DISTRACTOR_IDS
+    proxy_scene.load(SPEC)
+
+
 def test_no_count_holds_distractors_and_the_hash_covers_them():
     spec = with_distractors()
     assert spec.ground_truth_counts() == SPEC.ground_truth_counts()

@@ -143,7 +143,7 @@ def generate_scenes_cmd(
     distractors: Annotated[
         int,
         typer.Option(
-            help="Procedural objects outside the catalogue (boxes, cylinders, spheres, tori, convex hulls) dropped in and around each settled clutter and written into the scene file (pybullet; 0 to 12): clutters with unknown objects, for --model real (docs/guides/real-camera.md)."
+            help="Procedural objects outside the catalogue (boxes, cylinders, spheres, tori, convex hulls) dropped in and around each settled clutter and written into the scene file (pybullet; 0 to 12): clutters with unknown objects (docs/guides/real-camera.md)."
         ),
     ] = 0,  # GeneratorSettings.distractors (not imported here: the CLI starts without numpy)
 ) -> None:

@@ -82,7 +82,7 @@ def make_dataset_cmd(
     backdrop: Annotated[
         str,
         typer.Option(
-            help="plain: the simulator's table over an empty background; random: each render a table-top colour (white, grey, black, wood) and a floor with a random texture below the table (pybullet)."
+            help="plain: the simulator's table over an empty background; random: each render a table-top colour (white, grey, black, wood) and a floor of a random colour below the table (pybullet)."
         ),
     ] = "plain",
 ) -> None:
