@@ -122,6 +122,7 @@ SAME = {
     ("recognise", "segmenter"): lambda: _field(EpisodeConfig, "segmenter"),
     ("recognise", "model"): lambda: _field(EpisodeConfig, "model"),
     ("recognise", "runtime"): lambda: _field(EpisodeConfig, "runtime"),
+    ("demo", "runtime"): lambda: _field(EpisodeConfig, "runtime"),
     ("eval-seg", "runtime"): lambda: _field(EpisodeConfig, "runtime"),
     ("bench", "runtime"): lambda: _field(EpisodeConfig, "runtime"),
     ("export-seg", "runtime"): lambda: _field(EpisodeConfig, "runtime"),
@@ -438,7 +439,10 @@ def test_sweep_keys_and_fingerprint_stay_as_they_were(monkeypatch):
     # what `smartx evaluate --segmenter oracle --max-steps 8 --seed 3` builds
     monkeypatch.delenv("SMARTX_ROBOT_ROOT", raising=False)  # it fills in robot_root
     base = plan_sweep(SweepOptions(scenes=Path("."), segmenter="oracle", max_steps=8, seed=3))[1]
-    assert base == EpisodeConfig(threshold=0.6, segmenter="oracle", max_steps=8, seed=3, pictures=False)
+    # the oracle runs no network: auto is torch, so the keys are those of every sweep before the knob
+    assert base == EpisodeConfig(
+        threshold=0.6, segmenter="oracle", max_steps=8, seed=3, pictures=False, runtime="torch"
+    )
     assert json.loads(json.dumps(base.to_dict(), sort_keys=True)) == PINNED_CONFIG
     assert sweep.config_fingerprint(base, "proxy", None) == "8267ee0f9241604e"
     assert sweep.config_hash(base, "proxy", "0123456789abcdef") == "44e28a3d42defdca"

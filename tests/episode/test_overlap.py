@@ -42,7 +42,7 @@ def ycb_set():
 
 @pytest.fixture(scope="module")
 def unet():
-    return create()
+    return create(runtime="torch")  # torch's path, which never overlaps (auto may pick OpenVINO)
 
 
 @pytest.fixture(scope="module")

@@ -308,3 +308,13 @@ def test_reports_order_and_group_the_levels_the_generator_knows():
     assert report.LEVEL_ORDER == list(LEVELS) == list(ALL_LEVELS) == per_scene.LEVEL_ORDER[:-1]
     assert RANDOM_LEVELS == ("easy", "normal", "hard")  # challenging is arranged, not dropped at random
     assert [lv for lv in LEVELS if in_level({"level": lv}, "random clutters")] == list(RANDOM_LEVELS)
+
+
+def test_the_summary_says_what_the_segmenter_ran_in_not_what_the_host_could(tmp_path):
+    """A BF16 host running OpenVINO's INT8 IR: the header names the records' precision."""
+    ran = [dict(r, segmenter={"precision": "int8+fp32", "runtime": "openvino"}) for r in RECORDS]
+    meta = {"fingerprint": "x", "host": {"cpu": "Some CPU", "bf16": True}}
+    write_report(ran, tmp_path, meta)
+    assert "measured on Some CPU, int8+fp32 (openvino) segmenter" in (tmp_path / "summary.md").read_text()
+    write_report(RECORDS, tmp_path, meta)  # records without a precision: the host's rule
+    assert "measured on Some CPU, bf16 segmenter" in (tmp_path / "summary.md").read_text()

@@ -79,7 +79,7 @@ def test_dependencies_are_ranges_and_the_constraints_pin_versions_inside_them():
             pins[canonicalize_name(name)] = version
     for text, ranged in _requirements():
         req = Requirement(text)
-        if req.name == "smartx":  # an extra naming another (int8 = smartx[fast] + ...)
+        if req.name == "smartx":  # an extra naming another (rl = smartx[gym] + ...)
             continue
         pinned_here = any(s.operator in ("==", "===") for s in req.specifier)
         assert pinned_here != ranged, f"{text}: {'a range, not a pin' if ranged else 'a pin'}"

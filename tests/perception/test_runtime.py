@@ -24,7 +24,7 @@ from smartx.perception.segmentation.model import (
 from smartx.training.dataset import synthetic_observation, write_synthetic_dataset
 
 TINY = ModelConfig(widths=(8, 16, 32), input_width=64, input_height=48)
-needs_openvino = pytest.mark.skipif(not rt.openvino_installed(), reason="the fast extra is not installed")
+needs_openvino = pytest.mark.skipif(not rt.openvino_installed(), reason="openvino is not installed")
 
 
 @pytest.fixture()
@@ -44,7 +44,9 @@ def test_a_runtime_is_checked_and_recorded_only_when_it_is_not_torch():
 
     with pytest.raises(SmartxError, match="--runtime must be one of auto, torch, openvino, got 'tpu'"):
         episode_config(runtime="tpu")
-    assert "runtime" not in EpisodeConfig().to_dict()  # the keys of every sweep before the option
+    assert EpisodeConfig().runtime == "auto"  # the CLI resolves it before a run (below)
+    # the keys of every sweep before the option
+    assert "runtime" not in EpisodeConfig(runtime="torch").to_dict()
     assert EpisodeConfig(runtime="openvino").to_dict()["runtime"] == "openvino"
     assert episode_config(segmenter="oracle", runtime="auto").runtime == "torch"  # it runs no network
 
@@ -101,6 +103,50 @@ def test_openvino_and_torch_recognise_the_same_counts_on_a_fixed_scene(tmp_path,
     assert sum(counts["torch"][1].values()) >= 5  # a clutter was recognised, not an empty table
 
 
+def test_the_shipped_int8_ir_is_the_shipped_checkpoints_and_passed_its_gates():
+    from smartx.core.files import file_sha256
+    from smartx.perception.segmentation.registry import SHIPPED_MODEL
+
+    info = rt.read_ir_info(rt.ir_beside(SHIPPED_MODEL))  # both files match their sha256
+    assert info.precision == "int8" and info.gates_passed
+    assert info.checkpoint_sha256 == file_sha256(SHIPPED_MODEL)
+    assert info.record["gates"]["host"]["vnni"]  # gated where it runs
+
+
+@needs_openvino
+@pytest.mark.slow
+def test_the_shipped_int8_ir_counts_about_what_torch_fp32_counts_on_a_fixed_scene(fp32):
+    """On a CPU with VNNI the default runtime is the INT8 IR. Its AP50 is 0.005 below torch
+    fp32's on 600 held-out views, and on Table I 18 of 38 clutters got other counts without a
+    push, by one object or two; so on this hard clutter the two answers may differ by at most
+    two objects. Without VNNI the IR is not used (its 8-bit dot products saturate there)."""
+    from smartx.catalogue.classes import resolve_catalogue
+    from smartx.core.host import int8
+    from smartx.perception.recognition.fusion import recognise
+    from smartx.perception.segmentation.registry import SHIPPED_MODEL
+    from smartx.sim.camera import CameraRig
+    from smartx.sim.config import BackendConfig, RigConfig
+    from smartx.sim.generate import generate_scene
+    from smartx.sim.scene import open_scene
+
+    seg = UNetSegmenter(SHIPPED_MODEL, runtime="openvino")
+    if not int8():
+        assert seg.precision == "fp32" and rt.usable_ir(SHIPPED_MODEL) is None
+        pytest.skip("this CPU has no VNNI: the INT8 IR is not used here")
+    assert seg.precision == "int8+fp32" and rt.resolve("auto", SHIPPED_MODEL) == "openvino"
+    cat = resolve_catalogue(None)
+    with open_scene("pybullet", BackendConfig(), cat) as scene:
+        scene.load(generate_scene(scene, "hard", 2024, object_set=cat.object_set))
+        obs = scene.observe(CameraRig.build(RigConfig()))
+    int8_counts = recognise(obs.views, seg.segment(obs)).counts
+    fp32_counts = recognise(obs.views, UNetSegmenter(SHIPPED_MODEL, runtime="torch").segment(obs)).counts
+    apart = sum(
+        abs(int8_counts.get(c, 0) - fp32_counts.get(c, 0)) for c in set(int8_counts) | set(fp32_counts)
+    )
+    assert apart <= 2, (int8_counts, fp32_counts)
+    assert sum(fp32_counts.values()) >= 5
+
+
 @needs_openvino
 def test_an_ir_loads_only_as_its_sidecar_vouches(tmp_path, fp32):
     from smartx.training.export import export_seg
@@ -133,8 +179,10 @@ def test_an_ir_loads_only_as_its_sidecar_vouches(tmp_path, fp32):
 
 
 @needs_openvino
-def test_an_int8_ir_is_used_beside_its_checkpoint_only_when_it_passed_its_gates(tmp_path, fp32):
+def test_an_int8_ir_is_used_beside_its_checkpoint_only_when_it_passed_its_gates(tmp_path, fp32, monkeypatch):
+    """... and only on a CPU with VNNI: without it the 8-bit dot products saturate."""
     pytest.importorskip("nncf")
+    import smartx.core.host as host
     from smartx.training.export import export_seg
 
     data = tmp_path / "data"
@@ -145,12 +193,15 @@ def test_an_int8_ir_is_used_beside_its_checkpoint_only_when_it_passed_its_gates(
     assert record["gates"]["measured"] and record["calibration"]["views"] == 4
     assert set(record["gates"]["checks"]) == {"ap50", "count_f1", "class_ap50"}
     side = rt.sidecar(xml)
-    for passed in (True, False):
+    assert isinstance(record["gates"]["host"]["vnni"], bool)
+    for passed, vnni in ((True, True), (False, True), (True, False)):
+        monkeypatch.setattr(host, "int8", lambda vnni=vnni: vnni)
         side.write_text(json.dumps({**record, "gates": {**record["gates"], "passed": passed}}))
-        assert (rt.usable_ir(path) is not None) == passed
+        used = passed and vnni
+        assert (rt.usable_ir(path) is not None) == used
         assert rt.resolve("openvino", path) == "openvino"
         seg = UNetSegmenter(path, runtime="openvino")
-        assert seg.precision == ("int8+fp32" if passed else "fp32")
+        assert seg.precision == ("int8+fp32" if used else "fp32")
 
 
 def test_export_seg_refuses_bad_options_before_writing(tmp_path):

@@ -265,6 +265,7 @@ def demo(
     seed: Annotated[int, typer.Option(help="Scene seed.")] = EpisodeConfig.seed,
     ycb_root: YcbRoot = None,
     objects: Objects = "ycb",
+    runtime: Runtime = EpisodeConfig.runtime,
 ) -> None:
     """The main job on defaults: generate a hard clutter and explore it with Smart Explorer."""
     from smartx.catalogue.classes import resolve_catalogue
@@ -291,7 +292,7 @@ def demo(
         ):
             spec = generate_scene(scene, "hard", seed, object_set=cat.object_set)
         write_atomic(scene_path, spec.to_json())
-    cfg = episode_config(seed=seed)  # every other knob at its config's default, as `smartx explore`'s
+    cfg = episode_config(seed=seed, runtime=runtime)  # every other knob at its default, as `smartx explore`'s
     with episode_progress(console, cfg.max_steps, "exploring") as on_step:
         episode = run_episode(spec, cfg, out=out, catalogue=cat, on_step=on_step)
     show_episode(episode, console)

@@ -81,7 +81,7 @@ Runtime = Annotated[
     RuntimeName,
     typer.Option(
         "--runtime",
-        help="Where the unet segmenter's network runs: torch, openvino (pip install 'smartx[fast]'; an INT8 IR exported beside the checkpoint if it passed its gates, else the checkpoint converted) or auto (OpenVINO where it is installed and faster).",
+        help="Where the unet segmenter's network runs: torch, openvino (the INT8 IR exported beside the checkpoint where it passed its gates and the CPU has VNNI, else the checkpoint converted, fp32) or auto (OpenVINO where it is the faster: with such an IR, or on a CPU without native bf16).",
     ),
 ]
 

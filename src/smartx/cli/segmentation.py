@@ -327,8 +327,8 @@ def eval_seg_cmd(
             raise SmartxError(
                 "--model, --input-size and --class-penalty are for the unet segmenter, not the oracle"
             )
-        if runtime != "torch":
-            raise SmartxError("--runtime is for the unet segmenter; the oracle runs no network")
+        if runtime == "openvino":
+            raise SmartxError("--runtime openvino is for the unet segmenter; the oracle runs no network")
         seg = factory(seed=seed)
     else:
         seg = factory(
@@ -388,7 +388,10 @@ def eval_seg_cmd(
 def export_seg_cmd(
     model: Model = None,
     runtime: Annotated[
-        str, typer.Option(help="The runtime to export for: openvino (torch runs the checkpoint itself).")
+        str,
+        typer.Option(
+            help="The runtime to export for: openvino, which auto means here (torch runs the checkpoint itself)."
+        ),
     ] = EpisodeConfig.runtime,
     int8: Annotated[
         bool, typer.Option("--int8", help="Quantise to INT8 (NNCF post-training; needs --calibration).")
@@ -429,9 +432,9 @@ def export_seg_cmd(
     from smartx.perception.segmentation.model import default_checkpoint
     from smartx.training.export import export_seg
 
-    if runtime != "openvino":
+    if runtime == "torch":  # auto: the runtime that runs an export
         raise SmartxError(
-            f"export-seg --runtime {runtime}: only openvino needs an export (torch runs the checkpoint); pass --runtime openvino"
+            "export-seg --runtime torch: only openvino needs an export (torch runs the checkpoint); pass --runtime openvino"
         )
     if model is not None and not model.is_file():
         raise SmartxError(f"--model {model} does not exist")

@@ -49,6 +49,14 @@ def bf16() -> bool:
     return bool({"avx512_bf16", "amx_bf16"} & cpu_flags())
 
 
+def int8() -> bool:
+    """Whether the CPU has VNNI, where an INT8 network computes what it was gated on. Without
+    it the 8-bit dot products saturate (OpenVINO's "saturation issue"): the shipped IR lost
+    0.064 AP50 and the bowl 0.48 on val_x under ``ONEDNN_MAX_CPU_ISA=AVX2``
+    (docs/experiments/runtime.md)."""
+    return bool({"avx512_vnni", "avx_vnni", "amx_int8"} & cpu_flags())
+
+
 def one_blas_thread() -> None:
     """Keep numpy's BLAS pool to one thread for the rest of the process. OpenBLAS's
     threads spin for a while after each call, and on a small CPU they take the cores from
@@ -70,6 +78,8 @@ def host() -> dict[str, object]:
     return {"machine": platform.machine(), "cpu": cpu_name(), "bf16": bf16()}
 
 
-def describe(machine: dict) -> str:
-    """One line for a ``host()`` record, this machine's or one read back from a file."""
-    return f"{machine.get('cpu', '?')}, {'bf16' if machine.get('bf16') else 'fp32'} segmenter"
+def describe(machine: dict, precision: str | None = None) -> str:
+    """One line for a ``host()`` record, this machine's or one read back from a file;
+    ``precision``: what the segmenter ran in, where known (else torch's rule on that machine)."""
+    precision = precision or ("bf16" if machine.get("bf16") else "fp32")
+    return f"{machine.get('cpu', '?')}, {precision} segmenter"

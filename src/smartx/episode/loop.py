@@ -40,7 +40,7 @@ class EpisodeConfig:
     model: str | None = None  # checkpoint for the unet segmenter; None = the shipped one
     # where the unet's network runs: torch | openvino | auto (segmentation/runtime.py); the
     # CLI resolves auto before a run, so records and sweep keys name what ran
-    runtime: str = "torch"
+    runtime: str = "auto"
     seed: int = 0
     backend: str = "pybullet"
     backend_config: BackendConfig = BackendConfig()

@@ -180,7 +180,7 @@ def step_rows(
         )
     rows = []
     for rt, seg in segs.items():
-        rows += _stage_rows(backend, steps[rt], seg.describe()["name"], cfg.rig.cameras, rt)
+        rows += _stage_rows(backend, steps[rt], seg.describe()["name"], cfg.rig.cameras, _label(rt, seg))
     rows += fixed_look_rows(backend, spec, cat, segs, CameraRig.build(cfg.rig), 2 * repeats)
     return rows
 
@@ -242,6 +242,12 @@ def _stage_rows(backend: str, steps: list, name: str, views: int, runtime: str) 
     return rows
 
 
+def _label(runtime: str, segmenter) -> str:
+    """A runtime as the table shows it, with the precision it ran in (``openvino int8+fp32``)."""
+    precision = segmenter.describe().get("precision")
+    return f"{runtime} {precision}" if isinstance(precision, str) else runtime
+
+
 def fixed_look_rows(backend: str, spec, cat, segs: dict, rig, repeats: int) -> list[BenchRow]:
     """Each segmenter alone on one look at the scene as generated, the same input every
     time, the runtimes taking turns: under ``--compare`` with two segmenters the steps'
@@ -267,7 +273,7 @@ def fixed_look_rows(backend: str, spec, cat, segs: dict, rig, repeats: int) -> l
                 statistics.median(times[rt]),
                 repeats,
                 0.06 if name != "oracle" else None,
-                runtime=rt,
+                runtime=_label(rt, seg),
             )
         )
     return rows
@@ -315,9 +321,9 @@ def _fmt(value: float, unit: str) -> str:
 def print_table(rows: list[BenchRow], console) -> None:
     from rich.table import Table
 
-    from smartx.core.host import cpu_flags, describe, host
+    from smartx.core.host import cpu_flags, cpu_name
 
-    table = Table(title=f"smartx bench (medians, seconds) on {describe(host())}")
+    table = Table(title=f"smartx bench (medians, seconds) on {cpu_name()}")
     for col in ("what", "backend", "runtime", "median", "target", "", "runs"):
         table.add_column(col)
     for r in rows:

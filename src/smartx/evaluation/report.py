@@ -467,6 +467,19 @@ def _md_table(rows: list[SummaryRow], title: str) -> list[str]:
     return lines + [""]
 
 
+def _with_precision(meta: dict, records: list[dict]) -> dict:
+    """``meta`` with what the episodes' segmenters ran in, e.g. ``int8+fp32 (openvino)``: the host's
+    bf16 flag says what torch would pick, not what an OpenVINO IR or ``SMARTX_BF16=0`` ran."""
+    ran = sorted(
+        {
+            f"{seg['precision']}" + (f" ({seg['runtime']})" if seg.get("runtime", "torch") != "torch" else "")
+            for r in records
+            if isinstance(seg := r.get("segmenter"), dict) and seg.get("precision")
+        }
+    )
+    return {**meta, "segmenter_precision": ", ".join(ran)} if ran else meta
+
+
 def summary_md(
     rows: list[SummaryRow],
     comps: list[dict],
@@ -478,7 +491,8 @@ def summary_md(
 ) -> str:
     from smartx.core.host import describe
 
-    on = f", measured on {describe(meta['host'])}" if meta.get("host") else ""
+    ran = meta.get("segmenter_precision")
+    on = f", measured on {describe(meta['host'], ran)}" if meta.get("host") else ""
     lines = [
         "# smartx evaluation",
         "",
@@ -846,7 +860,7 @@ def write_report(records: list[dict], out: Path, meta: dict) -> tuple[list[Summa
     scenes = per_scene(records)  # labelled by SceneSpec name, else by file
     write_atomic(
         out / "summary.md",
-        summary_md(rows, comps, meta, curves, anytime_comps, errors, step_errors)
+        summary_md(rows, comps, _with_precision(meta, records), curves, anytime_comps, errors, step_errors)
         + "\n".join(["", *per_scene_md(scenes, STRATEGY_ORDER, NAMES)]),
     )
     if scenes:

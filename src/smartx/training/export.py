@@ -253,8 +253,9 @@ def export_seg(
                 **gate_results(ref_scores, ir_scores),
             }
             from smartx.core.host import host
+            from smartx.core.host import int8 as vnni
 
-            record["gates"]["host"] = host()
+            record["gates"]["host"] = {**host(), "vnni": vnni()}  # where an INT8 IR computes as gated
         out.parent.mkdir(parents=True, exist_ok=True)
         shutil.move(staged.with_suffix(".bin"), out.with_suffix(".bin"))
         shutil.move(staged, out)

@@ -515,7 +515,7 @@ class UNetSegmenter:
         score_threshold: float = SCORE_THRESHOLD,
         input_size: tuple[int, int] | None = None,
         class_penalty: float | None = None,
-        runtime: str = "torch",
+        runtime: str = "auto",
         ir: str | Path | None = None,
     ):
         """``input_size`` (width, height): resize views to this instead of the size the
@@ -765,7 +765,7 @@ def create(
     threads: int | None = None,
     input_size: tuple[int, int] | None = None,
     class_penalty: float | None = None,
-    runtime: str = "torch",
+    runtime: str = "auto",
     **options: Any,
 ) -> UNetSegmenter:
     """Entry point ``smartx.segmenters: unet``; without a checkpoint, the shipped model.

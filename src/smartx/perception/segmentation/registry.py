@@ -37,7 +37,7 @@ def checkpoint_for(name: str, catalogue: Catalogue, model: str | Path | None = N
 
 
 def open_segmenter(
-    name: str, catalogue: Catalogue, model: str | Path | None = None, seed: int = 0, runtime: str = "torch"
+    name: str, catalogue: Catalogue, model: str | Path | None = None, seed: int = 0, runtime: str = "auto"
 ):
     """The segmenter ``name``. ``auto`` picks the shipped model for the YCB set and the
     oracle for proxies: the model was trained on YCB meshes and knows nothing else.
@@ -62,6 +62,6 @@ def open_segmenter(
         return factory(seed=seed)
     if name == "unet":
         return factory(checkpoint=checkpoint_for(name, catalogue, model), runtime=runtime)
-    if runtime != "torch":  # another package's segmenter takes checkpoint= only
+    if runtime == "openvino":  # another package's segmenter takes checkpoint= only; auto: its own
         raise SmartxError(f"--runtime {runtime} is the unet segmenter's; {name!r} chooses its own")
     return factory(checkpoint=checkpoint_for(name, catalogue, model))

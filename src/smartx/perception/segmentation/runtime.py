@@ -1,4 +1,4 @@
-"""Where the segmenter's network runs: torch, or OpenVINO (the ``fast`` extra).
+"""Where the segmenter's network runs: torch, or OpenVINO.
 
 ``torch`` runs the checkpoint's network (bf16 kernels on a CPU with native bf16). ``openvino``
 runs the same network compiled by OpenVINO: the checkpoint's own IR when one was exported
@@ -6,7 +6,8 @@ beside it (``smartx export-seg``: ``<checkpoint>.int8.xml`` + ``.bin`` + ``.json
 its accuracy gates, otherwise the checkpoint converted in memory (fp32 weights: the same
 outputs as torch to ~1e-5). ``auto`` takes OpenVINO where it is installed and either an IR
 passed its gates or the CPU lacks native bf16 (where torch's bf16 path is the fast one).
-OpenVINO computes in fp32 on every CPU (an INT8 IR's other layers too).
+An INT8 IR runs only on a CPU with VNNI (``host.int8``), where it was gated: elsewhere its
+8-bit dot products saturate, and the checkpoint is converted instead.
 OpenVINO computes in fp32 on every CPU (an INT8 IR's other layers too).
 
 An IR is data, never code: OpenVINO builds only its own operations (a program must add an
@@ -49,7 +50,7 @@ def _openvino():
         import openvino
     except ImportError:
         raise SmartxError(
-            "--runtime openvino needs OpenVINO: pip install 'smartx[fast]' (or --runtime torch)"
+            "--runtime openvino needs OpenVINO, a dependency of smartx: pip install openvino (or --runtime torch)"
         ) from None
     return openvino
 
@@ -106,13 +107,18 @@ def read_ir_info(xml: str | Path) -> IrInfo:
 
 
 def usable_ir(checkpoint: str | Path) -> IrInfo | None:
-    """The IR exported beside ``checkpoint`` if it was made from these very bytes and passed its
-    gates; None when there is none, it is stale or failed (then OpenVINO converts the checkpoint)."""
+    """The IR exported beside ``checkpoint`` if it was made from these very bytes, passed its
+    gates and the CPU computes it as it was gated (INT8: VNNI); None when there is none, it is
+    stale or failed, or would saturate here (then OpenVINO converts the checkpoint)."""
+    from smartx.core.host import int8
+
     xml = ir_beside(checkpoint)
     if not xml.is_file():
         return None
     info = read_ir_info(xml)
     if info.checkpoint_sha256 != file_sha256(checkpoint) or not info.gates_passed:
+        return None
+    if info.precision == "int8" and not int8():
         return None
     return info
 
