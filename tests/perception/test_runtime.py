@@ -117,9 +117,10 @@ def test_the_shipped_int8_ir_is_the_shipped_checkpoints_and_passed_its_gates():
 @pytest.mark.slow
 def test_the_shipped_int8_ir_counts_about_what_torch_fp32_counts_on_a_fixed_scene(fp32):
     """On a CPU with VNNI the default runtime is the INT8 IR. Its AP50 is 0.005 below torch
-    fp32's on 600 held-out views, and on Table I 18 of 38 clutters got other counts without a
-    push, by one object or two; so on this hard clutter the two answers may differ by at most
-    two objects. Without VNNI the IR is not used (its 8-bit dot products saturate there)."""
+    fp32's on 600 held-out views; without a push on Table I its answer is within two objects of
+    fp32's on 32 of 38 clutters, four at most. On this hard clutter it is two objects away and
+    the IR computed as a CPU without VNNI would (saturated, ``ONEDNN_MAX_CPU_ISA=AVX2``) five:
+    so at most three. Without VNNI the IR is not used."""
     from smartx.catalogue.classes import resolve_catalogue
     from smartx.core.host import int8
     from smartx.perception.recognition.fusion import recognise
@@ -143,7 +144,7 @@ def test_the_shipped_int8_ir_counts_about_what_torch_fp32_counts_on_a_fixed_scen
     apart = sum(
         abs(int8_counts.get(c, 0) - fp32_counts.get(c, 0)) for c in set(int8_counts) | set(fp32_counts)
     )
-    assert apart <= 2, (int8_counts, fp32_counts)
+    assert apart <= 3, (int8_counts, fp32_counts)
     assert sum(fp32_counts.values()) >= 5
 
 
