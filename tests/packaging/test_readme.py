@@ -132,7 +132,7 @@ def test_the_readme_examples_run(tmp_path):
 def test_the_demo_prints_what_the_readme_says_for_this_kind_of_cpu(tmp_path):
     """The README gives the demo's pushes and F1 for each kind of CPU (INT8 where it has VNNI,
     else bf16 or fp32); this machine's kind must print its line (the whole demo: ~15-50 s)."""
-    from smartx.core.host import bf16, int8
+    from smartx.core.host import bf16, vnni
 
     said = dict(
         (kind, (int(n), f1))
@@ -150,5 +150,5 @@ def test_the_demo_prints_what_the_readme_says_for_this_kind_of_cpu(tmp_path):
         timeout=600,
     )
     assert done.returncode == 0, done.stderr
-    pushes, f1 = said["int8" if int8() else "bf16" if bf16() else "fp32"]
+    pushes, f1 = said["int8" if vnni() else "bf16" if bf16() else "fp32"]
     assert f"smart: {pushes} pushes" in done.stdout and f"F1 {f1} " in done.stdout, done.stdout

@@ -122,7 +122,7 @@ def test_the_shipped_int8_ir_counts_about_what_torch_fp32_counts_on_a_fixed_scen
     the IR computed as a CPU without VNNI would (saturated, ``ONEDNN_MAX_CPU_ISA=AVX2``) five:
     so at most three. Without VNNI the IR is not used."""
     from smartx.catalogue.classes import resolve_catalogue
-    from smartx.core.host import int8
+    from smartx.core.host import vnni
     from smartx.perception.recognition.fusion import recognise
     from smartx.perception.segmentation.registry import SHIPPED_MODEL
     from smartx.sim.camera import CameraRig
@@ -131,7 +131,7 @@ def test_the_shipped_int8_ir_counts_about_what_torch_fp32_counts_on_a_fixed_scen
     from smartx.sim.scene import open_scene
 
     seg = UNetSegmenter(SHIPPED_MODEL, runtime="openvino")
-    if not int8():
+    if not vnni():
         assert seg.precision == "fp32" and rt.usable_ir(SHIPPED_MODEL) is None
         pytest.skip("this CPU has no VNNI: the INT8 IR is not used here")
     assert seg.precision == "int8+fp32" and rt.resolve("auto", SHIPPED_MODEL) == "openvino"
@@ -196,7 +196,7 @@ def test_an_int8_ir_is_used_beside_its_checkpoint_only_when_it_passed_its_gates(
     side = rt.sidecar(xml)
     assert isinstance(record["gates"]["host"]["vnni"], bool)
     for passed, vnni in ((True, True), (False, True), (True, False)):
-        monkeypatch.setattr(host, "int8", lambda vnni=vnni: vnni)
+        monkeypatch.setattr(host, "vnni", lambda vnni=vnni: vnni)
         side.write_text(json.dumps({**record, "gates": {**record["gates"], "passed": passed}}))
         used = passed and vnni
         assert (rt.usable_ir(path) is not None) == used

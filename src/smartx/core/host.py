@@ -49,7 +49,7 @@ def bf16() -> bool:
     return bool({"avx512_bf16", "amx_bf16"} & cpu_flags())
 
 
-def int8() -> bool:
+def vnni() -> bool:
     """Whether the CPU has VNNI, where an INT8 network computes what it was gated on. Without
     it the 8-bit dot products saturate (OpenVINO's "saturation issue"): the shipped IR lost
     0.064 AP50 and the bowl 0.48 on val_x under ``ONEDNN_MAX_CPU_ISA=AVX2``

@@ -252,8 +252,7 @@ def export_seg(
                 "ir_precision": candidate.precision,
                 **gate_results(ref_scores, ir_scores),
             }
-            from smartx.core.host import host
-            from smartx.core.host import int8 as vnni
+            from smartx.core.host import host, vnni
 
             record["gates"]["host"] = {**host(), "vnni": vnni()}  # where an INT8 IR computes as gated
         out.parent.mkdir(parents=True, exist_ok=True)

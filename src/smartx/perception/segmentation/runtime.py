@@ -6,7 +6,7 @@ beside it (``smartx export-seg``: ``<checkpoint>.int8.xml`` + ``.bin`` + ``.json
 its accuracy gates, otherwise the checkpoint converted in memory (fp32 weights: the same
 outputs as torch to ~1e-5). ``auto`` takes OpenVINO where it is installed and either an IR
 passed its gates or the CPU lacks native bf16 (where torch's bf16 path is the fast one).
-An INT8 IR runs only on a CPU with VNNI (``host.int8``), where it was gated: elsewhere its
+An INT8 IR runs only on a CPU with VNNI (``host.vnni``), where it was gated: elsewhere its
 8-bit dot products saturate, and the checkpoint is converted instead.
 OpenVINO computes in fp32 on every CPU (an INT8 IR's other layers too).
 
@@ -110,7 +110,7 @@ def usable_ir(checkpoint: str | Path) -> IrInfo | None:
     """The IR exported beside ``checkpoint`` if it was made from these very bytes, passed its
     gates and the CPU computes it as it was gated (INT8: VNNI); None when there is none, it is
     stale or failed, or would saturate here (then OpenVINO converts the checkpoint)."""
-    from smartx.core.host import int8
+    from smartx.core.host import vnni
 
     xml = ir_beside(checkpoint)
     if not xml.is_file():
@@ -118,7 +118,7 @@ def usable_ir(checkpoint: str | Path) -> IrInfo | None:
     info = read_ir_info(xml)
     if info.checkpoint_sha256 != file_sha256(checkpoint) or not info.gates_passed:
         return None
-    if info.precision == "int8" and not int8():
+    if info.precision == "int8" and not vnni():
         return None
     return info
 
